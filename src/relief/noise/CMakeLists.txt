@@ -1,0 +1,7 @@
+add_library(relief_noise
+  permutation.cpp
+  perlin.cpp
+  fbm.cpp
+  heightmap.cpp)
+add_library(relief::noise ALIAS relief_noise)
+target_link_libraries(relief_noise PUBLIC relief::core PRIVATE relief_warnings)

@@ -1,0 +1,84 @@
+#include "relief/noise/fbm.hpp"
+
+#include <cmath>
+
+#include "relief/core/error.hpp"
+#include "relief/core/hash.hpp"
+#include "relief/noise/perlin.hpp"
+
+namespace relief::noise {
+
+std::string_view to_string(Basis basis) {
+  switch (basis) {
+    case Basis::perlin:
+      return "perlin";
+  }
+  return "unknown";
+}
+
+Basis parse_basis(std::string_view name) {
+  if (name == "perlin") return Basis::perlin;
+  throw Error("unknown noise '" + std::string(name) + "' (known: perlin)");
+}
+
+namespace {
+template <class T>
+void check_range(const char* name, T value, T low, T high) {
+  if (!std::isfinite(static_cast<double>(value)) || value < low || value > high) {
+    throw Error(std::string(name) + " = " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
+                std::to_string(high) + "]");
+  }
+}
+}  // namespace
+
+void validate(const FbmParams& params) {
+  using L = FbmLimits;
+  check_range("octaves", params.octaves, L::min_octaves, L::max_octaves);
+  check_range("lacunarity", params.lacunarity, L::min_lacunarity, L::max_lacunarity);
+  check_range("gain", params.gain, L::min_gain, L::max_gain);
+  check_range("frequency", params.frequency, L::min_frequency, L::max_frequency);
+  check_range("amplitude", params.amplitude, -L::max_abs_amplitude, L::max_abs_amplitude);
+  check_range("offset", params.offset, -L::max_abs_offset, L::max_abs_offset);
+}
+
+OctaveShift octave_shift(std::uint32_t seed, int octave) {
+  if (octave == 0) return {0.0f, 0.0f, 0.0f};
+  const std::uint32_t base = hash_combine(hash_u32(seed), static_cast<std::uint32_t>(octave));
+  // 256 cells is the period of the permutation: any shift in [0, 256) is a distinct, exact float.
+  return {hash_to_unit_float(hash_combine(base, 1)) * 256.0f, hash_to_unit_float(hash_combine(base, 2)) * 256.0f,
+          hash_to_unit_float(hash_combine(base, 3)) * 256.0f};
+}
+
+float fbm2(const NoiseTables& tables, const FbmParams& params, float x, float z) {
+  float px = x * params.frequency;
+  float pz = z * params.frequency;
+  float weight = 1.0f;
+  float sum = 0.0f;
+  for (int k = 0; k < params.octaves; ++k) {
+    const OctaveShift shift = octave_shift(params.seed, k);
+    sum += weight * perlin2(tables, px + shift.x, pz + shift.y);
+    px *= params.lacunarity;
+    pz *= params.lacunarity;
+    weight *= params.gain;
+  }
+  return params.offset + params.amplitude * sum;
+}
+
+float fbm3(const NoiseTables& tables, const FbmParams& params, float x, float y, float z) {
+  float px = x * params.frequency;
+  float py = y * params.frequency;
+  float pz = z * params.frequency;
+  float weight = 1.0f;
+  float sum = 0.0f;
+  for (int k = 0; k < params.octaves; ++k) {
+    const OctaveShift shift = octave_shift(params.seed, k);
+    sum += weight * perlin3(tables, px + shift.x, py + shift.y, pz + shift.z);
+    px *= params.lacunarity;
+    py *= params.lacunarity;
+    pz *= params.lacunarity;
+    weight *= params.gain;
+  }
+  return params.offset + params.amplitude * sum;
+}
+
+}  // namespace relief::noise

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "relief/noise/permutation.hpp"
+
+namespace relief::noise {
+
+enum class Basis { perlin };
+
+std::string_view to_string(Basis basis);
+// Throws relief::Error naming the value and the accepted names.
+Basis parse_basis(std::string_view name);
+
+// Fractal Brownian motion (Musgrave): height = offset + amplitude * sum_k gain^k * noise(frequency *
+// lacunarity^k * p + shift_k). Octave 0 is unshifted, so one octave is exactly the basis noise; later
+// octaves are shifted by a seed hash so that their lattices do not all meet at the origin.
+struct FbmParams {
+  Basis basis = Basis::perlin;
+  int octaves = 8;
+  float lacunarity = 2.0f;
+  float gain = 0.5f;
+  float frequency = 1.0f / 1024.0f;  // lattice cells per metre at octave 0
+  float amplitude = 600.0f;          // metres
+  float offset = 0.0f;               // metres
+  std::uint32_t seed = 0;
+};
+
+// Limits every entry point enforces (presets, CLI, GPU): outside them a value is refused, never clamped.
+struct FbmLimits {
+  static constexpr int min_octaves = 1;
+  static constexpr int max_octaves = 16;
+  static constexpr float min_lacunarity = 1.0f;
+  static constexpr float max_lacunarity = 4.0f;
+  static constexpr float min_gain = 0.0f;
+  static constexpr float max_gain = 1.0f;
+  static constexpr float min_frequency = 1e-7f;
+  static constexpr float max_frequency = 10.0f;
+  static constexpr float max_abs_amplitude = 1e5f;
+  static constexpr float max_abs_offset = 1e5f;
+};
+
+// Throws relief::Error naming the first parameter that is out of range (or not finite) and its range.
+void validate(const FbmParams& params);
+
+// The shift added to octave k (k >= 1) in noise space. Also computed by the shader from the same hash.
+struct OctaveShift {
+  float x, y, z;
+};
+OctaveShift octave_shift(std::uint32_t seed, int octave);
+
+float fbm2(const NoiseTables& tables, const FbmParams& params, float x, float z);
+float fbm3(const NoiseTables& tables, const FbmParams& params, float x, float y, float z);
+
+}  // namespace relief::noise

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "relief/core/grid.hpp"
+#include "relief/noise/fbm.hpp"
+
+namespace relief::noise {
+
+// A square window of the infinite ground plane (x, z in metres). A height map of N x N samples covers it
+// edge to edge: sample i lies at origin + extent * i / (N - 1), so neighbouring windows share their edges.
+struct WorldWindow {
+  float origin_x = -2048.0f;
+  float origin_z = -2048.0f;
+  float extent = 4096.0f;
+};
+
+inline constexpr int min_heightmap_size = 2;
+inline constexpr int max_heightmap_size = 16384;
+
+void validate(const WorldWindow& window);
+void validate_heightmap_size(int size);
+
+// World coordinate of sample i along one axis; the GPU shader uses the same formula.
+inline float sample_coordinate(float origin, float extent, int i, int size) {
+  const float t = static_cast<float>(i) / static_cast<float>(size - 1);
+  return origin + t * extent;
+}
+
+// The CPU reference height map, on all hardware threads.
+HeightField generate_heightmap_cpu(const FbmParams& params, const WorldWindow& window, int size);
+
+}  // namespace relief::noise

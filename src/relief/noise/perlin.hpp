@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cmath>
+
+#include "relief/noise/permutation.hpp"
+
+namespace relief::noise {
+
+// Improved Perlin noise (Perlin, "Improving Noise", SIGGRAPH 2002). The templates follow the reference
+// implementation operation for operation, so perlin3<double> with seed 0 reproduces its published values.
+// Terrain uses float, the precision of the GLSL version in src/relief/shaders/noise.glsl.
+
+template <class T>
+constexpr T fade(T t) {
+  return t * t * t * (t * (t * T(6) - T(15)) + T(10));
+}
+
+template <class T>
+constexpr T lerp(T t, T a, T b) {
+  return a + t * (b - a);
+}
+
+// The 12 gradient directions of the reference implementation (plus 4 repeats), picked by hash & 15.
+template <class T>
+constexpr T grad(int hash, T x, T y, T z) {
+  const int h = hash & 15;
+  const T u = h < 8 ? x : y;
+  const T v = h < 4 ? y : (h == 12 || h == 14 ? x : z);
+  return ((h & 1) == 0 ? u : -u) + ((h & 2) == 0 ? v : -v);
+}
+
+template <class T>
+T perlin3(const NoiseTables& tables, T x, T y, T z) {
+  const T fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
+  const int X = static_cast<int>(fx) & 255, Y = static_cast<int>(fy) & 255, Z = static_cast<int>(fz) & 255;
+  x -= fx;
+  y -= fy;
+  z -= fz;
+  const T u = fade(x), v = fade(y), w = fade(z);
+  auto p = [&tables](int i) { return tables.p(i); };
+  const int A = p(X) + Y, AA = p(A) + Z, AB = p(A + 1) + Z;
+  const int B = p(X + 1) + Y, BA = p(B) + Z, BB = p(B + 1) + Z;
+  const T one = T(1);
+  return lerp(w,
+              lerp(v, lerp(u, grad(p(AA), x, y, z), grad(p(BA), x - one, y, z)),
+                   lerp(u, grad(p(AB), x, y - one, z), grad(p(BB), x - one, y - one, z))),
+              lerp(v, lerp(u, grad(p(AA + 1), x, y, z - one), grad(p(BA + 1), x - one, y, z - one)),
+                   lerp(u, grad(p(AB + 1), x, y - one, z - one), grad(p(BB + 1), x - one, y - one, z - one))));
+}
+
+// The z = 0 slice of perlin3, computed from the four corners that contribute there (w = fade(0) = 0).
+// Equal to perlin3(x, y, 0) to the last bit; half the work.
+float perlin2(const NoiseTables& tables, float x, float y);
+
+// Largest |perlin3| over all inputs (a published bound for improved noise); perlin2 stays below it.
+inline constexpr double perlin3_bound = 1.0363539;
+
+}  // namespace relief::noise
