@@ -11,3 +11,4 @@ endfunction()
 
 relief_add_test(test_core LABEL unit SOURCES core/test_core.cpp LIBS relief::core)
 relief_add_test(test_noise LABEL unit SOURCES noise/test_perlin.cpp noise/test_fbm.cpp LIBS relief::noise)
+relief_add_test(test_gl_heightmap LABEL gl SOURCES gl/test_heightmap_gpu.cpp LIBS relief::render)

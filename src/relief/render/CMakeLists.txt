@@ -1,1 +1,9 @@
-# filled in below
+add_library(relief_render
+  noise_program.cpp
+  heightmap_generator.cpp
+  gpu_sampler.cpp
+  camera.cpp
+  terrain_renderer.cpp
+  offscreen_target.cpp)
+add_library(relief::render ALIAS relief_render)
+target_link_libraries(relief_render PUBLIC relief::gl relief::io relief::noise relief::terrain PRIVATE relief_warnings)

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+struct GLFWwindow;
+
+namespace relief::gl {
+
+struct ContextInfo {
+  std::string vendor;
+  std::string renderer;
+  std::string version;
+  std::string platform;  // "EGL device", "EGL surfaceless", "GLFW window"
+};
+
+// An OpenGL 4.5 core context, current on the creating thread for its whole life. Both back ends install
+// KHR_debug output into our log and refuse older versions with an error naming the version found.
+class Context {
+ public:
+  virtual ~Context() = default;
+  const ContextInfo& info() const { return info_; }
+
+ protected:
+  void finish_setup(const std::string& platform);
+  ContextInfo info_;
+};
+
+// Headless: no window, no display. Tries the EGL device platform (a GPU driver), then Mesa's surfaceless
+// platform (llvmpipe). RELIEF_EGL_PLATFORM=device|surfaceless forces one.
+class HeadlessContext final : public Context {
+ public:
+  HeadlessContext();
+  ~HeadlessContext() override;
+  HeadlessContext(const HeadlessContext&) = delete;
+  HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+ private:
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+};
+
+struct WindowDesc {
+  int width = 1280;
+  int height = 720;
+  std::string title = "Relief";
+  bool vsync = true;
+};
+
+class WindowContext final : public Context {
+ public:
+  explicit WindowContext(const WindowDesc& desc);
+  ~WindowContext() override;
+  WindowContext(const WindowContext&) = delete;
+  WindowContext& operator=(const WindowContext&) = delete;
+
+  GLFWwindow* window() const { return window_; }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+// True when a windowing system can be reached (an X11 or Wayland display is set and GLFW starts).
+bool display_available();
+
+}  // namespace relief::gl

@@ -1,0 +1,1 @@
+#include "relief/io/preset.hpp"

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "relief/noise/fbm.hpp"
+#include "relief/noise/heightmap.hpp"
+
+namespace relief {
+
+// How the terrain is lit and coloured. Heights are metres relative to sea level.
+struct ShadingSettings {
+  float sun_azimuth_deg = 135.0f;   // compass direction the sun shines from: 0 = north (-z), 90 = east (+x)
+  float sun_elevation_deg = 30.0f;  // above the horizon
+  float ambient = 0.22f;            // share of light that reaches every surface
+  float height_scale = 1.0f;        // vertical exaggeration of the displayed terrain
+  float sea_level = 0.0f;           // metres
+  bool water = true;                // draw the water plane at sea level
+  float beach_height = 12.0f;       // sand up to this height above sea level
+  float rock_height = 260.0f;       // grass gives way to rock
+  float snow_height = 400.0f;       // rock gives way to snow
+  float rock_slope_deg = 40.0f;     // slopes steeper than this are rock at any height
+  float fog_density = 1.0f;         // aerial perspective, relative to the window extent (0 = none)
+};
+
+// The camera orbits the centre of the world window.
+struct CameraSettings {
+  float yaw_deg = -30.0f;   // 0 looks north (-z); positive turns east
+  float pitch_deg = 32.0f;  // looking down
+  float distance = 0.95f;   // from the target, in units of the window extent
+  float target_height = 0.0f;
+  float fov_deg = 50.0f;
+};
+
+// Everything that defines a terrain and how it is shown: what presets store.
+struct TerrainPreset {
+  static constexpr int format_version = 1;
+  std::string name = "default";
+  noise::FbmParams fbm;
+  noise::WorldWindow window;
+  int heightmap_size = 1024;  // texels per side of the generated height map
+  int grid_size = 1024;       // vertices per side of the rendered grid
+  ShadingSettings shading;
+  CameraSettings camera;
+};
+
+inline constexpr int min_grid_size = 2;
+inline constexpr int max_grid_size = 4096;
+
+// Every value checked against its range; throws relief::Error naming the key path, value and range.
+void validate(const TerrainPreset& preset);
+
+nlohmann::json to_json(const TerrainPreset& preset);
+// Strict: unknown keys, wrong types, out-of-range values, NaN and infinity are refused with the key path,
+// the value and the allowed range. Missing keys keep their defaults.
+TerrainPreset preset_from_json(const nlohmann::json& json);
+// A malformed file is refused with its line and column.
+TerrainPreset load_preset(const std::filesystem::path& path);
+void save_preset(const std::filesystem::path& path, const TerrainPreset& preset);
+
+}  // namespace relief

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "relief/gl/shader.hpp"
+#include "relief/noise/fbm.hpp"
+#include "relief/render/noise_program.hpp"
+
+namespace relief::render {
+
+// A world point to evaluate: dimensions 2 means fbm2(x, y) (y is the ground axis z), 3 means fbm3(x, y, z).
+struct SamplePoint {
+  float x = 0, y = 0, z = 0;
+  int dimensions = 2;
+};
+
+// Evaluates the generator at arbitrary points in a compute shader that includes the same noise.glsl as
+// the height-map pass: the GPU side of `relief sample --gpu`.
+class GpuSampler {
+ public:
+  explicit GpuSampler(const gl::ShaderLibrary& library);
+  std::vector<float> evaluate(const noise::FbmParams& params, std::span<const SamplePoint> points);
+
+ private:
+  gl::Program program_;
+  NoiseTextureCache noise_textures_;
+};
+
+}  // namespace relief::render

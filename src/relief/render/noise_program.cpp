@@ -1,0 +1,53 @@
+#include "relief/render/noise_program.hpp"
+
+#include <string>
+
+#include "relief/noise/permutation.hpp"
+
+namespace relief::render {
+
+namespace {
+gl::TextureDesc table_desc(int width, int height) {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_R8UI;
+  desc.width = width;
+  desc.height = height;
+  desc.min_filter = GL_NEAREST;  // integer textures are incomplete with linear filtering
+  desc.mag_filter = GL_NEAREST;
+  desc.wrap = GL_REPEAT;  // the tables are periodic; gather at the last cell relies on it
+  return desc;
+}
+}  // namespace
+
+NoiseTextures::NoiseTextures(std::uint32_t seed)
+    : seed_(seed), corner_hash_(table_desc(256, 256)), perm_(table_desc(512, 1)) {
+  const noise::NoiseTables& tables = noise::noise_tables(seed);
+  corner_hash_.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, tables.corner_hash.data());
+  perm_.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, tables.perm.data());
+}
+
+void NoiseTextures::bind() const {
+  corner_hash_.bind(0);
+  perm_.bind(1);
+}
+
+const NoiseTextures& NoiseTextureCache::get(std::uint32_t seed) {
+  if (!textures_ || textures_->seed() != seed) textures_ = std::make_unique<NoiseTextures>(seed);
+  return *textures_;
+}
+
+void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params) {
+  noise::validate(params);
+  program.set("u_octaves", params.octaves);
+  program.set("u_lacunarity", params.lacunarity);
+  program.set("u_gain", params.gain);
+  program.set("u_frequency", params.frequency);
+  program.set("u_amplitude", params.amplitude);
+  program.set("u_offset", params.offset);
+  for (int k = 0; k < params.octaves; ++k) {
+    const noise::OctaveShift shift = noise::octave_shift(params.seed, k);
+    program.set("u_octave_shift[" + std::to_string(k) + "]", glm::vec3(shift.x, shift.y, shift.z));
+  }
+}
+
+}  // namespace relief::render

@@ -1,0 +1,58 @@
+#version 450 core
+// Per-pixel normals by central differences of the height map in world units, Lambert diffuse plus
+// ambient, and a colour by height and slope.
+#include "terrain_common.glsl"
+
+uniform float u_beach_height;
+uniform float u_rock_height;
+uniform float u_snow_height;
+uniform float u_rock_slope_cos;  // cos of the slope angle beyond which the ground is rock
+uniform int u_wireframe;
+
+in vec3 v_world;
+out vec4 out_colour;
+
+const vec3 sand = vec3(0.76, 0.70, 0.50);
+const vec3 grass = vec3(0.24, 0.42, 0.15);
+const vec3 forest = vec3(0.13, 0.28, 0.10);
+const vec3 rock = vec3(0.42, 0.38, 0.34);
+const vec3 snow = vec3(0.94, 0.95, 0.98);
+const vec3 seabed = vec3(0.50, 0.46, 0.34);
+
+vec3 terrain_normal(vec2 uv) {
+  vec2 size = vec2(textureSize(u_heightmap, 0));
+  vec2 texel = 1.0 / size;
+  float spacing = u_extent / (size.x - 1.0);  // metres between neighbouring samples
+  float dhdx = (terrain_height(uv + vec2(texel.x, 0.0)) - terrain_height(uv - vec2(texel.x, 0.0))) / (2.0 * spacing);
+  float dhdz = (terrain_height(uv + vec2(0.0, texel.y)) - terrain_height(uv - vec2(0.0, texel.y))) / (2.0 * spacing);
+  return normalize(vec3(-dhdx, 1.0, -dhdz));
+}
+
+vec3 ground_colour(float height, float slope_cos) {
+  float h = height - u_sea_level;
+  vec3 colour = mix(seabed, sand, smoothstep(-20.0, 0.0, h));
+  colour = mix(colour, grass, smoothstep(u_beach_height * 0.6, u_beach_height * 1.4, h));
+  colour = mix(colour, forest, smoothstep(u_beach_height * 3.0, u_rock_height * 0.6, h) * 0.6);
+  colour = mix(colour, rock, smoothstep(u_rock_height * 0.85, u_rock_height * 1.15, h));
+  float steep = 1.0 - smoothstep(u_rock_slope_cos - 0.06, u_rock_slope_cos + 0.06, slope_cos);
+  colour = mix(colour, rock, steep * smoothstep(0.0, u_beach_height, h));
+  float snow_cover = smoothstep(u_snow_height * 0.92, u_snow_height * 1.08, h) *
+                     smoothstep(u_rock_slope_cos - 0.15, u_rock_slope_cos + 0.05, slope_cos);
+  return mix(colour, snow, snow_cover);
+}
+
+void main() {
+  if (u_wireframe != 0) {
+    out_colour = vec4(0.05, 0.05, 0.05, 1.0);
+    return;
+  }
+  vec2 uv = heightmap_uv(v_world.xz);
+  vec3 normal = terrain_normal(uv);
+  // Colour bands follow the unexaggerated height, so the height scale changes relief, not vegetation.
+  float height = v_world.y / max(u_height_scale, 1e-6);
+  vec3 albedo = ground_colour(height, normal.y);
+  float diffuse = max(dot(normal, u_sun_direction), 0.0);
+  vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5) * 1.6;
+  vec3 lit = albedo * (sun_colour * diffuse * (1.0 - u_ambient) + sky_light * u_ambient);
+  out_colour = vec4(apply_fog(lit, v_world), 1.0);
+}

@@ -1,0 +1,20 @@
+#version 450 core
+// Water coloured by depth (from the height map), with Fresnel reflection of the sky and a sun glint.
+#include "terrain_common.glsl"
+
+in vec3 v_world;
+out vec4 out_colour;
+
+void main() {
+  float ground = terrain_height(heightmap_uv(v_world.xz));
+  float depth = max(v_world.y - ground, 0.0) / max(u_height_scale, 1e-6);
+  vec3 shallow = vec3(0.10, 0.42, 0.46);
+  vec3 deep = vec3(0.02, 0.10, 0.22);
+  vec3 body = mix(shallow, deep, 1.0 - exp(-depth / 40.0));
+  vec3 view = normalize(u_eye - v_world);
+  float fresnel = 0.02 + 0.98 * pow(1.0 - max(view.y, 0.0), 5.0);
+  vec3 reflected = sky_colour(reflect(-view, vec3(0.0, 1.0, 0.0)));
+  vec3 colour = mix(body * (0.35 + 0.65 * max(u_sun_direction.y, 0.0)), reflected, fresnel);
+  float alpha = clamp(0.55 + depth / 30.0, 0.0, 0.97);
+  out_colour = vec4(apply_fog(colour, v_world), mix(alpha, 1.0, fresnel));
+}

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gl_test_environment.hpp"
+#include "relief/noise/heightmap.hpp"
+#include "relief/render/gpu_sampler.hpp"
+#include "relief/render/heightmap_generator.hpp"
+
+using namespace relief;
+
+namespace {
+struct Case {
+  std::uint32_t seed;
+  int octaves;
+};
+}  // namespace
+
+class HeightmapGpu : public GlTest, public ::testing::WithParamInterface<Case> {};
+
+// Every texel of the GPU map equals the CPU reference within 1e-4 of the amplitude.
+TEST_P(HeightmapGpu, EqualsCpuReference) {
+  noise::FbmParams params;
+  params.seed = GetParam().seed;
+  params.octaves = GetParam().octaves;
+  params.amplitude = 500.0f;
+  params.offset = 20.0f;
+  const noise::WorldWindow window{-1500.0f, 700.0f, 3000.0f};
+  render::HeightmapGenerator generator(shaders());
+  generator.generate(params, window, 256);
+  const HeightField gpu = generator.read_back();
+  const HeightField cpu = noise::generate_heightmap_cpu(params, window, 256);
+  ASSERT_EQ(gpu.width(), 256);
+  double worst = 0.0;
+  int worst_index = -1;
+  for (std::size_t k = 0; k < cpu.size(); ++k) {
+    const double error = std::abs(double(gpu.values()[k]) - double(cpu.values()[k]));
+    if (error > worst) {
+      worst = error;
+      worst_index = int(k);
+    }
+  }
+  RecordProperty("max_abs_error_m", std::to_string(worst));
+  EXPECT_LE(worst / params.amplitude, 1e-4) << "worst texel " << worst_index << ": gpu "
+                                            << gpu.values()[std::size_t(std::max(worst_index, 0))] << " cpu "
+                                            << cpu.values()[std::size_t(std::max(worst_index, 0))];
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedsAndOctaves, HeightmapGpu,
+                         ::testing::Values(Case{0, 1}, Case{0, 8}, Case{1, 4}, Case{77, 8}, Case{123456789, 12},
+                                           Case{0xffffffffu, 16}));
+
+TEST_F(GlTest, HeightmapTextureIsR32FAndUnclamped) {
+  noise::FbmParams params;
+  params.amplitude = 800.0f;
+  render::HeightmapGenerator generator(shaders());
+  generator.generate(params, {}, 128);
+  EXPECT_EQ(generator.texture().internal_format(), GLenum(GL_R32F));
+  const HeightField heights = generator.read_back();
+  float low = 1e9f, high = -1e9f;
+  for (float h : heights.values()) {
+    low = std::min(low, h);
+    high = std::max(high, h);
+  }
+  EXPECT_LT(low, -1.0f);  // a [0, 1] format would have clamped these
+  EXPECT_GT(high, 1.0f);
+}
+
+TEST_F(GlTest, GenerationRestoresViewportAndFramebuffer) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(3, 4, 50, 60);
+  render::HeightmapGenerator generator(shaders());
+  generator.generate({}, {}, 64);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  EXPECT_EQ(viewport[0], 3);
+  EXPECT_EQ(viewport[1], 4);
+  EXPECT_EQ(viewport[2], 50);
+  EXPECT_EQ(viewport[3], 60);
+  GLint framebuffer = -1;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  EXPECT_EQ(framebuffer, 0);
+}
+
+TEST_F(GlTest, GeneratorRefusesBadParameters) {
+  render::HeightmapGenerator generator(shaders());
+  noise::FbmParams params;
+  params.octaves = 17;
+  EXPECT_THROW(generator.generate(params, {}, 64), Error);
+  EXPECT_THROW(generator.generate({}, {}, 1), Error);
+}
+
+TEST_F(GlTest, GpuSamplerEqualsCpuIn2dAnd3d) {
+  noise::FbmParams params;
+  params.seed = 5;
+  params.amplitude = 300.0f;
+  std::vector<render::SamplePoint> points;
+  for (int i = 0; i < 500; ++i) {
+    const float x = float(i) * 17.3f - 4000.0f, y = float(i % 37) * 29.1f, z = float(i % 53) * -41.7f;
+    points.push_back({x, y, z, i % 2 == 0 ? 2 : 3});
+  }
+  render::GpuSampler sampler(shaders());
+  const std::vector<float> gpu = sampler.evaluate(params, points);
+  const noise::NoiseTables& tables = noise::noise_tables(params.seed);
+  ASSERT_EQ(gpu.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    const float cpu = p.dimensions == 2 ? noise::fbm2(tables, params, p.x, p.y) : noise::fbm3(tables, params, p.x, p.y, p.z);
+    EXPECT_NEAR(gpu[i], cpu, 1e-4f * params.amplitude) << "point " << i;
+  }
+}
