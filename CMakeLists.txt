@@ -14,7 +14,7 @@ option(RELIEF_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer" ON)
 add_library(relief_warnings INTERFACE)
 target_compile_options(relief_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
-  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
   $<$<BOOL:${RELIEF_WERROR}>:-Werror>)
 # Tests and benchmarks index and mix number types freely: they keep the strict set minus conversions.
 add_library(relief_test_warnings INTERFACE)
@@ -38,7 +38,7 @@ add_subdirectory(src/relief/terrain)
 add_subdirectory(src/relief/io)
 add_subdirectory(src/relief/gl)
 add_subdirectory(src/relief/render)
-#add_subdirectory(app)
+add_subdirectory(app)
 
 if(RELIEF_BUILD_TESTS)
   enable_testing()

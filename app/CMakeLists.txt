@@ -1,1 +1,23 @@
+add_executable(relief
+  main.cpp
+  generation_options.cpp
+  cmd_render.cpp
+  cmd_heightmap.cpp
+  cmd_sample.cpp
+  cmd_bench.cpp
+  cmd_view.cpp)
+target_link_libraries(relief PRIVATE relief::render relief::io CLI11::CLI11 relief_warnings)
+target_include_directories(relief PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+if(RELIEF_BUILD_VIEWER)
+  # Dear ImGui's GLFW and OpenGL 3 back ends ship as sources with libimgui-dev; they are compiled here
+  # (without our warning set: they are not our code).
+  set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+  add_library(relief_imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  target_include_directories(relief_imgui_backends SYSTEM PUBLIC /usr/include/imgui /usr/include/imgui/backends)
+  target_link_libraries(relief_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+  target_sources(relief PRIVATE viewer/viewer.cpp viewer/camera_controller.cpp)
+  target_link_libraries(relief PRIVATE relief_imgui_backends glfw)
+  target_compile_definitions(relief PRIVATE RELIEF_HAS_VIEWER=1)
+endif()

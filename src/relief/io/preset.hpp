@@ -20,8 +20,8 @@ struct ShadingSettings {
   float beach_height = 12.0f;       // sand up to this height above sea level
   float rock_height = 260.0f;       // grass gives way to rock
   float snow_height = 400.0f;       // rock gives way to snow
-  float rock_slope_deg = 40.0f;     // slopes steeper than this are rock at any height
-  float fog_density = 1.0f;         // aerial perspective, relative to the window extent (0 = none)
+  float rock_slope_deg = 48.0f;     // slopes steeper than this are rock at any height
+  float fog_density = 0.35f;        // aerial perspective, relative to the window extent (0 = none)
 };
 
 // The camera orbits the centre of the world window.

@@ -23,7 +23,7 @@ struct FbmParams {
   float lacunarity = 2.0f;
   float gain = 0.5f;
   float frequency = 1.0f / 1024.0f;  // lattice cells per metre at octave 0
-  float amplitude = 600.0f;          // metres
+  float amplitude = 450.0f;          // metres
   float offset = 0.0f;               // metres
   std::uint32_t seed = 0;
 };

@@ -4,6 +4,7 @@ add_library(relief_render
   gpu_sampler.cpp
   camera.cpp
   terrain_renderer.cpp
-  offscreen_target.cpp)
+  offscreen_target.cpp
+  terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)
 target_link_libraries(relief_render PUBLIC relief::gl relief::io relief::noise relief::terrain PRIVATE relief_warnings)

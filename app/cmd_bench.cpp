@@ -1,0 +1,168 @@
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "relief/gl/context.hpp"
+#include "relief/noise/heightmap.hpp"
+#include "relief/render/heightmap_generator.hpp"
+#include "relief/render/offscreen_target.hpp"
+#include "relief/render/terrain_scene.hpp"
+
+namespace relief::app {
+
+namespace {
+struct BenchOptions {
+  bool json = false;
+  bool quick = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double elapsed_ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct Timing {
+  double wall_ms;  // submit to glFinish, as an application waiting for the result sees it
+  double gpu_ms;   // GL_TIME_ELAPSED of the pass alone
+  int runs;
+};
+
+Timing time_gpu_heightmap(render::HeightmapGenerator& generator, const noise::FbmParams& params, int size, int runs) {
+  const noise::WorldWindow window;
+  generator.generate(params, window, size);  // warm-up: allocation, shader compile on first use
+  glFinish();
+  gl::GpuTimer timer;
+  std::vector<double> wall, gpu;
+  for (int r = 0; r < runs; ++r) {
+    const auto start = Clock::now();
+    timer.begin();
+    generator.generate(params, window, size);
+    timer.end();
+    glFinish();
+    wall.push_back(elapsed_ms(start));
+    gpu.push_back(timer.wait_ms());
+  }
+  return {median(wall), median(gpu), runs};
+}
+
+double time_cpu_heightmap(const noise::FbmParams& params, int size, int runs) {
+  std::vector<double> wall;
+  (void)noise::generate_heightmap_cpu(params, {}, std::min(size, 256));  // warm-up: tables, threads
+  for (int r = 0; r < runs; ++r) {
+    const auto start = Clock::now();
+    const HeightField heights = noise::generate_heightmap_cpu(params, {}, size);
+    wall.push_back(elapsed_ms(start));
+    if (heights.empty()) break;
+  }
+  return median(wall);
+}
+
+Timing time_frames(render::TerrainScene& scene, int width, int height, int samples, int frames) {
+  render::OffscreenTarget target(width, height, samples);
+  const render::Camera camera = render::orbit_camera(scene.preset().camera, scene.preset().window);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  gl::FramebufferScope restore;
+  target.bind();
+  scene.draw(camera, aspect);
+  glFinish();
+  gl::GpuTimer timer;
+  std::vector<double> wall, gpu;
+  for (int f = 0; f < frames; ++f) {
+    const auto start = Clock::now();
+    timer.begin();
+    scene.draw(camera, aspect);
+    timer.end();
+    glFinish();
+    wall.push_back(elapsed_ms(start));
+    gpu.push_back(timer.wait_ms());
+  }
+  return {median(wall), median(gpu), frames};
+}
+
+int run_bench(const BenchOptions& options) {
+  gl::HeadlessContext context;
+  gl::ShaderLibrary shaders;
+  nlohmann::json report;
+  report["renderer"] = context.info().renderer;
+  report["gl_version"] = context.info().version;
+  report["platform"] = context.info().platform;
+  report["cpu_threads"] = std::thread::hardware_concurrency();
+  const std::vector<int> sizes = options.quick ? std::vector<int>{256} : std::vector<int>{1024, 2048, 4096};
+  const std::vector<int> octave_counts = {1, 8};
+  auto log = [&](const char* format, auto... values) {
+    if (!options.json) std::printf(format, values...);
+  };
+  log("Relief bench on %s (%s, %s)\n", context.info().renderer.c_str(), context.info().version.c_str(),
+      context.info().platform.c_str());
+  log("%-26s %6s %8s %12s %12s %12s\n", "case", "size", "octaves", "median ms", "GPU ms", "Msamples/s");
+
+  render::HeightmapGenerator generator(shaders);
+  for (int size : sizes) {
+    for (int octaves : octave_counts) {
+      noise::FbmParams params;
+      params.octaves = octaves;
+      const int runs = size >= 4096 ? 5 : 9;
+      const Timing t = time_gpu_heightmap(generator, params, size, runs);
+      const double samples = double(size) * double(size);
+      report["heightmap_gpu"].push_back({{"size", size}, {"octaves", octaves}, {"median_ms", t.wall_ms},
+                                         {"gpu_ms", t.gpu_ms}, {"runs", t.runs},
+                                         {"msamples_per_s", samples / (t.wall_ms * 1e3)}});
+      log("%-26s %6d %8d %12.2f %12.2f %12.1f\n", "height map, GPU", size, octaves, t.wall_ms, t.gpu_ms,
+          samples / (t.wall_ms * 1e3));
+    }
+  }
+  for (int size : sizes) {
+    for (int octaves : octave_counts) {
+      noise::FbmParams params;
+      params.octaves = octaves;
+      const int runs = size >= 4096 ? 1 : 3;
+      const double ms = time_cpu_heightmap(params, size, runs);
+      const double samples = double(size) * double(size);
+      report["heightmap_cpu"].push_back({{"size", size}, {"octaves", octaves}, {"median_ms", ms}, {"runs", runs},
+                                         {"msamples_per_s", samples / (ms * 1e3)}});
+      log("%-26s %6d %8d %12.2f %12s %12.1f\n", "height map, CPU reference", size, octaves, ms, "-",
+          samples / (ms * 1e3));
+    }
+  }
+
+  TerrainPreset preset;
+  if (options.quick) {
+    preset.heightmap_size = 256;
+    preset.grid_size = 256;
+  }
+  render::TerrainScene scene(shaders, preset);
+  const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
+  for (int samples : {1, 4}) {
+    const Timing t = time_frames(scene, width, height, samples, options.quick ? 3 : 15);
+    report["frame"].push_back({{"width", width}, {"height", height}, {"msaa", samples}, {"grid_size", preset.grid_size},
+                               {"triangles", scene.renderer().triangle_count()}, {"median_ms", t.wall_ms},
+                               {"gpu_ms", t.gpu_ms}, {"frames", t.runs}});
+    log("%-26s %dx%d grid %d msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width,
+        height, preset.grid_size, samples, t.wall_ms, t.gpu_ms, scene.renderer().triangle_count());
+  }
+  if (options.json) std::printf("%s\n", report.dump(2).c_str());
+  return 0;
+}
+}  // namespace
+
+void add_bench_command(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* command = app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
+  command->add_flag("--json", options->json, "Print the results as JSON");
+  command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
+  command->callback([&run, options] { run = [options] { return run_bench(*options); }; });
+}
+
+}  // namespace relief::app

@@ -1,0 +1,54 @@
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "generation_options.hpp"
+#include "relief/core/error.hpp"
+
+#ifdef RELIEF_HAS_VIEWER
+#include "viewer/viewer.hpp"
+#endif
+
+namespace relief::app {
+
+namespace {
+struct ViewOptions {
+  GenerationOptions generation;
+  std::string shader_dir;
+  int width = 1280;
+  int height = 720;
+  int frames = 0;
+  std::string screenshot;
+};
+}  // namespace
+
+void add_view_command(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<ViewOptions>();
+  CLI::App* command = app.add_subcommand("view", "Open the interactive viewer");
+  options->generation.add_to(*command);
+  command->add_option("--shader-dir", options->shader_dir,
+                      "Load shaders from this folder and reload them when they change (src/relief/shaders)");
+  command->add_option("--width", options->width, "Window width");
+  command->add_option("--height", options->height, "Window height");
+  command->add_option("--frames", options->frames, "Quit after this many frames (0: run until closed)");
+  command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");
+  command->callback([&run, options] {
+    run = [options]() -> int {
+#ifdef RELIEF_HAS_VIEWER
+      ViewerOptions viewer;
+      viewer.preset = options->generation.resolve();
+      viewer.preset_path = options->generation.preset_path;
+      viewer.shader_dir = options->shader_dir;
+      viewer.width = options->width;
+      viewer.height = options->height;
+      viewer.frames = options->frames;
+      viewer.screenshot = options->screenshot;
+      return run_viewer(viewer);
+#else
+      throw Error("this relief was built without the viewer (RELIEF_BUILD_VIEWER=OFF)");
+#endif
+    };
+  });
+}
+
+}  // namespace relief::app

@@ -1,0 +1,50 @@
+#include "generation_options.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "relief/core/error.hpp"
+
+namespace relief::app {
+
+void GenerationOptions::add_to(CLI::App& command) {
+  command.add_option("--preset", preset_path, "Preset file (JSON); the built-in default when omitted")
+      ->check(CLI::ExistingFile);
+  command.add_option("--noise", noise, "Basis noise: perlin");
+  command.add_option("--octaves", octaves, "Number of fBm octaves [1, 16]");
+  command.add_option("--lacunarity", lacunarity, "Frequency ratio between octaves [1, 4]");
+  command.add_option("--gain", gain, "Amplitude ratio between octaves [0, 1]");
+  command.add_option("--frequency", frequency, "Lattice cells per metre at the first octave");
+  command.add_option("--amplitude", amplitude, "Height of the first octave in metres");
+  command.add_option("--seed", seed, "Seed [0, 4294967295]; 0 is Perlin's reference permutation");
+}
+
+TerrainPreset GenerationOptions::resolve() const {
+  TerrainPreset preset = preset_path.empty() ? TerrainPreset{} : load_preset(preset_path);
+  if (noise) preset.fbm.basis = noise::parse_basis(*noise);
+  if (octaves) preset.fbm.octaves = *octaves;
+  if (lacunarity) preset.fbm.lacunarity = *lacunarity;
+  if (gain) preset.fbm.gain = *gain;
+  if (frequency) preset.fbm.frequency = *frequency;
+  if (amplitude) preset.fbm.amplitude = *amplitude;
+  if (seed) preset.fbm.seed = *seed;
+  noise::validate(preset.fbm);  // names the option's parameter ("octaves = 100 is outside [1, 16]")
+  validate(preset);
+  return preset;
+}
+
+std::pair<float, float> parse_pair(const std::string& option, const std::string& text) {
+  const auto comma = text.find(',');
+  auto parse = [&](std::string_view part) {
+    float value = 0.0f;
+    auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (error != std::errc() || end != part.data() + part.size() || !std::isfinite(value)) {
+      throw Error(option + " '" + text + "' is not two finite numbers X,Z");
+    }
+    return value;
+  };
+  if (comma == std::string::npos) throw Error(option + " '" + text + "' is not two finite numbers X,Z");
+  return {parse(std::string_view(text).substr(0, comma)), parse(std::string_view(text).substr(comma + 1))};
+}
+
+}  // namespace relief::app

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "relief/io/preset.hpp"
+
+namespace relief::app {
+
+// The options every generating subcommand takes: a preset file and overrides of its fBm parameters.
+struct GenerationOptions {
+  std::string preset_path;
+  std::optional<std::string> noise;
+  std::optional<int> octaves;
+  std::optional<float> lacunarity;
+  std::optional<float> gain;
+  std::optional<float> frequency;
+  std::optional<float> amplitude;
+  std::optional<std::uint32_t> seed;
+
+  void add_to(CLI::App& command);
+  // The preset (built-in default when none is named) with the overrides applied, validated.
+  TerrainPreset resolve() const;
+};
+
+// Parses "X,Z" into two finite floats; throws relief::Error naming the option and the text.
+std::pair<float, float> parse_pair(const std::string& option, const std::string& text);
+
+}  // namespace relief::app

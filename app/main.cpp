@@ -1,0 +1,36 @@
+// relief: generate, view, render and export procedural terrain.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "relief/core/error.hpp"
+#include "relief/core/log.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Relief: procedural terrain on the GPU"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Print debug messages (GL driver messages too)");
+  relief::app::Runner run;
+  relief::app::add_view_command(app, run);
+  relief::app::add_render_command(app, run);
+  relief::app::add_heightmap_command(app, run);
+  relief::app::add_sample_command(app, run);
+  relief::app::add_bench_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
+  if (verbose) relief::log::set_level(relief::log::Level::debug);
+  try {
+    return run();
+  } catch (const relief::Error& error) {
+    std::fprintf(stderr, "relief: error: %s\n", error.what());
+    return 1;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "relief: internal error: %s\n", error.what());
+    return 3;
+  }
+}

@@ -1,0 +1,239 @@
+#include "viewer/viewer.hpp"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+#include <optional>
+
+#include "relief/core/error.hpp"
+#include "relief/core/hash.hpp"
+#include "relief/core/log.hpp"
+#include "relief/gl/context.hpp"
+#include "relief/io/png.hpp"
+#include "relief/render/offscreen_target.hpp"
+#include "relief/render/terrain_scene.hpp"
+#include "viewer/camera_controller.hpp"
+
+namespace relief::app {
+
+namespace {
+
+struct ViewerState {
+  TerrainPreset edited;  // what the panel shows; handed to the scene when it validates
+  CameraController camera;
+  bool wireframe = false;
+  bool screenshot_requested = false;
+  bool frame_requested = false;
+  std::array<char, 512> preset_path{};
+  std::string status;  // last message for the panel (saved file, load error, ...)
+  double frame_ms = 0.0;
+  double gpu_ms = 0.0;
+};
+
+ViewerState* state_of(GLFWwindow* window) { return static_cast<ViewerState*>(glfwGetWindowUserPointer(window)); }
+
+std::string timestamped_name() {
+  const std::time_t now = std::time(nullptr);
+  char buffer[64];
+  std::strftime(buffer, sizeof buffer, "relief-%Y%m%d-%H%M%S.png", std::localtime(&now));
+  return buffer;
+}
+
+void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl::ContextInfo& info,
+                const std::string& shader_error) {
+  TerrainPreset& p = state.edited;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Relief");
+  ImGui::Text("%.2f ms frame, %.2f ms GPU", state.frame_ms, state.gpu_ms);
+  ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(), scene.generation_count());
+  ImGui::TextWrapped("%s", info.renderer.c_str());
+
+  if (ImGui::CollapsingHeader("Generation", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const char* bases[] = {"perlin"};
+    int basis = static_cast<int>(p.fbm.basis);
+    if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases))) p.fbm.basis = static_cast<noise::Basis>(basis);
+    ImGui::SliderInt("octaves", &p.fbm.octaves, noise::FbmLimits::min_octaves, noise::FbmLimits::max_octaves);
+    ImGui::SliderFloat("lacunarity", &p.fbm.lacunarity, 1.0f, 4.0f);
+    ImGui::SliderFloat("gain", &p.fbm.gain, 0.0f, 1.0f);
+    ImGui::SliderFloat("frequency", &p.fbm.frequency, 1e-5f, 1e-1f, "%.6f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("amplitude (m)", &p.fbm.amplitude, 0.0f, 3000.0f);
+    ImGui::SliderFloat("offset (m)", &p.fbm.offset, -1000.0f, 1000.0f);
+    int seed = static_cast<int>(p.fbm.seed);
+    if (ImGui::InputInt("seed", &seed)) p.fbm.seed = static_cast<std::uint32_t>(seed);
+    ImGui::SameLine();
+    if (ImGui::Button("randomize")) {
+      const auto ticks = static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+      p.fbm.seed = hash_combine(p.fbm.seed, ticks);
+    }
+    ImGui::DragFloat("origin x (m)", &p.window.origin_x, 10.0f);
+    ImGui::DragFloat("origin z (m)", &p.window.origin_z, 10.0f);
+    ImGui::DragFloat("extent (m)", &p.window.extent, 10.0f, 10.0f, 1e6f);
+    const int sizes[] = {256, 512, 1024, 2048, 4096};
+    const char* size_names[] = {"256", "512", "1024", "2048", "4096"};
+    int size_index = 2;
+    for (int i = 0; i < 5; ++i)
+      if (sizes[i] == p.heightmap_size) size_index = i;
+    if (ImGui::Combo("height map", &size_index, size_names, 5)) p.heightmap_size = sizes[size_index];
+    int grid_index = 2;
+    for (int i = 0; i < 5; ++i)
+      if (sizes[i] == p.grid_size) grid_index = i;
+    if (ImGui::Combo("grid", &grid_index, size_names, 5)) p.grid_size = sizes[grid_index];
+  }
+  if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::SliderFloat("sun azimuth", &p.shading.sun_azimuth_deg, 0.0f, 360.0f);
+    ImGui::SliderFloat("sun elevation", &p.shading.sun_elevation_deg, -10.0f, 90.0f);
+    ImGui::SliderFloat("ambient", &p.shading.ambient, 0.0f, 1.0f);
+    ImGui::SliderFloat("height scale", &p.shading.height_scale, 0.0f, 5.0f);
+    ImGui::SliderFloat("sea level (m)", &p.shading.sea_level, -500.0f, 500.0f);
+    ImGui::Checkbox("water", &p.shading.water);
+    ImGui::SliderFloat("beach (m)", &p.shading.beach_height, 0.0f, 100.0f);
+    ImGui::SliderFloat("rock line (m)", &p.shading.rock_height, 0.0f, 2000.0f);
+    ImGui::SliderFloat("snow line (m)", &p.shading.snow_height, 0.0f, 3000.0f);
+    ImGui::SliderFloat("rock slope", &p.shading.rock_slope_deg, 0.0f, 90.0f, "%.0f deg");
+    ImGui::SliderFloat("fog", &p.shading.fog_density, 0.0f, 10.0f);
+    ImGui::SliderFloat("field of view", &state.camera.fov_deg, 10.0f, 120.0f, "%.0f deg");
+    ImGui::Checkbox("wireframe", &state.wireframe);
+  }
+  if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::InputText("file", state.preset_path.data(), state.preset_path.size());
+    if (ImGui::Button("save")) {
+      try {
+        save_preset(state.preset_path.data(), p);
+        state.status = std::string("saved ") + state.preset_path.data();
+      } catch (const Error& error) {
+        state.status = error.what();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("load")) {
+      try {
+        p = load_preset(state.preset_path.data());
+        state.camera.frame(p.camera, p.window);
+        state.status = std::string("loaded ") + state.preset_path.data();
+      } catch (const Error& error) {
+        state.status = error.what();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("defaults")) p = TerrainPreset{};
+  }
+  ImGui::TextDisabled("drag: orbit  right drag: look  WASD/QE: fly  wheel: zoom  F: frame  F12: screenshot");
+  if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
+  if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
+  ImGui::End();
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  gl::WindowContext context({options.width, options.height, "Relief", true});
+  GLFWwindow* window = context.window();
+  const gl::ShaderLibrary shaders = options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
+  render::TerrainScene scene(shaders, options.preset);
+
+  ViewerState state;
+  state.edited = options.preset;
+  state.camera.frame(options.preset.camera, options.preset.window);
+  const std::string initial_path = options.preset_path.empty() ? "preset.json" : options.preset_path;
+  std::snprintf(state.preset_path.data(), state.preset_path.size(), "%s", initial_path.c_str());
+  glfwSetWindowUserPointer(window, &state);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini written into the user's folder
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+  // Installed after ImGui so its callbacks chain to ours through the ones it saved.
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double x, double y) {
+    ImGui_ImplGlfw_ScrollCallback(w, x, y);
+    if (!ImGui::GetIO().WantCaptureMouse) state_of(w)->camera.scroll(y);
+  });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+    if (key == GLFW_KEY_F12) state_of(w)->screenshot_requested = true;
+    if (key == GLFW_KEY_F) state_of(w)->frame_requested = true;
+    if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  });
+
+  gl::GpuTimer frame_timer;
+  auto last = std::chrono::steady_clock::now();
+  std::string shader_error;
+  double shader_check_seconds = 0.0;
+  for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+    glfwPollEvents();
+    const auto now = std::chrono::steady_clock::now();
+    const float seconds = std::chrono::duration<float>(now - last).count();
+    last = now;
+    state.frame_ms = 0.9 * state.frame_ms + 0.1 * static_cast<double>(seconds) * 1000.0;
+
+    shader_check_seconds += static_cast<double>(seconds);
+    if (shaders.on_disk() && shader_check_seconds > 0.25) {
+      shader_check_seconds = 0.0;
+      scene.reload_shaders();
+    }
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    draw_panel(state, scene, context.info(), shader_error);
+    state.camera.update(window, seconds, ImGui::GetIO().WantCaptureMouse, ImGui::GetIO().WantCaptureKeyboard);
+    if (state.frame_requested) {
+      state.camera.frame(state.edited.camera, state.edited.window);
+      state.frame_requested = false;
+    }
+    try {
+      scene.set_preset(state.edited);  // regenerates only when a generation parameter changed
+    } catch (const Error& error) {
+      state.status = error.what();
+      state.edited = scene.preset();
+    }
+
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window, &width, &height);
+    if (width > 0 && height > 0) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, width, height);
+      frame_timer.begin();
+      scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height), state.wireframe);
+      frame_timer.end();
+      const double gpu = frame_timer.last_ms();
+      if (gpu >= 0.0) state.gpu_ms = gpu;
+      const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
+      if (state.screenshot_requested || (last_frame && !options.screenshot.empty())) {
+        const std::string path = last_frame && !options.screenshot.empty() ? options.screenshot : timestamped_name();
+        try {
+          io::write_png_rgba8(path, render::read_framebuffer(width, height));
+          state.status = "saved " + path;
+          log::info("screenshot saved to " + path);
+        } catch (const Error& error) {
+          state.status = error.what();
+          log::error(error.what());
+        }
+        state.screenshot_requested = false;
+      }
+    }
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window);
+    if (options.frames > 0 && frame + 1 >= options.frames) break;
+  }
+
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  return 0;
+}
+
+}  // namespace relief::app

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+#include "relief/io/preset.hpp"
+
+namespace relief::app {
+
+struct ViewerOptions {
+  TerrainPreset preset;
+  std::string preset_path;  // shown in the preset field; where Save writes by default
+  std::string shader_dir;   // empty: embedded shaders
+  int width = 1280;
+  int height = 720;
+  int frames = 0;          // quit after this many frames; 0 runs until the window closes
+  std::string screenshot;  // saved from the last frame when quitting after `frames`
+};
+
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace relief::app

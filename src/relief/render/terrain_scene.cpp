@@ -1,0 +1,67 @@
+#include "relief/render/terrain_scene.hpp"
+
+#include "relief/render/offscreen_target.hpp"
+
+namespace relief::render {
+
+namespace {
+bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
+  const auto& f = a.fbm;
+  const auto& g = b.fbm;
+  return f.basis == g.basis && f.octaves == g.octaves && f.lacunarity == g.lacunarity && f.gain == g.gain &&
+         f.frequency == g.frequency && f.amplitude == g.amplitude && f.offset == g.offset && f.seed == g.seed &&
+         a.window.origin_x == b.window.origin_x && a.window.origin_z == b.window.origin_z &&
+         a.window.extent == b.window.extent && a.heightmap_size == b.heightmap_size;
+}
+}  // namespace
+
+TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset)
+    : preset_(preset), generator_(library), renderer_(library, preset.grid_size) {
+  validate(preset_);
+  regenerate();
+}
+
+void TerrainScene::set_preset(const TerrainPreset& preset) {
+  validate(preset);
+  const bool regenerate_needed = !same_generation(preset, preset_);
+  preset_ = preset;
+  renderer_.set_grid_size(preset_.grid_size);
+  if (regenerate_needed) regenerate();
+}
+
+void TerrainScene::regenerate() {
+  generation_timer_.begin();
+  generator_.generate(preset_.fbm, preset_.window, preset_.heightmap_size);
+  generation_timer_.end();
+  ++generation_count_;
+}
+
+bool TerrainScene::reload_shaders() {
+  const bool generator_changed = generator_.reload_shaders();
+  if (generator_changed) regenerate();
+  const bool renderer_changed = renderer_.reload_shaders();
+  return generator_changed || renderer_changed;
+}
+
+void TerrainScene::draw(const Camera& camera, float aspect, bool wireframe) {
+  const double generation = generation_timer_.last_ms();
+  if (generation >= 0.0) last_generation_ms_ = generation;
+  TerrainRenderer::Frame frame;
+  frame.heightmap = &generator_.texture();
+  frame.window = preset_.window;
+  frame.shading = preset_.shading;
+  frame.camera = camera;
+  frame.aspect = aspect;
+  frame.wireframe = wireframe;
+  renderer_.draw(frame);
+}
+
+ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples) {
+  OffscreenTarget target(width, height, samples);
+  gl::FramebufferScope restore;
+  target.bind();
+  scene.draw(camera, static_cast<float>(width) / static_cast<float>(height));
+  return target.read_pixels();
+}
+
+}  // namespace relief::render

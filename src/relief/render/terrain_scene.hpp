@@ -1,0 +1,45 @@
+#pragma once
+
+#include "relief/core/image.hpp"
+#include "relief/gl/shader.hpp"
+#include "relief/io/preset.hpp"
+#include "relief/render/camera.hpp"
+#include "relief/render/heightmap_generator.hpp"
+#include "relief/render/terrain_renderer.hpp"
+
+namespace relief::render {
+
+// A preset turned into pictures: the GPU height map, generated once and again only when a generation
+// parameter changes, and the renderer that draws it. The viewer, `relief render` and `relief bench`
+// all draw through this one class.
+class TerrainScene {
+ public:
+  TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset);
+
+  // Takes new settings; regenerates the height map only if fbm, window or size differ.
+  void set_preset(const TerrainPreset& preset);
+  const TerrainPreset& preset() const { return preset_; }
+
+  void draw(const Camera& camera, float aspect, bool wireframe = false);
+  bool reload_shaders();
+
+  HeightmapGenerator& generator() { return generator_; }
+  TerrainRenderer& renderer() { return renderer_; }
+  int generation_count() const { return generation_count_; }
+  double last_generation_ms() const { return last_generation_ms_; }
+
+ private:
+  void regenerate();
+
+  TerrainPreset preset_;
+  HeightmapGenerator generator_;
+  TerrainRenderer renderer_;
+  gl::GpuTimer generation_timer_;
+  int generation_count_ = 0;
+  double last_generation_ms_ = -1.0;
+};
+
+// Renders one frame offscreen and returns it, rows top to bottom.
+ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples = 4);
+
+}  // namespace relief::render
