@@ -25,10 +25,13 @@ inline void put_u16le(std::vector<std::uint8_t>& out, std::uint16_t value) {
 }
 
 inline void put_u32le(std::vector<std::uint8_t>& out, std::uint32_t value) {
-  for (int shift = 0; shift < 32; shift += 8) out.push_back(static_cast<std::uint8_t>((value >> shift) & 0xffu));
+  for (int shift = 0; shift < 32; shift += 8)
+    out.push_back(static_cast<std::uint8_t>((value >> shift) & 0xffu));
 }
 
-inline void put_f32le(std::vector<std::uint8_t>& out, float value) { put_u32le(out, std::bit_cast<std::uint32_t>(value)); }
+inline void put_f32le(std::vector<std::uint8_t>& out, float value) {
+  put_u32le(out, std::bit_cast<std::uint32_t>(value));
+}
 
 inline std::uint16_t get_u16le(const std::uint8_t* bytes) {
   return static_cast<std::uint16_t>(bytes[0] | (bytes[1] << 8));
@@ -44,7 +47,11 @@ inline std::uint32_t get_u32be(const std::uint8_t* bytes) {
          (static_cast<std::uint32_t>(bytes[2]) << 8) | static_cast<std::uint32_t>(bytes[3]);
 }
 
-inline float get_f32le(const std::uint8_t* bytes) { return std::bit_cast<float>(get_u32le(bytes)); }
-inline float get_f32be(const std::uint8_t* bytes) { return std::bit_cast<float>(get_u32be(bytes)); }
+inline float get_f32le(const std::uint8_t* bytes) {
+  return std::bit_cast<float>(get_u32le(bytes));
+}
+inline float get_f32be(const std::uint8_t* bytes) {
+  return std::bit_cast<float>(get_u32be(bytes));
+}
 
 }  // namespace relief::io::detail

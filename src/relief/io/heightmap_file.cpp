@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -114,7 +115,8 @@ void write_pfm(std::ostream& out, const HeightField& heights) {
 
 class PfmHeaderParser {
  public:
-  PfmHeaderParser(const std::vector<std::uint8_t>& bytes, const fs::path& path) : bytes_(bytes), path_(path) {}
+  PfmHeaderParser(const std::vector<std::uint8_t>& bytes, const fs::path& path)
+      : bytes_(bytes), path_(path) {}
 
   [[noreturn]] void fail(const std::string& reason) const {
     throw Error("cannot read PFM height map " + quoted(path_) + ": " + reason);
@@ -133,14 +135,16 @@ class PfmHeaderParser {
     const std::string text = token(what);
     T value{};
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc{} || end != text.data() + text.size()) fail(std::string("bad ") + what + " '" + text + "'");
+    if (error != std::errc{} || end != text.data() + text.size())
+      fail(std::string("bad ") + what + " '" + text + "'");
     return value;
   }
 
   // Exactly one whitespace character separates the header from the data, which may itself begin with
   // bytes that look like whitespace.
   std::size_t data_offset() {
-    if (position_ >= bytes_.size() || std::isspace(bytes_[position_]) == 0) fail("the header is not terminated");
+    if (position_ >= bytes_.size() || std::isspace(bytes_[position_]) == 0)
+      fail("the header is not terminated");
     return position_ + 1;
   }
 
@@ -168,15 +172,16 @@ HeightField read_pfm(const fs::path& path) {
   // Compared by division: width * height * 4 of a hostile header can overflow 64 bits.
   const std::size_t available = bytes.size() - offset;
   if (available / 4 / row_values < static_cast<std::size_t>(height)) {
-    header.fail("the data holds " + std::to_string(available) + " bytes, too few for " + std::to_string(width) +
-                "x" + std::to_string(height) + " float32 samples");
+    header.fail("the data holds " + std::to_string(available) + " bytes, too few for " +
+                std::to_string(width) + "x" + std::to_string(height) + " float32 samples");
   }
   HeightField heights(width, height);
   const std::uint8_t* data = bytes.data() + offset;
   for (int stored = 0; stored < height; ++stored) {
     const int y = height - 1 - stored;
     for (int x = 0; x < width; ++x) {
-      const std::uint8_t* sample = data + (static_cast<std::size_t>(stored) * row_values + static_cast<std::size_t>(x)) * 4;
+      const std::uint8_t* sample =
+          data + (static_cast<std::size_t>(stored) * row_values + static_cast<std::size_t>(x)) * 4;
       heights.at(x, y) = little_endian ? detail::get_f32le(sample) : detail::get_f32be(sample);
     }
   }
@@ -194,8 +199,9 @@ Sidecar read_sidecar(const fs::path& path, HeightmapFormat format) {
   const fs::path sidecar_file = sidecar_path(path);
   std::error_code ignored;
   if (!fs::exists(sidecar_file, ignored)) {
-    throw Error("height map sidecar " + quoted(sidecar_file) + " does not exist; it is needed to turn the 16-bit values of " +
-                quoted(path) + " back into metres");
+    throw Error("height map sidecar " + quoted(sidecar_file) +
+                " does not exist; it is needed to turn the 16-bit values of " + quoted(path) +
+                " back into metres");
   }
   const std::vector<std::uint8_t> bytes = detail::read_whole_file(sidecar_file, "height map sidecar");
   const auto fail = [&](const std::string& reason) -> Error {
@@ -207,12 +213,14 @@ Sidecar read_sidecar(const fs::path& path, HeightmapFormat format) {
 
   if (const auto found = json.find("format"); found != json.end()) {
     if (!found->is_string() || found->get<std::string>() != to_string(format)) {
-      throw fail("describes format " + found->dump() + ", but " + quoted(path) + " is " + std::string(to_string(format)));
+      throw fail("describes format " + found->dump() + ", but " + quoted(path) + " is " +
+                 std::string(to_string(format)));
     }
   }
   const auto number = [&](const char* key) {
     const auto found = json.find(key);
-    if (found == json.end() || !found->is_number()) throw fail(std::string("lacks the number \"") + key + "\"");
+    if (found == json.end() || !found->is_number())
+      throw fail(std::string("lacks the number \"") + key + "\"");
     return found->get<double>();
   };
   const auto size = [&](const char* key) {
@@ -229,13 +237,15 @@ Sidecar read_sidecar(const fs::path& path, HeightmapFormat format) {
   result.height = size("height");
   result.min_height = number("min_height");
   result.max_height = number("max_height");
-  if (!std::isfinite(result.min_height) || !std::isfinite(result.max_height) || result.min_height > result.max_height) {
+  if (!std::isfinite(result.min_height) || !std::isfinite(result.max_height) ||
+      result.min_height > result.max_height) {
     throw fail("min_height and max_height must be finite with min_height <= max_height");
   }
   return result;
 }
 
-HeightField dequantise_field(int width, int height, const std::vector<std::uint16_t>& values, const Sidecar& sidecar) {
+HeightField dequantise_field(int width, int height, const std::vector<std::uint16_t>& values,
+                             const Sidecar& sidecar) {
   HeightField heights(width, height);
   const double span = sidecar.max_height - sidecar.min_height;
   const std::span<float> out = heights.values();
@@ -248,9 +258,9 @@ HeightField read_png16(const fs::path& path) {
   const Gray16Image image = read_png_gray16(path);
   const Sidecar sidecar = read_sidecar(path, HeightmapFormat::png16);
   if (image.width != sidecar.width || image.height != sidecar.height) {
-    throw Error("height map " + quoted(path) + " is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                " but its sidecar " + quoted(sidecar_path(path)) + " says " + std::to_string(sidecar.width) + "x" +
-                std::to_string(sidecar.height));
+    throw Error("height map " + quoted(path) + " is " + std::to_string(image.width) + "x" +
+                std::to_string(image.height) + " but its sidecar " + quoted(sidecar_path(path)) + " says " +
+                std::to_string(sidecar.width) + "x" + std::to_string(sidecar.height));
   }
   return dequantise_field(image.width, image.height, image.pixels, sidecar);
 }
@@ -258,11 +268,13 @@ HeightField read_png16(const fs::path& path) {
 HeightField read_r16(const fs::path& path) {
   const std::vector<std::uint8_t> bytes = detail::read_whole_file(path, "height map");
   const Sidecar sidecar = read_sidecar(path, HeightmapFormat::r16);
-  const std::size_t count = static_cast<std::size_t>(sidecar.width) * static_cast<std::size_t>(sidecar.height);
+  const std::size_t count =
+      static_cast<std::size_t>(sidecar.width) * static_cast<std::size_t>(sidecar.height);
   if (bytes.size() != count * 2) {
-    throw Error("height map " + quoted(path) + " holds " + std::to_string(bytes.size()) + " bytes, but its sidecar " +
-                quoted(sidecar_path(path)) + " describes " + std::to_string(sidecar.width) + "x" +
-                std::to_string(sidecar.height) + " 16-bit samples (" + std::to_string(count * 2) + " bytes)");
+    throw Error("height map " + quoted(path) + " holds " + std::to_string(bytes.size()) +
+                " bytes, but its sidecar " + quoted(sidecar_path(path)) + " describes " +
+                std::to_string(sidecar.width) + "x" + std::to_string(sidecar.height) + " 16-bit samples (" +
+                std::to_string(count * 2) + " bytes)");
   }
   std::vector<std::uint16_t> values(count);
   for (std::size_t i = 0; i < count; ++i) values[i] = detail::get_u16le(bytes.data() + 2 * i);

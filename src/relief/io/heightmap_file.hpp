@@ -27,7 +27,8 @@ std::string_view to_string(HeightmapFormat format);
 // describing size, height range, encoding and row order, with `parameters` embedded verbatim. Both files
 // go through one AtomicFileSet, so either both appear or neither. A field with NaN or infinity is refused
 // before anything is written, with an error naming the first bad sample.
-void export_heightmap(const std::filesystem::path& path, const HeightField& heights, const nlohmann::json& parameters);
+void export_heightmap(const std::filesystem::path& path, const HeightField& heights,
+                      const nlohmann::json& parameters);
 
 // Reads a height map written by export_heightmap (or a compatible file). The 16-bit formats need the
 // sidecar to restore metres (and, for .r16/.raw, the size); float formats are read without it.

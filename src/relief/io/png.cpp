@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -27,7 +28,8 @@ struct ErrorSink {
 
 void on_png_error(png_structp png, png_const_charp message) {
   auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->message, sizeof sink->message, "%s", message != nullptr ? message : "unknown libpng error");
+  std::snprintf(sink->message, sizeof sink->message, "%s",
+                message != nullptr ? message : "unknown libpng error");
   png_longjmp(png, 1);
 }
 
@@ -76,6 +78,7 @@ struct Header {
   png_uint_32 height = 0;
   int bit_depth = 0;
   int color_type = 0;
+  int channels = 0;  // in the file, before any conversion
   png_size_t row_bytes = 0;
 };
 
@@ -89,6 +92,7 @@ bool read_header_stage(png_structp png, png_infop info, Header* header) {
   png_read_info(png, info);
   png_get_IHDR(png, info, &header->width, &header->height, &header->bit_depth, &header->color_type, nullptr,
                nullptr, nullptr);
+  header->channels = png_get_channels(png, info);
   return true;
 }
 
@@ -97,7 +101,8 @@ bool configure_stage(png_structp png, png_infop info, Conversion conversion, Hea
   if (conversion == Conversion::to_rgba8) {
     const bool has_trns = png_get_valid(png, info, PNG_INFO_tRNS) != 0;
     if (header->color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
-    if (header->color_type == PNG_COLOR_TYPE_GRAY && header->bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (header->color_type == PNG_COLOR_TYPE_GRAY && header->bit_depth < 8)
+      png_set_expand_gray_1_2_4_to_8(png);
     if (has_trns) png_set_tRNS_to_alpha(png);
     // Scaling (v * 255 / 65535, rounded) rather than stripping the low byte keeps 0xffff as 255 and is exact.
     if (header->bit_depth == 16) png_set_scale_16(png);
@@ -144,6 +149,16 @@ class PngDecoder {
   Header read_header() {
     Header header;
     if (!read_header_stage(png_, info_, &header)) fail();
+    // Deflate cannot compress better than 1032:1, so a header claiming more pixels than the file could
+    // hold is corrupt; refusing it here keeps a few bytes from making us allocate gigabytes.
+    constexpr double max_deflate_ratio = 1032.0;
+    const double bits_per_row = static_cast<double>(header.width) * header.bit_depth * header.channels;
+    const double raw_bytes = (std::ceil(bits_per_row / 8.0) + 1.0) * static_cast<double>(header.height);
+    if (raw_bytes > max_deflate_ratio * static_cast<double>(bytes_.size()) + 65536.0) {
+      throw Error("PNG file " + quoted(path_) + " claims " + std::to_string(header.width) + "x" +
+                  std::to_string(header.height) + " pixels, more than its " + std::to_string(bytes_.size()) +
+                  " bytes can hold (corrupt file?)");
+    }
     return header;
   }
 
@@ -158,7 +173,9 @@ class PngDecoder {
     if (!read_rows_stage(png_, rows.data())) fail();
   }
 
-  [[noreturn]] void fail() const { throw Error("cannot read PNG file " + quoted(path_) + ": " + sink_.message); }
+  [[noreturn]] void fail() const {
+    throw Error("cannot read PNG file " + quoted(path_) + ": " + sink_.message);
+  }
 
   const fs::path& path() const { return path_; }
 
@@ -173,8 +190,8 @@ class PngDecoder {
 
 bool write_stage(png_structp png, png_infop info, const Header* header, const std::uint8_t* pixels) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, header->width, header->height, header->bit_depth, header->color_type, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, header->width, header->height, header->bit_depth, header->color_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   // One row at a time because png_write_row takes const rows, so no row-pointer array has to cast away const.
   for (png_uint_32 y = 0; y < header->height; ++y) png_write_row(png, pixels + y * header->row_bytes);

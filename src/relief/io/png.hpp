@@ -27,7 +27,8 @@ struct Gray16Image {
 
 // Writes a 16-bit grayscale PNG to `out`. `name_for_errors` is what error messages call the stream
 // (normally the destination file), since an ostream does not know its own name.
-void write_png_gray16(std::ostream& out, const Gray16Image& image, std::string_view name_for_errors = "PNG stream");
+void write_png_gray16(std::ostream& out, const Gray16Image& image,
+                      std::string_view name_for_errors = "PNG stream");
 
 // Reads a 16-bit grayscale PNG; any other kind of PNG is refused with a relief::Error saying what it is,
 // because silently widening 8-bit data would pass off a coarse height map as a precise one.

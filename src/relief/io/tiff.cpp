@@ -96,17 +96,19 @@ void write_tiff_float32(std::ostream& out, const HeightField& heights, const fs:
   put_entry(head, {bits_per_sample, type_short, 1, 32});
   put_entry(head, {compression, type_short, 1, 1});
   put_entry(head, {photometric, type_short, 1, 1});  // BlackIsZero
-  put_entry(head, {strip_offsets, type_long, u32(strip_count), u32(inline_strips ? data_offset : offsets_offset)});
+  put_entry(head,
+            {strip_offsets, type_long, u32(strip_count), u32(inline_strips ? data_offset : offsets_offset)});
   put_entry(head, {samples_per_pixel, type_short, 1, 1});
   put_entry(head, {rows_per_strip, type_long, 1, u32(rows_in_strip)});
-  put_entry(head, {strip_byte_counts, type_long, u32(strip_count), inline_strips ? first_strip_bytes : u32(counts_offset)});
+  put_entry(head, {strip_byte_counts, type_long, u32(strip_count),
+                   inline_strips ? first_strip_bytes : u32(counts_offset)});
   // Resolution is required by baseline TIFF; 1 pixel per unit with "no absolute unit" claims nothing.
   put_entry(head, {x_resolution, type_rational, 1, u32(x_resolution_offset)});
   put_entry(head, {y_resolution, type_rational, 1, u32(y_resolution_offset)});
   put_entry(head, {planar_configuration, type_short, 1, 1});
   put_entry(head, {resolution_unit, type_short, 1, 1});
   put_entry(head, {sample_format, type_short, 1, 3});  // IEEE floating point
-  put_u32le(head, 0);                                   // no further IFD
+  put_u32le(head, 0);                                  // no further IFD
   while (head.size() < arrays_offset) head.push_back(0);
 
   if (!inline_strips) {
@@ -253,18 +255,26 @@ HeightField read_tiff_float32(const std::vector<std::uint8_t>& bytes, const fs::
               " offsets and " + std::to_string(counts.size()) + " byte counts");
   }
 
-  HeightField heights(static_cast<int>(width), static_cast<int>(height));
-  float* out = heights.data();
+  const auto strip_bytes = [&](std::size_t strip) {
+    return std::min<std::uint64_t>(rows_in_strip, height - strip * rows_in_strip) * row_bytes;
+  };
+  // Every strip is checked against the file before the field is allocated, so a corrupt size cannot
+  // make us reserve gigabytes for a file of a few bytes.
   for (std::size_t strip = 0; strip < offsets.size(); ++strip) {
-    const std::uint64_t rows = std::min<std::uint64_t>(rows_in_strip, height - strip * rows_in_strip);
-    const std::uint64_t needed = rows * row_bytes;
+    const std::uint64_t needed = strip_bytes(strip);
     if (counts[strip] < needed) {
       tiff.fail("strip " + std::to_string(strip) + " holds " + std::to_string(counts[strip]) + " bytes, " +
                 std::to_string(needed) + " needed");
     }
     tiff.require(offsets[strip], needed, ("strip " + std::to_string(strip)).c_str());
+  }
+
+  HeightField heights(static_cast<int>(width), static_cast<int>(height));
+  float* out = heights.data();
+  for (std::size_t strip = 0; strip < offsets.size(); ++strip) {
     const std::uint8_t* data = tiff.at(offsets[strip]);
-    for (std::uint64_t i = 0; i < needed / 4; ++i) *out++ = get_f32le(data + i * 4);
+    const std::uint64_t samples = strip_bytes(strip) / 4;
+    for (std::uint64_t i = 0; i < samples; ++i) *out++ = get_f32le(data + i * 4);
   }
   return heights;
 }
