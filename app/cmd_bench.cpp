@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -19,6 +20,9 @@ namespace {
 struct BenchOptions {
   bool json = false;
   bool quick = false;
+  std::string only;  // "", "heightmap" or "frame"
+  int grid_size = 0;  // 0: the preset's
+  std::string shader_dir;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -93,7 +97,7 @@ Timing time_frames(render::TerrainScene& scene, int width, int height, int sampl
 
 int run_bench(const BenchOptions& options) {
   gl::HeadlessContext context;
-  gl::ShaderLibrary shaders;
+  const gl::ShaderLibrary shaders = options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
   nlohmann::json report;
   report["renderer"] = context.info().renderer;
   report["gl_version"] = context.info().version;
@@ -108,8 +112,10 @@ int run_bench(const BenchOptions& options) {
       context.info().platform.c_str());
   log("%-26s %6s %8s %12s %12s %12s\n", "case", "size", "octaves", "median ms", "GPU ms", "Msamples/s");
 
+  const bool heightmaps = options.only.empty() || options.only == "heightmap";
+  const bool frames = options.only.empty() || options.only == "frame";
   render::HeightmapGenerator generator(shaders);
-  for (int size : sizes) {
+  for (int size : heightmaps ? sizes : std::vector<int>{}) {
     for (int octaves : octave_counts) {
       noise::FbmParams params;
       params.octaves = octaves;
@@ -123,7 +129,7 @@ int run_bench(const BenchOptions& options) {
           samples / (t.wall_ms * 1e3));
     }
   }
-  for (int size : sizes) {
+  for (int size : heightmaps ? sizes : std::vector<int>{}) {
     for (int octaves : octave_counts) {
       noise::FbmParams params;
       params.octaves = octaves;
@@ -141,6 +147,11 @@ int run_bench(const BenchOptions& options) {
   if (options.quick) {
     preset.heightmap_size = 256;
     preset.grid_size = 256;
+  }
+  if (options.grid_size > 0) preset.grid_size = options.grid_size;
+  if (!frames) {
+    if (options.json) std::printf("%s\n", report.dump(2).c_str());
+    return 0;
   }
   render::TerrainScene scene(shaders, preset);
   const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
@@ -162,6 +173,10 @@ void add_bench_command(CLI::App& app, Runner& run) {
   CLI::App* command = app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
+  command->add_option("--only", options->only, "Run one part: heightmap or frame")
+      ->check(CLI::IsMember({"heightmap", "frame"}));
+  command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
+  command->add_option("--shader-dir", options->shader_dir, "Load shaders from this folder instead of the embedded ones");
   command->callback([&run, options] { run = [options] { return run_bench(*options); }; });
 }
 

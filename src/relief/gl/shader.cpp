@@ -49,7 +49,7 @@ std::size_t file_index(std::vector<std::string>& files, const std::string& name)
 }
 
 void expand(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files,
-            std::set<std::string>& included, std::string& out, bool top_level) {
+            std::set<std::string>& included, std::string& out, bool top_level, const std::string& defines) {
   static const std::regex include_line(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
   const std::size_t index = file_index(files, name);
   std::istringstream text(library.read(name));
@@ -62,23 +62,24 @@ void expand(const ShaderLibrary& library, const std::string& name, std::vector<s
       const std::string child = match[1];
       if (included.insert(child).second) {
         out += "#line 1 " + std::to_string(file_index(files, child)) + "\n";
-        expand(library, child, files, included, out, false);
+        expand(library, child, files, included, out, false, defines);
       }
       out += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
       continue;
     }
     out += line;
     out += '\n';
-    if (top_level && number == 1) out += "#line 2 " + std::to_string(index) + "\n";
+    if (top_level && number == 1) out += defines + (defines.empty() || defines.back() == '\n' ? "" : "\n") + "#line 2 " + std::to_string(index) + "\n";
   }
 }
 
 }  // namespace
 
-std::string preprocess_shader(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files) {
+std::string preprocess_shader(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files,
+                              const std::string& defines) {
   std::set<std::string> included{name};
   std::string out;
-  expand(library, name, files, included, out, true);
+  expand(library, name, files, included, out, true, defines);
   return out;
 }
 
@@ -118,14 +119,14 @@ std::string stage_name(GLenum type) {
 }
 }  // namespace
 
-Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages) {
+Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages, const std::string& defines) {
   std::vector<GLuint> shaders;
   auto cleanup = [&] {
     for (GLuint shader : shaders) glDeleteShader(shader);
   };
   for (const ShaderStage& stage : stages) {
     std::vector<std::string> stage_files;
-    const std::string source = preprocess_shader(library, stage.file, stage_files);
+    const std::string source = preprocess_shader(library, stage.file, stage_files, defines);
     for (const std::string& file : stage_files)
       if (std::find(files_.begin(), files_.end(), file) == files_.end()) files_.push_back(file);
     const GLuint shader = glCreateShader(stage.type);
@@ -204,9 +205,9 @@ void Program::set(const std::string& name, const glm::mat4& value) const {
   glProgramUniformMatrix4fv(id_, location(name), 1, GL_FALSE, glm::value_ptr(value));
 }
 
-ReloadableProgram::ReloadableProgram(const ShaderLibrary& library, std::vector<ShaderStage> stages)
-    : library_(&library), stages_(std::move(stages)) {
-  program_ = std::make_unique<Program>(library, stages_);
+ReloadableProgram::ReloadableProgram(const ShaderLibrary& library, std::vector<ShaderStage> stages, std::string defines)
+    : library_(&library), stages_(std::move(stages)), defines_(std::move(defines)) {
+  program_ = std::make_unique<Program>(library, stages_, defines_);
   times_ = current_times();
 }
 
@@ -224,7 +225,7 @@ bool ReloadableProgram::reload_if_changed() {
   if (times == times_) return false;
   times_ = times;
   try {
-    auto rebuilt = std::make_unique<Program>(*library_, stages_);
+    auto rebuilt = std::make_unique<Program>(*library_, stages_, defines_);
     program_ = std::move(rebuilt);
     times_ = current_times();
     last_error_.clear();

@@ -33,7 +33,9 @@ class ShaderLibrary {
 
 // Resolves `#include "file.glsl"` (each file once) and inserts #line directives whose source numbers
 // index `files`, so compiler messages can be mapped back to file and line.
-std::string preprocess_shader(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files);
+// `defines` (lines such as "#define RELIEF_OCTAVES 8") go right after the #version line.
+std::string preprocess_shader(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files,
+                              const std::string& defines = "");
 
 // Rewrites "0:12(5): error" (Mesa) and "0(12) : error" (NVIDIA) prefixes to "file.glsl:12: error".
 std::string annotate_shader_log(const std::string& log, const std::vector<std::string>& files);
@@ -46,7 +48,7 @@ struct ShaderStage {
 class Program {
  public:
   // Compiles and links; throws relief::Error with the annotated compiler log on failure.
-  Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages);
+  Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages, const std::string& defines = "");
   ~Program();
   Program(Program&& other) noexcept;
   Program& operator=(Program&& other) noexcept;
@@ -77,7 +79,7 @@ class Program {
 // compiled when a new version does not.
 class ReloadableProgram {
  public:
-  ReloadableProgram(const ShaderLibrary& library, std::vector<ShaderStage> stages);
+  ReloadableProgram(const ShaderLibrary& library, std::vector<ShaderStage> stages, std::string defines = "");
 
   // Returns true when a new program was built. On a compile error logs it, keeps the old program and
   // remembers the error until the files change again.
@@ -90,6 +92,7 @@ class ReloadableProgram {
 
   const ShaderLibrary* library_;
   std::vector<ShaderStage> stages_;
+  std::string defines_;
   std::unique_ptr<Program> program_;
   std::map<std::string, std::filesystem::file_time_type> times_;
   std::string last_error_;

@@ -49,6 +49,41 @@ OctaveShift octave_shift(std::uint32_t seed, int octave) {
           hash_to_unit_float(hash_combine(base, 3)) * 256.0f};
 }
 
+Fbm::Fbm(const FbmParams& params) : params_(params), tables_(&noise_tables(params.seed)) {
+  validate(params);
+  for (int k = 0; k < params.octaves; ++k) shifts_[k] = octave_shift(params.seed, k);
+}
+
+float Fbm::at(float x, float z) const {
+  float px = x * params_.frequency;
+  float pz = z * params_.frequency;
+  float weight = 1.0f;
+  float sum = 0.0f;
+  for (int k = 0; k < params_.octaves; ++k) {
+    sum += weight * perlin2(*tables_, px + shifts_[k].x, pz + shifts_[k].y);
+    px *= params_.lacunarity;
+    pz *= params_.lacunarity;
+    weight *= params_.gain;
+  }
+  return params_.offset + params_.amplitude * sum;
+}
+
+float Fbm::at(float x, float y, float z) const {
+  float px = x * params_.frequency;
+  float py = y * params_.frequency;
+  float pz = z * params_.frequency;
+  float weight = 1.0f;
+  float sum = 0.0f;
+  for (int k = 0; k < params_.octaves; ++k) {
+    sum += weight * perlin3(*tables_, px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+    px *= params_.lacunarity;
+    py *= params_.lacunarity;
+    pz *= params_.lacunarity;
+    weight *= params_.gain;
+  }
+  return params_.offset + params_.amplitude * sum;
+}
+
 float fbm2(const NoiseTables& tables, const FbmParams& params, float x, float z) {
   float px = x * params.frequency;
   float pz = z * params.frequency;

@@ -51,6 +51,20 @@ struct OctaveShift {
 };
 OctaveShift octave_shift(std::uint32_t seed, int octave);
 
+// An fBm with its tables and octave shifts resolved once, for evaluating many points.
+class Fbm {
+ public:
+  explicit Fbm(const FbmParams& params);
+  float at(float x, float z) const;           // the height field: 2D noise on the ground plane
+  float at(float x, float y, float z) const;  // 3D noise
+  const FbmParams& params() const { return params_; }
+
+ private:
+  FbmParams params_;
+  const NoiseTables* tables_;
+  OctaveShift shifts_[FbmLimits::max_octaves];
+};
+
 float fbm2(const NoiseTables& tables, const FbmParams& params, float x, float z);
 float fbm3(const NoiseTables& tables, const FbmParams& params, float x, float y, float z);
 

@@ -31,14 +31,14 @@ HeightField generate_heightmap_cpu(const FbmParams& params, const WorldWindow& w
   validate(params);
   validate(window);
   validate_heightmap_size(size);
-  const NoiseTables& tables = noise_tables(params.seed);
+  const Fbm fbm(params);
   HeightField heights(size, size);
   const int thread_count = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 64);
   auto rows = [&](int first_row) {
     for (int j = first_row; j < size; j += thread_count) {
       const float z = sample_coordinate(window.origin_z, window.extent, j, size);
       for (int i = 0; i < size; ++i) {
-        heights.at(i, j) = fbm2(tables, params, sample_coordinate(window.origin_x, window.extent, i, size), z);
+        heights.at(i, j) = fbm.at(sample_coordinate(window.origin_x, window.extent, i, size), z);
       }
     }
   };

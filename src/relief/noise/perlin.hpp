@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "relief/noise/permutation.hpp"
 
@@ -51,6 +53,16 @@ T perlin3(const NoiseTables& tables, T x, T y, T z) {
 // The z = 0 slice of perlin3, computed from the four corners that contribute there (w = fade(0) = 0).
 // Equal to perlin3(x, y, 0) to the last bit; half the work.
 float perlin2(const NoiseTables& tables, float x, float y);
+
+// The GPU form of the z = 0 slice. In that slice grad(h, x, y, 0) is always gx * x + gy * y with gx, gy
+// in {-1, 0, 1}; the code gx * 4 + gy stores both in one signed byte, decoded in noise.glsl as
+// gx = (code + 1) >> 2, gy = code - 4 * gx. Products with -1, 0, 1 are exact, so the GPU sum rounds
+// exactly like the reference's (+-u) + (+-v).
+int gradient_code_2d(int hash);
+
+// 256 x 256 cells, 4 codes each (corners (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)): one RGBA8I texel
+// per cell, so a noise evaluation needs a single texture fetch per octave.
+std::vector<std::int8_t> cell_gradient_codes(const NoiseTables& tables);
 
 // Largest |perlin3| over all inputs (a published bound for improved noise); perlin2 stays below it.
 inline constexpr double perlin3_bound = 1.0363539;

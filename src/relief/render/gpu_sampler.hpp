@@ -25,7 +25,7 @@ class GpuSampler {
   std::vector<float> evaluate(const noise::FbmParams& params, std::span<const SamplePoint> points);
 
  private:
-  gl::Program program_;
+  NoiseProgramCache programs_;
   NoiseTextureCache noise_textures_;
 };
 

@@ -12,7 +12,7 @@ constexpr std::array<float, 18> quad_vertices = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -
 }  // namespace
 
 HeightmapGenerator::HeightmapGenerator(const gl::ShaderLibrary& library)
-    : program_(library, {{GL_VERTEX_SHADER, "fullscreen_quad.vert.glsl"}, {GL_FRAGMENT_SHADER, "heightmap.frag.glsl"}}),
+    : programs_(library, {{GL_VERTEX_SHADER, "fullscreen_quad.vert.glsl"}, {GL_FRAGMENT_SHADER, "heightmap.frag.glsl"}}),
       quad_(std::span<const float>(quad_vertices)) {
   vertex_array_.attach_vertices(0, quad_, 3 * sizeof(float));
   vertex_array_.float_attribute(0, 0, 3, 0);
@@ -38,7 +38,7 @@ void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::W
     framebuffer_ = std::move(framebuffer);
   }
 
-  const gl::Program& program = program_.program();
+  const gl::Program& program = programs_.get(params.octaves);
   set_fbm_uniforms(program, params);
   program.set("u_origin", glm::vec2(window.origin_x, window.origin_z));
   program.set("u_extent", window.extent);

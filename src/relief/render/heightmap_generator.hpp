@@ -28,10 +28,10 @@ class HeightmapGenerator {
   HeightField read_back() const;
 
   // Rebuilds the program when shader files changed on disk (viewer --shader-dir); true if rebuilt.
-  bool reload_shaders() { return program_.reload_if_changed(); }
+  bool reload_shaders() { return programs_.reload_if_changed(); }
 
  private:
-  gl::ReloadableProgram program_;
+  NoiseProgramCache programs_;
   gl::Buffer quad_;
   gl::VertexArray vertex_array_;
   NoiseTextureCache noise_textures_;

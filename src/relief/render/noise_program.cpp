@@ -1,33 +1,35 @@
 #include "relief/render/noise_program.hpp"
 
 #include <string>
+#include <vector>
 
+#include "relief/noise/perlin.hpp"
 #include "relief/noise/permutation.hpp"
 
 namespace relief::render {
 
 namespace {
-gl::TextureDesc table_desc(int width, int height) {
+gl::TextureDesc table_desc(int width, int height, GLenum format = GL_R8UI) {
   gl::TextureDesc desc;
-  desc.internal_format = GL_R8UI;
+  desc.internal_format = format;
   desc.width = width;
   desc.height = height;
   desc.min_filter = GL_NEAREST;  // integer textures are incomplete with linear filtering
   desc.mag_filter = GL_NEAREST;
-  desc.wrap = GL_REPEAT;  // the tables are periodic; gather at the last cell relies on it
+  desc.wrap = GL_REPEAT;  // the tables are periodic
   return desc;
 }
 }  // namespace
 
 NoiseTextures::NoiseTextures(std::uint32_t seed)
-    : seed_(seed), corner_hash_(table_desc(256, 256)), perm_(table_desc(512, 1)) {
+    : seed_(seed), cell_gradients_(table_desc(256, 256, GL_RGBA8I)), perm_(table_desc(512, 1)) {
   const noise::NoiseTables& tables = noise::noise_tables(seed);
-  corner_hash_.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, tables.corner_hash.data());
+  cell_gradients_.upload(GL_RGBA_INTEGER, GL_BYTE, noise::cell_gradient_codes(tables).data());
   perm_.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, tables.perm.data());
 }
 
 void NoiseTextures::bind() const {
-  corner_hash_.bind(0);
+  cell_gradients_.bind(0);
   perm_.bind(1);
 }
 
@@ -36,9 +38,26 @@ const NoiseTextures& NoiseTextureCache::get(std::uint32_t seed) {
   return *textures_;
 }
 
+NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages)
+    : library_(&library), stages_(std::move(stages)) {}
+
+const gl::Program& NoiseProgramCache::get(int octaves) {
+  auto& slot = programs_[octaves];
+  if (!slot) {
+    slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_,
+                                                   "#define RELIEF_OCTAVES " + std::to_string(octaves) + "\n");
+  }
+  return slot->program();
+}
+
+bool NoiseProgramCache::reload_if_changed() {
+  bool changed = false;
+  for (auto& [octaves, program] : programs_) changed = program->reload_if_changed() || changed;
+  return changed;
+}
+
 void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params) {
   noise::validate(params);
-  program.set("u_octaves", params.octaves);
   program.set("u_lacunarity", params.lacunarity);
   program.set("u_gain", params.gain);
   program.set("u_frequency", params.frequency);

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <vector>
 
 #include "relief/gl/objects.hpp"
 #include "relief/gl/shader.hpp"
@@ -9,7 +11,8 @@
 
 namespace relief::render {
 
-// The lookup tables of one seed as textures (units 0 and 1, as noise.glsl declares them).
+// The lookup tables of one seed as textures (units 0 and 1, as noise.glsl declares them): the gradient
+// codes of each cell's four corners for 2D noise, the permutation for 3D noise.
 class NoiseTextures {
  public:
   explicit NoiseTextures(std::uint32_t seed);
@@ -18,7 +21,7 @@ class NoiseTextures {
 
  private:
   std::uint32_t seed_;
-  gl::Texture corner_hash_;
+  gl::Texture cell_gradients_;
   gl::Texture perm_;
 };
 
@@ -29,6 +32,20 @@ class NoiseTextureCache {
 
  private:
   std::unique_ptr<NoiseTextures> textures_;
+};
+
+// Programs that include noise.glsl, one per octave count: the count is a compile-time constant so the
+// octave loop unrolls, which on llvmpipe halves the cost of a height map (measured by `relief bench`).
+class NoiseProgramCache {
+ public:
+  NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages);
+  const gl::Program& get(int octaves);
+  bool reload_if_changed();
+
+ private:
+  const gl::ShaderLibrary* library_;
+  std::vector<gl::ShaderStage> stages_;
+  std::map<int, std::unique_ptr<gl::ReloadableProgram>> programs_;
 };
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it.

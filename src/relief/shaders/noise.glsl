@@ -2,13 +2,18 @@
 // same gradients, same order of operations in float; tests/gl/test_heightmap_gpu.cpp holds them equal.
 // Tables are made on the CPU by make_noise_tables() and bound by render/noise_uniforms.cpp.
 
-// corner_hash(x, y) = perm[perm[perm[x] + y]] for the z = 0 slice: 256 x 256 R8UI, GL_REPEAT, GL_NEAREST.
-layout(binding = 0) uniform usampler2D u_corner_hash;
+// For the z = 0 slice: per lattice cell (x, y) the gradient codes (noise::gradient_code_2d) of its corners
+// (x, y), (x+1, y), (x, y+1), (x+1, y+1); 256 x 256 RGBA8I, made by noise::cell_gradient_codes.
+layout(binding = 0) uniform isampler2D u_cell_gradients;
 // The permutation repeated twice, 512 x 1 R8UI, for 3D noise.
 layout(binding = 1) uniform usampler2D u_perm;
 
+// RELIEF_OCTAVES is defined by the program that includes this file (render::NoiseProgramCache): a
+// constant trip count lets the compiler unroll the octave loop.
+#ifndef RELIEF_OCTAVES
+#error "define RELIEF_OCTAVES before including noise.glsl"
+#endif
 #define RELIEF_MAX_OCTAVES 16
-uniform int u_octaves;
 uniform float u_lacunarity;
 uniform float u_gain;
 uniform float u_frequency;
@@ -28,20 +33,22 @@ float relief_grad(uint hash, float x, float y, float z) {
   return ((h & 1u) == 0u ? u : -u) + ((h & 2u) == 0u ? v : -v);
 }
 
-// The z = 0 slice of improved noise. One textureGather fetches the hashes of all four cell corners:
-// at the shared corner of texels (X, Y) and (X + 1, Y + 1) it returns them in the order
-// (X, Y+1), (X+1, Y+1), (X+1, Y), (X, Y); GL_REPEAT supplies the wrap of X + 1 = 256.
+// The z = 0 slice of improved noise, equal to noise::perlin2. One fetch brings the four corner gradients
+// as codes gx * 4 + gy, decoded without branches.
 float relief_perlin2(vec2 p) {
   vec2 cell = floor(p);
   vec2 f = p - cell;
-  ivec2 lattice = ivec2(cell) & 255;
-  uvec4 h = textureGather(u_corner_hash, (vec2(lattice) + 1.0) * (1.0 / 256.0));
+  ivec4 code = texelFetch(u_cell_gradients, ivec2(cell) & 255, 0);
+  ivec4 gx_int = (code + 1) >> 2;
+  vec4 gx = vec4(gx_int);
+  vec4 gy = vec4(code - 4 * gx_int);
   float u = relief_fade(f.x);
   float v = relief_fade(f.y);
-  float n00 = relief_grad(h.w, f.x, f.y, 0.0);
-  float n10 = relief_grad(h.z, f.x - 1.0, f.y, 0.0);
-  float n01 = relief_grad(h.x, f.x, f.y - 1.0, 0.0);
-  float n11 = relief_grad(h.y, f.x - 1.0, f.y - 1.0, 0.0);
+  float x1 = f.x - 1.0, y1 = f.y - 1.0;
+  float n00 = gx.x * f.x + gy.x * f.y;
+  float n10 = gx.y * x1 + gy.y * f.y;
+  float n01 = gx.z * f.x + gy.z * y1;
+  float n11 = gx.w * x1 + gy.w * y1;
   return relief_lerp(v, relief_lerp(u, n00, n10), relief_lerp(u, n01, n11));
 }
 
@@ -69,7 +76,7 @@ float relief_fbm2(vec2 world) {
   vec2 p = world * u_frequency;
   float weight = 1.0;
   float sum = 0.0;
-  for (int k = 0; k < u_octaves; ++k) {
+  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
     sum += weight * relief_perlin2(p + u_octave_shift[k].xy);
     p *= u_lacunarity;
     weight *= u_gain;
@@ -81,7 +88,7 @@ float relief_fbm3(vec3 world) {
   vec3 p = world * u_frequency;
   float weight = 1.0;
   float sum = 0.0;
-  for (int k = 0; k < u_octaves; ++k) {
+  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
     sum += weight * relief_perlin3(p + u_octave_shift[k]);
     p *= u_lacunarity;
     weight *= u_gain;
