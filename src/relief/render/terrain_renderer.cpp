@@ -13,6 +13,7 @@ namespace relief::render {
 
 namespace {
 constexpr std::array<float, 12> water_quad = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
+constexpr std::uint32_t restart_index = 0xffffffffu;  // GL_PRIMITIVE_RESTART_FIXED_INDEX for 32-bit indices
 }
 
 TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size)
@@ -41,15 +42,16 @@ void TerrainRenderer::set_grid_size(int grid_size) {
       vertices.push_back(static_cast<float>(j) / last);
     }
   }
-  // Rows of quads, two triangles each, wound counter-clockwise seen from above (+y).
+  // One triangle strip per row of quads, separated by the primitive-restart index. A strip shades each
+  // vertex about once where separate triangles make llvmpipe shade it up to six times.
   std::vector<std::uint32_t> indices;
-  indices.reserve((n - 1) * (n - 1) * 6);
+  indices.reserve((n - 1) * (2 * n + 1));
   for (std::size_t j = 0; j + 1 < n; ++j) {
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * n + i), b = a + 1;
-      const auto c = static_cast<std::uint32_t>((j + 1) * n + i), d = c + 1;
-      indices.insert(indices.end(), {a, c, b, b, c, d});
+    for (std::size_t i = 0; i < n; ++i) {
+      indices.push_back(static_cast<std::uint32_t>((j + 1) * n + i));
+      indices.push_back(static_cast<std::uint32_t>(j * n + i));
     }
+    indices.push_back(restart_index);
   }
   grid_vertices_ = std::make_unique<gl::Buffer>(std::span<const float>(vertices));
   grid_indices_ = std::make_unique<gl::Buffer>(std::span<const std::uint32_t>(indices));
@@ -57,10 +59,11 @@ void TerrainRenderer::set_grid_size(int grid_size) {
   grid_array_.float_attribute(0, 0, 2, 0);
   grid_array_.attach_indices(*grid_indices_);
   index_count_ = indices.size();
+  triangle_count_ = (n - 1) * (n - 1) * 2;
   grid_size_ = grid_size;
 }
 
-std::size_t TerrainRenderer::triangle_count() const { return index_count_ / 3; }
+std::size_t TerrainRenderer::triangle_count() const { return triangle_count_; }
 
 bool TerrainRenderer::reload_shaders() {
   const bool terrain = terrain_program_.reload_if_changed();
@@ -91,15 +94,6 @@ void TerrainRenderer::draw(const Frame& frame) {
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);  // the camera may fly under cliffs and overhang edges; both sides are drawn
 
-  const gl::Program& sky = sky_program_.program();
-  set_common_uniforms(sky, frame);
-  sky.set("u_inverse_view_projection", glm::inverse(view_projection));
-  sky.use();
-  glDepthMask(GL_FALSE);
-  empty_array_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
-
   const gl::Program& terrain = terrain_program_.program();
   set_common_uniforms(terrain, frame);
   terrain.set("u_view_projection", view_projection);
@@ -111,8 +105,21 @@ void TerrainRenderer::draw(const Frame& frame) {
   terrain.use();
   grid_array_.bind();
   if (frame.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+  glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+  // The sky goes after the terrain, at the far plane: the depth test leaves only the pixels no terrain
+  // covers to its (costly) shader.
+  const gl::Program& sky = sky_program_.program();
+  set_common_uniforms(sky, frame);
+  sky.set("u_inverse_view_projection", glm::inverse(view_projection));
+  sky.use();
+  glDepthMask(GL_FALSE);
+  empty_array_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
 
   if (frame.shading.water && !frame.wireframe) {
     const gl::Program& water = water_program_.program();

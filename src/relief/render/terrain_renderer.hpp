@@ -10,7 +10,7 @@
 namespace relief::render {
 
 // Draws sky, terrain and water from a height-map texture: a regular N x N vertex grid in a VBO with a
-// 32-bit index buffer, displaced in the vertex shader.
+// 32-bit index buffer (triangle strips, one per row), displaced in the vertex shader.
 class TerrainRenderer {
  public:
   TerrainRenderer(const gl::ShaderLibrary& library, int grid_size);
@@ -44,6 +44,7 @@ class TerrainRenderer {
   std::unique_ptr<gl::Buffer> grid_indices_;
   gl::VertexArray grid_array_;
   std::size_t index_count_ = 0;
+  std::size_t triangle_count_ = 0;
   gl::Buffer water_vertices_;
   gl::VertexArray water_array_;
   gl::VertexArray empty_array_;  // the sky triangle needs no attributes, but core profile needs a VAO

@@ -30,9 +30,15 @@ vec3 sky_colour(vec3 direction) {
   return sky + sun_colour * (pow(sun, 800.0) * 4.0 + pow(sun, 12.0) * 0.15);
 }
 
+// Aerial perspective: the haze takes the horizon colour, warmer towards the sun. Cheaper than
+// sky_colour (no pow), which matters on software renderers where this runs for every terrain pixel.
 vec3 apply_fog(vec3 colour, vec3 world) {
   vec3 to_point = world - u_eye;
   float distance = length(to_point);
-  float fog = 1.0 - exp(-distance / u_extent * u_fog_density);
-  return mix(colour, sky_colour(normalize(vec3(to_point.x, max(to_point.y, 0.0), to_point.z))), fog);
+  float fog = 1.0 - exp2(-1.442695 * distance / u_extent * u_fog_density);
+  float towards_sun = max(dot(to_point / max(distance, 1e-6), u_sun_direction), 0.0);
+  towards_sun *= towards_sun;
+  towards_sun *= towards_sun;
+  vec3 haze = sky_horizon + sun_colour * (towards_sun * 0.25);
+  return mix(colour, haze, fog);
 }
