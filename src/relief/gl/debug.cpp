@@ -10,11 +10,13 @@
 namespace relief::gl {
 
 namespace {
-void GLAPIENTRY on_debug_message(GLenum /*source*/, GLenum type, GLuint id, GLenum severity, GLsizei length,
+void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                                  const GLchar* message, const void* /*user*/) {
   std::string text = "GL: " + std::string(message, length >= 0 ? static_cast<std::size_t>(length) : std::char_traits<char>::length(message));
   text += " (id " + std::to_string(id) + ")";
-  if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) {
+  if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
+    log::debug(text);  // Program reports compile errors itself, mapped to file and line
+  } else if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) {
     log::error(text);
   } else if (severity == GL_DEBUG_SEVERITY_MEDIUM) {
     log::warning(text);

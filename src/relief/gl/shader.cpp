@@ -85,7 +85,7 @@ std::string preprocess_shader(const ShaderLibrary& library, const std::string& n
 
 std::string annotate_shader_log(const std::string& log, const std::vector<std::string>& files) {
   static const std::regex mesa(R"((\d+):(\d+)\((\d+)\))");
-  static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*)");
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:\s*)");
   std::istringstream lines(log);
   std::string line;
   std::string out;
@@ -98,7 +98,7 @@ std::string annotate_shader_log(const std::string& log, const std::vector<std::s
     if (std::regex_search(line, match, mesa) && match.position(0) == 0) {
       line = name(match[1]) + ":" + match[2].str() + ":" + match[3].str() + match.suffix().str();
     } else if (std::regex_search(line, match, nvidia)) {
-      line = name(match[1]) + ":" + match[2].str() + ":" + match.suffix().str();
+      line = name(match[1]) + ":" + match[2].str() + ": " + match.suffix().str();
     }
     out += line + "\n";
   }

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "gl_test_environment.hpp"
+#include "relief/core/error.hpp"
+#include "relief/gl/embedded_shaders.hpp"
+
+using namespace relief;
+namespace fs = std::filesystem;
+
+namespace {
+class ShaderFolder {
+ public:
+  ShaderFolder() : path_(fs::temp_directory_path() / ("relief-shaders-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ShaderFolder() { fs::remove_all(path_); }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(path_ / name) << text;
+    // Make the change visible to a file-time comparison even on coarse clocks.
+    fs::last_write_time(path_ / name, fs::file_time_type::clock::now() + std::chrono::seconds(++bumps_));
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  int bumps_ = 0;
+};
+
+const char* vertex = "#version 450 core\nvoid main() { gl_Position = vec4(0.0); }\n";
+}  // namespace
+
+TEST_F(GlTest, ContextIsOpenGl45Core) {
+  const auto& info = context().info();
+  EXPECT_NE(info.version.find("4."), std::string::npos) << info.version;
+  GLint major = 0, minor = 0, profile = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+  EXPECT_GE(major * 10 + minor, 45);
+  EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
+}
+
+TEST_F(GlTest, CompileErrorNamesIncludedFileAndLine) {
+  ShaderFolder folder;
+  folder.write("v.vert.glsl", vertex);
+  folder.write("helper.glsl", "float helper() {\n  return 1.0;\n  this is not glsl;\n}\n");
+  folder.write("f.frag.glsl", "#version 450 core\n#include \"helper.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); }\n");
+  gl::ShaderLibrary library(folder.path());
+  try {
+    gl::Program program(library, {{GL_VERTEX_SHADER, "v.vert.glsl"}, {GL_FRAGMENT_SHADER, "f.frag.glsl"}});
+    FAIL() << "the broken shader compiled";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("helper.glsl:3"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(GlTest, ErrorInTopLevelFileNamesItsLine) {
+  ShaderFolder folder;
+  folder.write("v.vert.glsl", vertex);
+  folder.write("f.frag.glsl", "#version 450 core\nout vec4 c;\n\nvoid main() { c = undefined_name; }\n");
+  gl::ShaderLibrary library(folder.path());
+  try {
+    gl::Program program(library, {{GL_VERTEX_SHADER, "v.vert.glsl"}, {GL_FRAGMENT_SHADER, "f.frag.glsl"}});
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("f.frag.glsl:4"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(GlTest, ReloadKeepsLastGoodProgramAndPicksUpFixes) {
+  ShaderFolder folder;
+  folder.write("v.vert.glsl", vertex);
+  folder.write("f.frag.glsl", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  gl::ShaderLibrary library(folder.path());
+  gl::ReloadableProgram program(library, {{GL_VERTEX_SHADER, "v.vert.glsl"}, {GL_FRAGMENT_SHADER, "f.frag.glsl"}});
+  const GLuint first = program.program().id();
+  EXPECT_FALSE(program.reload_if_changed());  // nothing changed
+
+  folder.write("f.frag.glsl", "#version 450 core\nout vec4 c;\nvoid main() { c = broken; }\n");
+  EXPECT_FALSE(program.reload_if_changed());
+  EXPECT_EQ(program.program().id(), first);
+  EXPECT_NE(program.last_error().find("f.frag.glsl:3"), std::string::npos) << program.last_error();
+
+  folder.write("f.frag.glsl", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(0.5); }\n");
+  EXPECT_TRUE(program.reload_if_changed());
+  EXPECT_TRUE(program.last_error().empty());
+}
+
+TEST(ShaderLog, AnnotatesMesaAndNvidiaFormats) {
+  const std::vector<std::string> files = {"main.frag.glsl", "noise.glsl"};
+  EXPECT_EQ(gl::annotate_shader_log("1:12(5): error: boom", files), "noise.glsl:12:5: error: boom\n");
+  EXPECT_EQ(gl::annotate_shader_log("0(7) : error C0000: boom", files), "main.frag.glsl:7: error C0000: boom\n");
+}
+
+TEST(ShaderPreprocess, EmbeddedShadersAllResolve) {
+  gl::ShaderLibrary library;
+  for (const auto& [name, text] : gl::embedded_shaders()) {
+    std::vector<std::string> files;
+    const std::string source = gl::preprocess_shader(library, name, files, "#define RELIEF_OCTAVES 4\n");
+    EXPECT_EQ(source.find("#include"), std::string::npos) << name;
+    EXPECT_FALSE(files.empty());
+  }
+}

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "relief/core/image.hpp"
+
+// Per-channel differences of two RGBA8 images of the same size (colour channels only).
+struct ImageDifference {
+  int max = 0;        // largest |a - b| of any channel
+  double mean = 0.0;  // mean |a - b| over all colour channels
+};
+
+inline ImageDifference compare_images(const relief::ImageRgba8& a, const relief::ImageRgba8& b) {
+  ImageDifference difference;
+  long long total = 0;
+  const std::size_t pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
+  for (std::size_t p = 0; p < pixels; ++p) {
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(a.pixels[p * 4 + c]) - int(b.pixels[p * 4 + c]));
+      difference.max = std::max(difference.max, d);
+      total += d;
+    }
+  }
+  difference.mean = pixels ? double(total) / double(pixels * 3) : 0.0;
+  return difference;
+}

@@ -1,0 +1,211 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../gl/gl_test_environment.hpp"
+#include "image_compare.hpp"
+#include "relief/io/png.hpp"
+#include "relief/noise/heightmap.hpp"
+#include "relief/render/terrain_scene.hpp"
+#include "relief/terrain/heightfield_ops.hpp"
+
+using namespace relief;
+
+namespace {
+
+TerrainPreset small_preset() {
+  TerrainPreset preset;
+  preset.heightmap_size = 256;
+  preset.grid_size = 256;
+  return preset;
+}
+
+double luminance(const std::uint8_t* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
+
+// Where the height-map sample (i, j) lands in an image rendered with `camera`; false if off screen.
+bool project(const render::Camera& camera, float aspect, const glm::vec3& world, int width, int height, int& x, int& y) {
+  const glm::vec4 clip = camera.projection(aspect) * camera.view() * glm::vec4(world, 1.0f);
+  if (clip.w <= 0.0f) return false;
+  const float nx = clip.x / clip.w, ny = clip.y / clip.w;
+  x = int((nx * 0.5f + 0.5f) * float(width));
+  y = int((1.0f - (ny * 0.5f + 0.5f)) * float(height));  // image rows run top to bottom
+  return x >= 0 && x < width && y >= 0 && y < height;
+}
+
+// A camera straight above the window centre: no sample hides another.
+render::Camera top_down(const TerrainPreset& preset) {
+  CameraSettings settings = preset.camera;
+  settings.pitch_deg = 89.0f;
+  settings.yaw_deg = 0.0f;
+  settings.distance = 1.2f;
+  settings.fov_deg = 45.0f;
+  return render::orbit_camera(settings, preset.window);
+}
+
+}  // namespace
+
+TEST_F(GlTest, RenderOfDefaultPresetIsNotBlank) {
+  render::TerrainScene scene(shaders(), small_preset());
+  const ImageRgba8 image = render::render_image(scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 160, 90);
+  ASSERT_EQ(image.width, 160);
+  ASSERT_EQ(image.height, 90);
+  double low = 255, high = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      low = std::min(low, luminance(image.pixel(x, y)));
+      high = std::max(high, luminance(image.pixel(x, y)));
+    }
+  EXPECT_GT(high - low, 60.0) << "the image is nearly uniform";
+  EXPECT_EQ(image.pixel(80, 45)[3], 255);
+}
+
+TEST_F(GlTest, SunFacingSlopesAreBrighter) {
+  TerrainPreset preset = small_preset();
+  preset.shading.water = false;
+  preset.shading.fog_density = 0.0f;
+  preset.shading.rock_slope_deg = 90.0f;  // no slope-dependent colour: only the light differs
+  preset.shading.sun_elevation_deg = 25.0f;
+  const int width = 256, height = 256;
+  const render::Camera camera = top_down(preset);
+  const float aspect = 1.0f;
+
+  preset.shading.sun_azimuth_deg = 90.0f;  // from the east
+  render::TerrainScene scene(shaders(), preset);
+  const ImageRgba8 east = render::render_image(scene, camera, width, height, 1);
+  preset.shading.sun_azimuth_deg = 270.0f;  // from the west
+  scene.set_preset(preset);
+  const ImageRgba8 west = render::render_image(scene, camera, width, height, 1);
+
+  const HeightField heights = noise::generate_heightmap_cpu(preset.fbm, preset.window, preset.heightmap_size);
+  const float spacing = preset.window.extent / float(preset.heightmap_size - 1);
+  int east_facing = 0, east_brighter = 0, west_facing = 0, west_brighter = 0;
+  for (int j = 4; j < heights.height() - 4; j += 3) {
+    for (int i = 4; i < heights.width() - 4; i += 3) {
+      const glm::vec3 n = terrain::normal_at(heights, i, j, spacing);
+      if (std::abs(n.x) < 0.35f) continue;  // only clearly east- or west-facing slopes
+      const glm::vec3 world(noise::sample_coordinate(preset.window.origin_x, preset.window.extent, i, heights.width()),
+                            heights.at(i, j),
+                            noise::sample_coordinate(preset.window.origin_z, preset.window.extent, j, heights.height()));
+      int x = 0, y = 0;
+      if (!project(camera, aspect, world, width, height, x, y)) continue;
+      const bool brighter_in_east_light = luminance(east.pixel(x, y)) > luminance(west.pixel(x, y));
+      if (n.x > 0) {
+        ++east_facing;
+        east_brighter += brighter_in_east_light;
+      } else {
+        ++west_facing;
+        west_brighter += !brighter_in_east_light;
+      }
+    }
+  }
+  ASSERT_GT(east_facing, 100);
+  ASSERT_GT(west_facing, 100);
+  EXPECT_GT(double(east_brighter) / east_facing, 0.9) << east_brighter << " of " << east_facing;
+  EXPECT_GT(double(west_brighter) / west_facing, 0.9) << west_brighter << " of " << west_facing;
+}
+
+TEST_F(GlTest, ColourOrderByHeightHolds) {
+  TerrainPreset preset = small_preset();
+  preset.shading.water = false;
+  preset.shading.fog_density = 0.0f;
+  preset.shading.rock_slope_deg = 90.0f;
+  preset.shading.sun_elevation_deg = 90.0f;  // every flat surface equally lit
+  preset.fbm.amplitude = 700.0f;
+  const int width = 256, height = 256;
+  const render::Camera camera = top_down(preset);
+  render::TerrainScene scene(shaders(), preset);
+  const ImageRgba8 image = render::render_image(scene, camera, width, height, 1);
+  const HeightField heights = noise::generate_heightmap_cpu(preset.fbm, preset.window, preset.heightmap_size);
+  const auto& s = preset.shading;
+
+  // Mean colour of the samples in each band, away from band edges.
+  struct Band {
+    float low, high;
+    double r = 0, g = 0, b = 0;
+    int count = 0;
+  };
+  std::vector<Band> bands = {{s.sea_level + 1.0f, s.sea_level + s.beach_height * 0.5f},
+                             {s.sea_level + s.beach_height * 2.0f, s.rock_height * 0.5f},
+                             {s.rock_height * 1.2f, s.snow_height * 0.85f},
+                             {s.snow_height * 1.15f, 1e9f}};
+  for (int j = 0; j < heights.height(); j += 2) {
+    for (int i = 0; i < heights.width(); i += 2) {
+      const float h = heights.at(i, j);
+      const glm::vec3 world(noise::sample_coordinate(preset.window.origin_x, preset.window.extent, i, heights.width()), h,
+                            noise::sample_coordinate(preset.window.origin_z, preset.window.extent, j, heights.height()));
+      int x = 0, y = 0;
+      if (!project(camera, 1.0f, world, width, height, x, y)) continue;
+      for (Band& band : bands) {
+        if (h >= band.low && h < band.high) {
+          const std::uint8_t* p = image.pixel(x, y);
+          band.r += p[0];
+          band.g += p[1];
+          band.b += p[2];
+          ++band.count;
+        }
+      }
+    }
+  }
+  for (Band& band : bands) {
+    ASSERT_GT(band.count, 10) << "band [" << band.low << ", " << band.high << ") is nearly empty";
+    band.r /= band.count;
+    band.g /= band.count;
+    band.b /= band.count;
+  }
+  const Band &sand = bands[0], &grass = bands[1], &rock = bands[2], &snow = bands[3];
+  EXPECT_GT(sand.r, sand.b + 20) << "sand is yellow-brown";
+  EXPECT_GT(grass.g, grass.r) << "grass is green";
+  EXPECT_GT(grass.g, grass.b);
+  EXPECT_LT(std::abs(rock.r - rock.b), 40) << "rock is grey";
+  const auto brightness = [](const Band& band) { return band.r + band.g + band.b; };
+  EXPECT_GT(brightness(snow), brightness(rock) + 60) << "snow is brightest";
+  EXPECT_GT(brightness(rock), brightness(grass)) << "rock is lighter than grass";
+}
+
+TEST_F(GlTest, RegeneratesOnlyWhenGenerationChanges) {
+  render::TerrainScene scene(shaders(), small_preset());
+  EXPECT_EQ(scene.generation_count(), 1);
+  TerrainPreset preset = scene.preset();
+  preset.shading.sun_azimuth_deg += 10.0f;
+  preset.camera.yaw_deg += 5.0f;
+  scene.set_preset(preset);
+  EXPECT_EQ(scene.generation_count(), 1);
+  preset.fbm.seed += 1;
+  scene.set_preset(preset);
+  EXPECT_EQ(scene.generation_count(), 2);
+}
+
+// Golden images: tests/golden/<name>.png with tolerances in tests/golden/tolerances.json. Rendering
+// differs slightly between drivers and Mesa versions, hence thresholds instead of equality. To accept
+// a deliberate change, run the test with RELIEF_UPDATE_GOLDEN=1 and commit the new PNG (docs/testing.md).
+TEST_F(GlTest, DefaultSceneMatchesGoldenImage) {
+  const std::filesystem::path folder = std::filesystem::path(RELIEF_SOURCE_DIR) / "tests" / "golden";
+  std::ifstream tolerance_file(folder / "tolerances.json");
+  ASSERT_TRUE(tolerance_file) << "missing " << (folder / "tolerances.json");
+  const nlohmann::json tolerances = nlohmann::json::parse(tolerance_file);
+  const std::string name = "default-320x180";
+  ASSERT_TRUE(tolerances.contains(name));
+
+  render::TerrainScene scene(shaders(), small_preset());
+  const ImageRgba8 image =
+      render::render_image(scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 320, 180, 4);
+  const auto golden_path = folder / (name + ".png");
+  if (std::getenv("RELIEF_UPDATE_GOLDEN")) {
+    io::write_png_rgba8(golden_path, image);
+    GTEST_SKIP() << "golden image rewritten: " << golden_path;  // only on explicit request
+  }
+  const ImageRgba8 golden = io::read_png_rgba8(golden_path);
+  ASSERT_EQ(golden.width, image.width);
+  ASSERT_EQ(golden.height, image.height);
+  const ImageDifference difference = compare_images(image, golden);
+  RecordProperty("max_difference", difference.max);
+  RecordProperty("mean_difference", std::to_string(difference.mean));
+  EXPECT_LE(difference.max, tolerances[name]["max"].get<int>());
+  EXPECT_LE(difference.mean, tolerances[name]["mean"].get<double>());
+}
