@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "generation_options.hpp"
@@ -13,6 +15,8 @@
 namespace relief::app {
 
 namespace {
+constexpr int max_image_size = 16384;  // OffscreenTarget's limit
+
 struct RenderOptions {
   GenerationOptions generation;
   std::string out;
@@ -40,6 +44,14 @@ int run_render(const RenderOptions& options) {
   validate(preset);
   if (options.samples < 1 || options.samples > 16) {
     throw Error("--samples " + std::to_string(options.samples) + " is outside [1, 16]");
+  }
+  // The offscreen target refuses these too, but only after the context and the height map were made, and
+  // its message cannot name the option.
+  for (const auto& [name, value] : {std::pair{"--width", options.width}, std::pair{"--height", options.height}}) {
+    if (value < 1 || value > max_image_size) {
+      throw Error(std::string(name) + " " + std::to_string(value) + " is outside [1, " +
+                  std::to_string(max_image_size) + "]");
+    }
   }
 
   gl::HeadlessContext context;

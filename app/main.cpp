@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "relief/core/error.hpp"
@@ -21,6 +23,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
+    // CLI11 reports a mistyped subcommand only as "A subcommand is required", hiding the word that was
+    // typed; the word is still among the unparsed arguments, so name it with the subcommands there are.
+    const std::vector<std::string> unparsed = app.remaining();
+    if (dynamic_cast<const CLI::RequiredError*>(&error) && app.get_subcommands().empty() && !unparsed.empty()) {
+      std::string known;
+      for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+        known += (known.empty() ? "" : ", ") + command->get_name();
+      }
+      std::fprintf(stderr, "relief: error: unknown subcommand '%s' (known: %s)\nRun with --help for more information.\n",
+                   unparsed.front().c_str(), known.c_str());
+      return error.get_exit_code();
+    }
     return app.exit(error);
   }
   if (verbose) relief::log::set_level(relief::log::Level::debug);

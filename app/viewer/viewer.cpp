@@ -52,8 +52,9 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
                 const std::string& shader_error) {
   TerrainPreset& p = state.edited;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(400, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("Relief");
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);  // room for the longest label
   ImGui::Text("%.2f ms frame, %.2f ms GPU", state.frame_ms, state.gpu_ms);
   ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(), scene.generation_count());
   ImGui::TextWrapped("%s", info.renderer.c_str());
@@ -130,7 +131,19 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   ImGui::TextDisabled("drag: orbit  right drag: look  WASD/QE: fly  wheel: zoom  F: frame  F12: screenshot");
   if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
+  ImGui::PopItemWidth();
   ImGui::End();
+}
+
+void save_screenshot(ViewerState& state, const std::string& path, int width, int height) {
+  try {
+    io::write_png_rgba8(path, render::read_framebuffer(width, height));
+    state.status = "saved " + path;
+    log::info("screenshot saved to " + path);
+  } catch (const Error& error) {
+    state.status = error.what();
+    log::error(error.what());
+  }
 }
 
 }  // namespace
@@ -182,6 +195,7 @@ int run_viewer(const ViewerOptions& options) {
     if (shaders.on_disk() && shader_check_seconds > 0.25) {
       shader_check_seconds = 0.0;
       scene.reload_shaders();
+      shader_error = scene.shader_error();
     }
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -210,24 +224,19 @@ int run_viewer(const ViewerOptions& options) {
       frame_timer.end();
       const double gpu = frame_timer.last_ms();
       if (gpu >= 0.0) state.gpu_ms = gpu;
-      const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
-      if (state.screenshot_requested || (last_frame && !options.screenshot.empty())) {
-        const std::string path = last_frame && !options.screenshot.empty() ? options.screenshot : timestamped_name();
-        try {
-          io::write_png_rgba8(path, render::read_framebuffer(width, height));
-          state.status = "saved " + path;
-          log::info("screenshot saved to " + path);
-        } catch (const Error& error) {
-          state.status = error.what();
-          log::error(error.what());
-        }
+      if (state.screenshot_requested) {  // F12: the terrain alone, without the panel
+        save_screenshot(state, timestamped_name(), width, height);
         state.screenshot_requested = false;
       }
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
+    if (last_frame && !options.screenshot.empty() && width > 0 && height > 0) {
+      save_screenshot(state, options.screenshot, width, height);  // the whole window, panel included
+    }
     glfwSwapBuffers(window);
-    if (options.frames > 0 && frame + 1 >= options.frames) break;
+    if (last_frame) break;
   }
 
   ImGui_ImplOpenGL3_Shutdown();

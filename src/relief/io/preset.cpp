@@ -1,10 +1,17 @@
 #include "relief/io/preset.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <optional>
 #include <set>
-#include <sstream>
+#include <system_error>
+#include <utility>
+#include <vector>
 
 #include "relief/core/atomic_file.hpp"
 #include "relief/core/error.hpp"
@@ -15,49 +22,92 @@ using nlohmann::json;
 
 namespace {
 
+// Shortest text that reads back as the same value, written as a person would: "0.22", "100000", "1e-09".
+template <class Number>
+std::string format_number(Number value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "infinity" : "-infinity";
+  char buffer[400];
+  const Number magnitude = std::fabs(value);
+  const bool fixed =
+      magnitude == 0 || (magnitude >= static_cast<Number>(1e-5) && magnitude < static_cast<Number>(1e15));
+  const auto result = fixed ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+                            : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
+  return std::string(buffer, result.ptr);
+}
+
 std::string describe(const json& value) {
-  std::string text = value.dump();
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) return format_number(value.get<double>());
+  // Replacing bad UTF-8 keeps an error message from throwing while it reports another error.
+  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
   return text.size() > 60 ? text.substr(0, 57) + "..." : text;
 }
 
-std::string format_number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
+// A float saved as a double shows its binary noise (0.22f is 0.2199999988079071); the double nearest to
+// the float's shortest decimal reads back as the same float and is written as that decimal.
+json float_value(float value) {
+  if (!std::isfinite(value)) return static_cast<double>(value);
+  char buffer[64];
+  const auto written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  double number = 0.0;
+  (void)std::from_chars(buffer, written.ptr, number);
+  return number;
 }
 
 // Walks one JSON object, taking the keys it knows and refusing everything else with its path.
 class ObjectReader {
  public:
   ObjectReader(const json& object, std::string path) : object_(object), path_(std::move(path)) {
-    if (!object_.is_object()) throw Error(where() + " must be an object, not " + describe(object_));
+    if (object_.is_object()) return;
+    if (path_.empty()) throw Error("a preset must be a JSON object, not " + describe(object_));
+    throw Error(where() + " must be an object, not " + describe(object_));
   }
 
-  void number(const char* key, float& value, double low, double high) {
+  void number(const char* key, float& value, float low, float high) {
     const json* item = take(key);
     if (!item) return;
     if (!item->is_number()) throw Error(where(key) + " must be a number, not " + describe(*item));
     const double number = item->get<double>();
-    check(key, number, low, high);
-    value = static_cast<float>(number);
+    // Compared as the float it becomes, so that a limit written out in full (1e-7 for 1e-7f) is accepted.
+    const bool fits = std::isfinite(number) && std::fabs(number) <= double{std::numeric_limits<float>::max()};
+    const float converted = fits ? static_cast<float>(number) : 0.0f;
+    if (!fits || converted < low || converted > high) {
+      throw Error(where(key) + " = " + format_number(number) + " is outside [" + format_number(low) + ", " +
+                  format_number(high) + "]");
+    }
+    value = converted;
   }
 
   void integer(const char* key, int& value, int low, int high) {
-    const json* item = take(key);
-    if (!item) return;
-    if (!item->is_number_integer()) throw Error(where(key) + " must be an integer, not " + describe(*item));
-    const double number = item->get<double>();
-    check(key, number, low, high);
-    value = item->get<int>();
+    if (const auto taken = whole_number(key, low, high)) value = static_cast<int>(*taken);
   }
 
   void seed(const char* key, std::uint32_t& value) {
+    if (const auto taken = whole_number(key, 0, std::numeric_limits<std::uint32_t>::max())) {
+      value = static_cast<std::uint32_t>(*taken);
+    }
+  }
+
+  // The format version is checked before anything else, so that a file from a newer Relief is reported as
+  // such rather than by the first key this one does not know.
+  void version(const char* key, int newest) {
     const json* item = take(key);
     if (!item) return;
-    const double max = std::numeric_limits<std::uint32_t>::max();
     if (!item->is_number_integer()) throw Error(where(key) + " must be an integer, not " + describe(*item));
-    check(key, item->get<double>(), 0, max);
-    value = item->get<std::uint32_t>();
+    bool supported = false;
+    bool newer = false;
+    if (item->is_number_unsigned()) {
+      const std::uint64_t number = item->get<std::uint64_t>();
+      supported = number >= 1 && number <= static_cast<std::uint64_t>(newest);
+      newer = number > static_cast<std::uint64_t>(newest);
+    } else {
+      const std::int64_t number = item->get<std::int64_t>();
+      supported = number >= 1 && number <= newest;
+      newer = number > newest;
+    }
+    if (supported) return;
+    throw Error(where(key) + " = " + describe(*item) + " is outside the supported format versions [1, " +
+                std::to_string(newest) + "]" + (newer ? " (the file may come from a newer Relief)" : ""));
   }
 
   void boolean(const char* key, bool& value) {
@@ -71,17 +121,21 @@ class ObjectReader {
     const json* item = take(key);
     if (!item) return;
     if (!item->is_string()) throw Error(where(key) + " must be a string, not " + describe(*item));
+    try {
+      (void)item->dump();  // a preset that could not be saved is refused here, not when it is saved
+    } catch (const json::type_error&) {
+      throw Error(where(key) + " is not valid UTF-8");
+    }
     value = item->get<std::string>();
   }
 
-  // Returns the child object's reader, or nullopt when the key is absent.
   const json* object(const char* key) { return take(key); }
-  std::string child_path(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string child_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
   void finish() const {
     for (auto it = object_.begin(); it != object_.end(); ++it) {
       if (!seen_.count(it.key())) {
-        throw Error("unknown preset key '" + child_path(it.key().c_str()) + "'" +
+        throw Error("unknown preset key '" + child_path(it.key()) + "'" +
                     (known_.empty() ? "" : " (known here: " + known_ + ")"));
       }
     }
@@ -94,19 +148,37 @@ class ObjectReader {
     auto found = object_.find(key);
     return found == object_.end() ? nullptr : &*found;
   }
-  void check(const char* key, double number, double low, double high) const {
-    if (!std::isfinite(number) || number < low || number > high) {
-      throw Error(where(key) + " = " + format_number(number) + " is outside [" + format_number(low) + ", " +
-                  format_number(high) + "]");
+
+  // An integer in [low, high], or nothing when the key is absent. 8.0 is refused: the file means a count.
+  std::optional<std::int64_t> whole_number(const char* key, std::int64_t low, std::int64_t high) {
+    const json* item = take(key);
+    if (!item) return std::nullopt;
+    if (!item->is_number_integer()) throw Error(where(key) + " must be an integer, not " + describe(*item));
+    bool inside = false;
+    std::int64_t number = 0;
+    if (item->is_number_unsigned()) {
+      const std::uint64_t unsigned_number = item->get<std::uint64_t>();
+      inside = unsigned_number <= static_cast<std::uint64_t>(high);
+      number = inside ? static_cast<std::int64_t>(unsigned_number) : 0;
+      inside = inside && number >= low;
+    } else {
+      number = item->get<std::int64_t>();
+      inside = number >= low && number <= high;
     }
+    if (!inside) {
+      throw Error(where(key) + " = " + describe(*item) + " is outside [" + std::to_string(low) + ", " +
+                  std::to_string(high) + "]");
+    }
+    return number;
   }
+
   std::string where(const char* key = nullptr) const {
-    return "preset key '" + (key ? child_path(key) : (path_.empty() ? std::string("(top level)") : path_)) + "'";
+    return "preset key '" + (key ? child_path(key) : path_) + "'";
   }
 
   const json& object_;
   std::string path_;
-  std::set<std::string> seen_;
+  std::set<std::string, std::less<>> seen_;
   std::string known_;
 };
 
@@ -138,31 +210,169 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
 }
 
 void read_window(ObjectReader& r, noise::WorldWindow& window) {
-  r.number("origin_x", window.origin_x, -1e7, 1e7);
-  r.number("origin_z", window.origin_z, -1e7, 1e7);
-  r.number("extent", window.extent, 1e-3, 1e7);
+  r.number("origin_x", window.origin_x, -1e7f, 1e7f);
+  r.number("origin_z", window.origin_z, -1e7f, 1e7f);
+  r.number("extent", window.extent, 1e-3f, 1e7f);
 }
 
 void read_shading(ObjectReader& r, ShadingSettings& s) {
-  r.number("sun_azimuth_deg", s.sun_azimuth_deg, -360, 360);
-  r.number("sun_elevation_deg", s.sun_elevation_deg, -90, 90);
-  r.number("ambient", s.ambient, 0, 1);
-  r.number("height_scale", s.height_scale, 0, 100);
-  r.number("sea_level", s.sea_level, -1e5, 1e5);
+  r.number("sun_azimuth_deg", s.sun_azimuth_deg, -360.0f, 360.0f);
+  r.number("sun_elevation_deg", s.sun_elevation_deg, -90.0f, 90.0f);
+  r.number("ambient", s.ambient, 0.0f, 1.0f);
+  r.number("height_scale", s.height_scale, 0.0f, 100.0f);
+  r.number("sea_level", s.sea_level, -1e5f, 1e5f);
   r.boolean("water", s.water);
-  r.number("beach_height", s.beach_height, 0, 1e5);
-  r.number("rock_height", s.rock_height, 0, 1e5);
-  r.number("snow_height", s.snow_height, 0, 1e5);
-  r.number("rock_slope_deg", s.rock_slope_deg, 0, 90);
-  r.number("fog_density", s.fog_density, 0, 100);
+  r.number("beach_height", s.beach_height, 0.0f, 1e5f);
+  r.number("rock_height", s.rock_height, 0.0f, 1e5f);
+  r.number("snow_height", s.snow_height, 0.0f, 1e5f);
+  r.number("rock_slope_deg", s.rock_slope_deg, 0.0f, 90.0f);
+  r.number("fog_density", s.fog_density, 0.0f, 100.0f);
 }
 
 void read_camera(ObjectReader& r, CameraSettings& c) {
-  r.number("yaw_deg", c.yaw_deg, -360, 360);
-  r.number("pitch_deg", c.pitch_deg, -89, 89);
-  r.number("distance", c.distance, 1e-4, 100);
-  r.number("target_height", c.target_height, -1e5, 1e5);
-  r.number("fov_deg", c.fov_deg, 5, 150);
+  r.number("yaw_deg", c.yaw_deg, -360.0f, 360.0f);
+  r.number("pitch_deg", c.pitch_deg, -89.0f, 89.0f);
+  r.number("distance", c.distance, 1e-4f, 100.0f);
+  r.number("target_height", c.target_height, -1e5f, 1e5f);
+  r.number("fov_deg", c.fov_deg, 5.0f, 150.0f);
+}
+
+// Builds the document like nlohmann's own parser, but knows where it is: a number too large for a double
+// (1e999) is then reported by the key it belongs to, and a key given twice is refused instead of the last
+// one silently winning.
+class DocumentBuilder {
+ public:
+  struct Failure {
+    std::size_t position = 0;  // bytes read when the error was found
+    std::string token;
+    std::string message;
+    bool overflow = false;  // a number beyond the range of a double
+    std::vector<std::string> path;
+    std::vector<bool> path_is_index;
+  };
+
+  json document;
+  std::optional<Failure> failure;
+  std::optional<std::string> duplicate_key;
+
+  bool null() { return put(nullptr); }
+  bool boolean(bool value) { return put(value); }
+  bool number_integer(json::number_integer_t value) { return put(value); }
+  bool number_unsigned(json::number_unsigned_t value) { return put(value); }
+  bool number_float(json::number_float_t value, const json::string_t&) { return put(value); }
+  bool string(json::string_t& value) { return put(std::move(value)); }
+  bool binary(json::binary_t& value) { return put(json::binary(std::move(value))); }
+
+  bool start_object(std::size_t) { return open(json::object()); }
+  bool start_array(std::size_t) { return open(json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(json::string_t& name) {
+    Frame& frame = frames_.back();
+    if (frame.container->contains(name)) {
+      duplicate_key = path_text(name);
+      return false;
+    }
+    frame.key = std::move(name);
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string& token, const json::exception& error) {
+    Failure found{position, token, error.what(), error.id == 406, {}, {}};
+    for (const Frame& frame : frames_) {
+      const bool index = frame.container->is_array();
+      found.path.push_back(index ? std::to_string(index_in(frame)) : frame.key);
+      found.path_is_index.push_back(index);
+    }
+    failure = std::move(found);
+    return false;
+  }
+
+ private:
+  struct Frame {
+    json* container;
+    std::string key;
+  };
+
+  // Returns where the value went; containers stay put while they are filled (a parent array only grows
+  // after its child is closed, and object members never move).
+  json* place(json value) {
+    if (frames_.empty()) {
+      document = std::move(value);
+      return &document;
+    }
+    Frame& frame = frames_.back();
+    if (frame.container->is_array()) {
+      frame.container->push_back(std::move(value));
+      return &frame.container->back();
+    }
+    json& slot = (*frame.container)[frame.key];
+    slot = std::move(value);
+    return &slot;
+  }
+  bool put(json value) {
+    place(std::move(value));
+    return true;
+  }
+  bool open(json container) {
+    frames_.push_back({place(std::move(container)), {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+  // An open child is already in its parent array; the value being read is not yet in the innermost one.
+  std::size_t index_in(const Frame& frame) const {
+    const std::size_t size = frame.container->size();
+    return &frame == &frames_.back() ? size : size - 1;
+  }
+  std::string path_text(const std::string& last) const {
+    std::string text;
+    for (const Frame& frame : frames_) {
+      if (&frame == &frames_.back()) break;
+      if (frame.container->is_array()) {
+        text += "[" + std::to_string(index_in(frame)) + "]";
+      } else {
+        text += (text.empty() ? "" : ".") + frame.key;
+      }
+    }
+    return text + (text.empty() ? "" : ".") + last;
+  }
+
+  std::vector<Frame> frames_;
+};
+
+std::string line_and_column(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::string_view before = text.substr(0, offset);
+  const auto newlines = std::count(before.begin(), before.end(), '\n');
+  const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
+  return "line " + std::to_string(newlines + 1) + ", column " + std::to_string(offset - line_start + 1);
+}
+
+// The overflowing number rebuilt as infinity at its place, so the ordinary reader names the key and its
+// range exactly as for any other value out of range.
+std::string describe_overflow(const DocumentBuilder::Failure& failure) {
+  json value = failure.token.starts_with('-') ? -std::numeric_limits<double>::infinity()
+                                              : std::numeric_limits<double>::infinity();
+  for (std::size_t i = failure.path.size(); i-- > 0;) {
+    json parent = failure.path_is_index[i] ? json::array() : json::object();
+    if (failure.path_is_index[i]) {
+      for (std::size_t k = 0, n = std::stoul(failure.path[i]); k < n; ++k) parent.push_back(nullptr);
+      parent.push_back(std::move(value));
+    } else {
+      parent[failure.path[i]] = std::move(value);
+    }
+    value = std::move(parent);
+  }
+  try {
+    (void)preset_from_json(value);
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "a number is too large";
 }
 
 }  // namespace
@@ -179,41 +389,43 @@ json to_json(const TerrainPreset& p) {
       {"fbm",
        {{"noise", std::string(noise::to_string(p.fbm.basis))},
         {"octaves", p.fbm.octaves},
-        {"lacunarity", p.fbm.lacunarity},
-        {"gain", p.fbm.gain},
-        {"frequency", p.fbm.frequency},
-        {"amplitude", p.fbm.amplitude},
-        {"offset", p.fbm.offset},
+        {"lacunarity", float_value(p.fbm.lacunarity)},
+        {"gain", float_value(p.fbm.gain)},
+        {"frequency", float_value(p.fbm.frequency)},
+        {"amplitude", float_value(p.fbm.amplitude)},
+        {"offset", float_value(p.fbm.offset)},
         {"seed", p.fbm.seed}}},
-      {"window", {{"origin_x", p.window.origin_x}, {"origin_z", p.window.origin_z}, {"extent", p.window.extent}}},
+      {"window",
+       {{"origin_x", float_value(p.window.origin_x)},
+        {"origin_z", float_value(p.window.origin_z)},
+        {"extent", float_value(p.window.extent)}}},
       {"heightmap_size", p.heightmap_size},
       {"grid_size", p.grid_size},
       {"shading",
-       {{"sun_azimuth_deg", p.shading.sun_azimuth_deg},
-        {"sun_elevation_deg", p.shading.sun_elevation_deg},
-        {"ambient", p.shading.ambient},
-        {"height_scale", p.shading.height_scale},
-        {"sea_level", p.shading.sea_level},
+       {{"sun_azimuth_deg", float_value(p.shading.sun_azimuth_deg)},
+        {"sun_elevation_deg", float_value(p.shading.sun_elevation_deg)},
+        {"ambient", float_value(p.shading.ambient)},
+        {"height_scale", float_value(p.shading.height_scale)},
+        {"sea_level", float_value(p.shading.sea_level)},
         {"water", p.shading.water},
-        {"beach_height", p.shading.beach_height},
-        {"rock_height", p.shading.rock_height},
-        {"snow_height", p.shading.snow_height},
-        {"rock_slope_deg", p.shading.rock_slope_deg},
-        {"fog_density", p.shading.fog_density}}},
+        {"beach_height", float_value(p.shading.beach_height)},
+        {"rock_height", float_value(p.shading.rock_height)},
+        {"snow_height", float_value(p.shading.snow_height)},
+        {"rock_slope_deg", float_value(p.shading.rock_slope_deg)},
+        {"fog_density", float_value(p.shading.fog_density)}}},
       {"camera",
-       {{"yaw_deg", p.camera.yaw_deg},
-        {"pitch_deg", p.camera.pitch_deg},
-        {"distance", p.camera.distance},
-        {"target_height", p.camera.target_height},
-        {"fov_deg", p.camera.fov_deg}}},
+       {{"yaw_deg", float_value(p.camera.yaw_deg)},
+        {"pitch_deg", float_value(p.camera.pitch_deg)},
+        {"distance", float_value(p.camera.distance)},
+        {"target_height", float_value(p.camera.target_height)},
+        {"fov_deg", float_value(p.camera.fov_deg)}}},
   };
 }
 
 TerrainPreset preset_from_json(const json& document) {
   TerrainPreset preset;
   ObjectReader top(document, "");
-  int version = TerrainPreset::format_version;
-  top.integer("version", version, 1, TerrainPreset::format_version);
+  top.version("version", TerrainPreset::format_version);
   top.string("name", preset.name);
   read_section(top, "fbm", [&](ObjectReader& r) { read_fbm(r, preset.fbm); });
   read_section(top, "window", [&](ObjectReader& r) { read_window(r, preset.window); });
@@ -225,22 +437,37 @@ TerrainPreset preset_from_json(const json& document) {
   return preset;
 }
 
+TerrainPreset parse_preset(std::string_view text) {
+  DocumentBuilder builder;
+  if (!json::sax_parse(text, &builder)) {
+    if (builder.duplicate_key) throw Error("preset key '" + *builder.duplicate_key + "' is given twice");
+    if (!builder.failure) throw Error("malformed preset");
+    const DocumentBuilder::Failure& failure = *builder.failure;
+    if (failure.overflow) {
+      const std::size_t start = failure.position - std::min(failure.position, failure.token.size());
+      throw Error(describe_overflow(failure) + " (the file has " + failure.token + " at " +
+                  line_and_column(text, start) + ")");
+    }
+    // nlohmann's message carries "at line L, column C"; keep that, drop its exception prefix.
+    const std::string& message = failure.message;
+    const auto start = message.find("parse error");
+    throw Error("malformed preset: " + (start == std::string::npos ? message : message.substr(start)));
+  }
+  return preset_from_json(builder.document);
+}
+
 TerrainPreset load_preset(const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw Error("preset '" + path.string() + "' does not exist");
+  if (std::filesystem::is_directory(path, error)) throw Error("preset '" + path.string() + "' is a folder");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Error("cannot open preset '" + path.string() + "'");
-  json document;
+  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  if (file.bad()) throw Error("reading preset '" + path.string() + "' failed");
   try {
-    document = json::parse(file);
-  } catch (const json::parse_error& error) {
-    // nlohmann's message carries "at line L, column C"; keep that, drop its exception prefix.
-    std::string message = error.what();
-    const auto start = message.find("parse error");
-    throw Error("malformed preset '" + path.string() + "': " + (start == std::string::npos ? message : message.substr(start)));
-  }
-  try {
-    return preset_from_json(document);
-  } catch (const Error& error) {
-    throw Error(path.string() + ": " + error.what());
+    return parse_preset(text);
+  } catch (const Error& failure) {
+    throw Error(path.string() + ": " + failure.what());
   }
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "relief/noise/fbm.hpp"
 #include "relief/noise/heightmap.hpp"
@@ -55,7 +56,10 @@ nlohmann::json to_json(const TerrainPreset& preset);
 // Strict: unknown keys, wrong types, out-of-range values, NaN and infinity are refused with the key path,
 // the value and the allowed range. Missing keys keep their defaults.
 TerrainPreset preset_from_json(const nlohmann::json& json);
-// A malformed file is refused with its line and column.
+// The text of a preset file. Malformed JSON is refused with its line and column, a key given twice with
+// its path, and a number beyond the range of a double (1e999) with its key, its range and its place.
+TerrainPreset parse_preset(std::string_view text);
+// As parse_preset; every message starts with the path.
 TerrainPreset load_preset(const std::filesystem::path& path);
 void save_preset(const std::filesystem::path& path, const TerrainPreset& preset);
 

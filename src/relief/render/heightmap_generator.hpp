@@ -29,6 +29,7 @@ class HeightmapGenerator {
 
   // Rebuilds the program when shader files changed on disk (viewer --shader-dir); true if rebuilt.
   bool reload_shaders() { return programs_.reload_if_changed(); }
+  std::string shader_error() const { return programs_.last_error(); }
 
  private:
   NoiseProgramCache programs_;

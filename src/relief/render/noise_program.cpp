@@ -56,6 +56,12 @@ bool NoiseProgramCache::reload_if_changed() {
   return changed;
 }
 
+std::string NoiseProgramCache::last_error() const {
+  for (const auto& [octaves, program] : programs_)
+    if (!program->last_error().empty()) return program->last_error();
+  return {};
+}
+
 void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params) {
   noise::validate(params);
   program.set("u_lacunarity", params.lacunarity);

@@ -41,6 +41,8 @@ class NoiseProgramCache {
   NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages);
   const gl::Program& get(int octaves);
   bool reload_if_changed();
+  // The compile error of the last failed reload, empty when every program is current.
+  std::string last_error() const;
 
  private:
   const gl::ShaderLibrary* library_;

@@ -72,6 +72,12 @@ bool TerrainRenderer::reload_shaders() {
   return terrain || water || sky;
 }
 
+std::string TerrainRenderer::shader_error() const {
+  for (const gl::ReloadableProgram* program : {&terrain_program_, &water_program_, &sky_program_})
+    if (!program->last_error().empty()) return program->last_error();
+  return {};
+}
+
 void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Frame& frame) const {
   program.set("u_origin", glm::vec2(frame.window.origin_x, frame.window.origin_z));
   program.set("u_extent", frame.window.extent);

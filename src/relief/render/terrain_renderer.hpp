@@ -32,6 +32,7 @@ class TerrainRenderer {
   void draw(const Frame& frame);
 
   bool reload_shaders();
+  std::string shader_error() const;
 
  private:
   void set_common_uniforms(const gl::Program& program, const Frame& frame) const;

@@ -43,6 +43,11 @@ bool TerrainScene::reload_shaders() {
   return generator_changed || renderer_changed;
 }
 
+std::string TerrainScene::shader_error() const {
+  std::string error = generator_.shader_error();
+  return error.empty() ? renderer_.shader_error() : error;
+}
+
 void TerrainScene::draw(const Camera& camera, float aspect, bool wireframe) {
   const double generation = generation_timer_.last_ms();
   if (generation >= 0.0) last_generation_ms_ = generation;

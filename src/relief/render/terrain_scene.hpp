@@ -22,6 +22,8 @@ class TerrainScene {
 
   void draw(const Camera& camera, float aspect, bool wireframe = false);
   bool reload_shaders();
+  // The error of the last shader reload that failed (the previous program stays in use), or empty.
+  std::string shader_error() const;
 
   HeightmapGenerator& generator() { return generator_; }
   TerrainRenderer& renderer() { return renderer_; }

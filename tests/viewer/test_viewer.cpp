@@ -1,0 +1,39 @@
+// The viewer in a real window: GLFW on an X server (Xvfb), GLX on llvmpipe, Dear ImGui on top. The
+// test runs `relief view` for a few frames and checks the screenshot it saves.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include "relief/io/png.hpp"
+
+namespace fs = std::filesystem;
+
+TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
+  const fs::path folder = fs::temp_directory_path() / ("relief-viewer-" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const fs::path shot = folder / "viewer.png";
+  // xvfb-run starts a private X server for the command; -a picks a free display number.
+  const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
+                              " view --width 480 --height 270 --frames 4 --screenshot " + shot.string() +
+                              " --preset " + RELIEF_SOURCE_DIR + "/presets/default.json > " + (folder / "log").string() +
+                              " 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_EQ(status, 0) << "viewer failed; log in " << (folder / "log");
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(shot);
+  EXPECT_EQ(image.width, 480);
+  EXPECT_EQ(image.height, 270);
+  int distinct = 0;
+  const std::uint8_t* first = image.pixel(0, 0);
+  for (int y = 0; y < image.height; y += 7)
+    for (int x = 0; x < image.width; x += 7) {
+      const std::uint8_t* p = image.pixel(x, y);
+      distinct += p[0] != first[0] || p[1] != first[1] || p[2] != first[2];
+    }
+  EXPECT_GT(distinct, 100) << "the screenshot is blank";
+  fs::remove_all(folder);
+}
