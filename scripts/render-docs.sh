@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Renders the pictures of docs/ with `relief render`, so the manual shows what this build produces.
+# Usage: scripts/render-docs.sh [path/to/relief]   (default: build/release/app/relief)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+relief=${1:-build/release/app/relief}
+out=docs/images
+mkdir -p "$out"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# render NAME 'JSON preset fragment' [extra relief render options]: missing keys keep their defaults.
+render() {
+  local name=$1 preset=$2
+  shift 2
+  echo "$preset" >"$work/$name.json"
+  "$relief" render --preset "$work/$name.json" --out "$out/$name.png" --width 400 --height 225 "$@" >/dev/null
+  echo "docs: $out/$name.png"
+}
+
+"$relief" render --out "$out/default.png" --width 960 --height 540 >/dev/null && echo "docs: $out/default.png"
+for preset in presets/*.json; do
+  name=$(basename "$preset" .json)
+  "$relief" render --preset "$preset" --out "$out/preset-$name.png" --width 400 --height 225 >/dev/null
+  echo "docs: $out/preset-$name.png"
+done
+
+for octaves in 1 3 8; do render "octaves-$octaves" "{\"fbm\": {\"octaves\": $octaves}}"; done
+for gain in 0.35 0.5 0.65; do render "gain-$gain" "{\"fbm\": {\"gain\": $gain}}"; done
+for lacunarity in 1.6 2.0 2.8; do render "lacunarity-$lacunarity" "{\"fbm\": {\"lacunarity\": $lacunarity}}"; done
+for frequency in 0.0005 0.0009765625 0.002; do render "frequency-$frequency" "{\"fbm\": {\"frequency\": $frequency}}"; done
+for amplitude in 200 450 800; do render "amplitude-$amplitude" "{\"fbm\": {\"amplitude\": $amplitude}}"; done
+for offset in -150 0 150; do render "offset-$offset" "{\"fbm\": {\"offset\": $offset}}"; done
+for seed in 0 1 2; do render "seed-$seed" "{\"fbm\": {\"seed\": $seed}}"; done
+for azimuth in 45 135 270; do render "sun-azimuth-$azimuth" "{\"shading\": {\"sun_azimuth_deg\": $azimuth}}"; done
+for elevation in 8 30 70; do render "sun-elevation-$elevation" "{\"shading\": {\"sun_elevation_deg\": $elevation}}"; done
+for sea in -100 0 100; do render "sea-level-$sea" "{\"shading\": {\"sea_level\": $sea}}"; done
+for snow in 200 400 1000; do render "snow-height-$snow" "{\"shading\": {\"snow_height\": $snow}}"; done
+for slope in 30 48 80; do render "rock-slope-$slope" "{\"shading\": {\"rock_slope_deg\": $slope}}"; done
+for scale in 0.5 1 2; do render "height-scale-$scale" "{\"shading\": {\"height_scale\": $scale}}"; done
+for fog in 0 0.35 1.5; do render "fog-$fog" "{\"shading\": {\"fog_density\": $fog}}"; done
+render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'
+render "window-wide" '{"window": {"origin_x": -8192, "origin_z": -8192, "extent": 16384}}'
