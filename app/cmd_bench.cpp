@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
+#include "relief/gl/debug.hpp"
 #include "relief/noise/heightmap.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
@@ -47,7 +48,7 @@ struct Timing {
 Timing time_gpu_heightmap(render::HeightmapGenerator& generator, const noise::FbmParams& params, int size, int runs) {
   const noise::WorldWindow window;
   generator.generate(params, window, size);  // warm-up: allocation, shader compile on first use
-  glFinish();
+  gl::finish();
   gl::GpuTimer timer;
   std::vector<double> wall, gpu;
   for (int r = 0; r < runs; ++r) {
@@ -55,7 +56,7 @@ Timing time_gpu_heightmap(render::HeightmapGenerator& generator, const noise::Fb
     timer.begin();
     generator.generate(params, window, size);
     timer.end();
-    glFinish();
+    gl::finish();
     wall.push_back(elapsed_ms(start));
     gpu.push_back(timer.wait_ms());
   }
@@ -81,7 +82,7 @@ Timing time_frames(render::TerrainScene& scene, int width, int height, int sampl
   gl::FramebufferScope restore;
   target.bind();
   scene.draw(camera, aspect);
-  glFinish();
+  gl::finish();
   gl::GpuTimer timer;
   std::vector<double> wall, gpu;
   for (int f = 0; f < frames; ++f) {
@@ -89,7 +90,7 @@ Timing time_frames(render::TerrainScene& scene, int width, int height, int sampl
     timer.begin();
     scene.draw(camera, aspect);
     timer.end();
-    glFinish();
+    gl::finish();
     wall.push_back(elapsed_ms(start));
     gpu.push_back(timer.wait_ms());
   }

@@ -1,6 +1,5 @@
 #include "viewer/viewer.hpp"
 
-#include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -18,6 +17,7 @@
 #include "relief/core/hash.hpp"
 #include "relief/core/log.hpp"
 #include "relief/gl/context.hpp"
+#include "relief/gl/debug.hpp"
 #include "relief/io/png.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/terrain_scene.hpp"
@@ -217,8 +217,7 @@ int run_viewer(const ViewerOptions& options) {
     int width = 0, height = 0;
     glfwGetFramebufferSize(window, &width, &height);
     if (width > 0 && height > 0) {
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, width, height);
+      gl::bind_window_framebuffer(width, height);
       frame_timer.begin();
       scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height), state.wireframe);
       frame_timer.end();

@@ -43,4 +43,11 @@ void check_errors(const char* what) {
   }());
 }
 
+void finish() { glFinish(); }
+
+void bind_window_framebuffer(int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
+}
+
 }  // namespace relief::gl

@@ -1,0 +1,618 @@
+// End-to-end tests of the `relief` command: the built binary runs as a child process, and each test
+// checks its exit status, stdout, stderr and the files it leaves in a fresh folder of its own.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "relief/core/grid.hpp"
+#include "relief/io/heightmap_file.hpp"
+#include "relief/io/png.hpp"
+#include "relief/noise/fbm.hpp"
+#include "relief/noise/permutation.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+struct Result {
+  int exit_code = -1;  // the child's exit status, or 128 + signal when a signal ended it
+  std::string out;
+  std::string err;
+};
+
+// Runs `program args...` with `input` on stdin; stdout and stderr go to files in `io_folder` so that
+// neither can block the other, and are read back once the child has exited.
+Result run_program(const std::string& program, const std::vector<std::string>& args, const std::string& input,
+                   const fs::path& io_folder) {
+  const fs::path in_path = io_folder / "stdin.txt";
+  const fs::path out_path = io_folder / "stdout.txt";
+  const fs::path err_path = io_folder / "stderr.txt";
+  write_text(in_path, input);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, in_path.c_str(), O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> words{program};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+
+  Result result;
+  pid_t pid = 0;
+  const int spawn_error = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error != 0) {
+    ADD_FAILURE() << "cannot start " << program << ": " << std::strerror(spawn_error);
+    return result;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      ADD_FAILURE() << "waitpid failed: " << std::strerror(errno);
+      return result;
+    }
+  }
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = read_text(out_path);
+  result.err = read_text(err_path);
+  return result;
+}
+
+std::ostream& operator<<(std::ostream& out, const Result& result) {
+  return out << "exit " << result.exit_code << "\n--- stdout\n" << result.out << "--- stderr\n" << result.err;
+}
+
+// Every file under `folder`, relative to it, with '/' separators.
+std::set<std::string> files_in(const fs::path& folder) {
+  std::set<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    files.insert(fs::relative(entry.path(), folder).generic_string());
+  }
+  return files;
+}
+
+std::vector<float> parse_floats(const std::string& text) {
+  std::vector<float> values;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    char* end = nullptr;
+    const float value = std::strtof(line.c_str(), &end);
+    EXPECT_TRUE(end != line.c_str() && *end == '\0') << "not one number: '" << line << "'";
+    values.push_back(value);
+  }
+  return values;
+}
+
+std::vector<float> heights_of(const fs::path& path) {
+  const relief::HeightField field = relief::io::read_heightmap(path);
+  return {field.values().begin(), field.values().end()};
+}
+
+// Each test gets its own folder: `work` is what the command may write to, and the child's stdio files
+// live beside it so that they never count as something the command left behind.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<unsigned> counter{0};
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "-" + info->name();
+    std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+                    '_');
+    root_ = fs::temp_directory_path() / ("relief-cli-" + std::to_string(::getpid()) + "-" +
+                                         std::to_string(counter.fetch_add(1)) + "-" +
+                                         std::to_string(std::random_device{}()) + "-" + name);
+    fs::create_directories(root_ / "work");
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+
+  fs::path work() const { return root_ / "work"; }
+  std::string in_work(const std::string& name) const { return (work() / name).string(); }
+
+  Result relief(const std::vector<std::string>& args, const std::string& input = "") const {
+    return run_program(RELIEF_BINARY, args, input, root_);
+  }
+
+  // A refused run: non-zero exit, nothing on stdout, every expected fragment in stderr, and the work
+  // folder holding exactly what the test itself put there (no output, no temporary).
+  void expect_refused(const Result& result, const std::vector<std::string>& fragments,
+                      const std::set<std::string>& own_files = {}) const {
+    EXPECT_NE(result.exit_code, 0) << result;
+    EXPECT_LT(result.exit_code, 128) << "killed by a signal: " << result;
+    EXPECT_EQ(result.out, "") << result;
+    for (const std::string& fragment : fragments) {
+      EXPECT_NE(result.err.find(fragment), std::string::npos) << "stderr lacks '" << fragment << "': " << result;
+    }
+    const std::set<std::string> left = files_in(work());
+    EXPECT_EQ(left, own_files) << result;
+    for (const std::string& file : left) EXPECT_EQ(file.find(".tmp-"), std::string::npos) << file;
+  }
+
+  std::vector<std::string> render_args(const std::string& out) const {
+    return {"render", "--out", out, "--width", "160", "--height", "90", "--heightmap-size", "128", "--grid-size", "128"};
+  }
+
+ private:
+  fs::path root_;
+};
+
+// --- help and subcommand selection -------------------------------------------------------------------
+
+TEST_F(Cli, HelpExitsZeroAndListsSubcommands) {
+  const Result result = relief({"--help"});
+  EXPECT_EQ(result.exit_code, 0) << result;
+  for (const char* command : {"render", "heightmap", "sample", "bench", "view"}) {
+    EXPECT_NE(result.out.find(command), std::string::npos) << command << "\n" << result;
+  }
+  EXPECT_TRUE(files_in(work()).empty());
+}
+
+TEST_F(Cli, RenderHelpExitsZeroAndListsOptions) {
+  const Result result = relief({"render", "--help"});
+  EXPECT_EQ(result.exit_code, 0) << result;
+  for (const char* option : {"--out", "--width", "--height", "--samples", "--preset", "--seed"}) {
+    EXPECT_NE(result.out.find(option), std::string::npos) << option << "\n" << result;
+  }
+}
+
+TEST_F(Cli, NoSubcommandFails) { expect_refused(relief({}), {"subcommand is required"}); }
+
+TEST_F(Cli, UnknownSubcommandIsNamed) {
+  expect_refused(relief({"rendr", "--out", in_work("x.png")}), {"unknown subcommand 'rendr'", "render"});
+}
+
+TEST_F(Cli, UnknownOptionIsNamed) {
+  expect_refused(relief({"heightmap", "--out", in_work("h.png"), "--bogus-option", "3"}), {"--bogus-option"});
+}
+
+// --- render ------------------------------------------------------------------------------------------
+
+TEST_F(Cli, RenderWritesNonBlankPngOfRequestedSize) {
+  const std::string out = in_work("terrain.png");
+  const Result result = relief(render_args(out));
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_EQ(result.out, out + "\n");
+  EXPECT_EQ(files_in(work()), std::set<std::string>{"terrain.png"});
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(out);
+  EXPECT_EQ(image.width, 160);
+  EXPECT_EQ(image.height, 90);
+  std::set<std::uint32_t> colours;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      colours.insert(std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3]);
+    }
+  }
+  // Sky, water, sand, grass and rock shaded by a sun: far more than a handful of colours.
+  EXPECT_GT(colours.size(), 50u);
+}
+
+TEST_F(Cli, RenderRefusesOutputNotEndingInPng) {
+  expect_refused(relief(render_args(in_work("terrain.jpg"))), {"terrain.jpg", ".png"});
+}
+
+TEST_F(Cli, RenderRefusesMissingFolder) {
+  expect_refused(relief(render_args(in_work("missing/terrain.png"))), {"output folder", in_work("missing")});
+}
+
+TEST_F(Cli, RenderRefusesZeroSamples) {
+  std::vector<std::string> args = render_args(in_work("terrain.png"));
+  args.insert(args.end(), {"--samples", "0"});
+  expect_refused(relief(args), {"--samples 0"});
+}
+
+TEST_F(Cli, RenderRefusesZeroWidth) {
+  std::vector<std::string> args = {"render", "--out", in_work("terrain.png"), "--width", "0", "--height", "90"};
+  expect_refused(relief(args), {"--width 0"});
+}
+
+TEST_F(Cli, RenderRefusesHugeHeight) {
+  std::vector<std::string> args = {"render", "--out", in_work("terrain.png"), "--width", "16", "--height", "100000"};
+  expect_refused(relief(args), {"--height 100000"});
+}
+
+TEST_F(Cli, RenderRefusesBadHeightmapSize) {
+  std::vector<std::string> args = {"render", "--out", in_work("terrain.png"), "--heightmap-size", "1"};
+  expect_refused(relief(args), {"heightmap_size", "= 1 "});
+}
+
+// --- heightmap ---------------------------------------------------------------------------------------
+
+TEST_F(Cli, HeightmapWritesEveryFormatWithSidecar) {
+  for (const std::string extension : {".png", ".r16", ".raw", ".pfm", ".tif"}) {
+    SCOPED_TRACE(extension);
+    const std::string out = in_work("terrain" + extension);
+    const Result result = relief({"heightmap", "--size", "64", "--seed", "7", "--octaves", "5", "--out", out});
+    ASSERT_EQ(result.exit_code, 0) << result;
+    EXPECT_NE(result.out.find(out + " ("), std::string::npos) << result;
+    EXPECT_NE(result.out.find(out + ".json"), std::string::npos) << result;
+    ASSERT_TRUE(fs::is_regular_file(out));
+    ASSERT_TRUE(fs::is_regular_file(out + ".json"));
+
+    const nlohmann::json sidecar = nlohmann::json::parse(read_text(out + ".json"));
+    EXPECT_EQ(sidecar.at("width"), 64);
+    EXPECT_EQ(sidecar.at("height"), 64);
+    const double min = sidecar.at("min_height").get<double>();
+    const double max = sidecar.at("max_height").get<double>();
+    EXPECT_LT(min, max);
+    const nlohmann::json& fbm = sidecar.at("parameters").at("fbm");
+    EXPECT_EQ(fbm.at("seed"), 7);
+    EXPECT_EQ(fbm.at("octaves"), 5);
+    EXPECT_EQ(fbm.at("noise"), "perlin");
+    EXPECT_EQ(fbm.at("gain").get<double>(), 0.5);
+    EXPECT_EQ(fbm.at("lacunarity").get<double>(), 2.0);
+    EXPECT_EQ(fbm.at("amplitude").get<double>(), 450.0);
+    EXPECT_EQ(sidecar.at("parameters").at("heightmap_size"), 64);
+
+    const relief::HeightField field = relief::io::read_heightmap(out);
+    EXPECT_EQ(field.width(), 64);
+    EXPECT_EQ(field.height(), 64);
+    const auto [low, high] = std::minmax_element(field.values().begin(), field.values().end());
+    const double tolerance = 1e-4 * (max - min);  // the 16-bit formats restore heights to 1/65535 of the span
+    EXPECT_NEAR(*low, min, tolerance);
+    EXPECT_NEAR(*high, max, tolerance);
+  }
+  EXPECT_EQ(files_in(work()).size(), 10u);
+}
+
+TEST_F(Cli, HeightmapWindowGoesToSidecar) {
+  const std::string out = in_work("tile.pfm");
+  const Result result =
+      relief({"heightmap", "--size", "32", "--origin", "1000.5,-250", "--extent", "512", "--out", out});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  const nlohmann::json window = nlohmann::json::parse(read_text(out + ".json")).at("parameters").at("window");
+  EXPECT_EQ(window.at("origin_x").get<double>(), 1000.5);
+  EXPECT_EQ(window.at("origin_z").get<double>(), -250.0);
+  EXPECT_EQ(window.at("extent").get<double>(), 512.0);
+
+  // The window moves the data: the same size over the default window gives other heights.
+  const std::string default_window = in_work("default.pfm");
+  ASSERT_EQ(relief({"heightmap", "--size", "32", "--out", default_window}).exit_code, 0);
+  EXPECT_NE(heights_of(out), heights_of(default_window));
+}
+
+TEST_F(Cli, HeightmapIsDeterministicPerSeed) {
+  fs::create_directories(work() / "a");
+  fs::create_directories(work() / "b");
+  const std::string a = in_work("a/terrain.tif"), b = in_work("b/terrain.tif"), c = in_work("c.tif");
+  ASSERT_EQ(relief({"heightmap", "--size", "64", "--seed", "42", "--out", a}).exit_code, 0);
+  ASSERT_EQ(relief({"heightmap", "--size", "64", "--seed", "42", "--out", b}).exit_code, 0);
+  ASSERT_EQ(relief({"heightmap", "--size", "64", "--seed", "43", "--out", c}).exit_code, 0);
+  EXPECT_EQ(read_text(a), read_text(b));
+  EXPECT_EQ(read_text(a + ".json"), read_text(b + ".json"));
+  EXPECT_NE(heights_of(a), heights_of(c));
+}
+
+TEST_F(Cli, HeightmapRefusesUnsupportedExtension) {
+  expect_refused(relief({"heightmap", "--size", "64", "--out", in_work("terrain.jpg")}), {"'.jpg'", ".png", ".tif"});
+}
+
+TEST_F(Cli, HeightmapRefusesMissingFolder) {
+  expect_refused(relief({"heightmap", "--size", "64", "--out", in_work("missing/terrain.png")}),
+                 {"output folder", "'" + in_work("missing") + "'", "does not exist"});
+}
+
+TEST_F(Cli, HeightmapRefusesSizeZero) {
+  expect_refused(relief({"heightmap", "--size", "0", "--out", in_work("terrain.png")}), {"size 0 ", "[2, 16384]"});
+}
+
+TEST_F(Cli, HeightmapRefusesSizeTooLarge) {
+  expect_refused(relief({"heightmap", "--size", "100000", "--out", in_work("terrain.png")}),
+                 {"size 100000 ", "[2, 16384]"});
+}
+
+TEST_F(Cli, HeightmapRefusesBadOrigin) {
+  expect_refused(relief({"heightmap", "--size", "64", "--origin", "1,abc", "--out", in_work("terrain.png")}),
+                 {"--origin", "'1,abc'"});
+}
+
+TEST_F(Cli, HeightmapRefusesOriginWithoutComma) {
+  expect_refused(relief({"heightmap", "--size", "64", "--origin", "12", "--out", in_work("terrain.png")}),
+                 {"--origin", "'12'"});
+}
+
+TEST_F(Cli, HeightmapRefusesZeroExtent) {
+  expect_refused(relief({"heightmap", "--size", "64", "--extent", "0", "--out", in_work("terrain.png")}),
+                 {"extent", "0"});
+}
+
+TEST_F(Cli, HeightmapRefusesOutputThatIsAFolder) {
+  fs::create_directories(work() / "taken.png");
+  expect_refused(relief({"heightmap", "--size", "64", "--out", in_work("taken.png")}), {in_work("taken.png")},
+                 {"taken.png"});
+}
+
+// --- bad generation options, for every generating subcommand -------------------------------------------
+
+struct BadGeneration {
+  std::string name;
+  std::vector<std::string> args;       // "{dir}" is replaced by the work folder
+  std::vector<std::string> fragments;  // each must appear in stderr
+  std::string preset;                  // written to {dir}/preset.json when not empty
+};
+
+std::string substitute(std::string text, const std::string& dir) {
+  for (auto at = text.find("{dir}"); at != std::string::npos; at = text.find("{dir}")) text.replace(at, 5, dir);
+  return text;
+}
+
+class CliBadGeneration : public Cli, public ::testing::WithParamInterface<std::tuple<std::string, BadGeneration>> {};
+
+TEST_P(CliBadGeneration, FailsNamingTheValueAndLeavesNothing) {
+  const auto& [command, bad] = GetParam();
+  std::set<std::string> own_files;
+  if (!bad.preset.empty()) {
+    write_text(work() / "preset.json", bad.preset);
+    own_files.insert("preset.json");
+  }
+  std::vector<std::string> args;
+  std::string input;
+  if (command == "heightmap") {
+    args = {"heightmap", "--size", "64", "--out", in_work("terrain.png")};
+  } else if (command == "render") {
+    args = render_args(in_work("terrain.png"));
+  } else {
+    args = {"sample"};
+    input = "1 2\n3 4 5\n";
+  }
+  for (const std::string& arg : bad.args) args.push_back(substitute(arg, work().string()));
+  std::vector<std::string> fragments;
+  for (const std::string& fragment : bad.fragments) fragments.push_back(substitute(fragment, work().string()));
+  expect_refused(relief(args, input), fragments, own_files);
+}
+
+const BadGeneration bad_generations[] = {
+    {"OctavesZero", {"--octaves", "0"}, {"octaves = 0 ", "[1, 16]"}, ""},
+    {"OctavesHundred", {"--octaves", "100"}, {"octaves = 100 ", "[1, 16]"}, ""},
+    {"OctavesNotInteger", {"--octaves", "2.5"}, {"--octaves", "2.5"}, ""},
+    {"GainTwo", {"--gain", "2"}, {"gain = 2"}, ""},
+    {"LacunarityNan", {"--lacunarity", "nan"}, {"lacunarity = nan"}, ""},
+    {"LacunarityInfinite", {"--lacunarity", "inf"}, {"lacunarity = inf"}, ""},
+    {"FrequencyNegative", {"--frequency", "-1"}, {"frequency = -1"}, ""},
+    {"SeedNegative", {"--seed", "-1"}, {"--seed", "-1"}, ""},
+    {"SeedTooLarge", {"--seed", "4294967296"}, {"--seed", "4294967296"}, ""},
+    {"UnknownNoise", {"--noise", "worley"}, {"'worley'", "perlin"}, ""},
+    {"PresetUnknownKey",
+     {"--preset", "{dir}/preset.json"},
+     {"{dir}/preset.json", "unknown preset key 'fbm.roughness'"},
+     R"({"fbm": {"seed": 3, "roughness": 0.5}})"},
+    {"PresetWrongType",
+     {"--preset", "{dir}/preset.json"},
+     {"{dir}/preset.json", "'fbm.seed'", "must be an integer", "\"three\""},
+     R"({"fbm": {"seed": "three"}})"},
+    {"PresetOutOfRange",
+     {"--preset", "{dir}/preset.json"},
+     {"{dir}/preset.json", "'camera.fov_deg' = 200", "[5, 150]"},
+     R"({"camera": {"fov_deg": 200}})"},
+    {"PresetMalformed",
+     {"--preset", "{dir}/preset.json"},
+     {"malformed preset", "{dir}/preset.json", "line 3, column"},
+     "{\n  \"fbm\": {\n    \"seed\": 3,,\n  }\n}\n"},
+    {"PresetMissing", {"--preset", "{dir}/nothere.json"}, {"{dir}/nothere.json"}, ""},
+};
+
+INSTANTIATE_TEST_SUITE_P(Each, CliBadGeneration,
+                         ::testing::Combine(::testing::Values("heightmap", "render", "sample"),
+                                            ::testing::ValuesIn(bad_generations)),
+                         [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
+
+// --- presets -----------------------------------------------------------------------------------------
+
+TEST_F(Cli, PresetChangesTheResult) {
+  write_text(work() / "seeded.json", R"({"name": "seeded", "fbm": {"seed": 1234, "octaves": 4}})");
+  const std::string input = "10 20\n-300.5 777\n4000 -4000\n";
+  const Result plain = relief({"sample"}, input);
+  const Result preset = relief({"sample", "--preset", in_work("seeded.json")}, input);
+  const Result flags = relief({"sample", "--seed", "1234", "--octaves", "4"}, input);
+  ASSERT_EQ(plain.exit_code, 0) << plain;
+  ASSERT_EQ(preset.exit_code, 0) << preset;
+  ASSERT_EQ(flags.exit_code, 0) << flags;
+  EXPECT_NE(preset.out, plain.out);
+  EXPECT_EQ(preset.out, flags.out);
+
+  // An option given with the preset overrides it.
+  const Result overridden = relief({"sample", "--preset", in_work("seeded.json"), "--seed", "0", "--octaves", "8"}, input);
+  ASSERT_EQ(overridden.exit_code, 0) << overridden;
+  EXPECT_EQ(overridden.out, plain.out);
+
+  // And the height map records what the preset set.
+  const std::string out = in_work("terrain.pfm");
+  ASSERT_EQ(relief({"heightmap", "--size", "16", "--preset", in_work("seeded.json"), "--out", out}).exit_code, 0);
+  const nlohmann::json parameters = nlohmann::json::parse(read_text(out + ".json")).at("parameters");
+  EXPECT_EQ(parameters.at("fbm").at("seed"), 1234);
+  EXPECT_EQ(parameters.at("fbm").at("octaves"), 4);
+  EXPECT_EQ(parameters.at("name"), "seeded");
+}
+
+// --- sample ------------------------------------------------------------------------------------------
+
+struct SampleInput {
+  std::string text;
+  std::vector<std::vector<float>> points;  // 2 or 3 coordinates each, in output order
+};
+
+// Points spread over several kilometres plus a few fixed ones, as 2D "x z" and 3D "x y z" lines mixed
+// with blank lines, comments, tabs and a CRLF line end.
+SampleInput sample_input() {
+  SampleInput input;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> coordinate(-6000.0f, 6000.0f);
+  input.text = "# x z, or x y z\n\n";
+  char line[128];
+  for (int i = 0; i < 120; ++i) {
+    const float x = coordinate(random), y = coordinate(random), z = coordinate(random);
+    std::vector<float> point;
+    if (i % 3 == 2) {
+      std::snprintf(line, sizeof line, "%.9g %.9g\t%.9g   # 3D\n", double(x), double(y), double(z));
+      point = {x, y, z};
+    } else {
+      std::snprintf(line, sizeof line, "%.9g %.9g%s\n", double(x), double(z), i == 4 ? "\r" : "");
+      point = {x, z};
+    }
+    input.text += line;
+    if (i % 10 == 0) input.text += "\n   \n# comment line\n";
+    input.points.push_back(point);
+  }
+  input.text += "0 0\n1024 1024\n0.5 0.25 0.125\n";
+  input.points.push_back({0.0f, 0.0f});
+  input.points.push_back({1024.0f, 1024.0f});
+  input.points.push_back({0.5f, 0.25f, 0.125f});
+  return input;
+}
+
+std::vector<float> reference(const relief::noise::FbmParams& params, const SampleInput& input) {
+  const relief::noise::NoiseTables& tables = relief::noise::noise_tables(params.seed);
+  std::vector<float> values;
+  for (const std::vector<float>& p : input.points) {
+    values.push_back(p.size() == 2 ? relief::noise::fbm2(tables, params, p[0], p[1])
+                                   : relief::noise::fbm3(tables, params, p[0], p[1], p[2]));
+  }
+  return values;
+}
+
+TEST_F(Cli, SampleCpuEqualsTheReference) {
+  const SampleInput input = sample_input();
+  for (const std::vector<std::string> args : {std::vector<std::string>{"sample"}, {"sample", "--cpu"}}) {
+    const Result result = relief(args, input.text);
+    ASSERT_EQ(result.exit_code, 0) << result;
+    EXPECT_EQ(result.err, "");
+    const std::vector<float> printed = parse_floats(result.out);
+    const std::vector<float> expected = reference(relief::noise::FbmParams{}, input);
+    ASSERT_EQ(printed.size(), expected.size());
+    // Nine significant digits round-trip a float, so the printed value is the computed one exactly.
+    for (std::size_t i = 0; i < printed.size(); ++i) EXPECT_EQ(printed[i], expected[i]) << "point " << i;
+  }
+  EXPECT_TRUE(files_in(work()).empty());
+}
+
+TEST_F(Cli, SampleGpuAgreesWithCpu) {
+  const SampleInput input = sample_input();
+  const Result cpu = relief({"sample", "--cpu"}, input.text);
+  const Result gpu = relief({"sample", "--gpu"}, input.text);
+  ASSERT_EQ(cpu.exit_code, 0) << cpu;
+  ASSERT_EQ(gpu.exit_code, 0) << gpu;
+  const std::vector<float> a = parse_floats(cpu.out), b = parse_floats(gpu.out);
+  ASSERT_EQ(a.size(), input.points.size());
+  ASSERT_EQ(b.size(), input.points.size());
+  const float amplitude = relief::noise::FbmParams{}.amplitude;
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-4f * amplitude) << "point " << i;
+}
+
+TEST_F(Cli, SampleOverridesChangeTheOutput) {
+  const SampleInput input = sample_input();
+  const Result plain = relief({"sample"}, input.text);
+  ASSERT_EQ(plain.exit_code, 0) << plain;
+  relief::noise::FbmParams params;
+  params.seed = 99;
+  const Result seeded = relief({"sample", "--seed", "99"}, input.text);
+  ASSERT_EQ(seeded.exit_code, 0) << seeded;
+  EXPECT_NE(seeded.out, plain.out);
+  EXPECT_EQ(parse_floats(seeded.out), reference(params, input));
+
+  params = {};
+  params.octaves = 2;
+  params.gain = 0.25f;
+  params.frequency = 0.01f;
+  params.amplitude = 10.0f;
+  const Result tuned =
+      relief({"sample", "--octaves", "2", "--gain", "0.25", "--frequency", "0.01", "--amplitude", "10"}, input.text);
+  ASSERT_EQ(tuned.exit_code, 0) << tuned;
+  EXPECT_NE(tuned.out, plain.out);
+  EXPECT_EQ(parse_floats(tuned.out), reference(params, input));
+}
+
+TEST_F(Cli, SampleEmptyInputPrintsNothing) {
+  const Result result = relief({"sample"}, "\n# nothing here\n\n");
+  EXPECT_EQ(result.exit_code, 0) << result;
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(Cli, SampleRefusesBadTokenNamingTheLine) {
+  for (const char* flag : {"--cpu", "--gpu"}) {
+    SCOPED_TRACE(flag);
+    expect_refused(relief({"sample", flag}, "1 2\n# fine\n3 4\n5 oops\n6 7\n"), {"input line 4", "'oops'"});
+  }
+}
+
+TEST_F(Cli, SampleRefusesNonFiniteInput) {
+  expect_refused(relief({"sample"}, "1 2\nnan 3\n"), {"input line 2", "'nan'"});
+}
+
+TEST_F(Cli, SampleRefusesFourNumbers) {
+  expect_refused(relief({"sample"}, "1 2\n\n1 2 3 4\n"), {"input line 3", "4 numbers"});
+}
+
+TEST_F(Cli, SampleRefusesOneNumber) { expect_refused(relief({"sample"}, "17\n"), {"input line 1", "1 numbers"}); }
+
+TEST_F(Cli, SampleRefusesCpuWithGpu) {
+  expect_refused(relief({"sample", "--cpu", "--gpu"}, "1 2\n"), {"--cpu", "--gpu"});
+}
+
+// --- bench -------------------------------------------------------------------------------------------
+
+TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
+  const Result result = relief({"bench", "--quick", "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  nlohmann::json report;
+  ASSERT_NO_THROW(report = nlohmann::json::parse(result.out)) << result;
+  ASSERT_TRUE(report.at("renderer").is_string());
+  EXPECT_FALSE(report.at("renderer").get<std::string>().empty());
+  for (const char* part : {"heightmap_gpu", "heightmap_cpu", "frame"}) {
+    SCOPED_TRACE(part);
+    ASSERT_TRUE(report.contains(part));
+    const nlohmann::json& cases = report.at(part);
+    ASSERT_TRUE(cases.is_array());
+    ASSERT_FALSE(cases.empty());
+    for (const nlohmann::json& entry : cases) {
+      ASSERT_TRUE(entry.at("median_ms").is_number()) << entry;
+      EXPECT_GT(entry.at("median_ms").get<double>(), 0.0) << entry;
+      if (entry.contains("gpu_ms")) {
+        ASSERT_TRUE(entry.at("gpu_ms").is_number()) << entry;
+        EXPECT_GT(entry.at("gpu_ms").get<double>(), 0.0) << entry;
+      }
+    }
+  }
+  EXPECT_TRUE(files_in(work()).empty());
+}
+
+TEST_F(Cli, BenchRefusesBadOnlyAndGridSize) {
+  expect_refused(relief({"bench", "--quick", "--only", "sky"}), {"--only", "sky"});
+  expect_refused(relief({"bench", "--quick", "--grid-size", "-5"}), {"--grid-size -5"});
+}
+
+}  // namespace
