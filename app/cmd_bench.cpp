@@ -100,8 +100,8 @@ Timing time_frames(render::TerrainScene& scene, int width, int height, int sampl
 int run_bench(const BenchOptions& options) {
   // Checked before any GPU work; a negative size used to be ignored silently like 0.
   if (options.grid_size != 0 && (options.grid_size < min_grid_size || options.grid_size > max_grid_size)) {
-    throw Error("--grid-size " + std::to_string(options.grid_size) + " is outside [" + std::to_string(min_grid_size) +
-                ", " + std::to_string(max_grid_size) + "] (0: the preset's)");
+    throw Error("--grid-size " + std::to_string(options.grid_size) + " is outside [" +
+                std::to_string(min_grid_size) + ", " + std::to_string(max_grid_size) + "] (0: the preset's)");
   }
   gl::HeadlessContext context;
   const gl::ShaderLibrary shaders = options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);

@@ -47,7 +47,8 @@ int run_render(const RenderOptions& options) {
   }
   // The offscreen target refuses these too, but only after the context and the height map were made, and
   // its message cannot name the option.
-  for (const auto& [name, value] : {std::pair{"--width", options.width}, std::pair{"--height", options.height}}) {
+  for (const auto& [name, value] :
+       {std::pair{"--width", options.width}, std::pair{"--height", options.height}}) {
     if (value < 1 || value > max_image_size) {
       throw Error(std::string(name) + " " + std::to_string(value) + " is outside [1, " +
                   std::to_string(max_image_size) + "]");

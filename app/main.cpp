@@ -23,16 +23,20 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    // CLI11 reports a mistyped subcommand only as "A subcommand is required", hiding the word that was
-    // typed; the word is still among the unparsed arguments, so name it with the subcommands there are.
+    // CLI11 reports a mistyped subcommand (or an unknown option before any subcommand) only as "A
+    // subcommand is required", hiding what was typed; that is still among the unparsed arguments, so
+    // name it, with the subcommands there are.
     const std::vector<std::string> unparsed = app.remaining();
-    if (dynamic_cast<const CLI::RequiredError*>(&error) && app.get_subcommands().empty() && !unparsed.empty()) {
+    if (dynamic_cast<const CLI::RequiredError*>(&error) && app.get_subcommands().empty() &&
+        !unparsed.empty()) {
+      const std::string& word = unparsed.front();
       std::string known;
       for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
         known += (known.empty() ? "" : ", ") + command->get_name();
       }
-      std::fprintf(stderr, "relief: error: unknown subcommand '%s' (known: %s)\nRun with --help for more information.\n",
-                   unparsed.front().c_str(), known.c_str());
+      std::fprintf(stderr, "relief: error: unknown %s '%s' (subcommands: %s)\n",
+                   word.starts_with('-') ? "option" : "subcommand", word.c_str(), known.c_str());
+      std::fprintf(stderr, "Run with --help for more information.\n");
       return error.get_exit_code();
     }
     return app.exit(error);

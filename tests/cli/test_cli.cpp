@@ -8,8 +8,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -129,11 +134,11 @@ class Cli : public ::testing::Test {
     static std::atomic<unsigned> counter{0};
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(info->test_suite_name()) + "-" + info->name();
-    std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
-                    '_');
-    root_ = fs::temp_directory_path() / ("relief-cli-" + std::to_string(::getpid()) + "-" +
-                                         std::to_string(counter.fetch_add(1)) + "-" +
-                                         std::to_string(std::random_device{}()) + "-" + name);
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+    root_ = fs::temp_directory_path() /
+            ("relief-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)) + "-" +
+             std::to_string(std::random_device{}()) + "-" + name);
     fs::create_directories(root_ / "work");
   }
   void TearDown() override {
@@ -156,7 +161,8 @@ class Cli : public ::testing::Test {
     EXPECT_LT(result.exit_code, 128) << "killed by a signal: " << result;
     EXPECT_EQ(result.out, "") << result;
     for (const std::string& fragment : fragments) {
-      EXPECT_NE(result.err.find(fragment), std::string::npos) << "stderr lacks '" << fragment << "': " << result;
+      EXPECT_NE(result.err.find(fragment), std::string::npos)
+          << "stderr lacks '" << fragment << "': " << result;
     }
     const std::set<std::string> left = files_in(work());
     EXPECT_EQ(left, own_files) << result;
@@ -164,7 +170,8 @@ class Cli : public ::testing::Test {
   }
 
   std::vector<std::string> render_args(const std::string& out) const {
-    return {"render", "--out", out, "--width", "160", "--height", "90", "--heightmap-size", "128", "--grid-size", "128"};
+    return {"render",           "--out", out,           "--width", "160", "--height", "90",
+            "--heightmap-size", "128",   "--grid-size", "128"};
   }
 
  private:
@@ -190,10 +197,16 @@ TEST_F(Cli, RenderHelpExitsZeroAndListsOptions) {
   }
 }
 
-TEST_F(Cli, NoSubcommandFails) { expect_refused(relief({}), {"subcommand is required"}); }
+TEST_F(Cli, NoSubcommandFails) {
+  expect_refused(relief({}), {"subcommand is required"});
+}
 
 TEST_F(Cli, UnknownSubcommandIsNamed) {
   expect_refused(relief({"rendr", "--out", in_work("x.png")}), {"unknown subcommand 'rendr'", "render"});
+}
+
+TEST_F(Cli, UnknownOptionBeforeSubcommandIsNamed) {
+  expect_refused(relief({"--bogus-option"}), {"unknown option '--bogus-option'"});
 }
 
 TEST_F(Cli, UnknownOptionIsNamed) {
@@ -237,12 +250,14 @@ TEST_F(Cli, RenderRefusesZeroSamples) {
 }
 
 TEST_F(Cli, RenderRefusesZeroWidth) {
-  std::vector<std::string> args = {"render", "--out", in_work("terrain.png"), "--width", "0", "--height", "90"};
+  std::vector<std::string> args = {"render",   "--out", in_work("terrain.png"), "--width", "0",
+                                   "--height", "90"};
   expect_refused(relief(args), {"--width 0"});
 }
 
 TEST_F(Cli, RenderRefusesHugeHeight) {
-  std::vector<std::string> args = {"render", "--out", in_work("terrain.png"), "--width", "16", "--height", "100000"};
+  std::vector<std::string> args = {"render",   "--out", in_work("terrain.png"), "--width", "16",
+                                   "--height", "100000"};
   expect_refused(relief(args), {"--height 100000"});
 }
 
@@ -257,7 +272,8 @@ TEST_F(Cli, HeightmapWritesEveryFormatWithSidecar) {
   for (const std::string extension : {".png", ".r16", ".raw", ".pfm", ".tif"}) {
     SCOPED_TRACE(extension);
     const std::string out = in_work("terrain" + extension);
-    const Result result = relief({"heightmap", "--size", "64", "--seed", "7", "--octaves", "5", "--out", out});
+    const Result result =
+        relief({"heightmap", "--size", "64", "--seed", "7", "--octaves", "5", "--out", out});
     ASSERT_EQ(result.exit_code, 0) << result;
     EXPECT_NE(result.out.find(out + " ("), std::string::npos) << result;
     EXPECT_NE(result.out.find(out + ".json"), std::string::npos) << result;
@@ -319,7 +335,8 @@ TEST_F(Cli, HeightmapIsDeterministicPerSeed) {
 }
 
 TEST_F(Cli, HeightmapRefusesUnsupportedExtension) {
-  expect_refused(relief({"heightmap", "--size", "64", "--out", in_work("terrain.jpg")}), {"'.jpg'", ".png", ".tif"});
+  expect_refused(relief({"heightmap", "--size", "64", "--out", in_work("terrain.jpg")}),
+                 {"'.jpg'", ".png", ".tif"});
 }
 
 TEST_F(Cli, HeightmapRefusesMissingFolder) {
@@ -328,7 +345,8 @@ TEST_F(Cli, HeightmapRefusesMissingFolder) {
 }
 
 TEST_F(Cli, HeightmapRefusesSizeZero) {
-  expect_refused(relief({"heightmap", "--size", "0", "--out", in_work("terrain.png")}), {"size 0 ", "[2, 16384]"});
+  expect_refused(relief({"heightmap", "--size", "0", "--out", in_work("terrain.png")}),
+                 {"size 0 ", "[2, 16384]"});
 }
 
 TEST_F(Cli, HeightmapRefusesSizeTooLarge) {
@@ -348,7 +366,7 @@ TEST_F(Cli, HeightmapRefusesOriginWithoutComma) {
 
 TEST_F(Cli, HeightmapRefusesZeroExtent) {
   expect_refused(relief({"heightmap", "--size", "64", "--extent", "0", "--out", in_work("terrain.png")}),
-                 {"extent", "0"});
+                 {"extent 0"});
 }
 
 TEST_F(Cli, HeightmapRefusesOutputThatIsAFolder) {
@@ -366,12 +384,19 @@ struct BadGeneration {
   std::string preset;                  // written to {dir}/preset.json when not empty
 };
 
+// Names the case instead of dumping the struct's bytes in test listings.
+void PrintTo(const BadGeneration& bad, std::ostream* out) {
+  *out << bad.name;
+}
+
 std::string substitute(std::string text, const std::string& dir) {
-  for (auto at = text.find("{dir}"); at != std::string::npos; at = text.find("{dir}")) text.replace(at, 5, dir);
+  for (auto at = text.find("{dir}"); at != std::string::npos; at = text.find("{dir}"))
+    text.replace(at, 5, dir);
   return text;
 }
 
-class CliBadGeneration : public Cli, public ::testing::WithParamInterface<std::tuple<std::string, BadGeneration>> {};
+class CliBadGeneration : public Cli,
+                         public ::testing::WithParamInterface<std::tuple<std::string, BadGeneration>> {};
 
 TEST_P(CliBadGeneration, FailsNamingTheValueAndLeavesNothing) {
   const auto& [command, bad] = GetParam();
@@ -392,7 +417,8 @@ TEST_P(CliBadGeneration, FailsNamingTheValueAndLeavesNothing) {
   }
   for (const std::string& arg : bad.args) args.push_back(substitute(arg, work().string()));
   std::vector<std::string> fragments;
-  for (const std::string& fragment : bad.fragments) fragments.push_back(substitute(fragment, work().string()));
+  for (const std::string& fragment : bad.fragments)
+    fragments.push_back(substitute(fragment, work().string()));
   expect_refused(relief(args, input), fragments, own_files);
 }
 
@@ -429,7 +455,9 @@ const BadGeneration bad_generations[] = {
 INSTANTIATE_TEST_SUITE_P(Each, CliBadGeneration,
                          ::testing::Combine(::testing::Values("heightmap", "render", "sample"),
                                             ::testing::ValuesIn(bad_generations)),
-                         [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
+                         [](const auto& test) {
+                           return std::get<0>(test.param) + "_" + std::get<1>(test.param).name;
+                         });
 
 // --- presets -----------------------------------------------------------------------------------------
 
@@ -446,13 +474,15 @@ TEST_F(Cli, PresetChangesTheResult) {
   EXPECT_EQ(preset.out, flags.out);
 
   // An option given with the preset overrides it.
-  const Result overridden = relief({"sample", "--preset", in_work("seeded.json"), "--seed", "0", "--octaves", "8"}, input);
+  const Result overridden =
+      relief({"sample", "--preset", in_work("seeded.json"), "--seed", "0", "--octaves", "8"}, input);
   ASSERT_EQ(overridden.exit_code, 0) << overridden;
   EXPECT_EQ(overridden.out, plain.out);
 
   // And the height map records what the preset set.
   const std::string out = in_work("terrain.pfm");
-  ASSERT_EQ(relief({"heightmap", "--size", "16", "--preset", in_work("seeded.json"), "--out", out}).exit_code, 0);
+  ASSERT_EQ(relief({"heightmap", "--size", "16", "--preset", in_work("seeded.json"), "--out", out}).exit_code,
+            0);
   const nlohmann::json parameters = nlohmann::json::parse(read_text(out + ".json")).at("parameters");
   EXPECT_EQ(parameters.at("fbm").at("seed"), 1234);
   EXPECT_EQ(parameters.at("fbm").at("octaves"), 4);
@@ -507,7 +537,8 @@ std::vector<float> reference(const relief::noise::FbmParams& params, const Sampl
 
 TEST_F(Cli, SampleCpuEqualsTheReference) {
   const SampleInput input = sample_input();
-  for (const std::vector<std::string> args : {std::vector<std::string>{"sample"}, {"sample", "--cpu"}}) {
+  const std::vector<std::vector<std::string>> commands = {{"sample"}, {"sample", "--cpu"}};
+  for (const std::vector<std::string>& args : commands) {
     const Result result = relief(args, input.text);
     ASSERT_EQ(result.exit_code, 0) << result;
     EXPECT_EQ(result.err, "");
@@ -549,8 +580,8 @@ TEST_F(Cli, SampleOverridesChangeTheOutput) {
   params.gain = 0.25f;
   params.frequency = 0.01f;
   params.amplitude = 10.0f;
-  const Result tuned =
-      relief({"sample", "--octaves", "2", "--gain", "0.25", "--frequency", "0.01", "--amplitude", "10"}, input.text);
+  const Result tuned = relief(
+      {"sample", "--octaves", "2", "--gain", "0.25", "--frequency", "0.01", "--amplitude", "10"}, input.text);
   ASSERT_EQ(tuned.exit_code, 0) << tuned;
   EXPECT_NE(tuned.out, plain.out);
   EXPECT_EQ(parse_floats(tuned.out), reference(params, input));
@@ -577,7 +608,9 @@ TEST_F(Cli, SampleRefusesFourNumbers) {
   expect_refused(relief({"sample"}, "1 2\n\n1 2 3 4\n"), {"input line 3", "4 numbers"});
 }
 
-TEST_F(Cli, SampleRefusesOneNumber) { expect_refused(relief({"sample"}, "17\n"), {"input line 1", "1 numbers"}); }
+TEST_F(Cli, SampleRefusesOneNumber) {
+  expect_refused(relief({"sample"}, "17\n"), {"input line 1", "1 numbers"});
+}
 
 TEST_F(Cli, SampleRefusesCpuWithGpu) {
   expect_refused(relief({"sample", "--cpu", "--gpu"}, "1 2\n"), {"--cpu", "--gpu"});

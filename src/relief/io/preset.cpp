@@ -31,13 +31,15 @@ std::string format_number(Number value) {
   const Number magnitude = std::fabs(value);
   const bool fixed =
       magnitude == 0 || (magnitude >= static_cast<Number>(1e-5) && magnitude < static_cast<Number>(1e15));
-  const auto result = fixed ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
-                            : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
+  const auto result =
+      fixed ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+            : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
   return std::string(buffer, result.ptr);
 }
 
 std::string describe(const json& value) {
-  if (value.is_number_float() && !std::isfinite(value.get<double>())) return format_number(value.get<double>());
+  if (value.is_number_float() && !std::isfinite(value.get<double>()))
+    return format_number(value.get<double>());
   // Replacing bad UTF-8 keeps an error message from throwing while it reports another error.
   std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
   return text.size() > 60 ? text.substr(0, 57) + "..." : text;

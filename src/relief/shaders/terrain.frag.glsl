@@ -28,16 +28,24 @@ vec3 terrain_normal(vec2 uv) {
   return normalize(vec3(-dhdx, 1.0, -dhdz));
 }
 
+// smoothstep that stays defined when a preset makes the band empty or reversed (GLSL leaves
+// smoothstep(a, b, x) undefined for a >= b).
+float band(float low, float high, float x) {
+  float width = max(high - low, 1e-3);
+  float t = clamp((x - low) / width, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
 vec3 ground_colour(float height, float slope_cos) {
   float h = height - u_sea_level;
-  vec3 colour = mix(seabed, sand, smoothstep(-20.0, 0.0, h));
-  colour = mix(colour, grass, smoothstep(u_beach_height * 0.6, u_beach_height * 1.4, h));
-  colour = mix(colour, forest, smoothstep(u_beach_height * 3.0, u_rock_height * 0.6, h) * 0.6);
-  colour = mix(colour, rock, smoothstep(u_rock_height * 0.85, u_rock_height * 1.15, h));
-  float steep = 1.0 - smoothstep(u_rock_slope_cos - 0.06, u_rock_slope_cos + 0.06, slope_cos);
-  colour = mix(colour, rock, steep * smoothstep(0.0, u_beach_height, h));
-  float snow_cover = smoothstep(u_snow_height * 0.92, u_snow_height * 1.08, h) *
-                     smoothstep(u_rock_slope_cos - 0.15, u_rock_slope_cos + 0.05, slope_cos);
+  vec3 colour = mix(seabed, sand, band(-20.0, 0.0, h));
+  colour = mix(colour, grass, band(u_beach_height * 0.6, u_beach_height * 1.4, h));
+  colour = mix(colour, forest, band(u_beach_height * 3.0, u_rock_height * 0.6, h) * 0.6);
+  colour = mix(colour, rock, band(u_rock_height * 0.85, u_rock_height * 1.15, h));
+  float steep = 1.0 - band(u_rock_slope_cos - 0.06, u_rock_slope_cos + 0.06, slope_cos);
+  colour = mix(colour, rock, steep * band(0.0, u_beach_height, h));
+  float snow_cover = band(u_snow_height * 0.92, u_snow_height * 1.08, h) *
+                     band(u_rock_slope_cos - 0.15, u_rock_slope_cos + 0.05, slope_cos);
   return mix(colour, snow, snow_cover);
 }
 

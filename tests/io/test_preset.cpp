@@ -1,0 +1,463 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "relief/core/error.hpp"
+#include "relief/io/preset.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using relief::TerrainPreset;
+
+namespace {
+
+// Every member compared on its own, so that a field to_json forgot would still be caught.
+void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.fbm.basis, b.fbm.basis);
+  EXPECT_EQ(a.fbm.octaves, b.fbm.octaves);
+  EXPECT_EQ(a.fbm.lacunarity, b.fbm.lacunarity);
+  EXPECT_EQ(a.fbm.gain, b.fbm.gain);
+  EXPECT_EQ(a.fbm.frequency, b.fbm.frequency);
+  EXPECT_EQ(a.fbm.amplitude, b.fbm.amplitude);
+  EXPECT_EQ(a.fbm.offset, b.fbm.offset);
+  EXPECT_EQ(a.fbm.seed, b.fbm.seed);
+  EXPECT_EQ(a.window.origin_x, b.window.origin_x);
+  EXPECT_EQ(a.window.origin_z, b.window.origin_z);
+  EXPECT_EQ(a.window.extent, b.window.extent);
+  EXPECT_EQ(a.heightmap_size, b.heightmap_size);
+  EXPECT_EQ(a.grid_size, b.grid_size);
+  EXPECT_EQ(a.shading.sun_azimuth_deg, b.shading.sun_azimuth_deg);
+  EXPECT_EQ(a.shading.sun_elevation_deg, b.shading.sun_elevation_deg);
+  EXPECT_EQ(a.shading.ambient, b.shading.ambient);
+  EXPECT_EQ(a.shading.height_scale, b.shading.height_scale);
+  EXPECT_EQ(a.shading.sea_level, b.shading.sea_level);
+  EXPECT_EQ(a.shading.water, b.shading.water);
+  EXPECT_EQ(a.shading.beach_height, b.shading.beach_height);
+  EXPECT_EQ(a.shading.rock_height, b.shading.rock_height);
+  EXPECT_EQ(a.shading.snow_height, b.shading.snow_height);
+  EXPECT_EQ(a.shading.rock_slope_deg, b.shading.rock_slope_deg);
+  EXPECT_EQ(a.shading.fog_density, b.shading.fog_density);
+  EXPECT_EQ(a.camera.yaw_deg, b.camera.yaw_deg);
+  EXPECT_EQ(a.camera.pitch_deg, b.camera.pitch_deg);
+  EXPECT_EQ(a.camera.distance, b.camera.distance);
+  EXPECT_EQ(a.camera.target_height, b.camera.target_height);
+  EXPECT_EQ(a.camera.fov_deg, b.camera.fov_deg);
+  EXPECT_EQ(relief::to_json(a), relief::to_json(b));
+}
+
+// A preset with every value changed from its default, several of them not exact in binary.
+TerrainPreset unusual_preset() {
+  TerrainPreset p;
+  p.name = "unusual \u00e9t\u00e9";
+  p.fbm.octaves = 11;
+  p.fbm.lacunarity = 2.13f;
+  p.fbm.gain = 0.47f;
+  p.fbm.frequency = 0.0007f;
+  p.fbm.amplitude = 812.3f;
+  p.fbm.offset = -41.7f;
+  p.fbm.seed = 4294967295u;
+  p.window = {123.4f, -987.6f, 3000.1f};
+  p.heightmap_size = 300;
+  p.grid_size = 257;
+  p.shading = {201.5f, 12.3f, 0.31f, 1.7f, -12.5f, false, 7.7f, 333.3f, 777.7f, 51.1f, 0.9f};
+  p.camera = {44.4f, 17.7f, 1.3f, 55.5f, 61.1f};
+  return p;
+}
+
+std::string message_of(const json& document) {
+  try {
+    (void)relief::preset_from_json(document);
+  } catch (const relief::Error& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "accepted: " << document.dump();
+  return {};
+}
+
+std::string message_of_text(const std::string& text) {
+  try {
+    (void)relief::parse_preset(text);
+  } catch (const relief::Error& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "accepted: " << text;
+  return {};
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+::testing::AssertionResult has_substring(const char* text_expression, const char* part_expression,
+                                         const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << text_expression << " does not contain " << part_expression
+                                       << "\n  text: " << text << "\n  part: " << part;
+}
+#define EXPECT_HAS(text, part) EXPECT_PRED_FORMAT2(has_substring, text, part)
+
+class PresetFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() / ("relief-test-preset-" + std::to_string(::getpid()) + "-" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  const fs::path& folder() const { return folder_; }
+
+ private:
+  fs::path folder_;
+};
+
+}  // namespace
+
+TEST(Preset, RoundTripThroughJsonKeepsEveryField) {
+  const TerrainPreset original = unusual_preset();
+  expect_same(relief::preset_from_json(relief::to_json(original)), original);
+  expect_same(relief::preset_from_json(relief::to_json(TerrainPreset{})), TerrainPreset{});
+}
+
+TEST(Preset, JsonShowsTheShortestDecimalOfEachFloat) {
+  const json document = relief::to_json(TerrainPreset{});
+  EXPECT_EQ(document["shading"]["ambient"].get<double>(), 0.22);
+  EXPECT_EQ(document["camera"]["distance"].get<double>(), 0.95);
+  EXPECT_EQ(document["shading"]["fog_density"].get<double>(), 0.35);
+  const std::string text = document.dump();
+  EXPECT_HAS(text, "\"ambient\":0.22,");
+  EXPECT_EQ(text.find("0.2199999"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.9499999"), std::string::npos) << text;
+  // Whole-valued floats stay floats in the file, so that they read back into float fields as written.
+  EXPECT_TRUE(document["fbm"]["amplitude"].is_number_float());
+  EXPECT_TRUE(document["fbm"]["octaves"].is_number_integer());
+}
+
+TEST_F(PresetFile, SaveThenLoadKeepsEveryFieldAndWritesShortDecimals) {
+  const fs::path path = folder() / "saved.json";
+  const TerrainPreset original = unusual_preset();
+  relief::save_preset(path, original);
+  expect_same(relief::load_preset(path), original);
+  const std::string text = read_text(path);
+  EXPECT_HAS(text, "0.31");
+  EXPECT_HAS(text, "2.13");
+  EXPECT_HAS(text, "812.3");
+  EXPECT_EQ(text.find("0.3100000"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.3099999"), std::string::npos) << text;
+
+  relief::save_preset(path, TerrainPreset{});
+  const std::string default_text = read_text(path);
+  EXPECT_HAS(default_text, "\"ambient\": 0.22,");
+  EXPECT_EQ(default_text.find("0.2199999"), std::string::npos) << default_text;
+  expect_same(relief::load_preset(path), TerrainPreset{});
+}
+
+TEST(Preset, EveryExamplePresetLoadsAndValidates) {
+  const fs::path folder = fs::path(RELIEF_SOURCE_DIR) / "presets";
+  std::set<std::string> names;
+  int count = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    ++count;
+    TerrainPreset preset;
+    ASSERT_NO_THROW(preset = relief::load_preset(entry.path()));
+    EXPECT_NO_THROW(relief::validate(preset));
+    EXPECT_FALSE(preset.name.empty());
+    EXPECT_TRUE(names.insert(preset.name).second) << "name used twice: " << preset.name;
+    // A saved example reads back the same: nothing in it depends on the text it was written as.
+    expect_same(relief::preset_from_json(relief::to_json(preset)), preset);
+    const json raw = json::parse(read_text(entry.path()));
+    EXPECT_EQ(raw.value("version", 0), TerrainPreset::format_version);
+  }
+  EXPECT_GE(count, 4);
+}
+
+TEST(Preset, DefaultFileIsTheBuiltInDefaultWithEveryKey) {
+  const fs::path path = fs::path(RELIEF_SOURCE_DIR) / "presets" / "default.json";
+  expect_same(relief::load_preset(path), TerrainPreset{});
+  // Every key written out: the raw file is exactly what the built-in default saves as.
+  EXPECT_EQ(json::parse(read_text(path)), relief::to_json(TerrainPreset{}));
+}
+
+TEST(Preset, ExamplePresetsDifferFromTheDefault) {
+  const fs::path folder = fs::path(RELIEF_SOURCE_DIR) / "presets";
+  for (const char* name : {"alpine.json", "archipelago.json", "rolling-hills.json", "desert.json"}) {
+    SCOPED_TRACE(name);
+    const TerrainPreset preset = relief::load_preset(folder / name);
+    EXPECT_NE(relief::to_json(preset)["fbm"], relief::to_json(TerrainPreset{})["fbm"]);
+  }
+  // What the files say they show.
+  const TerrainPreset alpine = relief::load_preset(folder / "alpine.json");
+  EXPECT_GT(alpine.fbm.offset + alpine.fbm.amplitude, alpine.shading.sea_level + alpine.shading.snow_height);
+  const TerrainPreset archipelago = relief::load_preset(folder / "archipelago.json");
+  EXPECT_LT(archipelago.fbm.offset, archipelago.shading.sea_level);
+  EXPECT_TRUE(archipelago.shading.water);
+  const TerrainPreset hills = relief::load_preset(folder / "rolling-hills.json");
+  EXPECT_LT(hills.fbm.octaves, TerrainPreset{}.fbm.octaves);
+  EXPECT_LT(hills.fbm.amplitude, TerrainPreset{}.fbm.amplitude);
+  EXPECT_GT(hills.shading.snow_height, 2.0f * (hills.fbm.offset + 1.9f * hills.fbm.amplitude));
+  EXPECT_FALSE(relief::load_preset(folder / "desert.json").shading.water);
+}
+
+TEST(Preset, EmptyObjectGivesTheDefaults) {
+  expect_same(relief::preset_from_json(json::object()), TerrainPreset{});
+  expect_same(relief::parse_preset("{}"), TerrainPreset{});
+  expect_same(relief::parse_preset("{\"fbm\": {}, \"shading\": {}, \"camera\": {}, \"window\": {}}"),
+              TerrainPreset{});
+}
+
+TEST(Preset, PartialSectionsKeepTheOtherDefaults) {
+  const TerrainPreset preset = relief::parse_preset(
+      R"({"fbm": {"octaves": 3}, "shading": {"water": false}, "camera": {"fov_deg": 70}})");
+  TerrainPreset expected;
+  expected.fbm.octaves = 3;
+  expected.shading.water = false;
+  expected.camera.fov_deg = 70.0f;
+  expect_same(preset, expected);
+}
+
+TEST(Preset, MissingVersionIsAllowedAndTheCurrentOneAccepted) {
+  EXPECT_NO_THROW((void)relief::preset_from_json(json{{"name", "x"}}));
+  EXPECT_NO_THROW((void)relief::preset_from_json(json{{"version", TerrainPreset::format_version}}));
+}
+
+TEST(Preset, NewerVersionIsRefusedNamingTheSupportedVersions) {
+  const std::string message = message_of(json{{"version", TerrainPreset::format_version + 1}});
+  EXPECT_HAS(message, "'version'");
+  EXPECT_HAS(message, "= " + std::to_string(TerrainPreset::format_version + 1));
+  EXPECT_HAS(message, "supported");
+  EXPECT_HAS(message, "[1, " + std::to_string(TerrainPreset::format_version) + "]");
+  EXPECT_HAS(message, "newer");
+  // Reported before the keys that version may have added.
+  EXPECT_HAS(message_of(json{{"version", 99}, {"erosion", {{"passes", 3}}}}), "'version' = 99");
+  EXPECT_HAS(message_of(json{{"version", 0}}), "'version' = 0 is outside the supported");
+  EXPECT_HAS(message_of(json{{"version", -1}}), "'version' = -1");
+  EXPECT_HAS(message_of(json{{"version", "1"}}), "'version' must be an integer, not \"1\"");
+  EXPECT_HAS(message_of(json{{"version", 1.0}}), "'version' must be an integer, not 1.0");
+}
+
+TEST(Preset, OutOfRangeIntegerNamesKeyValueAndRange) {
+  EXPECT_HAS(message_of(json{{"fbm", {{"octaves", 100}}}}),
+             "preset key 'fbm.octaves' = 100 is outside [1, 16]");
+  EXPECT_HAS(message_of(json{{"fbm", {{"octaves", 0}}}}), "'fbm.octaves' = 0 is outside [1, 16]");
+  EXPECT_HAS(message_of(json{{"grid_size", 1}}), "'grid_size' = 1 is outside [2, 4096]");
+  EXPECT_HAS(message_of(json{{"heightmap_size", 20000}}), "'heightmap_size' = 20000 is outside [2, 16384]");
+  EXPECT_HAS(message_of(json{{"grid_size", 18446744073709551615ull}}),
+             "'grid_size' = 18446744073709551615 is outside [2, 4096]");
+}
+
+TEST(Preset, SeedTakesEveryUnsigned32BitValueAndNothingElse) {
+  EXPECT_EQ(relief::preset_from_json(json{{"fbm", {{"seed", 4294967295u}}}}).fbm.seed, 4294967295u);
+  EXPECT_EQ(relief::preset_from_json(json{{"fbm", {{"seed", 0}}}}).fbm.seed, 0u);
+  EXPECT_HAS(message_of(json{{"fbm", {{"seed", 4294967296ll}}}}),
+             "'fbm.seed' = 4294967296 is outside [0, 4294967295]");
+  EXPECT_HAS(message_of(json{{"fbm", {{"seed", -1}}}}), "'fbm.seed' = -1 is outside [0, 4294967295]");
+}
+
+TEST(Preset, OutOfRangeNumberNamesKeyValueAndRange) {
+  EXPECT_HAS(message_of(json{{"shading", {{"ambient", 1.5}}}}),
+             "preset key 'shading.ambient' = 1.5 is outside [0, 1]");
+  EXPECT_HAS(message_of(json{{"fbm", {{"amplitude", 250000}}}}),
+             "'fbm.amplitude' = 250000 is outside [-100000, 100000]");
+  EXPECT_HAS(message_of(json{{"camera", {{"pitch_deg", -90.5}}}}),
+             "'camera.pitch_deg' = -90.5 is outside [-89, 89]");
+  EXPECT_HAS(message_of(json{{"fbm", {{"frequency", 1e-9}}}}), "'fbm.frequency' = 1e-09 is outside [");
+  EXPECT_HAS(message_of(json{{"window", {{"extent", 1e300}}}}), "'window.extent' = 1e+300 is outside");
+}
+
+TEST(Preset, LimitsWrittenInFullAreAccepted) {
+  const TerrainPreset low = relief::preset_from_json(json{{"fbm", {{"frequency", 1e-7}, {"gain", 0}}}});
+  EXPECT_EQ(low.fbm.frequency, 1e-7f);
+  EXPECT_EQ(low.fbm.gain, 0.0f);
+  const TerrainPreset high =
+      relief::preset_from_json(json{{"fbm", {{"frequency", 10}, {"lacunarity", 4.0}}}});
+  EXPECT_EQ(high.fbm.frequency, 10.0f);
+  EXPECT_EQ(high.fbm.lacunarity, 4.0f);
+}
+
+TEST(Preset, WrongTypeNamesKeyAndValue) {
+  EXPECT_HAS(message_of(json{{"shading", {{"water", 3}}}}),
+             "preset key 'shading.water' must be true or false, not 3");
+  EXPECT_HAS(message_of(json{{"shading", {{"water", "yes"}}}}), "must be true or false, not \"yes\"");
+  EXPECT_HAS(message_of(json{{"fbm", {{"gain", "half"}}}}),
+             "preset key 'fbm.gain' must be a number, not \"half\"");
+  EXPECT_HAS(message_of(json{{"fbm", {{"gain", true}}}}), "'fbm.gain' must be a number, not true");
+  EXPECT_HAS(message_of(json{{"fbm", {{"gain", nullptr}}}}), "'fbm.gain' must be a number, not null");
+  EXPECT_HAS(message_of(json{{"name", 5}}), "preset key 'name' must be a string, not 5");
+  EXPECT_HAS(message_of(json{{"fbm", {{"noise", "simplex"}}}}), "'fbm.noise'");
+  EXPECT_HAS(message_of(json{{"fbm", {{"noise", "simplex"}}}}), "simplex");
+}
+
+TEST(Preset, IntegerWrittenAsAFloatIsRefused) {
+  EXPECT_HAS(message_of_text(R"({"fbm": {"octaves": 8.0}})"),
+             "preset key 'fbm.octaves' must be an integer, not 8.0");
+  EXPECT_HAS(message_of_text(R"({"grid_size": 512.5})"), "'grid_size' must be an integer, not 512.5");
+  EXPECT_HAS(message_of_text(R"({"fbm": {"seed": 1e3}})"), "'fbm.seed' must be an integer, not 1000.0");
+}
+
+TEST(Preset, UnknownKeyIsNamedWithTheKnownKeys) {
+  const std::string message = message_of(json{{"camera", {{"zoom", 2}}}});
+  EXPECT_HAS(message, "'camera.zoom'");
+  EXPECT_HAS(message, "unknown");
+  for (const char* key : {"yaw_deg", "pitch_deg", "distance", "target_height", "fov_deg"}) {
+    EXPECT_HAS(message, key);
+  }
+  const std::string top = message_of(json{{"colour", "red"}});
+  EXPECT_HAS(top, "'colour'");
+  for (const char* key :
+       {"version", "name", "fbm", "window", "heightmap_size", "grid_size", "shading", "camera"}) {
+    EXPECT_HAS(top, key);
+  }
+  EXPECT_HAS(message_of(json{{"fbm", {{"Octaves", 8}}}}), "'fbm.Octaves'");
+}
+
+TEST(Preset, SectionThatIsNotAnObjectIsRefusedWithItsPath) {
+  EXPECT_HAS(message_of(json{{"fbm", 3}}), "preset key 'fbm' must be an object, not 3");
+  EXPECT_HAS(message_of(json{{"camera", json::array({1, 2})}}),
+             "preset key 'camera' must be an object, not [1,2]");
+  EXPECT_HAS(message_of(json{{"shading", nullptr}}), "'shading' must be an object, not null");
+  EXPECT_HAS(message_of(json{{"window", "big"}}), "'window' must be an object, not \"big\"");
+  EXPECT_HAS(message_of(json::array({1, 2})), "must be a JSON object, not [1,2]");
+  EXPECT_HAS(message_of_text("3"), "must be a JSON object, not 3");
+}
+
+TEST(Preset, NanAndInfinityAreRefusedNamingTheKey) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_HAS(message_of(json{{"fbm", {{"gain", nan}}}}), "'fbm.gain' = NaN is outside [0, 1]");
+  EXPECT_HAS(message_of(json{{"shading", {{"sea_level", inf}}}}),
+             "'shading.sea_level' = infinity is outside [-100000, 100000]");
+  EXPECT_HAS(message_of(json{{"camera", {{"yaw_deg", -inf}}}}), "'camera.yaw_deg' = -infinity");
+
+  TerrainPreset preset;
+  preset.fbm.amplitude = std::numeric_limits<float>::quiet_NaN();
+  try {
+    relief::validate(preset);
+    ADD_FAILURE() << "NaN amplitude validated";
+  } catch (const relief::Error& error) {
+    EXPECT_HAS(std::string(error.what()), "'fbm.amplitude' = NaN");
+  }
+  preset = TerrainPreset{};
+  preset.camera.distance = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(relief::validate(preset), relief::Error);
+}
+
+TEST(Preset, NumberBeyondTheRangeOfADoubleIsRefusedNamingTheKey) {
+  const std::string message = message_of_text("{\n  \"fbm\": {\n    \"amplitude\": 1e999\n  }\n}");
+  EXPECT_HAS(message, "'fbm.amplitude' = infinity is outside [-100000, 100000]");
+  EXPECT_HAS(message, "1e999");
+  EXPECT_HAS(message, "line 3, column 18");
+  EXPECT_HAS(message_of_text(R"({"shading": {"sea_level": -1e999}})"),
+             "'shading.sea_level' = -infinity is outside");
+  EXPECT_HAS(message_of_text(R"({"fbm": {"octaves": 1e400}})"), "'fbm.octaves' must be an integer");
+  EXPECT_HAS(message_of_text(R"({"camera": {"zoom": 1e999}})"), "unknown preset key 'camera.zoom'");
+  EXPECT_HAS(message_of_text(R"({"fbm": [0, 1e999]})"), "'fbm' must be an object");
+}
+
+TEST(Preset, KeyGivenTwiceIsRefused) {
+  EXPECT_HAS(message_of_text(R"({"fbm": {"octaves": 4, "octaves": 5}})"),
+             "preset key 'fbm.octaves' is given twice");
+  EXPECT_HAS(message_of_text(R"({"name": "a", "name": "b"})"), "'name' is given twice");
+}
+
+TEST(Preset, MalformedTextNamesLineAndColumn) {
+  const std::string message = message_of_text("{\n  \"fbm\": {\n    \"octaves\": 8,\n  }\n}");
+  EXPECT_HAS(message, "malformed");
+  EXPECT_HAS(message, "line 4, column 3");
+  EXPECT_HAS(message_of_text("{\"fbm\": {\"gain\": NaN}}"), "line 1, column ");
+  EXPECT_HAS(message_of_text("{\"name\": \"x\"} trailing"), "line 1, column ");
+  EXPECT_HAS(message_of_text(""), "line 1, column ");
+}
+
+TEST_F(PresetFile, MalformedFileNamesItsPathLineAndColumn) {
+  const fs::path path = folder() / "broken.json";
+  write_text(path, "{\n  \"version\": 1,\n  \"name\": \"broken\"\n  \"fbm\": {}\n}\n");
+  try {
+    (void)relief::load_preset(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const relief::Error& error) {
+    const std::string message = error.what();
+    EXPECT_HAS(message, path.string());
+    EXPECT_HAS(message, "line 4, column");
+  }
+}
+
+TEST_F(PresetFile, RefusalInAFileNamesThePathAndTheKey) {
+  const fs::path path = folder() / "bad.json";
+  write_text(path, R"({"fbm": {"octaves": 100}})");
+  try {
+    (void)relief::load_preset(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const relief::Error& error) {
+    const std::string message = error.what();
+    EXPECT_HAS(message, path.string());
+    EXPECT_HAS(message, "'fbm.octaves' = 100 is outside [1, 16]");
+  }
+}
+
+TEST_F(PresetFile, MissingFileOrFolderNamesThePath) {
+  const fs::path missing = folder() / "missing.json";
+  try {
+    (void)relief::load_preset(missing);
+    ADD_FAILURE() << "accepted";
+  } catch (const relief::Error& error) {
+    EXPECT_HAS(std::string(error.what()), missing.string());
+    EXPECT_HAS(std::string(error.what()), "does not exist");
+  }
+  try {
+    (void)relief::load_preset(folder());
+    ADD_FAILURE() << "accepted";
+  } catch (const relief::Error& error) {
+    EXPECT_HAS(std::string(error.what()), "is a folder");
+  }
+}
+
+TEST_F(PresetFile, SaveIntoAMissingFolderThrowsAndLeavesNothing) {
+  const fs::path path = folder() / "no-such-folder" / "p.json";
+  EXPECT_THROW(relief::save_preset(path, TerrainPreset{}), relief::Error);
+  EXPECT_FALSE(fs::exists(path.parent_path()));
+  EXPECT_TRUE(fs::is_empty(folder()));
+}
+
+TEST_F(PresetFile, SavingAnInvalidPresetThrowsAndLeavesTheOldFile) {
+  const fs::path path = folder() / "p.json";
+  relief::save_preset(path, TerrainPreset{});
+  const std::string before = read_text(path);
+  TerrainPreset invalid;
+  invalid.fbm.octaves = 0;
+  EXPECT_THROW(relief::save_preset(path, invalid), relief::Error);
+  EXPECT_EQ(read_text(path), before);
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder()), fs::directory_iterator()), 1);
+}
+
+TEST(Preset, EveryFloatReadsBackAsItself) {
+  // The short decimal is a double nearest to the float's shortest text: it must still land on that float.
+  std::uint32_t state = 12345u;
+  for (int i = 0; i < 5000; ++i) {
+    state = state * 1664525u + 1013904223u;
+    TerrainPreset preset;
+    preset.shading.ambient = static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
+    preset.fbm.amplitude = (static_cast<float>(state % 2000001u) - 1000000.0f) * 0.0999f;
+    const TerrainPreset back = relief::preset_from_json(json::parse(relief::to_json(preset).dump()));
+    ASSERT_EQ(back.shading.ambient, preset.shading.ambient) << i;
+    ASSERT_EQ(back.fbm.amplitude, preset.fbm.amplitude) << i;
+  }
+}
