@@ -1,6 +1,8 @@
 #include "relief/noise/fbm.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "relief/core/error.hpp"
 #include "relief/core/hash.hpp"
@@ -22,11 +24,19 @@ Basis parse_basis(std::string_view name) {
 }
 
 namespace {
+// Shortest readable form: 1e-07 rather than 0.000000, which would hide the real limit.
+template <class T>
+std::string format_value(T value) {
+  std::ostringstream out;
+  out << std::setprecision(7) << value;
+  return out.str();
+}
+
 template <class T>
 void check_range(const char* name, T value, T low, T high) {
   if (!std::isfinite(static_cast<double>(value)) || value < low || value > high) {
-    throw Error(std::string(name) + " = " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
-                std::to_string(high) + "]");
+    throw Error(std::string(name) + " = " + format_value(value) + " is outside [" + format_value(low) + ", " +
+                format_value(high) + "]");
   }
 }
 }  // namespace
