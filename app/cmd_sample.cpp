@@ -12,7 +12,7 @@
 #include "generation_options.hpp"
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
-#include "relief/noise/permutation.hpp"
+#include "relief/noise/fbm.hpp"
 #include "relief/render/gpu_sampler.hpp"
 
 namespace relief::app {
@@ -78,11 +78,10 @@ int run_sample(const SampleOptions& options) {
     render::GpuSampler sampler(shaders);
     values = sampler.evaluate(preset.fbm, points);
   } else {
-    const noise::NoiseTables& tables = noise::noise_tables(preset.fbm.seed);
+    const noise::Fbm fbm(preset.fbm);
     values.reserve(points.size());
     for (const render::SamplePoint& p : points) {
-      values.push_back(p.dimensions == 2 ? noise::fbm2(tables, preset.fbm, p.x, p.y)
-                                         : noise::fbm3(tables, preset.fbm, p.x, p.y, p.z));
+      values.push_back(p.dimensions == 2 ? fbm.at(p.x, p.y) : fbm.at(p.x, p.y, p.z));
     }
   }
   // Nine significant digits identify a float exactly.

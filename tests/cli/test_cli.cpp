@@ -526,11 +526,10 @@ SampleInput sample_input() {
 }
 
 std::vector<float> reference(const relief::noise::FbmParams& params, const SampleInput& input) {
-  const relief::noise::NoiseTables& tables = relief::noise::noise_tables(params.seed);
+  const relief::noise::Fbm fbm(params);
   std::vector<float> values;
   for (const std::vector<float>& p : input.points) {
-    values.push_back(p.size() == 2 ? relief::noise::fbm2(tables, params, p[0], p[1])
-                                   : relief::noise::fbm3(tables, params, p[0], p[1], p[2]));
+    values.push_back(p.size() == 2 ? fbm.at(p[0], p[1]) : fbm.at(p[0], p[1], p[2]));
   }
   return values;
 }

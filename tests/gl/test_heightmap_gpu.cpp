@@ -101,11 +101,11 @@ TEST_F(GlTest, GpuSamplerEqualsCpuIn2dAnd3d) {
   }
   render::GpuSampler sampler(shaders());
   const std::vector<float> gpu = sampler.evaluate(params, points);
-  const noise::NoiseTables& tables = noise::noise_tables(params.seed);
+  const noise::Fbm fbm(params);
   ASSERT_EQ(gpu.size(), points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
-    const float cpu = p.dimensions == 2 ? noise::fbm2(tables, params, p.x, p.y) : noise::fbm3(tables, params, p.x, p.y, p.z);
+    const float cpu = p.dimensions == 2 ? fbm.at(p.x, p.y) : fbm.at(p.x, p.y, p.z);
     EXPECT_NEAR(gpu[i], cpu, 1e-4f * params.amplitude) << "point " << i;
   }
 }

@@ -18,26 +18,25 @@ TEST(Fbm, OneOctaveIsTheBasisNoise) {
   const NoiseTables& t = noise_tables(params.seed);
   for (float x = -300.0f; x < 300.0f; x += 13.7f)
     for (float z = -300.0f; z < 300.0f; z += 17.1f)
-      ASSERT_EQ(fbm2(t, params, x, z), perlin2(t, x * 0.01f, z * 0.01f));
+      ASSERT_EQ(Fbm(params).at(x, z), perlin2(t, x * 0.01f, z * 0.01f));
 }
 
 TEST(Fbm, AmplitudeAndOffsetScale) {
   FbmParams params;
   params.seed = 9;
-  const NoiseTables& t = noise_tables(params.seed);
   FbmParams scaled = params;
   scaled.amplitude = params.amplitude * 2.0f;
   scaled.offset = 10.0f;
-  EXPECT_FLOAT_EQ(fbm2(t, scaled, 123.0f, 456.0f), 10.0f + 2.0f * fbm2(t, params, 123.0f, 456.0f));
+  EXPECT_FLOAT_EQ(Fbm(scaled).at(123.0f, 456.0f), 10.0f + 2.0f * Fbm(params).at(123.0f, 456.0f));
 }
 
 TEST(Fbm, BoundedByGeometricSeries) {
   FbmParams params;
   params.amplitude = 1.0f;
-  const NoiseTables& t = noise_tables(params.seed);
+  const Fbm fbm(params);
   const double bound = perlin3_bound * (1.0 - std::pow(params.gain, params.octaves)) / (1.0 - params.gain);
   for (int i = 0; i < 256; ++i)
-    for (int j = 0; j < 256; ++j) ASSERT_LE(std::abs(fbm2(t, params, i * 37.0f, j * 41.0f)), bound);
+    for (int j = 0; j < 256; ++j) ASSERT_LE(std::abs(fbm.at(i * 37.0f, j * 41.0f)), bound);
 }
 
 TEST(Fbm, DeterministicAndSeedDependent) {

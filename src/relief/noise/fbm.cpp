@@ -94,36 +94,4 @@ float Fbm::at(float x, float y, float z) const {
   return params_.offset + params_.amplitude * sum;
 }
 
-float fbm2(const NoiseTables& tables, const FbmParams& params, float x, float z) {
-  float px = x * params.frequency;
-  float pz = z * params.frequency;
-  float weight = 1.0f;
-  float sum = 0.0f;
-  for (int k = 0; k < params.octaves; ++k) {
-    const OctaveShift shift = octave_shift(params.seed, k);
-    sum += weight * perlin2(tables, px + shift.x, pz + shift.y);
-    px *= params.lacunarity;
-    pz *= params.lacunarity;
-    weight *= params.gain;
-  }
-  return params.offset + params.amplitude * sum;
-}
-
-float fbm3(const NoiseTables& tables, const FbmParams& params, float x, float y, float z) {
-  float px = x * params.frequency;
-  float py = y * params.frequency;
-  float pz = z * params.frequency;
-  float weight = 1.0f;
-  float sum = 0.0f;
-  for (int k = 0; k < params.octaves; ++k) {
-    const OctaveShift shift = octave_shift(params.seed, k);
-    sum += weight * perlin3(tables, px + shift.x, py + shift.y, pz + shift.z);
-    px *= params.lacunarity;
-    py *= params.lacunarity;
-    pz *= params.lacunarity;
-    weight *= params.gain;
-  }
-  return params.offset + params.amplitude * sum;
-}
-
 }  // namespace relief::noise

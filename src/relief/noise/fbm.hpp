@@ -51,7 +51,8 @@ struct OctaveShift {
 };
 OctaveShift octave_shift(std::uint32_t seed, int octave);
 
-// An fBm with its tables and octave shifts resolved once, for evaluating many points.
+// The CPU reference of the fBm, with its tables and octave shifts resolved once for many points.
+// Throws relief::Error for out-of-range parameters.
 class Fbm {
  public:
   explicit Fbm(const FbmParams& params);
@@ -65,7 +66,5 @@ class Fbm {
   OctaveShift shifts_[FbmLimits::max_octaves];
 };
 
-float fbm2(const NoiseTables& tables, const FbmParams& params, float x, float z);
-float fbm3(const NoiseTables& tables, const FbmParams& params, float x, float y, float z);
 
 }  // namespace relief::noise

@@ -11,7 +11,8 @@
 
 namespace relief::render {
 
-// A world point to evaluate: dimensions 2 means fbm2(x, y) (y is the ground axis z), 3 means fbm3(x, y, z).
+// A world point to evaluate: dimensions 2 means the height at ground point (x, y) (y standing for
+// the z axis), 3 means the 3D fBm at (x, y, z): noise::Fbm::at with two or three arguments.
 struct SamplePoint {
   float x = 0, y = 0, z = 0;
   int dimensions = 2;
