@@ -15,10 +15,13 @@ add_library(relief_warnings INTERFACE)
 target_compile_options(relief_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
-  $<$<BOOL:${RELIEF_WERROR}>:-Werror>)
+  $<$<BOOL:${RELIEF_WERROR}>:-Werror>
+  # GCC 12 at -O3 reports impossible overlaps inside std::string concatenation (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # Tests and benchmarks index and mix number types freely: they keep the strict set minus conversions.
 add_library(relief_test_warnings INTERFACE)
-target_compile_options(relief_test_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${RELIEF_WERROR}>:-Werror>)
+target_compile_options(relief_test_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${RELIEF_WERROR}>:-Werror>
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

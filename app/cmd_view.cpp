@@ -17,6 +17,7 @@ struct ViewOptions {
   std::string shader_dir;
   int width = 1280;
   int height = 720;
+  int samples = 4;
   int frames = 0;
   std::string screenshot;
 };
@@ -30,6 +31,9 @@ void add_view_command(CLI::App& app, Runner& run) {
                       "Load shaders from this folder and reload them when they change (src/relief/shaders)");
   command->add_option("--width", options->width, "Window width");
   command->add_option("--height", options->height, "Window height");
+  command->add_option("--samples", options->samples,
+                      "Multisampling [1, 16]; 1 is much faster on software renderers")
+      ->check(CLI::Range(1, 16));
   command->add_option("--frames", options->frames, "Quit after this many frames (0: run until closed)");
   command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");
   command->callback([&run, options] {
@@ -41,6 +45,7 @@ void add_view_command(CLI::App& app, Runner& run) {
       viewer.shader_dir = options->shader_dir;
       viewer.width = options->width;
       viewer.height = options->height;
+      viewer.samples = options->samples;
       viewer.frames = options->frames;
       viewer.screenshot = options->screenshot;
       return run_viewer(viewer);

@@ -149,7 +149,7 @@ void save_screenshot(ViewerState& state, const std::string& path, int width, int
 }  // namespace
 
 int run_viewer(const ViewerOptions& options) {
-  gl::WindowContext context({options.width, options.height, "Relief", true});
+  gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
   GLFWwindow* window = context.window();
   const gl::ShaderLibrary shaders = options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
   render::TerrainScene scene(shaders, options.preset);

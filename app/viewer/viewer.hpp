@@ -12,6 +12,7 @@ struct ViewerOptions {
   std::string shader_dir;   // empty: embedded shaders
   int width = 1280;
   int height = 720;
+  int samples = 4;
   int frames = 0;          // quit after this many frames; 0 runs until the window closes
   std::string screenshot;  // saved from the last frame when quitting after `frames`
 };

@@ -249,6 +249,17 @@ TEST_F(Cli, RenderRefusesZeroSamples) {
   expect_refused(relief(args), {"--samples 0"});
 }
 
+// Mesa can be told to offer an older OpenGL; the error must say which version was found. The
+// surfaceless platform is Mesa's, so the override applies on GPU machines too.
+TEST_F(Cli, OlderOpenGlIsRefusedNamingTheVersionFound) {
+  ::setenv("MESA_GL_VERSION_OVERRIDE", "4.1", 1);
+  ::setenv("RELIEF_EGL_PLATFORM", "surfaceless", 1);
+  const Result result = relief(render_args(in_work("terrain.png")));
+  ::unsetenv("MESA_GL_VERSION_OVERRIDE");
+  ::unsetenv("RELIEF_EGL_PLATFORM");
+  expect_refused(result, {"OpenGL 4.5 core is required", "4.1"});
+}
+
 TEST_F(Cli, RenderRefusesZeroWidth) {
   std::vector<std::string> args = {"render",   "--out", in_work("terrain.png"), "--width", "0",
                                    "--height", "90"};

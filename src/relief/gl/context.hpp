@@ -45,6 +45,7 @@ struct WindowDesc {
   int height = 720;
   std::string title = "Relief";
   bool vsync = true;
+  int samples = 4;  // multisampling of the window's framebuffer; 1 turns it off
 };
 
 class WindowContext final : public Context {
