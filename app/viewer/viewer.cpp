@@ -58,6 +58,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   ImGui::Text("%.2f ms frame, %.2f ms GPU", state.frame_ms, state.gpu_ms);
   ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(), scene.generation_count());
   ImGui::TextWrapped("%s", info.renderer.c_str());
+  // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
+  if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
 
   if (ImGui::CollapsingHeader("Generation", ImGuiTreeNodeFlags_DefaultOpen)) {
     const char* bases[] = {"perlin"};
@@ -130,7 +132,6 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   }
   ImGui::TextDisabled("drag: orbit  right drag: look  WASD/QE: fly  wheel: zoom  F: frame  F12: screenshot");
   if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
-  if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
   ImGui::PopItemWidth();
   ImGui::End();
 }
