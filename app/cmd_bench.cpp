@@ -22,7 +22,7 @@ namespace {
 struct BenchOptions {
   bool json = false;
   bool quick = false;
-  std::string only;  // "", "heightmap" or "frame"
+  std::string only;   // "", "heightmap" or "frame"
   int grid_size = 0;  // 0: the preset's
   std::string shader_dir;
 };
@@ -45,7 +45,8 @@ struct Timing {
   int runs;
 };
 
-Timing time_gpu_heightmap(render::HeightmapGenerator& generator, const noise::FbmParams& params, int size, int runs) {
+Timing time_gpu_heightmap(render::HeightmapGenerator& generator, const noise::FbmParams& params, int size,
+                          int runs) {
   const noise::WorldWindow window;
   generator.generate(params, window, size);  // warm-up: allocation, shader compile on first use
   gl::finish();
@@ -104,7 +105,8 @@ int run_bench(const BenchOptions& options) {
                 std::to_string(min_grid_size) + ", " + std::to_string(max_grid_size) + "] (0: the preset's)");
   }
   gl::HeadlessContext context;
-  const gl::ShaderLibrary shaders = options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
+  const gl::ShaderLibrary shaders =
+      options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
   nlohmann::json report;
   report["renderer"] = context.info().renderer;
   report["gl_version"] = context.info().version;
@@ -129,8 +131,11 @@ int run_bench(const BenchOptions& options) {
       const int runs = size >= 4096 ? 5 : 9;
       const Timing t = time_gpu_heightmap(generator, params, size, runs);
       const double samples = double(size) * double(size);
-      report["heightmap_gpu"].push_back({{"size", size}, {"octaves", octaves}, {"median_ms", t.wall_ms},
-                                         {"gpu_ms", t.gpu_ms}, {"runs", t.runs},
+      report["heightmap_gpu"].push_back({{"size", size},
+                                         {"octaves", octaves},
+                                         {"median_ms", t.wall_ms},
+                                         {"gpu_ms", t.gpu_ms},
+                                         {"runs", t.runs},
                                          {"msamples_per_s", samples / (t.wall_ms * 1e3)}});
       log("%-26s %6d %8d %12.2f %12.2f %12.1f\n", "height map, GPU", size, octaves, t.wall_ms, t.gpu_ms,
           samples / (t.wall_ms * 1e3));
@@ -143,7 +148,10 @@ int run_bench(const BenchOptions& options) {
       const int runs = size >= 4096 ? 1 : 3;
       const double ms = time_cpu_heightmap(params, size, runs);
       const double samples = double(size) * double(size);
-      report["heightmap_cpu"].push_back({{"size", size}, {"octaves", octaves}, {"median_ms", ms}, {"runs", runs},
+      report["heightmap_cpu"].push_back({{"size", size},
+                                         {"octaves", octaves},
+                                         {"median_ms", ms},
+                                         {"runs", runs},
                                          {"msamples_per_s", samples / (ms * 1e3)}});
       log("%-26s %6d %8d %12.2f %12s %12.1f\n", "height map, CPU reference", size, octaves, ms, "-",
           samples / (ms * 1e3));
@@ -164,9 +172,14 @@ int run_bench(const BenchOptions& options) {
   const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
   for (int samples : {1, 4}) {
     const Timing t = time_frames(scene, width, height, samples, options.quick ? 3 : 15);
-    report["frame"].push_back({{"width", width}, {"height", height}, {"msaa", samples}, {"grid_size", preset.grid_size},
-                               {"triangles", scene.renderer().triangle_count()}, {"median_ms", t.wall_ms},
-                               {"gpu_ms", t.gpu_ms}, {"frames", t.runs}});
+    report["frame"].push_back({{"width", width},
+                               {"height", height},
+                               {"msaa", samples},
+                               {"grid_size", preset.grid_size},
+                               {"triangles", scene.renderer().triangle_count()},
+                               {"median_ms", t.wall_ms},
+                               {"gpu_ms", t.gpu_ms},
+                               {"frames", t.runs}});
     log("%-26s %dx%d grid %d msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width,
         height, preset.grid_size, samples, t.wall_ms, t.gpu_ms, scene.renderer().triangle_count());
   }
@@ -177,13 +190,15 @@ int run_bench(const BenchOptions& options) {
 
 void add_bench_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* command = app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
+  CLI::App* command =
+      app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
   command->add_option("--only", options->only, "Run one part: heightmap or frame")
       ->check(CLI::IsMember({"heightmap", "frame"}));
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
-  command->add_option("--shader-dir", options->shader_dir, "Load shaders from this folder instead of the embedded ones");
+  command->add_option("--shader-dir", options->shader_dir,
+                      "Load shaders from this folder instead of the embedded ones");
   command->callback([&run, options] { run = [options] { return run_bench(*options); }; });
 }
 

@@ -27,7 +27,8 @@ int run_heightmap(const HeightmapOptions& options) {
   require_output_folder(out);
   TerrainPreset preset = options.generation.resolve();
   if (options.size) preset.heightmap_size = *options.size;
-  if (options.origin) std::tie(preset.window.origin_x, preset.window.origin_z) = parse_pair("--origin", *options.origin);
+  if (options.origin)
+    std::tie(preset.window.origin_x, preset.window.origin_z) = parse_pair("--origin", *options.origin);
   if (options.extent) preset.window.extent = *options.extent;
   noise::validate_heightmap_size(preset.heightmap_size);
   noise::validate(preset.window);
@@ -43,7 +44,8 @@ int run_heightmap(const HeightmapOptions& options) {
   parameters.erase("camera");
   parameters.erase("shading");
   parameters.erase("grid_size");
-  parameters["generator"] = {{"path", "gpu"}, {"renderer", context.info().renderer}, {"gl_version", context.info().version}};
+  parameters["generator"] = {
+      {"path", "gpu"}, {"renderer", context.info().renderer}, {"gl_version", context.info().version}};
   io::export_heightmap(out, heights, parameters);
   std::printf("%s (%s, %dx%d)\n%s.json\n", out.string().c_str(), std::string(io::to_string(format)).c_str(),
               heights.width(), heights.height(), out.string().c_str());
@@ -53,8 +55,9 @@ int run_heightmap(const HeightmapOptions& options) {
 
 void add_heightmap_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<HeightmapOptions>();
-  CLI::App* command = app.add_subcommand(
-      "heightmap", "Generate the height map of a world window on the GPU and export it (.png 16-bit, .r16/.raw, .pfm, .tif)");
+  CLI::App* command = app.add_subcommand("heightmap",
+                                         "Generate the height map of a world window on the GPU and export it "
+                                         "(.png 16-bit, .r16/.raw, .pfm, .tif)");
   options->generation.add_to(*command);
   command->add_option("--out", options->out, "Output file; the format follows the extension")->required();
   command->add_option("--size", options->size, "Samples per side [2, 16384]");

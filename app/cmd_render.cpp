@@ -59,7 +59,8 @@ int run_render(const RenderOptions& options) {
   gl::ShaderLibrary shaders;
   render::TerrainScene scene(shaders, preset);
   const render::Camera camera = render::orbit_camera(preset.camera, preset.window);
-  const ImageRgba8 image = render::render_image(scene, camera, options.width, options.height, options.samples);
+  const ImageRgba8 image =
+      render::render_image(scene, camera, options.width, options.height, options.samples);
   io::write_png_rgba8(out, image);
   std::printf("%s\n", out.string().c_str());
   return 0;

@@ -48,7 +48,8 @@ std::vector<render::SamplePoint> read_points(std::istream& in) {
       float value = 0.0f;
       auto [stop, error] = std::from_chars(token.data(), token.data() + token.size(), value);
       if (error != std::errc() || stop != token.data() + token.size() || !std::isfinite(value)) {
-        throw Error("input line " + std::to_string(number) + ": '" + std::string(token) + "' is not a finite number");
+        throw Error("input line " + std::to_string(number) + ": '" + std::string(token) +
+                    "' is not a finite number");
       }
       values.push_back(value);
       position = end;
@@ -98,11 +99,14 @@ int run_sample(const SampleOptions& options) {
 
 void add_sample_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<SampleOptions>();
-  CLI::App* command = app.add_subcommand(
-      "sample", "Print the generated height for each line 'x z' (or the 3D fBm value for 'x y z') read on standard input");
+  CLI::App* command = app.add_subcommand("sample",
+                                         "Print the generated height for each line 'x z' (or the 3D fBm "
+                                         "value for 'x y z') read on standard input");
   options->generation.add_to(*command);
   auto* cpu = command->add_flag("--cpu", options->cpu, "Evaluate with the C++ reference (default)");
-  command->add_flag("--gpu", options->gpu, "Evaluate in a compute shader with the same GLSL noise as the height map")
+  command
+      ->add_flag("--gpu", options->gpu,
+                 "Evaluate in a compute shader with the same GLSL noise as the height map")
       ->excludes(cpu);
   command->callback([&run, options] { run = [options] { return run_sample(*options); }; });
 }

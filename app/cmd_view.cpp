@@ -31,8 +31,9 @@ void add_view_command(CLI::App& app, Runner& run) {
                       "Load shaders from this folder and reload them when they change (src/relief/shaders)");
   command->add_option("--width", options->width, "Window width");
   command->add_option("--height", options->height, "Window height");
-  command->add_option("--samples", options->samples,
-                      "Multisampling [1, 16]; 1 is much faster on software renderers")
+  command
+      ->add_option("--samples", options->samples,
+                   "Multisampling [1, 16]; 1 is much faster on software renderers")
       ->check(CLI::Range(1, 16));
   command->add_option("--frames", options->frames, "Quit after this many frames (0: run until closed)");
   command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");

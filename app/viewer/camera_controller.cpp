@@ -9,7 +9,8 @@
 namespace relief::app {
 
 void CameraController::frame(const CameraSettings& settings, const noise::WorldWindow& window) {
-  target_ = {window.origin_x + window.extent * 0.5f, settings.target_height, window.origin_z + window.extent * 0.5f};
+  target_ = {window.origin_x + window.extent * 0.5f, settings.target_height,
+             window.origin_z + window.extent * 0.5f};
   distance_ = settings.distance * window.extent;
   yaw_deg_ = settings.yaw_deg;
   pitch_deg_ = settings.pitch_deg;
@@ -25,7 +26,8 @@ void CameraController::scroll(double amount) {
   distance_ = std::clamp(distance_ * std::pow(0.88f, static_cast<float>(amount)), 1.0f, world_size_ * 20.0f);
 }
 
-void CameraController::update(GLFWwindow* window, float seconds, bool ui_wants_mouse, bool ui_wants_keyboard) {
+void CameraController::update(GLFWwindow* window, float seconds, bool ui_wants_mouse,
+                              bool ui_wants_keyboard) {
   double x = 0.0, y = 0.0;
   glfwGetCursorPos(window, &x, &y);
   const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;

@@ -39,7 +39,9 @@ struct ViewerState {
   double gpu_ms = 0.0;
 };
 
-ViewerState* state_of(GLFWwindow* window) { return static_cast<ViewerState*>(glfwGetWindowUserPointer(window)); }
+ViewerState* state_of(GLFWwindow* window) {
+  return static_cast<ViewerState*>(glfwGetWindowUserPointer(window));
+}
 
 std::string timestamped_name() {
   const std::time_t now = std::time(nullptr);
@@ -64,7 +66,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   if (ImGui::CollapsingHeader("Generation", ImGuiTreeNodeFlags_DefaultOpen)) {
     const char* bases[] = {"perlin"};
     int basis = static_cast<int>(p.fbm.basis);
-    if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases))) p.fbm.basis = static_cast<noise::Basis>(basis);
+    if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
+      p.fbm.basis = static_cast<noise::Basis>(basis);
     ImGui::SliderInt("octaves", &p.fbm.octaves, noise::FbmLimits::min_octaves, noise::FbmLimits::max_octaves);
     ImGui::SliderFloat("lacunarity", &p.fbm.lacunarity, 1.0f, 4.0f);
     ImGui::SliderFloat("gain", &p.fbm.gain, 0.0f, 1.0f);
@@ -75,7 +78,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     if (ImGui::InputInt("seed", &seed)) p.fbm.seed = static_cast<std::uint32_t>(seed);
     ImGui::SameLine();
     if (ImGui::Button("randomize")) {
-      const auto ticks = static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+      const auto ticks =
+          static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
       p.fbm.seed = hash_combine(p.fbm.seed, ticks);
     }
     ImGui::DragFloat("origin x (m)", &p.window.origin_x, 10.0f);
@@ -152,7 +156,8 @@ void save_screenshot(ViewerState& state, const std::string& path, int width, int
 int run_viewer(const ViewerOptions& options) {
   gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
   GLFWwindow* window = context.window();
-  const gl::ShaderLibrary shaders = options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
+  const gl::ShaderLibrary shaders =
+      options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
   render::TerrainScene scene(shaders, options.preset);
 
   ViewerState state;
@@ -220,7 +225,8 @@ int run_viewer(const ViewerOptions& options) {
     if (width > 0 && height > 0) {
       gl::bind_window_framebuffer(width, height);
       frame_timer.begin();
-      scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height), state.wireframe);
+      scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height),
+                 state.wireframe);
       frame_timer.end();
       const double gpu = frame_timer.last_ms();
       if (gpu >= 0.0) state.gpu_ms = gpu;

@@ -36,8 +36,9 @@ TEST(Grid, IsRowMajor) {
 class AtomicFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder = fs::temp_directory_path() / ("relief-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    folder = fs::temp_directory_path() /
+             ("relief-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(folder);
     fs::create_directories(folder);
   }
@@ -68,7 +69,8 @@ TEST_F(AtomicFileTest, SecondFileFailureLeavesNeitherFile) {
   {
     relief::AtomicFileSet files;
     files.add(folder / "one.bin", [](std::ostream& out) { out << "1"; });
-    EXPECT_THROW(files.add(folder / "missing" / "two.bin", [](std::ostream& out) { out << "2"; }), relief::Error);
+    EXPECT_THROW(files.add(folder / "missing" / "two.bin", [](std::ostream& out) { out << "2"; }),
+                 relief::Error);
   }
   EXPECT_TRUE(fs::is_empty(folder));
 }

@@ -41,14 +41,14 @@ TEST_P(HeightmapGpu, EqualsCpuReference) {
     }
   }
   RecordProperty("max_abs_error_m", std::to_string(worst));
-  EXPECT_LE(worst / params.amplitude, 1e-4) << "worst texel " << worst_index << ": gpu "
-                                            << gpu.values()[std::size_t(std::max(worst_index, 0))] << " cpu "
-                                            << cpu.values()[std::size_t(std::max(worst_index, 0))];
+  EXPECT_LE(worst / params.amplitude, 1e-4)
+      << "worst texel " << worst_index << ": gpu " << gpu.values()[std::size_t(std::max(worst_index, 0))]
+      << " cpu " << cpu.values()[std::size_t(std::max(worst_index, 0))];
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedsAndOctaves, HeightmapGpu,
-                         ::testing::Values(Case{0, 1}, Case{0, 8}, Case{1, 4}, Case{77, 8}, Case{123456789, 12},
-                                           Case{0xffffffffu, 16}));
+                         ::testing::Values(Case{0, 1}, Case{0, 8}, Case{1, 4}, Case{77, 8},
+                                           Case{123456789, 12}, Case{0xffffffffu, 16}));
 
 TEST_F(GlTest, HeightmapTextureIsR32FAndUnclamped) {
   noise::FbmParams params;

@@ -1,11 +1,10 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
-
-#include <unistd.h>
 
 #include "gl_test_environment.hpp"
 #include "relief/core/error.hpp"
@@ -52,7 +51,9 @@ TEST_F(GlTest, CompileErrorNamesIncludedFileAndLine) {
   ShaderFolder folder;
   folder.write("v.vert.glsl", vertex);
   folder.write("helper.glsl", "float helper() {\n  return 1.0;\n  this is not glsl;\n}\n");
-  folder.write("f.frag.glsl", "#version 450 core\n#include \"helper.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); }\n");
+  folder.write(
+      "f.frag.glsl",
+      "#version 450 core\n#include \"helper.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); }\n");
   gl::ShaderLibrary library(folder.path());
   try {
     gl::Program program(library, {{GL_VERTEX_SHADER, "v.vert.glsl"}, {GL_FRAGMENT_SHADER, "f.frag.glsl"}});
@@ -80,7 +81,8 @@ TEST_F(GlTest, ReloadKeepsLastGoodProgramAndPicksUpFixes) {
   folder.write("v.vert.glsl", vertex);
   folder.write("f.frag.glsl", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
   gl::ShaderLibrary library(folder.path());
-  gl::ReloadableProgram program(library, {{GL_VERTEX_SHADER, "v.vert.glsl"}, {GL_FRAGMENT_SHADER, "f.frag.glsl"}});
+  gl::ReloadableProgram program(library,
+                                {{GL_VERTEX_SHADER, "v.vert.glsl"}, {GL_FRAGMENT_SHADER, "f.frag.glsl"}});
   const GLuint first = program.program().id();
   EXPECT_FALSE(program.reload_if_changed());  // nothing changed
 
@@ -97,7 +99,8 @@ TEST_F(GlTest, ReloadKeepsLastGoodProgramAndPicksUpFixes) {
 TEST(ShaderLog, AnnotatesMesaAndNvidiaFormats) {
   const std::vector<std::string> files = {"main.frag.glsl", "noise.glsl"};
   EXPECT_EQ(gl::annotate_shader_log("1:12(5): error: boom", files), "noise.glsl:12:5: error: boom\n");
-  EXPECT_EQ(gl::annotate_shader_log("0(7) : error C0000: boom", files), "main.frag.glsl:7: error C0000: boom\n");
+  EXPECT_EQ(gl::annotate_shader_log("0(7) : error C0000: boom", files),
+            "main.frag.glsl:7: error C0000: boom\n");
 }
 
 TEST(ShaderPreprocess, EmbeddedShadersAllResolve) {

@@ -32,7 +32,8 @@ TEST(Perlin, SeededTablesArePermutationsAndDiffer) {
     const NoiseTables& t = noise_tables(seed);
     std::set<int> values(t.perm.begin(), t.perm.begin() + 256);
     EXPECT_EQ(values.size(), 256u) << "seed " << seed;
-    EXPECT_FALSE(std::equal(reference_permutation.begin(), reference_permutation.end(), t.perm.begin())) << seed;
+    EXPECT_FALSE(std::equal(reference_permutation.begin(), reference_permutation.end(), t.perm.begin()))
+        << seed;
     EXPECT_TRUE(std::equal(t.perm.begin(), t.perm.begin() + 256, t.perm.begin() + 256));
   }
   EXPECT_NE(noise_tables(1).perm, noise_tables(2).perm);

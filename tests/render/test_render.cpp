@@ -26,10 +26,13 @@ TerrainPreset small_preset() {
   return preset;
 }
 
-double luminance(const std::uint8_t* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
+double luminance(const std::uint8_t* p) {
+  return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+}
 
 // Where the height-map sample (i, j) lands in an image rendered with `camera`; false if off screen.
-bool project(const render::Camera& camera, float aspect, const glm::vec3& world, int width, int height, int& x, int& y) {
+bool project(const render::Camera& camera, float aspect, const glm::vec3& world, int width, int height,
+             int& x, int& y) {
   const glm::vec4 clip = camera.projection(aspect) * camera.view() * glm::vec4(world, 1.0f);
   if (clip.w <= 0.0f) return false;
   const float nx = clip.x / clip.w, ny = clip.y / clip.w;
@@ -52,7 +55,8 @@ render::Camera top_down(const TerrainPreset& preset) {
 
 TEST_F(GlTest, RenderOfDefaultPresetIsNotBlank) {
   render::TerrainScene scene(shaders(), small_preset());
-  const ImageRgba8 image = render::render_image(scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 160, 90);
+  const ImageRgba8 image = render::render_image(
+      scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 160, 90);
   ASSERT_EQ(image.width, 160);
   ASSERT_EQ(image.height, 90);
   double low = 255, high = 0;
@@ -89,9 +93,10 @@ TEST_F(GlTest, SunFacingSlopesAreBrighter) {
     for (int i = 4; i < heights.width() - 4; i += 3) {
       const glm::vec3 n = terrain::normal_at(heights, i, j, spacing);
       if (std::abs(n.x) < 0.35f) continue;  // only clearly east- or west-facing slopes
-      const glm::vec3 world(noise::sample_coordinate(preset.window.origin_x, preset.window.extent, i, heights.width()),
-                            heights.at(i, j),
-                            noise::sample_coordinate(preset.window.origin_z, preset.window.extent, j, heights.height()));
+      const glm::vec3 world(
+          noise::sample_coordinate(preset.window.origin_x, preset.window.extent, i, heights.width()),
+          heights.at(i, j),
+          noise::sample_coordinate(preset.window.origin_z, preset.window.extent, j, heights.height()));
       int x = 0, y = 0;
       if (!project(camera, aspect, world, width, height, x, y)) continue;
       const bool brighter_in_east_light = luminance(east.pixel(x, y)) > luminance(west.pixel(x, y));
@@ -137,8 +142,9 @@ TEST_F(GlTest, ColourOrderByHeightHolds) {
   for (int j = 0; j < heights.height(); j += 2) {
     for (int i = 0; i < heights.width(); i += 2) {
       const float h = heights.at(i, j);
-      const glm::vec3 world(noise::sample_coordinate(preset.window.origin_x, preset.window.extent, i, heights.width()), h,
-                            noise::sample_coordinate(preset.window.origin_z, preset.window.extent, j, heights.height()));
+      const glm::vec3 world(
+          noise::sample_coordinate(preset.window.origin_x, preset.window.extent, i, heights.width()), h,
+          noise::sample_coordinate(preset.window.origin_z, preset.window.extent, j, heights.height()));
       int x = 0, y = 0;
       if (!project(camera, 1.0f, world, width, height, x, y)) continue;
       for (Band& band : bands) {
@@ -193,8 +199,8 @@ TEST_F(GlTest, DefaultSceneMatchesGoldenImage) {
   ASSERT_TRUE(tolerances.contains(name));
 
   render::TerrainScene scene(shaders(), small_preset());
-  const ImageRgba8 image =
-      render::render_image(scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 320, 180, 4);
+  const ImageRgba8 image = render::render_image(
+      scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 320, 180, 4);
   const auto golden_path = folder / (name + ".png");
   if (std::getenv("RELIEF_UPDATE_GOLDEN")) {
     io::write_png_rgba8(golden_path, image);

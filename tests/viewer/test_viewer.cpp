@@ -1,12 +1,11 @@
 // The viewer in a real window: GLFW on an X server (Xvfb), GLX on llvmpipe, Dear ImGui on top. The
 // test runs `relief view` for a few frames and checks the screenshot it saves.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <unistd.h>
 
 #include "relief/io/png.hpp"
 
@@ -20,8 +19,8 @@ TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
   // xvfb-run starts a private X server for the command; -a picks a free display number.
   const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
                               " view --width 480 --height 270 --frames 4 --screenshot " + shot.string() +
-                              " --preset " + RELIEF_SOURCE_DIR + "/presets/default.json > " + (folder / "log").string() +
-                              " 2>&1";
+                              " --preset " + RELIEF_SOURCE_DIR + "/presets/default.json > " +
+                              (folder / "log").string() + " 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_EQ(status, 0) << "viewer failed; log in " << (folder / "log");
   const relief::ImageRgba8 image = relief::io::read_png_rgba8(shot);

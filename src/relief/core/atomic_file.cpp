@@ -50,7 +50,9 @@ void AtomicFileSet::commit() {
   for (const Pending& file : pending_) {
     std::error_code error;
     fs::rename(file.temporary, file.destination, error);
-    if (error) throw Error("cannot move '" + file.temporary.string() + "' to '" + file.destination.string() + "': " + error.message());
+    if (error)
+      throw Error("cannot move '" + file.temporary.string() + "' to '" + file.destination.string() +
+                  "': " + error.message());
   }
   pending_.clear();
 }

@@ -23,6 +23,8 @@ constexpr std::uint32_t hash_combine(std::uint32_t seed, std::uint32_t value) {
 }
 
 // Maps a hash to [0, 1) with 24 bits, exactly representable as float.
-constexpr float hash_to_unit_float(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
+constexpr float hash_to_unit_float(std::uint32_t h) {
+  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
 
 }  // namespace relief

@@ -12,7 +12,8 @@ struct ImageRgba8 {
   std::vector<std::uint8_t> pixels;  // width * height * 4
 
   const std::uint8_t* pixel(int x, int y) const {
-    return pixels.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+    return pixels.data() +
+           (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
   }
 };
 

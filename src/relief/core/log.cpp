@@ -11,8 +11,12 @@ std::mutex output_mutex;
 constexpr const char* level_names[] = {"debug", "info", "warning", "error"};
 }  // namespace
 
-void set_level(Level new_level) { current_level = new_level; }
-Level level() { return current_level; }
+void set_level(Level new_level) {
+  current_level = new_level;
+}
+Level level() {
+  return current_level;
+}
 
 void write(Level message_level, std::string_view message) {
   if (message_level < current_level.load()) return;

@@ -25,17 +25,28 @@ std::string gl_string(GLenum name) {
 
 std::string egl_error_name(EGLint code) {
   switch (code) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(code);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error " + std::to_string(code);
   }
 }
 
@@ -56,7 +67,8 @@ bool has_extension(const char* list, std::string_view name) {
 // EGL_MESA_device_software; it is used only when nothing else exists).
 EGLDisplay open_device_display() {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (!has_extension(client, "EGL_EXT_platform_device") || !has_extension(client, "EGL_EXT_device_enumeration")) {
+  if (!has_extension(client, "EGL_EXT_platform_device") ||
+      !has_extension(client, "EGL_EXT_device_enumeration")) {
     return EGL_NO_DISPLAY;
   }
   EGLint count = 0;
@@ -89,8 +101,8 @@ void Context::finish_setup(const std::string& platform) {
   info_.platform = platform;
   const int version = epoxy_gl_version();
   if (version < 45 || epoxy_is_desktop_gl() == 0) {
-    throw Error("OpenGL 4.5 core is required, but the " + platform + " context offers OpenGL " + info_.version +
-                " (" + info_.renderer + ")");
+    throw Error("OpenGL 4.5 core is required, but the " + platform + " context offers OpenGL " +
+                info_.version + " (" + info_.renderer + ")");
   }
   install_debug_output();
   log::debug("OpenGL " + info_.version + " on " + info_.renderer + " through " + platform);
@@ -113,15 +125,24 @@ HeadlessContext::HeadlessContext() {
     platform = "EGL surfaceless";
   }
   if (display == EGL_NO_DISPLAY) {
-    throw Error("no headless EGL display: neither the EGL device platform nor Mesa's surfaceless platform is available (" +
-                egl_error_name(eglGetError()) + "); install libegl-mesa0 and libgl1-mesa-dri");
+    throw Error(
+        "no headless EGL display: neither the EGL device platform nor Mesa's surfaceless platform is "
+        "available (" +
+        egl_error_name(eglGetError()) + "); install libegl-mesa0 and libgl1-mesa-dri");
   }
   display_ = display;
-  if (!eglBindAPI(EGL_OPENGL_API)) throw Error("eglBindAPI(EGL_OPENGL_API) failed: " + egl_error_name(eglGetError()));
+  if (!eglBindAPI(EGL_OPENGL_API))
+    throw Error("eglBindAPI(EGL_OPENGL_API) failed: " + egl_error_name(eglGetError()));
 
-  const EGLint core_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                    EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
+  const EGLint core_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                    4,
+                                    EGL_CONTEXT_MINOR_VERSION,
+                                    5,
+                                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                    EGL_CONTEXT_OPENGL_DEBUG,
+                                    EGL_TRUE,
+                                    EGL_NONE};
   EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, core_attributes);
   if (context == EGL_NO_CONTEXT) {
     // Learn which version the driver does offer, so that the error can name it.
@@ -197,7 +218,8 @@ WindowContext::WindowContext(const WindowDesc& desc) {
       glfwDestroyWindow(probe);
     }
     glfwTerminate();
-    throw Error("OpenGL 4.5 core is required, but the window system offers only OpenGL " + found + ": " + reason);
+    throw Error("OpenGL 4.5 core is required, but the window system offers only OpenGL " + found + ": " +
+                reason);
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(desc.vsync ? 1 : 0);

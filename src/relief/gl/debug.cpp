@@ -12,7 +12,8 @@ namespace relief::gl {
 namespace {
 void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                                  const GLchar* message, const void* /*user*/) {
-  std::string text = "GL: " + std::string(message, length >= 0 ? static_cast<std::size_t>(length) : std::char_traits<char>::length(message));
+  std::string text = "GL: " + std::string(message, length >= 0 ? static_cast<std::size_t>(length)
+                                                               : std::char_traits<char>::length(message));
   text += " (id " + std::to_string(id) + ")";
   if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
     log::debug(text);  // Program reports compile errors itself, mapped to file and line
@@ -36,14 +37,17 @@ void install_debug_output() {
 
 void check_errors(const char* what) {
   const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) throw Error(std::string(what) + " failed with GL error 0x" + [&] {
-    char buffer[16];
-    std::snprintf(buffer, sizeof buffer, "%04x", error);
-    return std::string(buffer);
-  }());
+  if (error != GL_NO_ERROR)
+    throw Error(std::string(what) + " failed with GL error 0x" + [&] {
+      char buffer[16];
+      std::snprintf(buffer, sizeof buffer, "%04x", error);
+      return std::string(buffer);
+    }());
 }
 
-void finish() { glFinish(); }
+void finish() {
+  glFinish();
+}
 
 void bind_window_framebuffer(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

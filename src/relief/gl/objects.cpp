@@ -29,7 +29,8 @@ GLuint RenderbufferKind::create() {
 }
 
 Buffer::Buffer(std::size_t bytes, const void* data, bool dynamic) : bytes_(bytes) {
-  glNamedBufferStorage(object_.id(), static_cast<GLsizeiptr>(bytes), data, dynamic ? GL_DYNAMIC_STORAGE_BIT : 0);
+  glNamedBufferStorage(object_.id(), static_cast<GLsizeiptr>(bytes), data,
+                       dynamic ? GL_DYNAMIC_STORAGE_BIT : 0);
 }
 
 void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) {
@@ -50,11 +51,14 @@ void VertexArray::float_attribute(GLuint location, GLuint binding, GLint compone
   glVertexArrayAttribBinding(object_.id(), location, binding);
 }
 
-void VertexArray::attach_indices(const Buffer& buffer) { glVertexArrayElementBuffer(object_.id(), buffer.id()); }
+void VertexArray::attach_indices(const Buffer& buffer) {
+  glVertexArrayElementBuffer(object_.id(), buffer.id());
+}
 
 Texture::Texture(const TextureDesc& desc) : desc_(desc) {
   if (desc.width <= 0 || desc.height <= 0) {
-    throw Error("texture size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) + " must be positive");
+    throw Error("texture size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                " must be positive");
   }
   glCreateTextures(desc.target, 1, &id_);
   if (desc.target == GL_TEXTURE_1D) {
@@ -126,8 +130,12 @@ void Framebuffer::check_complete() const {
   }
 }
 
-GpuTimer::GpuTimer() { glCreateQueries(GL_TIME_ELAPSED, 2, queries_); }
-GpuTimer::~GpuTimer() { glDeleteQueries(2, queries_); }
+GpuTimer::GpuTimer() {
+  glCreateQueries(GL_TIME_ELAPSED, 2, queries_);
+}
+GpuTimer::~GpuTimer() {
+  glDeleteQueries(2, queries_);
+}
 
 void GpuTimer::begin() {
   // Collect the other query's result first if it is ready; it was issued a frame ago.

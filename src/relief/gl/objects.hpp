@@ -58,7 +58,8 @@ class Buffer {
  public:
   Buffer(std::size_t bytes, const void* data, bool dynamic = false);
   template <class T>
-  explicit Buffer(std::span<const T> items, bool dynamic = false) : Buffer(items.size_bytes(), items.data(), dynamic) {}
+  explicit Buffer(std::span<const T> items, bool dynamic = false)
+      : Buffer(items.size_bytes(), items.data(), dynamic) {}
 
   void update(std::size_t offset, std::size_t bytes, const void* data);
   template <class T>

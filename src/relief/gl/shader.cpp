@@ -14,7 +14,8 @@
 namespace relief::gl {
 
 ShaderLibrary::ShaderLibrary(std::filesystem::path folder) : folder_(std::move(folder)) {
-  if (!std::filesystem::is_directory(*folder_)) throw Error("shader folder '" + folder_->string() + "' does not exist");
+  if (!std::filesystem::is_directory(*folder_))
+    throw Error("shader folder '" + folder_->string() + "' does not exist");
 }
 
 std::string ShaderLibrary::read(const std::string& name) const {
@@ -69,14 +70,16 @@ void expand(const ShaderLibrary& library, const std::string& name, std::vector<s
     }
     out += line;
     out += '\n';
-    if (top_level && number == 1) out += defines + (defines.empty() || defines.back() == '\n' ? "" : "\n") + "#line 2 " + std::to_string(index) + "\n";
+    if (top_level && number == 1)
+      out += defines + (defines.empty() || defines.back() == '\n' ? "" : "\n") + "#line 2 " +
+             std::to_string(index) + "\n";
   }
 }
 
 }  // namespace
 
-std::string preprocess_shader(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files,
-                              const std::string& defines) {
+std::string preprocess_shader(const ShaderLibrary& library, const std::string& name,
+                              std::vector<std::string>& files, const std::string& defines) {
   std::set<std::string> included{name};
   std::string out;
   expand(library, name, files, included, out, true, defines);
@@ -108,18 +111,26 @@ std::string annotate_shader_log(const std::string& log, const std::vector<std::s
 namespace {
 std::string stage_name(GLenum type) {
   switch (type) {
-    case GL_VERTEX_SHADER: return "vertex";
-    case GL_FRAGMENT_SHADER: return "fragment";
-    case GL_COMPUTE_SHADER: return "compute";
-    case GL_TESS_CONTROL_SHADER: return "tessellation control";
-    case GL_TESS_EVALUATION_SHADER: return "tessellation evaluation";
-    case GL_GEOMETRY_SHADER: return "geometry";
-    default: return "unknown";
+    case GL_VERTEX_SHADER:
+      return "vertex";
+    case GL_FRAGMENT_SHADER:
+      return "fragment";
+    case GL_COMPUTE_SHADER:
+      return "compute";
+    case GL_TESS_CONTROL_SHADER:
+      return "tessellation control";
+    case GL_TESS_EVALUATION_SHADER:
+      return "tessellation evaluation";
+    case GL_GEOMETRY_SHADER:
+      return "geometry";
+    default:
+      return "unknown";
   }
 }
 }  // namespace
 
-Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages, const std::string& defines) {
+Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages,
+                 const std::string& defines) {
   std::vector<GLuint> shaders;
   auto cleanup = [&] {
     for (GLuint shader : shaders) glDeleteShader(shader);
@@ -169,7 +180,9 @@ Program::~Program() {
 }
 
 Program::Program(Program&& other) noexcept
-    : id_(std::exchange(other.id_, 0)), files_(std::move(other.files_)), locations_(std::move(other.locations_)) {}
+    : id_(std::exchange(other.id_, 0)),
+      files_(std::move(other.files_)),
+      locations_(std::move(other.locations_)) {}
 
 Program& Program::operator=(Program&& other) noexcept {
   if (this != &other) {
@@ -189,9 +202,15 @@ GLint Program::location(const std::string& name) const {
   return location;
 }
 
-void Program::set(const std::string& name, int value) const { glProgramUniform1i(id_, location(name), value); }
-void Program::set(const std::string& name, unsigned value) const { glProgramUniform1ui(id_, location(name), value); }
-void Program::set(const std::string& name, float value) const { glProgramUniform1f(id_, location(name), value); }
+void Program::set(const std::string& name, int value) const {
+  glProgramUniform1i(id_, location(name), value);
+}
+void Program::set(const std::string& name, unsigned value) const {
+  glProgramUniform1ui(id_, location(name), value);
+}
+void Program::set(const std::string& name, float value) const {
+  glProgramUniform1f(id_, location(name), value);
+}
 void Program::set(const std::string& name, const glm::vec2& value) const {
   glProgramUniform2fv(id_, location(name), 1, glm::value_ptr(value));
 }
@@ -205,7 +224,8 @@ void Program::set(const std::string& name, const glm::mat4& value) const {
   glProgramUniformMatrix4fv(id_, location(name), 1, GL_FALSE, glm::value_ptr(value));
 }
 
-ReloadableProgram::ReloadableProgram(const ShaderLibrary& library, std::vector<ShaderStage> stages, std::string defines)
+ReloadableProgram::ReloadableProgram(const ShaderLibrary& library, std::vector<ShaderStage> stages,
+                                     std::string defines)
     : library_(&library), stages_(std::move(stages)), defines_(std::move(defines)) {
   program_ = std::make_unique<Program>(library, stages_, defines_);
   times_ = current_times();

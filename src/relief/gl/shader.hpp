@@ -34,8 +34,8 @@ class ShaderLibrary {
 // Resolves `#include "file.glsl"` (each file once) and inserts #line directives whose source numbers
 // index `files`, so compiler messages can be mapped back to file and line.
 // `defines` (lines such as "#define RELIEF_OCTAVES 8") go right after the #version line.
-std::string preprocess_shader(const ShaderLibrary& library, const std::string& name, std::vector<std::string>& files,
-                              const std::string& defines = "");
+std::string preprocess_shader(const ShaderLibrary& library, const std::string& name,
+                              std::vector<std::string>& files, const std::string& defines = "");
 
 // Rewrites "0:12(5): error" (Mesa) and "0(12) : error" (NVIDIA) prefixes to "file.glsl:12: error".
 std::string annotate_shader_log(const std::string& log, const std::vector<std::string>& files);
@@ -48,7 +48,8 @@ struct ShaderStage {
 class Program {
  public:
   // Compiles and links; throws relief::Error with the annotated compiler log on failure.
-  Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages, const std::string& defines = "");
+  Program(const ShaderLibrary& library, const std::vector<ShaderStage>& stages,
+          const std::string& defines = "");
   ~Program();
   Program(Program&& other) noexcept;
   Program& operator=(Program&& other) noexcept;

@@ -55,7 +55,8 @@ OctaveShift octave_shift(std::uint32_t seed, int octave) {
   if (octave == 0) return {0.0f, 0.0f, 0.0f};
   const std::uint32_t base = hash_combine(hash_u32(seed), static_cast<std::uint32_t>(octave));
   // 256 cells is the period of the permutation: any shift in [0, 256) is a distinct, exact float.
-  return {hash_to_unit_float(hash_combine(base, 1)) * 256.0f, hash_to_unit_float(hash_combine(base, 2)) * 256.0f,
+  return {hash_to_unit_float(hash_combine(base, 1)) * 256.0f,
+          hash_to_unit_float(hash_combine(base, 2)) * 256.0f,
           hash_to_unit_float(hash_combine(base, 3)) * 256.0f};
 }
 

@@ -66,5 +66,4 @@ class Fbm {
   OctaveShift shifts_[FbmLimits::max_octaves];
 };
 
-
 }  // namespace relief::noise

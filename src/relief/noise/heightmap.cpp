@@ -10,8 +10,8 @@
 namespace relief::noise {
 
 void validate(const WorldWindow& window) {
-  if (!std::isfinite(window.origin_x) || !std::isfinite(window.origin_z) || std::abs(window.origin_x) > 1e7f ||
-      std::abs(window.origin_z) > 1e7f) {
+  if (!std::isfinite(window.origin_x) || !std::isfinite(window.origin_z) ||
+      std::abs(window.origin_x) > 1e7f || std::abs(window.origin_z) > 1e7f) {
     throw Error("origin " + std::to_string(window.origin_x) + "," + std::to_string(window.origin_z) +
                 " is outside [-1e7, 1e7]");
   }

@@ -43,11 +43,12 @@ T perlin3(const NoiseTables& tables, T x, T y, T z) {
   const int A = p(X) + Y, AA = p(A) + Z, AB = p(A + 1) + Z;
   const int B = p(X + 1) + Y, BA = p(B) + Z, BB = p(B + 1) + Z;
   const T one = T(1);
-  return lerp(w,
-              lerp(v, lerp(u, grad(p(AA), x, y, z), grad(p(BA), x - one, y, z)),
-                   lerp(u, grad(p(AB), x, y - one, z), grad(p(BB), x - one, y - one, z))),
-              lerp(v, lerp(u, grad(p(AA + 1), x, y, z - one), grad(p(BA + 1), x - one, y, z - one)),
-                   lerp(u, grad(p(AB + 1), x, y - one, z - one), grad(p(BB + 1), x - one, y - one, z - one))));
+  return lerp(
+      w,
+      lerp(v, lerp(u, grad(p(AA), x, y, z), grad(p(BA), x - one, y, z)),
+           lerp(u, grad(p(AB), x, y - one, z), grad(p(BB), x - one, y - one, z))),
+      lerp(v, lerp(u, grad(p(AA + 1), x, y, z - one), grad(p(BA + 1), x - one, y, z - one)),
+           lerp(u, grad(p(AB + 1), x, y - one, z - one), grad(p(BB + 1), x - one, y - one, z - one))));
 }
 
 // The z = 0 slice of perlin3, computed from the four corners that contribute there (w = fade(0) = 0).

@@ -17,14 +17,16 @@ glm::vec3 Camera::right() const {
   return {std::cos(yaw), 0.0f, std::sin(yaw)};
 }
 
-glm::mat4 Camera::view() const { return glm::lookAt(position, position + forward(), glm::vec3(0, 1, 0)); }
+glm::mat4 Camera::view() const {
+  return glm::lookAt(position, position + forward(), glm::vec3(0, 1, 0));
+}
 
 glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(glm::radians(fov_deg), aspect, near_plane, far_plane);
 }
 
-Camera camera_looking_at(const glm::vec3& target, float distance, float yaw_deg, float pitch_deg, float fov_deg,
-                         float world_size) {
+Camera camera_looking_at(const glm::vec3& target, float distance, float yaw_deg, float pitch_deg,
+                         float fov_deg, float world_size) {
   Camera camera;
   camera.yaw_deg = yaw_deg;
   camera.pitch_deg = std::clamp(pitch_deg, -89.0f, 89.0f);
@@ -44,8 +46,10 @@ Camera orbit_camera(const CameraSettings& settings, const noise::WorldWindow& wi
 }
 
 glm::vec3 sun_direction(const ShadingSettings& shading) {
-  const float azimuth = glm::radians(shading.sun_azimuth_deg), elevation = glm::radians(shading.sun_elevation_deg);
-  return {std::sin(azimuth) * std::cos(elevation), std::sin(elevation), -std::cos(azimuth) * std::cos(elevation)};
+  const float azimuth = glm::radians(shading.sun_azimuth_deg),
+              elevation = glm::radians(shading.sun_elevation_deg);
+  return {std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
+          -std::cos(azimuth) * std::cos(elevation)};
 }
 
 }  // namespace relief::render

@@ -26,8 +26,8 @@ struct Camera {
 // The camera a preset describes: orbiting the window centre at distance * extent.
 Camera orbit_camera(const CameraSettings& settings, const noise::WorldWindow& window);
 // The camera at `distance` from `target`, looking at it with the given heading.
-Camera camera_looking_at(const glm::vec3& target, float distance, float yaw_deg, float pitch_deg, float fov_deg,
-                         float world_size);
+Camera camera_looking_at(const glm::vec3& target, float distance, float yaw_deg, float pitch_deg,
+                         float fov_deg, float world_size);
 
 glm::vec3 sun_direction(const ShadingSettings& shading);
 

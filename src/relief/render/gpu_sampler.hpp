@@ -1,9 +1,8 @@
 #pragma once
 
+#include <glm/vec4.hpp>
 #include <span>
 #include <vector>
-
-#include <glm/vec4.hpp>
 
 #include "relief/gl/shader.hpp"
 #include "relief/noise/fbm.hpp"

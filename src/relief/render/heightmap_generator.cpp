@@ -12,13 +12,15 @@ constexpr std::array<float, 18> quad_vertices = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -
 }  // namespace
 
 HeightmapGenerator::HeightmapGenerator(const gl::ShaderLibrary& library)
-    : programs_(library, {{GL_VERTEX_SHADER, "fullscreen_quad.vert.glsl"}, {GL_FRAGMENT_SHADER, "heightmap.frag.glsl"}}),
+    : programs_(library, {{GL_VERTEX_SHADER, "fullscreen_quad.vert.glsl"},
+                          {GL_FRAGMENT_SHADER, "heightmap.frag.glsl"}}),
       quad_(std::span<const float>(quad_vertices)) {
   vertex_array_.attach_vertices(0, quad_, 3 * sizeof(float));
   vertex_array_.float_attribute(0, 0, 3, 0);
 }
 
-void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::WorldWindow& window, int size) {
+void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::WorldWindow& window,
+                                  int size) {
   noise::validate(params);
   noise::validate(window);
   noise::validate_heightmap_size(size);

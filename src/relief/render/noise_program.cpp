@@ -44,8 +44,8 @@ NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vect
 const gl::Program& NoiseProgramCache::get(int octaves) {
   auto& slot = programs_[octaves];
   if (!slot) {
-    slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_,
-                                                   "#define RELIEF_OCTAVES " + std::to_string(octaves) + "\n");
+    slot = std::make_unique<gl::ReloadableProgram>(
+        *library_, stages_, "#define RELIEF_OCTAVES " + std::to_string(octaves) + "\n");
   }
   return slot->program();
 }

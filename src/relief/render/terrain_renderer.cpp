@@ -14,11 +14,13 @@ namespace relief::render {
 namespace {
 constexpr std::array<float, 12> water_quad = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
 constexpr std::uint32_t restart_index = 0xffffffffu;  // GL_PRIMITIVE_RESTART_FIXED_INDEX for 32-bit indices
-}
+}  // namespace
 
 TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size)
-    : terrain_program_(library, {{GL_VERTEX_SHADER, "terrain.vert.glsl"}, {GL_FRAGMENT_SHADER, "terrain.frag.glsl"}}),
-      water_program_(library, {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
+    : terrain_program_(library,
+                       {{GL_VERTEX_SHADER, "terrain.vert.glsl"}, {GL_FRAGMENT_SHADER, "terrain.frag.glsl"}}),
+      water_program_(library,
+                     {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
       water_vertices_(std::span<const float>(water_quad)) {
   water_array_.attach_vertices(0, water_vertices_, 2 * sizeof(float));
@@ -28,8 +30,8 @@ TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size
 
 void TerrainRenderer::set_grid_size(int grid_size) {
   if (grid_size < min_grid_size || grid_size > max_grid_size) {
-    throw Error("grid size " + std::to_string(grid_size) + " is outside [" + std::to_string(min_grid_size) + ", " +
-                std::to_string(max_grid_size) + "]");
+    throw Error("grid size " + std::to_string(grid_size) + " is outside [" + std::to_string(min_grid_size) +
+                ", " + std::to_string(max_grid_size) + "]");
   }
   if (grid_size == grid_size_) return;
   const auto n = static_cast<std::size_t>(grid_size);
@@ -63,7 +65,9 @@ void TerrainRenderer::set_grid_size(int grid_size) {
   grid_size_ = grid_size;
 }
 
-std::size_t TerrainRenderer::triangle_count() const { return triangle_count_; }
+std::size_t TerrainRenderer::triangle_count() const {
+  return triangle_count_;
+}
 
 bool TerrainRenderer::reload_shaders() {
   const bool terrain = terrain_program_.reload_if_changed();

@@ -9,9 +9,10 @@ bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
   const auto& f = a.fbm;
   const auto& g = b.fbm;
   return f.basis == g.basis && f.octaves == g.octaves && f.lacunarity == g.lacunarity && f.gain == g.gain &&
-         f.frequency == g.frequency && f.amplitude == g.amplitude && f.offset == g.offset && f.seed == g.seed &&
-         a.window.origin_x == b.window.origin_x && a.window.origin_z == b.window.origin_z &&
-         a.window.extent == b.window.extent && a.heightmap_size == b.heightmap_size;
+         f.frequency == g.frequency && f.amplitude == g.amplitude && f.offset == g.offset &&
+         f.seed == g.seed && a.window.origin_x == b.window.origin_x &&
+         a.window.origin_z == b.window.origin_z && a.window.extent == b.window.extent &&
+         a.heightmap_size == b.heightmap_size;
 }
 }  // namespace
 
