@@ -16,7 +16,8 @@ struct NoiseTables {
   // perm[i] for i in [0, 512): the permutation repeated once, so that perm[perm[x] + y] needs no wrap.
   std::array<std::uint8_t, 512> perm{};
   // corner_hash[y * 256 + x] = perm[perm[perm[x] + y]]: the hash of lattice corner (x, y, 0), so 2D noise
-  // needs one table read per corner (on the GPU one textureGather per cell). 256 x 256, periodic.
+  // needs one table read per corner (the GPU reads the four corners' gradients in one fetch, see
+  // cell_gradient_codes). 256 x 256, periodic.
   std::vector<std::uint8_t> corner_hash;
 
   int p(int i) const { return perm[static_cast<std::size_t>(i)]; }
