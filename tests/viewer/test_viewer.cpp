@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "relief/io/png.hpp"
@@ -22,7 +24,9 @@ TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
                               " --preset " + RELIEF_SOURCE_DIR + "/presets/default.json > " +
                               (folder / "log").string() + " 2>&1";
   const int status = std::system(command.c_str());
-  ASSERT_EQ(status, 0) << "viewer failed; log in " << (folder / "log");
+  std::ifstream log_file(folder / "log");
+  const std::string log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << "viewer failed:\n" << log;
   const relief::ImageRgba8 image = relief::io::read_png_rgba8(shot);
   EXPECT_EQ(image.width, 480);
   EXPECT_EQ(image.height, 270);
