@@ -23,6 +23,8 @@ struct ShadingSettings {
   float snow_height = 400.0f;       // rock gives way to snow
   float rock_slope_deg = 48.0f;     // slopes steeper than this are rock at any height
   float fog_density = 0.35f;        // aerial perspective, relative to the window extent (0 = none)
+
+  bool operator==(const ShadingSettings&) const = default;
 };
 
 // The camera orbits the centre of the world window.
@@ -32,6 +34,8 @@ struct CameraSettings {
   float distance = 0.95f;   // from the target, in units of the window extent
   float target_height = 0.0f;
   float fov_deg = 50.0f;
+
+  bool operator==(const CameraSettings&) const = default;
 };
 
 // Everything that defines a terrain and how it is shown: what presets store.
@@ -44,6 +48,8 @@ struct TerrainPreset {
   int grid_size = 1024;       // vertices per side of the rendered grid
   ShadingSettings shading;
   CameraSettings camera;
+
+  bool operator==(const TerrainPreset&) const = default;
 };
 
 inline constexpr int min_grid_size = 2;

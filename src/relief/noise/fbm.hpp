@@ -26,6 +26,8 @@ struct FbmParams {
   float amplitude = 450.0f;          // metres
   float offset = 0.0f;               // metres
   std::uint32_t seed = 0;
+
+  bool operator==(const FbmParams&) const = default;
 };
 
 // Limits every entry point enforces (presets, CLI, GPU): outside them a value is refused, never clamped.

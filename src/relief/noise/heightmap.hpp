@@ -11,6 +11,8 @@ struct WorldWindow {
   float origin_x = -2048.0f;
   float origin_z = -2048.0f;
   float extent = 4096.0f;
+
+  bool operator==(const WorldWindow&) const = default;
 };
 
 inline constexpr int min_heightmap_size = 2;

@@ -6,13 +6,7 @@ namespace relief::render {
 
 namespace {
 bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
-  const auto& f = a.fbm;
-  const auto& g = b.fbm;
-  return f.basis == g.basis && f.octaves == g.octaves && f.lacunarity == g.lacunarity && f.gain == g.gain &&
-         f.frequency == g.frequency && f.amplitude == g.amplitude && f.offset == g.offset &&
-         f.seed == g.seed && a.window.origin_x == b.window.origin_x &&
-         a.window.origin_z == b.window.origin_z && a.window.extent == b.window.extent &&
-         a.heightmap_size == b.heightmap_size;
+  return a.fbm == b.fbm && a.window == b.window && a.heightmap_size == b.heightmap_size;
 }
 }  // namespace
 
@@ -23,6 +17,7 @@ TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset
 }
 
 void TerrainScene::set_preset(const TerrainPreset& preset) {
+  if (preset == preset_) return;  // the viewer hands its settings over every frame
   validate(preset);
   const bool regenerate_needed = !same_generation(preset, preset_);
   preset_ = preset;
