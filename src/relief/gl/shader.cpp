@@ -109,6 +109,18 @@ std::string annotate_shader_log(const std::string& log, const std::vector<std::s
 }
 
 namespace {
+// The info log of a shader or program: the same two calls exist for both object kinds.
+template <class GetParameter, class GetLog>
+std::string info_log(GLuint object, GetParameter get_parameter, GetLog get_log) {
+  GLint length = 0;
+  get_parameter(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  get_log(object, length, nullptr, log.data());
+  return log.c_str();  // without the terminating zero the driver counted
+}
+}  // namespace
+
+namespace {
 std::string stage_name(GLenum type) {
   switch (type) {
     case GL_VERTEX_SHADER:
@@ -148,13 +160,10 @@ Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& s
     GLint ok = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-      GLint length = 0;
-      glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-      std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-      glGetShaderInfoLog(shader, length, nullptr, log.data());
+      const std::string log = info_log(shader, glGetShaderiv, glGetShaderInfoLog);
       cleanup();
       throw Error("cannot compile " + stage_name(stage.type) + " shader " + stage.file + ":\n" +
-                  annotate_shader_log(log.c_str(), stage_files));
+                  annotate_shader_log(log, stage_files));
     }
   }
   id_ = glCreateProgram();
@@ -164,14 +173,11 @@ Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& s
   GLint ok = 0;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(id_, length, nullptr, log.data());
+    const std::string log = info_log(id_, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(id_);
     std::string names;
     for (const ShaderStage& stage : stages) names += (names.empty() ? "" : ", ") + stage.file;
-    throw Error("cannot link program (" + names + "):\n" + std::string(log.c_str()));
+    throw Error("cannot link program (" + names + "):\n" + log);
   }
 }
 
