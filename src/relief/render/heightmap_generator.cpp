@@ -52,6 +52,7 @@ void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::W
   glViewport(0, 0, size, size);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   program.use();
   vertex_array_.bind();
