@@ -46,8 +46,8 @@ void TerrainRenderer::set_grid_size(int grid_size) {
     }
   }
   // One triangle strip per row of quads, separated by the primitive-restart index; each strip's first
-  // triangle (i, j), (i, j + 1), (i + 1, j) is counter-clockwise seen from above (+y), the front face. A strip shades each
-  // vertex about once where separate triangles make llvmpipe shade it up to six times.
+  // triangle (i, j), (i, j + 1), (i + 1, j) is counter-clockwise seen from above (+y), the front face. A
+  // strip shades each vertex about once where separate triangles make llvmpipe shade it up to six times.
   std::vector<std::uint32_t> indices;
   indices.reserve((n - 1) * (2 * n + 1));
   for (std::size_t j = 0; j + 1 < n; ++j) {
