@@ -4,6 +4,7 @@
 #include <fstream>
 #include <set>
 
+#include "../support/temp_folder.hpp"
 #include "relief/core/atomic_file.hpp"
 #include "relief/core/error.hpp"
 #include "relief/core/grid.hpp"
@@ -35,15 +36,8 @@ TEST(Grid, IsRowMajor) {
 
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder = fs::temp_directory_path() /
-             ("relief-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override { fs::remove_all(folder); }
-  fs::path folder;
+  TempFolder temp{"relief-atomic"};
+  const fs::path& folder = temp.path;
 };
 
 TEST_F(AtomicFileTest, WritesAndRenames) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <thread>
 
+#include "../support/temp_folder.hpp"
 #include "gl_test_environment.hpp"
 #include "relief/core/error.hpp"
 #include "relief/gl/embedded_shaders.hpp"
@@ -14,22 +15,19 @@ using namespace relief;
 namespace fs = std::filesystem;
 
 namespace {
+// Shader files on disk, as `relief view --shader-dir` reads them.
 class ShaderFolder {
  public:
-  ShaderFolder() : path_(fs::temp_directory_path() / ("relief-shaders-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ShaderFolder() { fs::remove_all(path_); }
   void write(const std::string& name, const std::string& text) {
-    std::ofstream(path_ / name) << text;
+    std::ofstream(folder_.path / name) << text;
     // Make the change visible to a file-time comparison even on coarse clocks.
-    fs::last_write_time(path_ / name, fs::file_time_type::clock::now() + std::chrono::seconds(++bumps_));
+    fs::last_write_time(folder_.path / name,
+                        fs::file_time_type::clock::now() + std::chrono::seconds(++bumps_));
   }
-  const fs::path& path() const { return path_; }
+  const fs::path& path() const { return folder_.path; }
 
  private:
-  fs::path path_;
+  TempFolder folder_{"relief-shaders"};
   int bumps_ = 0;
 };
 

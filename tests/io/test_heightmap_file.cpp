@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/temp_folder.hpp"
 #include "relief/core/error.hpp"
 #include "relief/core/grid.hpp"
 #include "relief/io/heightmap_file.hpp"
@@ -105,43 +106,6 @@ Range range_of(const HeightField& field) {
   return r;
 }
 
-template <class F>
-std::string error_message(F&& action) {
-  try {
-    action();
-  } catch (const relief::Error& error) {
-    return error.what();
-  }
-  return "<no relief::Error thrown>";
-}
-
-class TempFolder {
- public:
-  TempFolder() {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("relief-heightmap-") + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter++) + "-" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';  // parameterised test names contain slashes
-    }
-    path = fs::temp_directory_path() / name;
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> result;
-    for (const auto& entry : fs::directory_iterator(path)) result.push_back(entry.path().filename().string());
-    std::sort(result.begin(), result.end());
-    return result;
-  }
-  fs::path path;
-};
-
 const nlohmann::json kParameters = {
     {"seed", 42}, {"name", "alps"}, {"noise", {{"octaves", 6}, {"lacunarity", 2.0}}}};
 
@@ -161,7 +125,7 @@ void PrintTo(const FormatCase& format_case, std::ostream* out) {
 
 class HeightmapFormatTest : public ::testing::TestWithParam<FormatCase> {
  protected:
-  TempFolder folder;
+  TempFolder folder{"relief-heightmap"};
   fs::path file() const { return folder.path / (std::string("terrain") + GetParam().extension); }
 };
 
@@ -272,7 +236,7 @@ INSTANTIATE_TEST_SUITE_P(Io, HeightmapFormatTest,
 
 class HeightmapFileTest : public ::testing::Test {
  protected:
-  TempFolder folder;
+  TempFolder folder{"relief-heightmap"};
 };
 
 TEST_F(HeightmapFileTest, FormatIsPickedByExtensionIgnoringCase) {

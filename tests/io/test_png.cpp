@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/temp_folder.hpp"
 #include "relief/core/error.hpp"
 #include "relief/core/image.hpp"
 #include "relief/io/png.hpp"
@@ -45,19 +46,6 @@ const unsigned char kGray4Png[] = {
 
 class PngTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    folder = fs::temp_directory_path() / ("relief-png-" + std::to_string(::getpid()) + "-" +
-                                          std::to_string(counter++) + "-" + info->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(folder, ignored);
-  }
-
   void write_bytes(const fs::path& path, const unsigned char* data, std::size_t size) {
     std::ofstream out(path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
@@ -74,7 +62,8 @@ class PngTest : public ::testing::Test {
     return result;
   }
 
-  fs::path folder;
+  TempFolder temp{"relief-png"};
+  const fs::path& folder = temp.path;
 };
 
 relief::ImageRgba8 pattern_image(int width, int height) {
@@ -97,16 +86,6 @@ std::uint32_t crc32(const char* data, std::size_t size) {
     for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
   }
   return ~crc;
-}
-
-template <class F>
-std::string error_message(F&& action) {
-  try {
-    action();
-  } catch (const relief::Error& error) {
-    return error.what();
-  }
-  return "<no relief::Error thrown>";
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/temp_folder.hpp"
 #include "relief/core/error.hpp"
 #include "relief/io/preset.hpp"
 
@@ -115,17 +116,10 @@ void write_text(const fs::path& path, const std::string& text) {
 
 class PresetFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("relief-test-preset-" + std::to_string(::getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  const fs::path& folder() const { return folder_; }
+  const fs::path& folder() const { return temp_.path; }
 
  private:
-  fs::path folder_;
+  TempFolder temp_{"relief-test-preset"};
 };
 
 }  // namespace

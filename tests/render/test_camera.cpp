@@ -42,8 +42,10 @@ TEST(Camera, OrbitLooksAtTheWindowCentreFromItsDistance) {
 }
 
 TEST(Camera, TargetProjectsToTheScreenCentre) {
-  const render::Camera camera = render::camera_looking_at({10.0f, 5.0f, -20.0f}, 300.0f, 40.0f, 25.0f, 60.0f, 4096.0f);
-  const glm::vec4 clip = camera.projection(16.0f / 9.0f) * camera.view() * glm::vec4(10.0f, 5.0f, -20.0f, 1.0f);
+  const render::Camera camera =
+      render::camera_looking_at({10.0f, 5.0f, -20.0f}, 300.0f, 40.0f, 25.0f, 60.0f, 4096.0f);
+  const glm::vec4 clip =
+      camera.projection(16.0f / 9.0f) * camera.view() * glm::vec4(10.0f, 5.0f, -20.0f, 1.0f);
   EXPECT_NEAR(clip.x / clip.w, 0.0f, 1e-4f);
   EXPECT_NEAR(clip.y / clip.w, 0.0f, 1e-4f);
   EXPECT_GT(clip.z / clip.w, -1.0f);

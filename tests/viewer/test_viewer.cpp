@@ -9,14 +9,14 @@
 #include <iterator>
 #include <string>
 
+#include "../support/temp_folder.hpp"
 #include "relief/io/png.hpp"
 
 namespace fs = std::filesystem;
 
 TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
-  const fs::path folder = fs::temp_directory_path() / ("relief-viewer-" + std::to_string(::getpid()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
+  const TempFolder temp("relief-viewer");
+  const fs::path& folder = temp.path;
   const fs::path shot = folder / "viewer.png";
   // xvfb-run starts a private X server for the command; -a picks a free display number.
   const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
@@ -38,5 +38,4 @@ TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
       distinct += p[0] != first[0] || p[1] != first[1] || p[2] != first[2];
     }
   EXPECT_GT(distinct, 100) << "the screenshot is blank";
-  fs::remove_all(folder);
 }
