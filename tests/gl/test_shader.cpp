@@ -45,6 +45,32 @@ TEST_F(GlTest, ContextIsOpenGl45Core) {
   EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
 }
 
+// The EGL device platform is what a GPU driver offers; forcing it here reaches Mesa's software
+// device, so the code path a GPU machine takes is exercised on llvmpipe too.
+TEST(HeadlessContext, DevicePlatformCanBeForced) {
+  ::setenv("RELIEF_EGL_PLATFORM", "device", 1);
+  std::unique_ptr<gl::HeadlessContext> device;
+  try {
+    device = std::make_unique<gl::HeadlessContext>();
+  } catch (const Error& error) {
+    ::unsetenv("RELIEF_EGL_PLATFORM");
+    FAIL() << error.what();
+  }
+  ::unsetenv("RELIEF_EGL_PLATFORM");
+  EXPECT_EQ(device->info().platform, "EGL device");
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  EXPECT_GE(major * 10 + minor, 45);
+}
+
+TEST(HeadlessContext, UnknownPlatformIsNamed) {
+  ::setenv("RELIEF_EGL_PLATFORM", "wayland", 1);
+  const std::string message = error_message([] { gl::HeadlessContext context; });
+  ::unsetenv("RELIEF_EGL_PLATFORM");
+  EXPECT_NE(message.find("'wayland'"), std::string::npos) << message;
+}
+
 TEST_F(GlTest, CompileErrorNamesIncludedFileAndLine) {
   ShaderFolder folder;
   folder.write("v.vert.glsl", vertex);

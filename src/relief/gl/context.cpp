@@ -63,9 +63,10 @@ bool has_extension(const char* list, std::string_view name) {
   return false;
 }
 
-// Picks the first hardware EGL device if there is one (Mesa also lists a software device, marked by
-// EGL_MESA_device_software; it is used only when nothing else exists).
-EGLDisplay open_device_display() {
+// Picks the first hardware EGL device. Mesa also lists a software device (EGL_MESA_device_software):
+// it is taken only when `allow_software`, so that by default llvmpipe is reached through the
+// surfaceless platform and a GPU through the device platform.
+EGLDisplay open_device_display(bool allow_software) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_EXT_platform_device") ||
       !has_extension(client, "EGL_EXT_device_enumeration")) {
@@ -77,7 +78,7 @@ EGLDisplay open_device_display() {
   eglQueryDevicesEXT(count, devices.data(), &count);
   for (EGLDeviceEXT device : devices) {
     const char* extensions = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
-    if (has_extension(extensions, "EGL_MESA_device_software")) continue;
+    if (!allow_software && has_extension(extensions, "EGL_MESA_device_software")) continue;
     EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
     if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
   }
@@ -109,6 +110,8 @@ void Context::finish_setup(const std::string& platform) {
 }
 
 HeadlessContext::HeadlessContext() {
+  previous_display_ = eglGetCurrentDisplay();
+  previous_context_ = eglGetCurrentContext();
   const char* forced = std::getenv("RELIEF_EGL_PLATFORM");
   const std::string choice = forced ? forced : "";
   if (!choice.empty() && choice != "device" && choice != "surfaceless") {
@@ -117,7 +120,7 @@ HeadlessContext::HeadlessContext() {
   EGLDisplay display = EGL_NO_DISPLAY;
   std::string platform;
   if (choice != "surfaceless") {
-    display = open_device_display();
+    display = open_device_display(choice == "device");
     platform = "EGL device";
   }
   if (display == EGL_NO_DISPLAY && choice != "device") {
@@ -178,7 +181,12 @@ HeadlessContext::~HeadlessContext() {
   auto display = static_cast<EGLDisplay>(display_);
   eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display, static_cast<EGLContext>(context_));
-  eglTerminate(display);
+  // Displays are shared per platform, so terminating one another context still uses would break it.
+  if (previous_context_ == EGL_NO_CONTEXT) eglTerminate(display);
+  if (previous_context_ != EGL_NO_CONTEXT) {
+    eglMakeCurrent(static_cast<EGLDisplay>(previous_display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                   static_cast<EGLContext>(previous_context_));
+  }
 }
 
 namespace {

@@ -38,6 +38,9 @@ class HeadlessContext final : public Context {
  private:
   void* display_ = nullptr;
   void* context_ = nullptr;
+  // The context current before this one, made current again on destruction (nested contexts in tests).
+  void* previous_display_ = nullptr;
+  void* previous_context_ = nullptr;
 };
 
 struct WindowDesc {
