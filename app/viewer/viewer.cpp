@@ -154,10 +154,11 @@ void save_screenshot(ViewerState& state, const std::string& path, int width, int
 }  // namespace
 
 int run_viewer(const ViewerOptions& options) {
-  gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
-  GLFWwindow* window = context.window();
+  // A missing shader folder is refused before a window flashes open.
   const gl::ShaderLibrary shaders =
       options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
+  gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
+  GLFWwindow* window = context.window();
   render::TerrainScene scene(shaders, options.preset);
 
   ViewerState state;
