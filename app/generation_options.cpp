@@ -10,13 +10,16 @@ namespace relief::app {
 void GenerationOptions::add_to(CLI::App& command) {
   command.add_option("--preset", preset_path, "Preset file (JSON); the built-in default when omitted")
       ->check(CLI::ExistingFile);
-  command.add_option("--noise", noise, "Basis noise: perlin");
+  command.add_option("--noise", noise, "Basis noise: perlin, value, simplex, worley");
   command.add_option("--octaves", octaves, "Number of fBm octaves [1, 16]");
   command.add_option("--lacunarity", lacunarity, "Frequency ratio between octaves [1, 4]");
   command.add_option("--gain", gain, "Amplitude ratio between octaves [0, 1]");
   command.add_option("--frequency", frequency, "Lattice cells per metre at the first octave");
   command.add_option("--amplitude", amplitude, "Height of the first octave in metres");
   command.add_option("--seed", seed, "Seed [0, 4294967295]; 0 is Perlin's reference permutation");
+  command.add_option("--worley-return", worley_return, "Worley noise: f1, f2 or f2-f1");
+  command.add_option("--worley-distance", worley_distance, "Worley noise: euclidean, manhattan or chebyshev");
+  command.add_option("--jitter", jitter, "Worley noise: feature point spread in its cell [0, 1]");
 }
 
 TerrainPreset GenerationOptions::resolve() const {
@@ -28,6 +31,9 @@ TerrainPreset GenerationOptions::resolve() const {
   if (frequency) preset.fbm.frequency = *frequency;
   if (amplitude) preset.fbm.amplitude = *amplitude;
   if (seed) preset.fbm.seed = *seed;
+  if (worley_return) preset.fbm.cellular.result = noise::parse_cellular_return(*worley_return);
+  if (worley_distance) preset.fbm.cellular.distance = noise::parse_cellular_distance(*worley_distance);
+  if (jitter) preset.fbm.cellular.jitter = *jitter;
   noise::validate(preset.fbm);  // names the option's parameter ("octaves = 100 is outside [1, 16]")
   validate(preset);
   return preset;

@@ -19,6 +19,9 @@ struct GenerationOptions {
   std::optional<float> frequency;
   std::optional<float> amplitude;
   std::optional<std::uint32_t> seed;
+  std::optional<std::string> worley_return;
+  std::optional<std::string> worley_distance;
+  std::optional<float> jitter;
 
   void add_to(CLI::App& command);
   // The preset (built-in default when none is named) with the overrides applied, validated.

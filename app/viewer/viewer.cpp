@@ -64,10 +64,21 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
 
   if (ImGui::CollapsingHeader("Generation", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const char* bases[] = {"perlin"};
+    const char* bases[] = {"perlin", "value", "simplex", "worley"};  // noise::Basis order
     int basis = static_cast<int>(p.fbm.basis);
     if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
       p.fbm.basis = static_cast<noise::Basis>(basis);
+    if (p.fbm.basis == noise::Basis::worley) {
+      const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
+      const char* distances[] = {"euclidean", "manhattan", "chebyshev"};
+      int result = static_cast<int>(p.fbm.cellular.result),
+          distance = static_cast<int>(p.fbm.cellular.distance);
+      if (ImGui::Combo("worley return", &result, results, 3))
+        p.fbm.cellular.result = static_cast<noise::CellularReturn>(result);
+      if (ImGui::Combo("worley distance", &distance, distances, 3))
+        p.fbm.cellular.distance = static_cast<noise::CellularDistance>(distance);
+      ImGui::SliderFloat("jitter", &p.fbm.cellular.jitter, 0.0f, 1.0f);
+    }
     ImGui::SliderInt("octaves", &p.fbm.octaves, noise::FbmLimits::min_octaves, noise::FbmLimits::max_octaves);
     ImGui::SliderFloat("lacunarity", &p.fbm.lacunarity, 1.0f, 4.0f);
     ImGui::SliderFloat("gain", &p.fbm.gain, 0.0f, 1.0f);

@@ -109,3 +109,61 @@ TEST_F(GlTest, GpuSamplerEqualsCpuIn2dAnd3d) {
     EXPECT_NEAR(gpu[i], cpu, 1e-4f * params.amplitude) << "point " << i;
   }
 }
+
+namespace {
+struct BasisGpuCase {
+  const char* name;
+  noise::Basis basis;
+  noise::CellularParams cellular;
+};
+}  // namespace
+
+class EveryBasisOnGpu : public GlTest, public ::testing::WithParamInterface<BasisGpuCase> {};
+
+// Each basis in the height-map shader and in the compute sampler (2D and 3D) equals the CPU reference
+// within 1e-4 of the amplitude.
+TEST_P(EveryBasisOnGpu, EqualsCpuReference) {
+  noise::FbmParams params;
+  params.basis = GetParam().basis;
+  params.cellular = GetParam().cellular;
+  params.seed = 31;
+  params.octaves = 6;
+  params.amplitude = 400.0f;
+  const noise::WorldWindow window{-3000.0f, 1000.0f, 5000.0f};
+  render::HeightmapGenerator generator(shaders());
+  generator.generate(params, window, 128);
+  const HeightField gpu = generator.read_back();
+  const HeightField cpu = noise::generate_heightmap_cpu(params, window, 128);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < cpu.size(); ++k)
+    worst = std::max(worst, std::abs(double(gpu.values()[k]) - double(cpu.values()[k])));
+  EXPECT_LE(worst / params.amplitude, 1e-4) << "height map, worst " << worst << " m";
+
+  std::vector<render::SamplePoint> points;
+  for (int i = 0; i < 300; ++i)
+    points.push_back(
+        {float(i) * 23.1f - 3000.0f, float(i % 17) * 31.7f, float(i % 29) * -47.3f, i % 2 == 0 ? 2 : 3});
+  render::GpuSampler sampler(shaders());
+  const std::vector<float> values = sampler.evaluate(params, points);
+  const noise::Fbm fbm(params);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    const float expected = p.dimensions == 2 ? fbm.at(p.x, p.y) : fbm.at(p.x, p.y, p.z);
+    EXPECT_NEAR(values[i], expected, 1e-4f * params.amplitude)
+        << "point " << i << " (" << p.dimensions << "D)";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bases, EveryBasisOnGpu,
+                         ::testing::Values(BasisGpuCase{"value", noise::Basis::value, {}},
+                                           BasisGpuCase{"simplex", noise::Basis::simplex, {}},
+                                           BasisGpuCase{"worley_f1", noise::Basis::worley, {}},
+                                           BasisGpuCase{"worley_f2_manhattan",
+                                                        noise::Basis::worley,
+                                                        {noise::CellularReturn::f2,
+                                                         noise::CellularDistance::manhattan, 0.9f}},
+                                           BasisGpuCase{"worley_f2_minus_f1_chebyshev",
+                                                        noise::Basis::worley,
+                                                        {noise::CellularReturn::f2_minus_f1,
+                                                         noise::CellularDistance::chebyshev, 1.0f}}),
+                         [](const auto& test) { return std::string(test.param.name); });

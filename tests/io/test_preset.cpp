@@ -26,6 +26,7 @@ namespace {
 void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.fbm.basis, b.fbm.basis);
+  EXPECT_TRUE(a.fbm.cellular == b.fbm.cellular);
   EXPECT_EQ(a.fbm.octaves, b.fbm.octaves);
   EXPECT_EQ(a.fbm.lacunarity, b.fbm.lacunarity);
   EXPECT_EQ(a.fbm.gain, b.fbm.gain);
@@ -296,8 +297,10 @@ TEST(Preset, WrongTypeNamesKeyAndValue) {
   EXPECT_HAS(message_of(json{{"fbm", {{"gain", true}}}}), "'fbm.gain' must be a number, not true");
   EXPECT_HAS(message_of(json{{"fbm", {{"gain", nullptr}}}}), "'fbm.gain' must be a number, not null");
   EXPECT_HAS(message_of(json{{"name", 5}}), "preset key 'name' must be a string, not 5");
-  EXPECT_HAS(message_of(json{{"fbm", {{"noise", "simplex"}}}}), "'fbm.noise'");
-  EXPECT_HAS(message_of(json{{"fbm", {{"noise", "simplex"}}}}), "simplex");
+  EXPECT_HAS(message_of(json{{"fbm", {{"noise", "gabor"}}}}), "'fbm.noise'");
+  EXPECT_HAS(message_of(json{{"fbm", {{"noise", "gabor"}}}}), "gabor");
+  EXPECT_HAS(message_of(json{{"fbm", {{"cellular", {{"distance", "taxicab"}}}}}}), "'fbm.cellular.distance'");
+  EXPECT_HAS(message_of(json{{"fbm", {{"cellular", {{"jitter", 2}}}}}}), "'fbm.cellular.jitter' = 2");
 }
 
 TEST(Preset, IntegerWrittenAsAFloatIsRefused) {

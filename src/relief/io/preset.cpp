@@ -209,6 +209,23 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   r.number("amplitude", fbm.amplitude, -L::max_abs_amplitude, L::max_abs_amplitude);
   r.number("offset", fbm.offset, -L::max_abs_offset, L::max_abs_offset);
   r.seed("seed", fbm.seed);
+  read_section(r, "cellular", [&](ObjectReader& c) {
+    std::string result(noise::to_string(fbm.cellular.result));
+    std::string distance(noise::to_string(fbm.cellular.distance));
+    c.string("return", result);
+    c.string("distance", distance);
+    try {
+      fbm.cellular.result = noise::parse_cellular_return(result);
+    } catch (const Error& error) {
+      throw Error("preset key '" + c.child_path("return") + "': " + error.what());
+    }
+    try {
+      fbm.cellular.distance = noise::parse_cellular_distance(distance);
+    } catch (const Error& error) {
+      throw Error("preset key '" + c.child_path("distance") + "': " + error.what());
+    }
+    c.number("jitter", fbm.cellular.jitter, 0.0, 1.0);
+  });
 }
 
 void read_window(ObjectReader& r, noise::WorldWindow& window) {
@@ -396,7 +413,11 @@ json to_json(const TerrainPreset& p) {
         {"frequency", float_value(p.fbm.frequency)},
         {"amplitude", float_value(p.fbm.amplitude)},
         {"offset", float_value(p.fbm.offset)},
-        {"seed", p.fbm.seed}}},
+        {"seed", p.fbm.seed},
+        {"cellular",
+         {{"return", std::string(noise::to_string(p.fbm.cellular.result))},
+          {"distance", std::string(noise::to_string(p.fbm.cellular.distance))},
+          {"jitter", float_value(p.fbm.cellular.jitter)}}}}},
       {"window",
        {{"origin_x", float_value(p.window.origin_x)},
         {"origin_z", float_value(p.window.origin_z)},

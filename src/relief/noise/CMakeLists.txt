@@ -1,6 +1,7 @@
 add_library(relief_noise
   permutation.cpp
   perlin.cpp
+  basis.cpp
   fbm.cpp
   heightmap.cpp)
 add_library(relief::noise ALIAS relief_noise)

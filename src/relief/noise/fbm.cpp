@@ -14,13 +14,21 @@ std::string_view to_string(Basis basis) {
   switch (basis) {
     case Basis::perlin:
       return "perlin";
+    case Basis::value:
+      return "value";
+    case Basis::simplex:
+      return "simplex";
+    case Basis::worley:
+      return "worley";
   }
   return "unknown";
 }
 
 Basis parse_basis(std::string_view name) {
-  if (name == "perlin") return Basis::perlin;
-  throw Error("unknown noise '" + std::string(name) + "' (known: perlin)");
+  for (Basis basis : {Basis::perlin, Basis::value, Basis::simplex, Basis::worley}) {
+    if (name == to_string(basis)) return basis;
+  }
+  throw Error("unknown noise '" + std::string(name) + "' (known: perlin, value, simplex, worley)");
 }
 
 namespace {
@@ -49,6 +57,7 @@ void validate(const FbmParams& params) {
   check_range("frequency", params.frequency, L::min_frequency, L::max_frequency);
   check_range("amplitude", params.amplitude, -L::max_abs_amplitude, L::max_abs_amplitude);
   check_range("offset", params.offset, -L::max_abs_offset, L::max_abs_offset);
+  check_range("jitter", params.cellular.jitter, 0.0f, 1.0f);
 }
 
 OctaveShift octave_shift(std::uint32_t seed, int octave) {
@@ -60,9 +69,38 @@ OctaveShift octave_shift(std::uint32_t seed, int octave) {
           hash_to_unit_float(hash_combine(base, 3)) * 256.0f};
 }
 
-Fbm::Fbm(const FbmParams& params) : params_(params), tables_(&noise_tables(params.seed)) {
+Fbm::Fbm(const FbmParams& params)
+    : params_(params), tables_(&noise_tables(params.seed)), key_(seed_key(params.seed)) {
   validate(params);
   for (int k = 0; k < params.octaves; ++k) shifts_[k] = octave_shift(params.seed, k);
+}
+
+float Fbm::basis(float x, float y) const {
+  switch (params_.basis) {
+    case Basis::value:
+      return value2(key_, x, y);
+    case Basis::simplex:
+      return simplex2(key_, x, y);
+    case Basis::worley:
+      return cellular2(key_, params_.cellular, x, y);
+    case Basis::perlin:
+      break;
+  }
+  return perlin2(*tables_, x, y);
+}
+
+float Fbm::basis(float x, float y, float z) const {
+  switch (params_.basis) {
+    case Basis::value:
+      return value3(key_, x, y, z);
+    case Basis::simplex:
+      return simplex3(key_, x, y, z);
+    case Basis::worley:
+      return cellular3(key_, params_.cellular, x, y, z);
+    case Basis::perlin:
+      break;
+  }
+  return perlin3(*tables_, x, y, z);
 }
 
 float Fbm::at(float x, float z) const {
@@ -71,7 +109,7 @@ float Fbm::at(float x, float z) const {
   float weight = 1.0f;
   float sum = 0.0f;
   for (int k = 0; k < params_.octaves; ++k) {
-    sum += weight * perlin2(*tables_, px + shifts_[k].x, pz + shifts_[k].y);
+    sum += weight * basis(px + shifts_[k].x, pz + shifts_[k].y);
     px *= params_.lacunarity;
     pz *= params_.lacunarity;
     weight *= params_.gain;
@@ -86,7 +124,7 @@ float Fbm::at(float x, float y, float z) const {
   float weight = 1.0f;
   float sum = 0.0f;
   for (int k = 0; k < params_.octaves; ++k) {
-    sum += weight * perlin3(*tables_, px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+    sum += weight * basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
     px *= params_.lacunarity;
     py *= params_.lacunarity;
     pz *= params_.lacunarity;

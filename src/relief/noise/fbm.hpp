@@ -4,11 +4,14 @@
 #include <string>
 #include <string_view>
 
+#include "relief/noise/basis.hpp"
 #include "relief/noise/permutation.hpp"
 
 namespace relief::noise {
 
-enum class Basis { perlin };
+// The basis noise of a fractal. Perlin uses Perlin's permutation (seed 0 is his reference); the others
+// use the integer lattice hash of basis.hpp.
+enum class Basis { perlin, value, simplex, worley };
 
 std::string_view to_string(Basis basis);
 // Throws relief::Error naming the value and the accepted names.
@@ -26,6 +29,7 @@ struct FbmParams {
   float amplitude = 450.0f;          // metres
   float offset = 0.0f;               // metres
   std::uint32_t seed = 0;
+  CellularParams cellular;  // used when basis is worley
 
   bool operator==(const FbmParams&) const = default;
 };
@@ -62,9 +66,14 @@ class Fbm {
   float at(float x, float y, float z) const;  // 3D noise
   const FbmParams& params() const { return params_; }
 
+  // The basis alone, as octave 0 evaluates it (noise space, no frequency or amplitude).
+  float basis(float x, float y) const;
+  float basis(float x, float y, float z) const;
+
  private:
   FbmParams params_;
   const NoiseTables* tables_;
+  std::uint32_t key_;
   OctaveShift shifts_[FbmLimits::max_octaves];
 };
 

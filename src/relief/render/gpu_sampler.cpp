@@ -15,7 +15,7 @@ std::vector<float> GpuSampler::evaluate(const noise::FbmParams& params, std::spa
   for (const SamplePoint& p : points) packed.emplace_back(p.x, p.y, p.z, static_cast<float>(p.dimensions));
   gl::Buffer input{std::span<const glm::vec4>(packed)};
   gl::Buffer output(points.size() * sizeof(float), nullptr);
-  const gl::Program& program = programs_.get(params.octaves);
+  const gl::Program& program = programs_.get(params);
   set_fbm_uniforms(program, params);
   program.set("u_count", static_cast<unsigned>(points.size()));
   noise_textures_.get(params.seed).bind();

@@ -40,7 +40,7 @@ void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::W
     framebuffer_ = std::move(framebuffer);
   }
 
-  const gl::Program& program = programs_.get(params.octaves);
+  const gl::Program& program = programs_.get(params);
   set_fbm_uniforms(program, params);
   program.set("u_origin", glm::vec2(window.origin_x, window.origin_z));
   program.set("u_extent", window.extent);

@@ -41,23 +41,25 @@ const NoiseTextures& NoiseTextureCache::get(std::uint32_t seed) {
 NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages)
     : library_(&library), stages_(std::move(stages)) {}
 
-const gl::Program& NoiseProgramCache::get(int octaves) {
-  auto& slot = programs_[octaves];
+const gl::Program& NoiseProgramCache::get(const noise::FbmParams& params) {
+  auto& slot = programs_[{params.basis, params.octaves}];
   if (!slot) {
-    slot = std::make_unique<gl::ReloadableProgram>(
-        *library_, stages_, "#define RELIEF_OCTAVES " + std::to_string(octaves) + "\n");
+    const std::string defines = "#define RELIEF_OCTAVES " + std::to_string(params.octaves) +
+                                "\n#define RELIEF_BASIS " + std::to_string(static_cast<int>(params.basis)) +
+                                "\n";
+    slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_, defines);
   }
   return slot->program();
 }
 
 bool NoiseProgramCache::reload_if_changed() {
   bool changed = false;
-  for (auto& [octaves, program] : programs_) changed = program->reload_if_changed() || changed;
+  for (auto& [key, program] : programs_) changed = program->reload_if_changed() || changed;
   return changed;
 }
 
 std::string NoiseProgramCache::last_error() const {
-  for (const auto& [octaves, program] : programs_)
+  for (const auto& [key, program] : programs_)
     if (!program->last_error().empty()) return program->last_error();
   return {};
 }
@@ -69,6 +71,10 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   program.set("u_frequency", params.frequency);
   program.set("u_amplitude", params.amplitude);
   program.set("u_offset", params.offset);
+  program.set("u_seed_key", noise::seed_key(params.seed));
+  program.set("u_jitter", params.cellular.jitter);
+  program.set("u_cellular_distance", static_cast<int>(params.cellular.distance));
+  program.set("u_cellular_return", static_cast<int>(params.cellular.result));
   for (int k = 0; k < params.octaves; ++k) {
     const noise::OctaveShift shift = noise::octave_shift(params.seed, k);
     program.set("u_octave_shift[" + std::to_string(k) + "]", glm::vec3(shift.x, shift.y, shift.z));

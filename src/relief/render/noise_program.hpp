@@ -34,12 +34,13 @@ class NoiseTextureCache {
   std::unique_ptr<NoiseTextures> textures_;
 };
 
-// Programs that include noise.glsl, one per octave count: the count is a compile-time constant so the
-// octave loop unrolls, which on llvmpipe halves the cost of a height map (measured by `relief bench`).
+// Programs that include noise.glsl, one per basis and octave count: both are compile-time constants, so
+// the octave loop unrolls (on llvmpipe that halves the cost of a height map, see docs/benchmarks.md)
+// and only the chosen basis is compiled.
 class NoiseProgramCache {
  public:
   NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages);
-  const gl::Program& get(int octaves);
+  const gl::Program& get(const noise::FbmParams& params);
   bool reload_if_changed();
   // The compile error of the last failed reload, empty when every program is current.
   std::string last_error() const;
@@ -47,7 +48,7 @@ class NoiseProgramCache {
  private:
   const gl::ShaderLibrary* library_;
   std::vector<gl::ShaderStage> stages_;
-  std::map<int, std::unique_ptr<gl::ReloadableProgram>> programs_;
+  std::map<std::pair<noise::Basis, int>, std::unique_ptr<gl::ReloadableProgram>> programs_;
 };
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it.

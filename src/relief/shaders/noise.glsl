@@ -13,7 +13,17 @@ layout(binding = 1) uniform usampler2D u_perm;
 #ifndef RELIEF_OCTAVES
 #error "define RELIEF_OCTAVES before including noise.glsl"
 #endif
+#ifndef RELIEF_BASIS
+#error "define RELIEF_BASIS (0 perlin, 1 value, 2 simplex, 3 worley) before including noise.glsl"
+#endif
 #define RELIEF_MAX_OCTAVES 16
+
+#include "hash.glsl"
+
+uniform uint u_seed_key;          // noise::seed_key(seed), for the hashed bases
+uniform float u_jitter;           // worley: feature point spread in its cell, [0, 1]
+uniform int u_cellular_distance;  // worley: 0 euclidean, 1 manhattan, 2 chebyshev
+uniform int u_cellular_return;    // worley: 0 F1, 1 F2, 2 F2 - F1
 uniform float u_lacunarity;
 uniform float u_gain;
 uniform float u_frequency;
@@ -72,12 +82,185 @@ float relief_perlin3(vec3 p) {
   return relief_lerp(w, relief_lerp(v, x00, x10), relief_lerp(v, x01, x11));
 }
 
+// Value noise: noise::value2 / value3.
+float relief_value2(vec2 p) {
+  vec2 cell = floor(p);
+  ivec2 c = ivec2(cell);
+  float u = relief_fade(p.x - cell.x), v = relief_fade(p.y - cell.y);
+  float v00 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c));
+  float v10 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec2(1, 0)));
+  float v01 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec2(0, 1)));
+  float v11 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec2(1, 1)));
+  return relief_lerp(v, relief_lerp(u, v00, v10), relief_lerp(u, v01, v11));
+}
+
+float relief_value3(vec3 p) {
+  vec3 cell = floor(p);
+  ivec3 c = ivec3(cell);
+  vec3 f = p - cell;
+  float u = relief_fade(f.x), v = relief_fade(f.y), w = relief_fade(f.z);
+#define RELIEF_VALUE_AT(dx, dy, dz) relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec3(dx, dy, dz)))
+  float near = relief_lerp(v, relief_lerp(u, RELIEF_VALUE_AT(0, 0, 0), RELIEF_VALUE_AT(1, 0, 0)),
+                           relief_lerp(u, RELIEF_VALUE_AT(0, 1, 0), RELIEF_VALUE_AT(1, 1, 0)));
+  float far = relief_lerp(v, relief_lerp(u, RELIEF_VALUE_AT(0, 0, 1), RELIEF_VALUE_AT(1, 0, 1)),
+                          relief_lerp(u, RELIEF_VALUE_AT(0, 1, 1), RELIEF_VALUE_AT(1, 1, 1)));
+#undef RELIEF_VALUE_AT
+  return relief_lerp(w, near, far);
+}
+
+// Simplex noise: noise::simplex2 / simplex3.
+float relief_simplex_gradient2(uint h, float x, float y) {
+  uint g = h & 7u;
+  float gx = g < 4u ? (((g & 1u) != 0u) ? -1.0 : 1.0) : (g < 6u ? (((g & 1u) != 0u) ? -1.0 : 1.0) : 0.0);
+  float gy = g < 4u ? (((g & 2u) != 0u) ? -1.0 : 1.0) : (g < 6u ? 0.0 : (((g & 1u) != 0u) ? -1.0 : 1.0));
+  return gx * x + gy * y;
+}
+
+float relief_simplex_corner2(vec2 d, ivec2 lattice) {
+  float r = 0.5 - d.x * d.x - d.y * d.y;
+  if (r <= 0.0) return 0.0;
+  r *= r;
+  return r * r * relief_simplex_gradient2(relief_lattice_hash(u_seed_key, lattice), d.x, d.y);
+}
+
+float relief_simplex2(vec2 p) {
+  const float skew = 0.366025403784;
+  const float unskew = 0.211324865405;
+  float s = (p.x + p.y) * skew;
+  int i = int(floor(p.x + s)), j = int(floor(p.y + s));
+  float t = float(i + j) * unskew;
+  float x0 = p.x - (float(i) - t), y0 = p.y - (float(j) - t);
+  int i1 = x0 > y0 ? 1 : 0, j1 = 1 - i1;
+  vec2 d1 = vec2(x0 - float(i1) + unskew, y0 - float(j1) + unskew);
+  vec2 d2 = vec2(x0 - 1.0 + 2.0 * unskew, y0 - 1.0 + 2.0 * unskew);
+  return 70.0 * (relief_simplex_corner2(vec2(x0, y0), ivec2(i, j)) + relief_simplex_corner2(d1, ivec2(i + i1, j + j1)) +
+                 relief_simplex_corner2(d2, ivec2(i + 1, j + 1)));
+}
+
+float relief_simplex_corner3(vec3 d, ivec3 lattice) {
+  float r = 0.6 - d.x * d.x - d.y * d.y - d.z * d.z;
+  if (r <= 0.0) return 0.0;
+  r *= r;
+  return r * r * relief_grad(relief_lattice_hash(u_seed_key, lattice) & 15u, d.x, d.y, d.z);
+}
+
+float relief_simplex3(vec3 p) {
+  const float skew = 1.0 / 3.0;
+  const float unskew = 1.0 / 6.0;
+  float s = (p.x + p.y + p.z) * skew;
+  ivec3 c = ivec3(int(floor(p.x + s)), int(floor(p.y + s)), int(floor(p.z + s)));
+  float t = float(c.x + c.y + c.z) * unskew;
+  vec3 d0 = vec3(p.x - (float(c.x) - t), p.y - (float(c.y) - t), p.z - (float(c.z) - t));
+  ivec3 o1, o2;
+  if (d0.x >= d0.y) {
+    if (d0.y >= d0.z) { o1 = ivec3(1, 0, 0); o2 = ivec3(1, 1, 0); }
+    else if (d0.x >= d0.z) { o1 = ivec3(1, 0, 0); o2 = ivec3(1, 0, 1); }
+    else { o1 = ivec3(0, 0, 1); o2 = ivec3(1, 0, 1); }
+  } else {
+    if (d0.y < d0.z) { o1 = ivec3(0, 0, 1); o2 = ivec3(0, 1, 1); }
+    else if (d0.x < d0.z) { o1 = ivec3(0, 1, 0); o2 = ivec3(0, 1, 1); }
+    else { o1 = ivec3(0, 1, 0); o2 = ivec3(1, 1, 0); }
+  }
+  vec3 d1 = vec3(d0.x - float(o1.x) + unskew, d0.y - float(o1.y) + unskew, d0.z - float(o1.z) + unskew);
+  vec3 d2 = vec3(d0.x - float(o2.x) + 2.0 * unskew, d0.y - float(o2.y) + 2.0 * unskew, d0.z - float(o2.z) + 2.0 * unskew);
+  vec3 d3 = vec3(d0.x - 1.0 + 3.0 * unskew, d0.y - 1.0 + 3.0 * unskew, d0.z - 1.0 + 3.0 * unskew);
+  float n0 = relief_simplex_corner3(d0, c);
+  float n1 = relief_simplex_corner3(d1, c + o1);
+  float n2 = relief_simplex_corner3(d2, c + o2);
+  float n3 = relief_simplex_corner3(d3, c + ivec3(1));
+  return 32.0 * (n0 + n1 + n2 + n3);
+}
+
+// Worley noise: noise::cellular2 / cellular3.
+float relief_cell_distance(vec3 d) {
+  if (u_cellular_distance == 1) return abs(d.x) + abs(d.y) + abs(d.z);
+  if (u_cellular_distance == 2) return max(max(abs(d.x), abs(d.y)), abs(d.z));
+  return d.x * d.x + d.y * d.y + d.z * d.z;
+}
+
+float relief_cellular_result(float f1, float f2) {
+  if (u_cellular_distance == 0) {
+    f1 = sqrt(f1);
+    f2 = sqrt(f2);
+  }
+  if (u_cellular_return == 1) return f2;
+  if (u_cellular_return == 2) return f2 - f1;
+  return f1;
+}
+
+float relief_feature_offset(uint h) { return 0.5 + u_jitter * (relief_hash_to_unit_float(h) - 0.5); }
+
+float relief_cellular2(vec2 p) {
+  vec2 cell = floor(p);
+  ivec2 c = ivec2(cell);
+  vec2 f = p - cell;
+  float f1 = 1e30, f2 = 1e30;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      uint h = relief_lattice_hash(u_seed_key, c + ivec2(dx, dy));
+      float ox = float(dx) + relief_feature_offset(h) - f.x;
+      float oy = float(dy) + relief_feature_offset(relief_hash_u32(h)) - f.y;
+      float d = relief_cell_distance(vec3(ox, oy, 0.0));
+      f2 = min(f2, max(f1, d));
+      f1 = min(f1, d);
+    }
+  }
+  return relief_cellular_result(f1, f2);
+}
+
+float relief_cellular3(vec3 p) {
+  vec3 cell = floor(p);
+  ivec3 c = ivec3(cell);
+  vec3 f = p - cell;
+  float f1 = 1e30, f2 = 1e30;
+  for (int dz = -1; dz <= 1; ++dz) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        uint h = relief_lattice_hash(u_seed_key, c + ivec3(dx, dy, dz));
+        uint h2 = relief_hash_u32(h);
+        float ox = float(dx) + relief_feature_offset(h) - f.x;
+        float oy = float(dy) + relief_feature_offset(h2) - f.y;
+        float oz = float(dz) + relief_feature_offset(relief_hash_u32(h2)) - f.z;
+        float d = relief_cell_distance(vec3(ox, oy, oz));
+        f2 = min(f2, max(f1, d));
+        f1 = min(f1, d);
+      }
+    }
+  }
+  return relief_cellular_result(f1, f2);
+}
+
+// The basis chosen at compile time by RELIEF_BASIS (noise::Basis order).
+float relief_basis2(vec2 p) {
+#if RELIEF_BASIS == 1
+  return relief_value2(p);
+#elif RELIEF_BASIS == 2
+  return relief_simplex2(p);
+#elif RELIEF_BASIS == 3
+  return relief_cellular2(p);
+#else
+  return relief_perlin2(p);
+#endif
+}
+
+float relief_basis3(vec3 p) {
+#if RELIEF_BASIS == 1
+  return relief_value3(p);
+#elif RELIEF_BASIS == 2
+  return relief_simplex3(p);
+#elif RELIEF_BASIS == 3
+  return relief_cellular3(p);
+#else
+  return relief_perlin3(p);
+#endif
+}
+
 float relief_fbm2(vec2 world) {
   vec2 p = world * u_frequency;
   float weight = 1.0;
   float sum = 0.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
-    sum += weight * relief_perlin2(p + u_octave_shift[k].xy);
+    sum += weight * relief_basis2(p + u_octave_shift[k].xy);
     p *= u_lacunarity;
     weight *= u_gain;
   }
@@ -89,7 +272,7 @@ float relief_fbm3(vec3 world) {
   float weight = 1.0;
   float sum = 0.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
-    sum += weight * relief_perlin3(p + u_octave_shift[k]);
+    sum += weight * relief_basis3(p + u_octave_shift[k]);
     p *= u_lacunarity;
     weight *= u_gain;
   }

@@ -1,0 +1,225 @@
+#include "relief/noise/basis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "relief/core/error.hpp"
+#include "relief/noise/perlin.hpp"
+
+namespace relief::noise {
+
+std::string_view to_string(CellularReturn result) {
+  switch (result) {
+    case CellularReturn::f2:
+      return "f2";
+    case CellularReturn::f2_minus_f1:
+      return "f2-f1";
+    case CellularReturn::f1:
+      break;
+  }
+  return "f1";
+}
+
+std::string_view to_string(CellularDistance distance) {
+  switch (distance) {
+    case CellularDistance::manhattan:
+      return "manhattan";
+    case CellularDistance::chebyshev:
+      return "chebyshev";
+    case CellularDistance::euclidean:
+      break;
+  }
+  return "euclidean";
+}
+
+CellularReturn parse_cellular_return(std::string_view name) {
+  for (CellularReturn result : {CellularReturn::f1, CellularReturn::f2, CellularReturn::f2_minus_f1}) {
+    if (name == to_string(result)) return result;
+  }
+  throw Error("unknown cellular return '" + std::string(name) + "' (known: f1, f2, f2-f1)");
+}
+
+CellularDistance parse_cellular_distance(std::string_view name) {
+  for (CellularDistance distance :
+       {CellularDistance::euclidean, CellularDistance::manhattan, CellularDistance::chebyshev}) {
+    if (name == to_string(distance)) return distance;
+  }
+  throw Error("unknown cellular distance '" + std::string(name) +
+              "' (known: euclidean, manhattan, chebyshev)");
+}
+
+namespace {
+int floor_int(float v) {
+  return static_cast<int>(std::floor(v));
+}
+}  // namespace
+
+float value2(std::uint32_t key, float x, float y) {
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
+  const float u = fade(x - fx), v = fade(y - fy);
+  const float v00 = hash_to_signed_float(lattice_hash(key, X, Y));
+  const float v10 = hash_to_signed_float(lattice_hash(key, X + 1, Y));
+  const float v01 = hash_to_signed_float(lattice_hash(key, X, Y + 1));
+  const float v11 = hash_to_signed_float(lattice_hash(key, X + 1, Y + 1));
+  return lerp(v, lerp(u, v00, v10), lerp(u, v01, v11));
+}
+
+float value3(std::uint32_t key, float x, float y, float z) {
+  const float fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy), Z = static_cast<int>(fz);
+  const float u = fade(x - fx), v = fade(y - fy), w = fade(z - fz);
+  auto at = [&](int dx, int dy, int dz) {
+    return hash_to_signed_float(lattice_hash(key, X + dx, Y + dy, Z + dz));
+  };
+  const float near = lerp(v, lerp(u, at(0, 0, 0), at(1, 0, 0)), lerp(u, at(0, 1, 0), at(1, 1, 0)));
+  const float far = lerp(v, lerp(u, at(0, 0, 1), at(1, 0, 1)), lerp(u, at(0, 1, 1), at(1, 1, 1)));
+  return lerp(w, near, far);
+}
+
+namespace {
+// The 2D gradients of the simplex corners: the 8 directions (+-1, +-1), (+-1, 0), (0, +-1).
+float simplex_gradient2(std::uint32_t h, float x, float y) {
+  const std::uint32_t g = h & 7U;
+  const float gx = g < 4U ? ((g & 1U) ? -1.0f : 1.0f) : (g < 6U ? ((g & 1U) ? -1.0f : 1.0f) : 0.0f);
+  const float gy = g < 4U ? ((g & 2U) ? -1.0f : 1.0f) : (g < 6U ? 0.0f : ((g & 1U) ? -1.0f : 1.0f));
+  return gx * x + gy * y;
+}
+}  // namespace
+
+float simplex2(std::uint32_t key, float x, float y) {
+  constexpr float skew = 0.366025403784f;    // (sqrt(3) - 1) / 2
+  constexpr float unskew = 0.211324865405f;  // (3 - sqrt(3)) / 6
+  const float s = (x + y) * skew;
+  const int i = floor_int(x + s), j = floor_int(y + s);
+  const float t = static_cast<float>(i + j) * unskew;
+  const float x0 = x - (static_cast<float>(i) - t), y0 = y - (static_cast<float>(j) - t);
+  const int i1 = x0 > y0 ? 1 : 0, j1 = 1 - i1;
+  const float x1 = x0 - static_cast<float>(i1) + unskew, y1 = y0 - static_cast<float>(j1) + unskew;
+  const float x2 = x0 - 1.0f + 2.0f * unskew, y2 = y0 - 1.0f + 2.0f * unskew;
+  auto corner = [&](float cx, float cy, int di, int dj) {
+    float r = 0.5f - cx * cx - cy * cy;
+    if (r <= 0.0f) return 0.0f;
+    r *= r;
+    return r * r * simplex_gradient2(lattice_hash(key, i + di, j + dj), cx, cy);
+  };
+  return 70.0f * (corner(x0, y0, 0, 0) + corner(x1, y1, i1, j1) + corner(x2, y2, 1, 1));
+}
+
+float simplex3(std::uint32_t key, float x, float y, float z) {
+  constexpr float skew = 1.0f / 3.0f;
+  constexpr float unskew = 1.0f / 6.0f;
+  const float s = (x + y + z) * skew;
+  const int i = floor_int(x + s), j = floor_int(y + s), k = floor_int(z + s);
+  const float t = static_cast<float>(i + j + k) * unskew;
+  const float x0 = x - (static_cast<float>(i) - t), y0 = y - (static_cast<float>(j) - t),
+              z0 = z - (static_cast<float>(k) - t);
+  // Which of the six tetrahedra of the skewed cube: the order of x0, y0, z0.
+  int i1, j1, k1, i2, j2, k2;
+  if (x0 >= y0) {
+    if (y0 >= z0) {
+      i1 = 1, j1 = 0, k1 = 0, i2 = 1, j2 = 1, k2 = 0;
+    } else if (x0 >= z0) {
+      i1 = 1, j1 = 0, k1 = 0, i2 = 1, j2 = 0, k2 = 1;
+    } else {
+      i1 = 0, j1 = 0, k1 = 1, i2 = 1, j2 = 0, k2 = 1;
+    }
+  } else {
+    if (y0 < z0) {
+      i1 = 0, j1 = 0, k1 = 1, i2 = 0, j2 = 1, k2 = 1;
+    } else if (x0 < z0) {
+      i1 = 0, j1 = 1, k1 = 0, i2 = 0, j2 = 1, k2 = 1;
+    } else {
+      i1 = 0, j1 = 1, k1 = 0, i2 = 1, j2 = 1, k2 = 0;
+    }
+  }
+  auto corner = [&](float cx, float cy, float cz, int di, int dj, int dk) {
+    float r = 0.6f - cx * cx - cy * cy - cz * cz;
+    if (r <= 0.0f) return 0.0f;
+    r *= r;
+    return r * r * grad(static_cast<int>(lattice_hash(key, i + di, j + dj, k + dk) & 15U), cx, cy, cz);
+  };
+  auto offset = [](float v, int step, float times) { return v - static_cast<float>(step) + times * unskew; };
+  const float n0 = corner(x0, y0, z0, 0, 0, 0);
+  const float n1 = corner(offset(x0, i1, 1.0f), offset(y0, j1, 1.0f), offset(z0, k1, 1.0f), i1, j1, k1);
+  const float n2 = corner(offset(x0, i2, 2.0f), offset(y0, j2, 2.0f), offset(z0, k2, 2.0f), i2, j2, k2);
+  const float n3 = corner(offset(x0, 1, 3.0f), offset(y0, 1, 3.0f), offset(z0, 1, 3.0f), 1, 1, 1);
+  return 32.0f * (n0 + n1 + n2 + n3);
+}
+
+namespace {
+float cell_distance(CellularDistance kind, float dx, float dy, float dz) {
+  switch (kind) {
+    case CellularDistance::manhattan:
+      return std::abs(dx) + std::abs(dy) + std::abs(dz);
+    case CellularDistance::chebyshev:
+      return std::max(std::max(std::abs(dx), std::abs(dy)), std::abs(dz));
+    case CellularDistance::euclidean:
+      break;
+  }
+  return dx * dx + dy * dy + dz * dz;  // squared; the root is taken once at the end
+}
+
+float cellular_result(const CellularParams& params, float f1, float f2) {
+  if (params.distance == CellularDistance::euclidean) {
+    f1 = std::sqrt(f1);
+    f2 = std::sqrt(f2);
+  }
+  switch (params.result) {
+    case CellularReturn::f2:
+      return f2;
+    case CellularReturn::f2_minus_f1:
+      return f2 - f1;
+    case CellularReturn::f1:
+      break;
+  }
+  return f1;
+}
+
+// Feature point offset in [0.5 - jitter / 2, 0.5 + jitter / 2) from a hash.
+float feature_offset(std::uint32_t h, float jitter) {
+  return 0.5f + jitter * (hash_to_unit_float(h) - 0.5f);
+}
+}  // namespace
+
+float cellular2(std::uint32_t key, const CellularParams& params, float x, float y) {
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
+  const float px = x - fx, py = y - fy;
+  float f1 = 1e30f, f2 = 1e30f;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const std::uint32_t h = lattice_hash(key, X + dx, Y + dy);
+      const float ox = static_cast<float>(dx) + feature_offset(h, params.jitter) - px;
+      const float oy = static_cast<float>(dy) + feature_offset(hash_u32(h), params.jitter) - py;
+      const float d = cell_distance(params.distance, ox, oy, 0.0f);
+      f2 = std::min(f2, std::max(f1, d));
+      f1 = std::min(f1, d);
+    }
+  }
+  return cellular_result(params, f1, f2);
+}
+
+float cellular3(std::uint32_t key, const CellularParams& params, float x, float y, float z) {
+  const float fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy), Z = static_cast<int>(fz);
+  const float px = x - fx, py = y - fy, pz = z - fz;
+  float f1 = 1e30f, f2 = 1e30f;
+  for (int dz = -1; dz <= 1; ++dz) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::uint32_t h = lattice_hash(key, X + dx, Y + dy, Z + dz);
+        const std::uint32_t h2 = hash_u32(h);
+        const float ox = static_cast<float>(dx) + feature_offset(h, params.jitter) - px;
+        const float oy = static_cast<float>(dy) + feature_offset(h2, params.jitter) - py;
+        const float oz = static_cast<float>(dz) + feature_offset(hash_u32(h2), params.jitter) - pz;
+        const float d = cell_distance(params.distance, ox, oy, oz);
+        f2 = std::min(f2, std::max(f1, d));
+        f1 = std::min(f1, d);
+      }
+    }
+  }
+  return cellular_result(params, f1, f2);
+}
+
+}  // namespace relief::noise

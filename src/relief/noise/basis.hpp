@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "relief/core/hash.hpp"
+
+namespace relief::noise {
+
+// Lattice hashing for the bases that need no permutation table (value, simplex, cellular): exact
+// 32-bit integer arithmetic, mirrored in src/relief/shaders/hash.glsl, so CPU and GPU agree bit for bit.
+constexpr std::uint32_t lattice_hash(std::uint32_t key, int x, int y) {
+  return hash_u32(
+      hash_combine(hash_combine(key, static_cast<std::uint32_t>(x)), static_cast<std::uint32_t>(y)));
+}
+constexpr std::uint32_t lattice_hash(std::uint32_t key, int x, int y, int z) {
+  return hash_u32(hash_combine(lattice_hash(key, x, y), static_cast<std::uint32_t>(z)));
+}
+// The key of a seed: every lattice hash of one seed starts from it.
+constexpr std::uint32_t seed_key(std::uint32_t seed) {
+  return hash_u32(seed ^ 0x2545f491U);
+}
+
+// A hash mapped to [-1, 1), exactly representable as float (24 bits).
+constexpr float hash_to_signed_float(std::uint32_t h) {
+  return static_cast<float>(h >> 8) * (2.0f / 16777216.0f) - 1.0f;
+}
+
+// Value noise: a random value in [-1, 1) at each lattice point, blended with the quintic fade.
+float value2(std::uint32_t key, float x, float y);
+float value3(std::uint32_t key, float x, float y, float z);
+
+// Simplex noise (Perlin 2001, in Gustavson's formulation): the sum over the corners of the simplex
+// containing the point of (r^2 - d^2)^4 * (gradient . d), scaled to about [-1, 1].
+float simplex2(std::uint32_t key, float x, float y);
+float simplex3(std::uint32_t key, float x, float y, float z);
+
+enum class CellularReturn { f1, f2, f2_minus_f1 };
+enum class CellularDistance { euclidean, manhattan, chebyshev };
+
+// Names as presets and the command line spell them ("f1", "f2", "f2-f1"; "euclidean", ...); parsing
+// throws relief::Error naming the value and the known names.
+std::string_view to_string(CellularReturn result);
+std::string_view to_string(CellularDistance distance);
+CellularReturn parse_cellular_return(std::string_view name);
+CellularDistance parse_cellular_distance(std::string_view name);
+
+struct CellularParams {
+  CellularReturn result = CellularReturn::f1;
+  CellularDistance distance = CellularDistance::euclidean;
+  float jitter = 1.0f;  // 0: feature points on a regular grid; 1: anywhere in their cell
+
+  bool operator==(const CellularParams&) const = default;
+};
+
+// Worley (cellular) noise: distances to the nearest (F1) and second nearest (F2) of one random feature
+// point per lattice cell, searched in the 3 x 3 (x 3) neighbouring cells. Values are distances in cell
+// units: F1 lies in [0, ~1.1] (Euclidean, jitter 1).
+float cellular2(std::uint32_t key, const CellularParams& params, float x, float y);
+float cellular3(std::uint32_t key, const CellularParams& params, float x, float y, float z);
+
+}  // namespace relief::noise
