@@ -158,6 +158,34 @@ int run_bench(const BenchOptions& options) {
     }
   }
 
+  // Every basis on both paths: GPU at 1024² (256² quick), CPU at 512² (128² quick), 1 and 8 octaves.
+  const bool bases = options.only.empty() || options.only == "basis";
+  const int gpu_size = options.quick ? 256 : 1024, cpu_size = options.quick ? 128 : 512;
+  for (noise::Basis basis : bases ? std::vector<noise::Basis>{noise::Basis::perlin, noise::Basis::value,
+                                                              noise::Basis::simplex, noise::Basis::worley}
+                                  : std::vector<noise::Basis>{}) {
+    for (int octaves : octave_counts) {
+      noise::FbmParams params;
+      params.basis = basis;
+      params.octaves = octaves;
+      const Timing gpu = time_gpu_heightmap(generator, params, gpu_size, 5);
+      const double cpu_ms = time_cpu_heightmap(params, cpu_size, 3);
+      const double gpu_rate = double(gpu_size) * gpu_size / (gpu.wall_ms * 1e3);
+      const double cpu_rate = double(cpu_size) * cpu_size / (cpu_ms * 1e3);
+      report["basis"].push_back({{"basis", std::string(noise::to_string(basis))},
+                                 {"octaves", octaves},
+                                 {"gpu_size", gpu_size},
+                                 {"gpu_median_ms", gpu.wall_ms},
+                                 {"gpu_msamples_per_s", gpu_rate},
+                                 {"cpu_size", cpu_size},
+                                 {"cpu_median_ms", cpu_ms},
+                                 {"cpu_msamples_per_s", cpu_rate}});
+      log("%-26s %6d %8d %12.2f %12s %12.1f   CPU %d²: %.2f ms, %.1f Msamples/s\n",
+          ("basis " + std::string(noise::to_string(basis)) + ", GPU").c_str(), gpu_size, octaves, gpu.wall_ms, "-",
+          gpu_rate, cpu_size, cpu_ms, cpu_rate);
+    }
+  }
+
   TerrainPreset preset;
   if (options.quick) {
     preset.heightmap_size = 256;
@@ -194,8 +222,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
       app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
-  command->add_option("--only", options->only, "Run one part: heightmap or frame")
-      ->check(CLI::IsMember({"heightmap", "frame"}));
+  command->add_option("--only", options->only, "Run one part: heightmap, basis or frame")
+      ->check(CLI::IsMember({"heightmap", "basis", "frame"}));
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder instead of the embedded ones");
