@@ -11,6 +11,7 @@ void GenerationOptions::add_to(CLI::App& command) {
   command.add_option("--preset", preset_path, "Preset file (JSON); the built-in default when omitted")
       ->check(CLI::ExistingFile);
   command.add_option("--noise", noise, "Basis noise: perlin, value, simplex, worley");
+  command.add_option("--fractal", fractal, "How octaves combine: fbm, turbulence, ridged, hybrid, hetero");
   command.add_option("--octaves", octaves, "Number of fBm octaves [1, 16]");
   command.add_option("--lacunarity", lacunarity, "Frequency ratio between octaves [1, 4]");
   command.add_option("--gain", gain, "Amplitude ratio between octaves [0, 1]");
@@ -25,6 +26,7 @@ void GenerationOptions::add_to(CLI::App& command) {
 TerrainPreset GenerationOptions::resolve() const {
   TerrainPreset preset = preset_path.empty() ? TerrainPreset{} : load_preset(preset_path);
   if (noise) preset.fbm.basis = noise::parse_basis(*noise);
+  if (fractal) preset.fbm.fractal = noise::parse_fractal(*fractal);
   if (octaves) preset.fbm.octaves = *octaves;
   if (lacunarity) preset.fbm.lacunarity = *lacunarity;
   if (gain) preset.fbm.gain = *gain;

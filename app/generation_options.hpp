@@ -13,6 +13,7 @@ namespace relief::app {
 struct GenerationOptions {
   std::string preset_path;
   std::optional<std::string> noise;
+  std::optional<std::string> fractal;
   std::optional<int> octaves;
   std::optional<float> lacunarity;
   std::optional<float> gain;

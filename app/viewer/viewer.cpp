@@ -68,6 +68,16 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     int basis = static_cast<int>(p.fbm.basis);
     if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
       p.fbm.basis = static_cast<noise::Basis>(basis);
+    const char* fractals[] = {"fbm", "turbulence", "ridged", "hybrid", "hetero"};  // noise::Fractal order
+    int fractal = static_cast<int>(p.fbm.fractal);
+    if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
+      p.fbm.fractal = static_cast<noise::Fractal>(fractal);
+    if (p.fbm.fractal == noise::Fractal::ridged || p.fbm.fractal == noise::Fractal::hybrid ||
+        p.fbm.fractal == noise::Fractal::hetero) {
+      ImGui::SliderFloat("ridge offset", &p.fbm.ridge_offset, 0.0f, 4.0f);
+    }
+    if (p.fbm.fractal == noise::Fractal::ridged)
+      ImGui::SliderFloat("ridge gain", &p.fbm.ridge_gain, 0.0f, 8.0f);
     if (p.fbm.basis == noise::Basis::worley) {
       const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
       const char* distances[] = {"euclidean", "manhattan", "chebyshev"};

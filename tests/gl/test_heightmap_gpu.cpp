@@ -167,3 +167,36 @@ INSTANTIATE_TEST_SUITE_P(Bases, EveryBasisOnGpu,
                                                         {noise::CellularReturn::f2_minus_f1,
                                                          noise::CellularDistance::chebyshev, 1.0f}}),
                          [](const auto& test) { return std::string(test.param.name); });
+
+class EveryFractalOnGpu : public GlTest, public ::testing::WithParamInterface<noise::Fractal> {};
+
+TEST_P(EveryFractalOnGpu, EqualsCpuReference) {
+  for (noise::Basis basis : {noise::Basis::perlin, noise::Basis::simplex}) {
+    noise::FbmParams params;
+    params.fractal = GetParam();
+    params.basis = basis;
+    params.seed = 12;
+    params.amplitude = 300.0f;
+    params.gain = 0.55f;
+    const noise::WorldWindow window{500.0f, -2500.0f, 4000.0f};
+    render::HeightmapGenerator generator(shaders());
+    generator.generate(params, window, 128);
+    const HeightField gpu = generator.read_back();
+    const HeightField cpu = noise::generate_heightmap_cpu(params, window, 128);
+    double worst = 0.0, scale = 0.0;
+    for (std::size_t k = 0; k < cpu.size(); ++k) {
+      worst = std::max(worst, std::abs(double(gpu.values()[k]) - double(cpu.values()[k])));
+      scale = std::max(scale, std::abs(double(cpu.values()[k])));
+    }
+    // Relative to the amplitude, or to the field's own size for fractals whose values outgrow it.
+    EXPECT_LE(worst / std::max(double(params.amplitude), scale), 1e-4)
+        << noise::to_string(params.fractal) << " of " << noise::to_string(basis) << ": worst " << worst
+        << " m";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fractals, EveryFractalOnGpu,
+                         ::testing::Values(noise::Fractal::fbm, noise::Fractal::turbulence,
+                                           noise::Fractal::ridged, noise::Fractal::hybrid,
+                                           noise::Fractal::hetero),
+                         [](const auto& test) { return std::string(noise::to_string(test.param)); });

@@ -27,6 +27,9 @@ void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.fbm.basis, b.fbm.basis);
   EXPECT_TRUE(a.fbm.cellular == b.fbm.cellular);
+  EXPECT_EQ(a.fbm.fractal, b.fbm.fractal);
+  EXPECT_EQ(a.fbm.ridge_offset, b.fbm.ridge_offset);
+  EXPECT_EQ(a.fbm.ridge_gain, b.fbm.ridge_gain);
   EXPECT_EQ(a.fbm.octaves, b.fbm.octaves);
   EXPECT_EQ(a.fbm.lacunarity, b.fbm.lacunarity);
   EXPECT_EQ(a.fbm.gain, b.fbm.gain);

@@ -202,6 +202,13 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   } catch (const Error& error) {
     throw Error("preset key '" + r.child_path("noise") + "': " + error.what());
   }
+  std::string fractal(noise::to_string(fbm.fractal));
+  r.string("fractal", fractal);
+  try {
+    fbm.fractal = noise::parse_fractal(fractal);
+  } catch (const Error& error) {
+    throw Error("preset key '" + r.child_path("fractal") + "': " + error.what());
+  }
   r.integer("octaves", fbm.octaves, L::min_octaves, L::max_octaves);
   r.number("lacunarity", fbm.lacunarity, L::min_lacunarity, L::max_lacunarity);
   r.number("gain", fbm.gain, L::min_gain, L::max_gain);
@@ -209,6 +216,8 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   r.number("amplitude", fbm.amplitude, -L::max_abs_amplitude, L::max_abs_amplitude);
   r.number("offset", fbm.offset, -L::max_abs_offset, L::max_abs_offset);
   r.seed("seed", fbm.seed);
+  r.number("ridge_offset", fbm.ridge_offset, 0.0, 4.0);
+  r.number("ridge_gain", fbm.ridge_gain, 0.0, 8.0);
   read_section(r, "cellular", [&](ObjectReader& c) {
     std::string result(noise::to_string(fbm.cellular.result));
     std::string distance(noise::to_string(fbm.cellular.distance));
@@ -407,6 +416,7 @@ json to_json(const TerrainPreset& p) {
       {"name", p.name},
       {"fbm",
        {{"noise", std::string(noise::to_string(p.fbm.basis))},
+        {"fractal", std::string(noise::to_string(p.fbm.fractal))},
         {"octaves", p.fbm.octaves},
         {"lacunarity", float_value(p.fbm.lacunarity)},
         {"gain", float_value(p.fbm.gain)},
@@ -414,6 +424,8 @@ json to_json(const TerrainPreset& p) {
         {"amplitude", float_value(p.fbm.amplitude)},
         {"offset", float_value(p.fbm.offset)},
         {"seed", p.fbm.seed},
+        {"ridge_offset", float_value(p.fbm.ridge_offset)},
+        {"ridge_gain", float_value(p.fbm.ridge_gain)},
         {"cellular",
          {{"return", std::string(noise::to_string(p.fbm.cellular.result))},
           {"distance", std::string(noise::to_string(p.fbm.cellular.distance))},

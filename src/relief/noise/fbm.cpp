@@ -1,5 +1,6 @@
 #include "relief/noise/fbm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -9,6 +10,30 @@
 #include "relief/noise/perlin.hpp"
 
 namespace relief::noise {
+
+std::string_view to_string(Fractal fractal) {
+  switch (fractal) {
+    case Fractal::turbulence:
+      return "turbulence";
+    case Fractal::ridged:
+      return "ridged";
+    case Fractal::hybrid:
+      return "hybrid";
+    case Fractal::hetero:
+      return "hetero";
+    case Fractal::fbm:
+      break;
+  }
+  return "fbm";
+}
+
+Fractal parse_fractal(std::string_view name) {
+  for (Fractal fractal :
+       {Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid, Fractal::hetero}) {
+    if (name == to_string(fractal)) return fractal;
+  }
+  throw Error("unknown fractal '" + std::string(name) + "' (known: fbm, turbulence, ridged, hybrid, hetero)");
+}
 
 std::string_view to_string(Basis basis) {
   switch (basis) {
@@ -58,6 +83,8 @@ void validate(const FbmParams& params) {
   check_range("amplitude", params.amplitude, -L::max_abs_amplitude, L::max_abs_amplitude);
   check_range("offset", params.offset, -L::max_abs_offset, L::max_abs_offset);
   check_range("jitter", params.cellular.jitter, 0.0f, 1.0f);
+  check_range("ridge_offset", params.ridge_offset, 0.0f, 4.0f);
+  check_range("ridge_gain", params.ridge_gain, 0.0f, 8.0f);
 }
 
 OctaveShift octave_shift(std::uint32_t seed, int octave) {
@@ -103,34 +130,83 @@ float Fbm::basis(float x, float y, float z) const {
   return perlin3(*tables_, x, y, z);
 }
 
-float Fbm::at(float x, float z) const {
-  float px = x * params_.frequency;
-  float pz = z * params_.frequency;
-  float weight = 1.0f;
+namespace {
+// The octave sum shared by 2D and 3D: `noise(k)` is the basis at octave k, already shifted and scaled;
+// it is called once for each k, in increasing order.
+template <class Noise>
+float combine_octaves(const FbmParams& params, Noise noise) {
+  float weight = 1.0f;  // gain^k
   float sum = 0.0f;
-  for (int k = 0; k < params_.octaves; ++k) {
-    sum += weight * basis(px + shifts_[k].x, pz + shifts_[k].y);
+  switch (params.fractal) {
+    case Fractal::fbm:
+      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) sum += weight * noise(k);
+      break;
+    case Fractal::turbulence:
+      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) sum += weight * std::abs(noise(k));
+      break;
+    case Fractal::ridged: {
+      float previous = 1.0f;
+      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) {
+        float signal = params.ridge_offset - std::abs(noise(k));
+        signal *= signal;
+        // Octaves grow rough only where the last one was on a ridge.
+        if (k > 0) signal *= std::clamp(previous * params.ridge_gain, 0.0f, 1.0f);
+        sum += weight * signal;
+        previous = signal;
+      }
+      break;
+    }
+    case Fractal::hybrid: {
+      float running = 1.0f;
+      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) {
+        const float signal = (noise(k) + params.ridge_offset) * weight;
+        if (k == 0) {
+          sum = signal;
+          running = signal;
+        } else {
+          running = std::min(running, 1.0f);
+          sum += running * signal;
+          running *= signal;
+        }
+      }
+      break;
+    }
+    case Fractal::hetero: {
+      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) {
+        if (k == 0) {
+          sum = params.ridge_offset + noise(0);
+        } else {
+          sum += (noise(k) + params.ridge_offset) * weight * sum;
+        }
+      }
+      break;
+    }
+  }
+  return params.offset + params.amplitude * sum;
+}
+}  // namespace
+
+// combine_octaves asks for each octave once, in order, so the lacunarity is applied by repeated
+// multiplication exactly as the shader does (a power would round differently).
+float Fbm::at(float x, float z) const {
+  float px = x * params_.frequency, pz = z * params_.frequency;
+  return combine_octaves(params_, [&](int k) {
+    const float n = basis(px + shifts_[k].x, pz + shifts_[k].y);
     px *= params_.lacunarity;
     pz *= params_.lacunarity;
-    weight *= params_.gain;
-  }
-  return params_.offset + params_.amplitude * sum;
+    return n;
+  });
 }
 
 float Fbm::at(float x, float y, float z) const {
-  float px = x * params_.frequency;
-  float py = y * params_.frequency;
-  float pz = z * params_.frequency;
-  float weight = 1.0f;
-  float sum = 0.0f;
-  for (int k = 0; k < params_.octaves; ++k) {
-    sum += weight * basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+  float px = x * params_.frequency, py = y * params_.frequency, pz = z * params_.frequency;
+  return combine_octaves(params_, [&](int k) {
+    const float n = basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
     px *= params_.lacunarity;
     py *= params_.lacunarity;
     pz *= params_.lacunarity;
-    weight *= params_.gain;
-  }
-  return params_.offset + params_.amplitude * sum;
+    return n;
+  });
 }
 
 }  // namespace relief::noise

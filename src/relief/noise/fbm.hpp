@@ -13,6 +13,16 @@ namespace relief::noise {
 // use the integer lattice hash of basis.hpp.
 enum class Basis { perlin, value, simplex, worley };
 
+// How the octaves combine (Musgrave, "Texturing & Modeling", ch. 16), with w_k = gain^k and n_k the basis
+// at octave k: fbm sums w_k n_k; turbulence sums w_k |n_k|; ridged sums w_k s_k with
+// s_k = (ridge_offset - |n_k|)^2 weighted by the previous octave (clamp(ridge_gain * s_{k-1}, 0, 1)):
+// sharp ridges; hybrid multiplies each octave by the running sum (smooth valleys, rough peaks);
+// hetero scales each octave by the height so far (heterogeneous terrain).
+enum class Fractal { fbm, turbulence, ridged, hybrid, hetero };
+
+std::string_view to_string(Fractal fractal);
+Fractal parse_fractal(std::string_view name);
+
 std::string_view to_string(Basis basis);
 // Throws relief::Error naming the value and the accepted names.
 Basis parse_basis(std::string_view name);
@@ -22,6 +32,7 @@ Basis parse_basis(std::string_view name);
 // octaves are shifted by a seed hash so that their lattices do not all meet at the origin.
 struct FbmParams {
   Basis basis = Basis::perlin;
+  Fractal fractal = Fractal::fbm;
   int octaves = 8;
   float lacunarity = 2.0f;
   float gain = 0.5f;
@@ -29,7 +40,9 @@ struct FbmParams {
   float amplitude = 450.0f;          // metres
   float offset = 0.0f;               // metres
   std::uint32_t seed = 0;
-  CellularParams cellular;  // used when basis is worley
+  CellularParams cellular;    // used when basis is worley
+  float ridge_offset = 1.0f;  // Musgrave's offset of the ridged, hybrid and hetero fractals
+  float ridge_gain = 2.0f;    // Musgrave's gain of the ridged fractal's octave weighting
 
   bool operator==(const FbmParams&) const = default;
 };

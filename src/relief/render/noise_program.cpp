@@ -42,11 +42,12 @@ NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vect
     : library_(&library), stages_(std::move(stages)) {}
 
 const gl::Program& NoiseProgramCache::get(const noise::FbmParams& params) {
-  auto& slot = programs_[{params.basis, params.octaves}];
+  auto& slot = programs_[{params.basis, params.fractal, params.octaves}];
   if (!slot) {
     const std::string defines = "#define RELIEF_OCTAVES " + std::to_string(params.octaves) +
                                 "\n#define RELIEF_BASIS " + std::to_string(static_cast<int>(params.basis)) +
-                                "\n";
+                                "\n#define RELIEF_FRACTAL " +
+                                std::to_string(static_cast<int>(params.fractal)) + "\n";
     slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_, defines);
   }
   return slot->program();
@@ -75,6 +76,8 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   program.set("u_jitter", params.cellular.jitter);
   program.set("u_cellular_distance", static_cast<int>(params.cellular.distance));
   program.set("u_cellular_return", static_cast<int>(params.cellular.result));
+  program.set("u_ridge_offset", params.ridge_offset);
+  program.set("u_ridge_gain", params.ridge_gain);
   for (int k = 0; k < params.octaves; ++k) {
     const noise::OctaveShift shift = noise::octave_shift(params.seed, k);
     program.set("u_octave_shift[" + std::to_string(k) + "]", glm::vec3(shift.x, shift.y, shift.z));

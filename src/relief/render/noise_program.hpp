@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "relief/gl/objects.hpp"
@@ -48,7 +49,7 @@ class NoiseProgramCache {
  private:
   const gl::ShaderLibrary* library_;
   std::vector<gl::ShaderStage> stages_;
-  std::map<std::pair<noise::Basis, int>, std::unique_ptr<gl::ReloadableProgram>> programs_;
+  std::map<std::tuple<noise::Basis, noise::Fractal, int>, std::unique_ptr<gl::ReloadableProgram>> programs_;
 };
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it.

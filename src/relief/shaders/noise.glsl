@@ -13,6 +13,9 @@ layout(binding = 1) uniform usampler2D u_perm;
 #ifndef RELIEF_OCTAVES
 #error "define RELIEF_OCTAVES before including noise.glsl"
 #endif
+#ifndef RELIEF_FRACTAL
+#define RELIEF_FRACTAL 0
+#endif
 #ifndef RELIEF_BASIS
 #error "define RELIEF_BASIS (0 perlin, 1 value, 2 simplex, 3 worley) before including noise.glsl"
 #endif
@@ -24,6 +27,8 @@ uniform uint u_seed_key;          // noise::seed_key(seed), for the hashed bases
 uniform float u_jitter;           // worley: feature point spread in its cell, [0, 1]
 uniform int u_cellular_distance;  // worley: 0 euclidean, 1 manhattan, 2 chebyshev
 uniform int u_cellular_return;    // worley: 0 F1, 1 F2, 2 F2 - F1
+uniform float u_ridge_offset;     // ridged, hybrid, hetero: Musgrave's offset
+uniform float u_ridge_gain;       // ridged: Musgrave's gain
 uniform float u_lacunarity;
 uniform float u_gain;
 uniform float u_frequency;
@@ -255,26 +260,65 @@ float relief_basis3(vec3 p) {
 #endif
 }
 
-float relief_fbm2(vec2 world) {
-  vec2 p = world * u_frequency;
+// The octave combination of noise::Fractal, chosen at compile time by RELIEF_FRACTAL (enum order):
+// the same operations in the same order as combine_octaves in fbm.cpp.
+float relief_combine(float n[RELIEF_OCTAVES]) {
   float weight = 1.0;
   float sum = 0.0;
-  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
-    sum += weight * relief_basis2(p + u_octave_shift[k].xy);
-    p *= u_lacunarity;
-    weight *= u_gain;
+#if RELIEF_FRACTAL == 1
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) sum += weight * abs(n[k]);
+#elif RELIEF_FRACTAL == 2
+  float previous = 1.0;
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) {
+    float signal = u_ridge_offset - abs(n[k]);
+    signal *= signal;
+    if (k > 0) signal *= clamp(previous * u_ridge_gain, 0.0, 1.0);
+    sum += weight * signal;
+    previous = signal;
   }
+#elif RELIEF_FRACTAL == 3
+  float running = 1.0;
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) {
+    float signal = (n[k] + u_ridge_offset) * weight;
+    if (k == 0) {
+      sum = signal;
+      running = signal;
+    } else {
+      running = min(running, 1.0);
+      sum += running * signal;
+      running *= signal;
+    }
+  }
+#elif RELIEF_FRACTAL == 4
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) {
+    if (k == 0) {
+      sum = u_ridge_offset + n[0];
+    } else {
+      sum += (n[k] + u_ridge_offset) * weight * sum;
+    }
+  }
+#else
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) sum += weight * n[k];
+#endif
   return u_offset + u_amplitude * sum;
+}
+
+float relief_fbm2(vec2 world) {
+  vec2 p = world * u_frequency;
+  float n[RELIEF_OCTAVES];
+  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    n[k] = relief_basis2(p + u_octave_shift[k].xy);
+    p *= u_lacunarity;
+  }
+  return relief_combine(n);
 }
 
 float relief_fbm3(vec3 world) {
   vec3 p = world * u_frequency;
-  float weight = 1.0;
-  float sum = 0.0;
+  float n[RELIEF_OCTAVES];
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
-    sum += weight * relief_basis3(p + u_octave_shift[k]);
+    n[k] = relief_basis3(p + u_octave_shift[k]);
     p *= u_lacunarity;
-    weight *= u_gain;
   }
-  return u_offset + u_amplitude * sum;
+  return relief_combine(n);
 }
