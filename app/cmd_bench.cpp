@@ -158,21 +158,34 @@ int run_bench(const BenchOptions& options) {
     }
   }
 
-  // Every basis on both paths: GPU at 1024² (256² quick), CPU at 512² (128² quick), 1 and 8 octaves.
+  // Every basis (as fBm) and every fractal (of Perlin noise) on both paths: GPU at 1024² (256² quick),
+  // CPU at 512² (128² quick).
   const bool bases = options.only.empty() || options.only == "basis";
   const int gpu_size = options.quick ? 256 : 1024, cpu_size = options.quick ? 128 : 512;
-  for (noise::Basis basis : bases ? std::vector<noise::Basis>{noise::Basis::perlin, noise::Basis::value,
-                                                              noise::Basis::simplex, noise::Basis::worley}
-                                  : std::vector<noise::Basis>{}) {
+  std::vector<std::pair<noise::Basis, noise::Fractal>> kinds;
+  if (bases) {
+    for (noise::Basis basis :
+         {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley})
+      kinds.emplace_back(basis, noise::Fractal::fbm);
+    for (noise::Fractal fractal :
+         {noise::Fractal::turbulence, noise::Fractal::ridged, noise::Fractal::hybrid, noise::Fractal::hetero})
+      kinds.emplace_back(noise::Basis::perlin, fractal);
+  }
+  for (const auto& [basis, fractal] : kinds) {
     for (int octaves : octave_counts) {
+      if (fractal != noise::Fractal::fbm && octaves == 1) continue;  // one octave is the basis itself
       noise::FbmParams params;
       params.basis = basis;
+      params.fractal = fractal;
       params.octaves = octaves;
       const Timing gpu = time_gpu_heightmap(generator, params, gpu_size, 5);
       const double cpu_ms = time_cpu_heightmap(params, cpu_size, 3);
       const double gpu_rate = double(gpu_size) * gpu_size / (gpu.wall_ms * 1e3);
       const double cpu_rate = double(cpu_size) * cpu_size / (cpu_ms * 1e3);
+      const std::string name =
+          std::string(noise::to_string(fractal)) + " of " + std::string(noise::to_string(basis));
       report["basis"].push_back({{"basis", std::string(noise::to_string(basis))},
+                                 {"fractal", std::string(noise::to_string(fractal))},
                                  {"octaves", octaves},
                                  {"gpu_size", gpu_size},
                                  {"gpu_median_ms", gpu.wall_ms},
@@ -180,9 +193,8 @@ int run_bench(const BenchOptions& options) {
                                  {"cpu_size", cpu_size},
                                  {"cpu_median_ms", cpu_ms},
                                  {"cpu_msamples_per_s", cpu_rate}});
-      log("%-26s %6d %8d %12.2f %12s %12.1f   CPU %d²: %.2f ms, %.1f Msamples/s\n",
-          ("basis " + std::string(noise::to_string(basis)) + ", GPU").c_str(), gpu_size, octaves, gpu.wall_ms, "-",
-          gpu_rate, cpu_size, cpu_ms, cpu_rate);
+      log("%-26s %6d %8d %12.2f %12s %12.1f   CPU %d²: %.2f ms, %.1f Msamples/s\n", (name + ", GPU").c_str(),
+          gpu_size, octaves, gpu.wall_ms, "-", gpu_rate, cpu_size, cpu_ms, cpu_rate);
     }
   }
 

@@ -27,6 +27,11 @@ done
 
 for basis in perlin value simplex worley; do render "basis-$basis" "{\"fbm\": {\"noise\": \"$basis\"}}"; done
 render "basis-worley-f2-f1" '{"fbm": {"noise": "worley", "cellular": {"return": "f2-f1"}}}'
+render "fractal-fbm" '{"fbm": {"fractal": "fbm"}}'
+render "fractal-turbulence" '{"fbm": {"fractal": "turbulence", "offset": -150}}'
+for fractal in ridged hybrid hetero; do
+  render "fractal-$fractal" "{\"fbm\": {\"fractal\": \"$fractal\", \"amplitude\": 250, \"offset\": -150}}"
+done
 for octaves in 1 3 8; do render "octaves-$octaves" "{\"fbm\": {\"octaves\": $octaves}}"; done
 for gain in 0.35 0.5 0.65; do render "gain-$gain" "{\"fbm\": {\"gain\": $gain}}"; done
 for lacunarity in 1.6 2.0 2.8; do render "lacunarity-$lacunarity" "{\"fbm\": {\"lacunarity\": $lacunarity}}"; done
