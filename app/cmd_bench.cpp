@@ -167,8 +167,8 @@ int run_bench(const BenchOptions& options) {
     for (noise::Basis basis :
          {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley})
       kinds.emplace_back(basis, noise::Fractal::fbm);
-    for (noise::Fractal fractal :
-         {noise::Fractal::turbulence, noise::Fractal::ridged, noise::Fractal::hybrid, noise::Fractal::hetero})
+    for (noise::Fractal fractal : {noise::Fractal::turbulence, noise::Fractal::ridged, noise::Fractal::hybrid,
+                                   noise::Fractal::hetero, noise::Fractal::warp})
       kinds.emplace_back(noise::Basis::perlin, fractal);
   }
   for (const auto& [basis, fractal] : kinds) {

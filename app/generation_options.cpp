@@ -11,7 +11,10 @@ void GenerationOptions::add_to(CLI::App& command) {
   command.add_option("--preset", preset_path, "Preset file (JSON); the built-in default when omitted")
       ->check(CLI::ExistingFile);
   command.add_option("--noise", noise, "Basis noise: perlin, value, simplex, worley");
-  command.add_option("--fractal", fractal, "How octaves combine: fbm, turbulence, ridged, hybrid, hetero");
+  command.add_option("--fractal", fractal,
+                     "How octaves combine: fbm, turbulence, ridged, hybrid, hetero, warp");
+  command.add_option("--warp-strength", warp_strength, "Warp: displacement in lattice cells [0, 16]");
+  command.add_option("--warp-levels", warp_levels, "Warp: 1 or 2 levels of displacement");
   command.add_option("--octaves", octaves, "Number of fBm octaves [1, 16]");
   command.add_option("--lacunarity", lacunarity, "Frequency ratio between octaves [1, 4]");
   command.add_option("--gain", gain, "Amplitude ratio between octaves [0, 1]");
@@ -36,6 +39,8 @@ TerrainPreset GenerationOptions::resolve() const {
   if (worley_return) preset.fbm.cellular.result = noise::parse_cellular_return(*worley_return);
   if (worley_distance) preset.fbm.cellular.distance = noise::parse_cellular_distance(*worley_distance);
   if (jitter) preset.fbm.cellular.jitter = *jitter;
+  if (warp_strength) preset.fbm.warp_strength = *warp_strength;
+  if (warp_levels) preset.fbm.warp_levels = *warp_levels;
   noise::validate(preset.fbm);  // names the option's parameter ("octaves = 100 is outside [1, 16]")
   validate(preset);
   return preset;

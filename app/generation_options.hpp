@@ -23,6 +23,8 @@ struct GenerationOptions {
   std::optional<std::string> worley_return;
   std::optional<std::string> worley_distance;
   std::optional<float> jitter;
+  std::optional<float> warp_strength;
+  std::optional<int> warp_levels;
 
   void add_to(CLI::App& command);
   // The preset (built-in default when none is named) with the overrides applied, validated.

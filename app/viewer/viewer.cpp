@@ -68,7 +68,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     int basis = static_cast<int>(p.fbm.basis);
     if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
       p.fbm.basis = static_cast<noise::Basis>(basis);
-    const char* fractals[] = {"fbm", "turbulence", "ridged", "hybrid", "hetero"};  // noise::Fractal order
+    const char* fractals[] = {"fbm",    "turbulence", "ridged",
+                              "hybrid", "hetero",     "warp"};  // noise::Fractal order
     int fractal = static_cast<int>(p.fbm.fractal);
     if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
       p.fbm.fractal = static_cast<noise::Fractal>(fractal);
@@ -78,6 +79,10 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     }
     if (p.fbm.fractal == noise::Fractal::ridged)
       ImGui::SliderFloat("ridge gain", &p.fbm.ridge_gain, 0.0f, 8.0f);
+    if (p.fbm.fractal == noise::Fractal::warp) {
+      ImGui::SliderFloat("warp strength", &p.fbm.warp_strength, 0.0f, 16.0f);
+      ImGui::SliderInt("warp levels", &p.fbm.warp_levels, 1, 2);
+    }
     if (p.fbm.basis == noise::Basis::worley) {
       const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
       const char* distances[] = {"euclidean", "manhattan", "chebyshev"};

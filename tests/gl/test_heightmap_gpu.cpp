@@ -178,6 +178,7 @@ TEST_P(EveryFractalOnGpu, EqualsCpuReference) {
     params.seed = 12;
     params.amplitude = 300.0f;
     params.gain = 0.55f;
+    params.warp_levels = basis == noise::Basis::perlin ? 2 : 1;  // both levels of the warp, one per basis
     const noise::WorldWindow window{500.0f, -2500.0f, 4000.0f};
     render::HeightmapGenerator generator(shaders());
     generator.generate(params, window, 128);
@@ -198,5 +199,5 @@ TEST_P(EveryFractalOnGpu, EqualsCpuReference) {
 INSTANTIATE_TEST_SUITE_P(Fractals, EveryFractalOnGpu,
                          ::testing::Values(noise::Fractal::fbm, noise::Fractal::turbulence,
                                            noise::Fractal::ridged, noise::Fractal::hybrid,
-                                           noise::Fractal::hetero),
+                                           noise::Fractal::hetero, noise::Fractal::warp),
                          [](const auto& test) { return std::string(noise::to_string(test.param)); });

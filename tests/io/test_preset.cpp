@@ -30,6 +30,8 @@ void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
   EXPECT_EQ(a.fbm.fractal, b.fbm.fractal);
   EXPECT_EQ(a.fbm.ridge_offset, b.fbm.ridge_offset);
   EXPECT_EQ(a.fbm.ridge_gain, b.fbm.ridge_gain);
+  EXPECT_EQ(a.fbm.warp_strength, b.fbm.warp_strength);
+  EXPECT_EQ(a.fbm.warp_levels, b.fbm.warp_levels);
   EXPECT_EQ(a.fbm.octaves, b.fbm.octaves);
   EXPECT_EQ(a.fbm.lacunarity, b.fbm.lacunarity);
   EXPECT_EQ(a.fbm.gain, b.fbm.gain);

@@ -22,7 +22,8 @@ FbmParams unit_params(Fractal fractal) {
 }  // namespace
 
 TEST(Fractal, NamesRoundTrip) {
-  for (Fractal f : {Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid, Fractal::hetero})
+  for (Fractal f :
+       {Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid, Fractal::hetero, Fractal::warp})
     EXPECT_EQ(parse_fractal(to_string(f)), f);
   EXPECT_THROW(parse_fractal("billow"), relief::Error);
 }
@@ -101,4 +102,22 @@ TEST(Fractal, OutOfRangeMultifractalParametersAreRefused) {
   params.ridge_offset = 1.0f;
   params.ridge_gain = 100.0f;
   EXPECT_THROW(validate(params), relief::Error);
+}
+
+TEST(Fractal, WarpWithoutStrengthIsPlainFbm) {
+  FbmParams warp = unit_params(Fractal::warp);
+  warp.warp_strength = 0.0f;
+  const Fbm warped(warp), plain(unit_params(Fractal::fbm));
+  for (int i = 0; i < 500; ++i) {
+    const float x = float(i) * 31.0f, z = float(i % 23) * 57.0f;
+    ASSERT_EQ(warped.at(x, z), plain.at(x, z));
+  }
+  warp.warp_strength = 2.0f;
+  const Fbm strong(warp);
+  int moved = 0;
+  for (int i = 0; i < 500; ++i)
+    moved += strong.at(float(i) * 31.0f, 0.0f) != plain.at(float(i) * 31.0f, 0.0f);
+  EXPECT_GT(moved, 450);
+  warp.warp_levels = 3;
+  EXPECT_THROW(validate(warp), relief::Error);
 }

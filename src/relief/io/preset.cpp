@@ -218,6 +218,8 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   r.seed("seed", fbm.seed);
   r.number("ridge_offset", fbm.ridge_offset, 0.0, 4.0);
   r.number("ridge_gain", fbm.ridge_gain, 0.0, 8.0);
+  r.number("warp_strength", fbm.warp_strength, 0.0, 16.0);
+  r.integer("warp_levels", fbm.warp_levels, 1, 2);
   read_section(r, "cellular", [&](ObjectReader& c) {
     std::string result(noise::to_string(fbm.cellular.result));
     std::string distance(noise::to_string(fbm.cellular.distance));
@@ -426,6 +428,8 @@ json to_json(const TerrainPreset& p) {
         {"seed", p.fbm.seed},
         {"ridge_offset", float_value(p.fbm.ridge_offset)},
         {"ridge_gain", float_value(p.fbm.ridge_gain)},
+        {"warp_strength", float_value(p.fbm.warp_strength)},
+        {"warp_levels", p.fbm.warp_levels},
         {"cellular",
          {{"return", std::string(noise::to_string(p.fbm.cellular.result))},
           {"distance", std::string(noise::to_string(p.fbm.cellular.distance))},

@@ -21,6 +21,8 @@ std::string_view to_string(Fractal fractal) {
       return "hybrid";
     case Fractal::hetero:
       return "hetero";
+    case Fractal::warp:
+      return "warp";
     case Fractal::fbm:
       break;
   }
@@ -28,11 +30,12 @@ std::string_view to_string(Fractal fractal) {
 }
 
 Fractal parse_fractal(std::string_view name) {
-  for (Fractal fractal :
-       {Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid, Fractal::hetero}) {
+  for (Fractal fractal : {Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid,
+                          Fractal::hetero, Fractal::warp}) {
     if (name == to_string(fractal)) return fractal;
   }
-  throw Error("unknown fractal '" + std::string(name) + "' (known: fbm, turbulence, ridged, hybrid, hetero)");
+  throw Error("unknown fractal '" + std::string(name) +
+              "' (known: fbm, turbulence, ridged, hybrid, hetero, warp)");
 }
 
 std::string_view to_string(Basis basis) {
@@ -85,6 +88,8 @@ void validate(const FbmParams& params) {
   check_range("jitter", params.cellular.jitter, 0.0f, 1.0f);
   check_range("ridge_offset", params.ridge_offset, 0.0f, 4.0f);
   check_range("ridge_gain", params.ridge_gain, 0.0f, 8.0f);
+  check_range("warp_strength", params.warp_strength, 0.0f, 16.0f);
+  check_range("warp_levels", params.warp_levels, 1, 2);
 }
 
 OctaveShift octave_shift(std::uint32_t seed, int octave) {
@@ -138,6 +143,7 @@ float combine_octaves(const FbmParams& params, Noise noise) {
   float weight = 1.0f;  // gain^k
   float sum = 0.0f;
   switch (params.fractal) {
+    case Fractal::warp:  // the warp's final fBm; the displacement is applied to the domain before
     case Fractal::fbm:
       for (int k = 0; k < params.octaves; ++k, weight *= params.gain) sum += weight * noise(k);
       break;
@@ -188,8 +194,49 @@ float combine_octaves(const FbmParams& params, Noise noise) {
 
 // combine_octaves asks for each octave once, in order, so the lacunarity is applied by repeated
 // multiplication exactly as the shader does (a power would round differently).
+// Offsets between the components of the warp field (in lattice cells), as Quilez uses them.
+constexpr float warp_a[3] = {5.2f, 1.3f, 2.9f};
+constexpr float warp_b[3] = {1.7f, 9.2f, 4.1f};
+constexpr float warp_c[3] = {8.3f, 2.8f, 6.5f};
+
+float Fbm::octave_sum(float px, float pz) const {
+  float weight = 1.0f, sum = 0.0f;
+  for (int k = 0; k < params_.octaves; ++k) {
+    sum += weight * basis(px + shifts_[k].x, pz + shifts_[k].y);
+    px *= params_.lacunarity;
+    pz *= params_.lacunarity;
+    weight *= params_.gain;
+  }
+  return sum;
+}
+
+float Fbm::octave_sum(float px, float py, float pz) const {
+  float weight = 1.0f, sum = 0.0f;
+  for (int k = 0; k < params_.octaves; ++k) {
+    sum += weight * basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+    px *= params_.lacunarity;
+    py *= params_.lacunarity;
+    pz *= params_.lacunarity;
+    weight *= params_.gain;
+  }
+  return sum;
+}
+
 float Fbm::at(float x, float z) const {
   float px = x * params_.frequency, pz = z * params_.frequency;
+  if (params_.fractal == Fractal::warp) {
+    const float s = params_.warp_strength;
+    const float qx = octave_sum(px, pz), qz = octave_sum(px + warp_a[0], pz + warp_a[1]);
+    float wx = px + s * qx, wz = pz + s * qz;
+    if (params_.warp_levels == 2) {
+      const float rx = octave_sum(wx + warp_b[0], wz + warp_b[1]),
+                  rz = octave_sum(wx + warp_c[0], wz + warp_c[1]);
+      wx = px + s * rx;
+      wz = pz + s * rz;
+    }
+    px = wx;
+    pz = wz;
+  }
   return combine_octaves(params_, [&](int k) {
     const float n = basis(px + shifts_[k].x, pz + shifts_[k].y);
     px *= params_.lacunarity;
@@ -200,6 +247,23 @@ float Fbm::at(float x, float z) const {
 
 float Fbm::at(float x, float y, float z) const {
   float px = x * params_.frequency, py = y * params_.frequency, pz = z * params_.frequency;
+  if (params_.fractal == Fractal::warp) {
+    const float s = params_.warp_strength;
+    const float qx = octave_sum(px, py, pz), qy = octave_sum(px + warp_a[0], py + warp_a[1], pz + warp_a[2]),
+                qz = octave_sum(px + warp_b[0], py + warp_b[1], pz + warp_b[2]);
+    float wx = px + s * qx, wy = py + s * qy, wz = pz + s * qz;
+    if (params_.warp_levels == 2) {
+      const float rx = octave_sum(wx + warp_c[0], wy + warp_c[1], wz + warp_c[2]);
+      const float ry = octave_sum(wx + warp_a[2], wy + warp_b[0], wz + warp_c[1]);
+      const float rz = octave_sum(wx + warp_b[1], wy + warp_c[0], wz + warp_a[0]);
+      wx = px + s * rx;
+      wy = py + s * ry;
+      wz = pz + s * rz;
+    }
+    px = wx;
+    py = wy;
+    pz = wz;
+  }
   return combine_octaves(params_, [&](int k) {
     const float n = basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
     px *= params_.lacunarity;

@@ -17,8 +17,10 @@ enum class Basis { perlin, value, simplex, worley };
 // at octave k: fbm sums w_k n_k; turbulence sums w_k |n_k|; ridged sums w_k s_k with
 // s_k = (ridge_offset - |n_k|)^2 weighted by the previous octave (clamp(ridge_gain * s_{k-1}, 0, 1)):
 // sharp ridges; hybrid multiplies each octave by the running sum (smooth valleys, rough peaks);
-// hetero scales each octave by the height so far (heterogeneous terrain).
-enum class Fractal { fbm, turbulence, ridged, hybrid, hetero };
+// hetero scales each octave by the height so far (heterogeneous terrain); warp is fBm of a domain
+// displaced by fBm (Quilez): q = (fbm(p), fbm(p + a)); with two levels r = (fbm(p + s q + b),
+// fbm(p + s q + c)) and the result fbm(p + s r), else fbm(p + s q), s = warp_strength.
+enum class Fractal { fbm, turbulence, ridged, hybrid, hetero, warp };
 
 std::string_view to_string(Fractal fractal);
 Fractal parse_fractal(std::string_view name);
@@ -40,9 +42,11 @@ struct FbmParams {
   float amplitude = 450.0f;          // metres
   float offset = 0.0f;               // metres
   std::uint32_t seed = 0;
-  CellularParams cellular;    // used when basis is worley
-  float ridge_offset = 1.0f;  // Musgrave's offset of the ridged, hybrid and hetero fractals
-  float ridge_gain = 2.0f;    // Musgrave's gain of the ridged fractal's octave weighting
+  CellularParams cellular;     // used when basis is worley
+  float ridge_offset = 1.0f;   // Musgrave's offset of the ridged, hybrid and hetero fractals
+  float ridge_gain = 2.0f;     // Musgrave's gain of the ridged fractal's octave weighting
+  float warp_strength = 1.0f;  // warp: displacement in lattice cells per unit of the warping fBm
+  int warp_levels = 1;         // warp: 1 or 2 levels of displacement
 
   bool operator==(const FbmParams&) const = default;
 };
@@ -78,6 +82,10 @@ class Fbm {
   float at(float x, float z) const;           // the height field: 2D noise on the ground plane
   float at(float x, float y, float z) const;  // 3D noise
   const FbmParams& params() const { return params_; }
+
+  // The warp fractal's plain octave sum at noise-space point p (no amplitude, offset or frequency).
+  float octave_sum(float px, float pz) const;
+  float octave_sum(float px, float py, float pz) const;
 
   // The basis alone, as octave 0 evaluates it (noise space, no frequency or amplitude).
   float basis(float x, float y) const;

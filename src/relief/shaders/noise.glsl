@@ -303,8 +303,64 @@ float relief_combine(float n[RELIEF_OCTAVES]) {
   return u_offset + u_amplitude * sum;
 }
 
+// The warp fractal (noise::Fractal::warp): the plain octave sum and the displaced domain, as
+// Fbm::octave_sum and Fbm::at do it.
+uniform float u_warp_strength;
+uniform int u_warp_levels;
+const vec3 relief_warp_a = vec3(5.2, 1.3, 2.9);
+const vec3 relief_warp_b = vec3(1.7, 9.2, 4.1);
+const vec3 relief_warp_c = vec3(8.3, 2.8, 6.5);
+
+float relief_octave_sum2(vec2 p) {
+  float weight = 1.0, sum = 0.0;
+  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    sum += weight * relief_basis2(p + u_octave_shift[k].xy);
+    p *= u_lacunarity;
+    weight *= u_gain;
+  }
+  return sum;
+}
+
+float relief_octave_sum3(vec3 p) {
+  float weight = 1.0, sum = 0.0;
+  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    sum += weight * relief_basis3(p + u_octave_shift[k]);
+    p *= u_lacunarity;
+    weight *= u_gain;
+  }
+  return sum;
+}
+
+vec2 relief_warp2(vec2 p) {
+  float s = u_warp_strength;
+  vec2 q = vec2(relief_octave_sum2(p), relief_octave_sum2(vec2(p.x + relief_warp_a.x, p.y + relief_warp_a.y)));
+  vec2 w = vec2(p.x + s * q.x, p.y + s * q.y);
+  if (u_warp_levels == 2) {
+    vec2 r = vec2(relief_octave_sum2(vec2(w.x + relief_warp_b.x, w.y + relief_warp_b.y)),
+                  relief_octave_sum2(vec2(w.x + relief_warp_c.x, w.y + relief_warp_c.y)));
+    w = vec2(p.x + s * r.x, p.y + s * r.y);
+  }
+  return w;
+}
+
+vec3 relief_warp3(vec3 p) {
+  float s = u_warp_strength;
+  vec3 q = vec3(relief_octave_sum3(p), relief_octave_sum3(p + relief_warp_a), relief_octave_sum3(p + relief_warp_b));
+  vec3 w = vec3(p.x + s * q.x, p.y + s * q.y, p.z + s * q.z);
+  if (u_warp_levels == 2) {
+    vec3 r = vec3(relief_octave_sum3(w + relief_warp_c),
+                  relief_octave_sum3(w + vec3(relief_warp_a.z, relief_warp_b.x, relief_warp_c.y)),
+                  relief_octave_sum3(w + vec3(relief_warp_b.y, relief_warp_c.x, relief_warp_a.x)));
+    w = vec3(p.x + s * r.x, p.y + s * r.y, p.z + s * r.z);
+  }
+  return w;
+}
+
 float relief_fbm2(vec2 world) {
   vec2 p = world * u_frequency;
+#if RELIEF_FRACTAL == 5
+  p = relief_warp2(p);
+#endif
   float n[RELIEF_OCTAVES];
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
     n[k] = relief_basis2(p + u_octave_shift[k].xy);
@@ -315,6 +371,9 @@ float relief_fbm2(vec2 world) {
 
 float relief_fbm3(vec3 world) {
   vec3 p = world * u_frequency;
+#if RELIEF_FRACTAL == 5
+  p = relief_warp3(p);
+#endif
   float n[RELIEF_OCTAVES];
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
     n[k] = relief_basis3(p + u_octave_shift[k]);
