@@ -32,6 +32,7 @@ render "fractal-turbulence" '{"fbm": {"fractal": "turbulence", "offset": -150}}'
 for fractal in ridged hybrid hetero; do
   render "fractal-$fractal" "{\"fbm\": {\"fractal\": \"$fractal\", \"amplitude\": 250, \"offset\": -150}}"
 done
+render "fractal-warp" '{"fbm": {"fractal": "warp"}}'
 for octaves in 1 3 8; do render "octaves-$octaves" "{\"fbm\": {\"octaves\": $octaves}}"; done
 for gain in 0.35 0.5 0.65; do render "gain-$gain" "{\"fbm\": {\"gain\": $gain}}"; done
 for lacunarity in 1.6 2.0 2.8; do render "lacunarity-$lacunarity" "{\"fbm\": {\"lacunarity\": $lacunarity}}"; done

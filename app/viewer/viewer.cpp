@@ -82,6 +82,7 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     if (p.fbm.fractal == noise::Fractal::warp) {
       ImGui::SliderFloat("warp strength", &p.fbm.warp_strength, 0.0f, 16.0f);
       ImGui::SliderInt("warp levels", &p.fbm.warp_levels, 1, 2);
+      ImGui::SliderInt("warp octaves", &p.fbm.warp_octaves, 1, noise::FbmLimits::max_octaves);
     }
     if (p.fbm.basis == noise::Basis::worley) {
       const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order

@@ -220,6 +220,7 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   r.number("ridge_gain", fbm.ridge_gain, 0.0, 8.0);
   r.number("warp_strength", fbm.warp_strength, 0.0, 16.0);
   r.integer("warp_levels", fbm.warp_levels, 1, 2);
+  r.integer("warp_octaves", fbm.warp_octaves, L::min_octaves, L::max_octaves);
   read_section(r, "cellular", [&](ObjectReader& c) {
     std::string result(noise::to_string(fbm.cellular.result));
     std::string distance(noise::to_string(fbm.cellular.distance));
@@ -430,6 +431,7 @@ json to_json(const TerrainPreset& p) {
         {"ridge_gain", float_value(p.fbm.ridge_gain)},
         {"warp_strength", float_value(p.fbm.warp_strength)},
         {"warp_levels", p.fbm.warp_levels},
+        {"warp_octaves", p.fbm.warp_octaves},
         {"cellular",
          {{"return", std::string(noise::to_string(p.fbm.cellular.result))},
           {"distance", std::string(noise::to_string(p.fbm.cellular.distance))},

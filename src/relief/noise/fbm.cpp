@@ -90,6 +90,7 @@ void validate(const FbmParams& params) {
   check_range("ridge_gain", params.ridge_gain, 0.0f, 8.0f);
   check_range("warp_strength", params.warp_strength, 0.0f, 16.0f);
   check_range("warp_levels", params.warp_levels, 1, 2);
+  check_range("warp_octaves", params.warp_octaves, 1, FbmLimits::max_octaves);
 }
 
 OctaveShift octave_shift(std::uint32_t seed, int octave) {
@@ -201,7 +202,7 @@ constexpr float warp_c[3] = {8.3f, 2.8f, 6.5f};
 
 float Fbm::octave_sum(float px, float pz) const {
   float weight = 1.0f, sum = 0.0f;
-  for (int k = 0; k < params_.octaves; ++k) {
+  for (int k = 0; k < std::min(params_.warp_octaves, params_.octaves); ++k) {
     sum += weight * basis(px + shifts_[k].x, pz + shifts_[k].y);
     px *= params_.lacunarity;
     pz *= params_.lacunarity;
@@ -212,7 +213,7 @@ float Fbm::octave_sum(float px, float pz) const {
 
 float Fbm::octave_sum(float px, float py, float pz) const {
   float weight = 1.0f, sum = 0.0f;
-  for (int k = 0; k < params_.octaves; ++k) {
+  for (int k = 0; k < std::min(params_.warp_octaves, params_.octaves); ++k) {
     sum += weight * basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
     px *= params_.lacunarity;
     py *= params_.lacunarity;

@@ -45,8 +45,11 @@ struct FbmParams {
   CellularParams cellular;     // used when basis is worley
   float ridge_offset = 1.0f;   // Musgrave's offset of the ridged, hybrid and hetero fractals
   float ridge_gain = 2.0f;     // Musgrave's gain of the ridged fractal's octave weighting
-  float warp_strength = 1.0f;  // warp: displacement in lattice cells per unit of the warping fBm
+  float warp_strength = 0.6f;  // warp: displacement in lattice cells per unit of the warping fBm
   int warp_levels = 1;         // warp: 1 or 2 levels of displacement
+  // warp: octaves of the warping fBm. Few: every octave adds about one to the warp's stretch, and a
+  // stretched domain aliases the final fBm's fine octaves into spikes.
+  int warp_octaves = 3;
 
   bool operator==(const FbmParams&) const = default;
 };
@@ -83,7 +86,7 @@ class Fbm {
   float at(float x, float y, float z) const;  // 3D noise
   const FbmParams& params() const { return params_; }
 
-  // The warp fractal's plain octave sum at noise-space point p (no amplitude, offset or frequency).
+  // The warp field: the plain sum of the first warp_octaves octaves at noise-space point p.
   float octave_sum(float px, float pz) const;
   float octave_sum(float px, float py, float pz) const;
 

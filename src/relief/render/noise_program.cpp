@@ -80,6 +80,7 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   program.set("u_ridge_gain", params.ridge_gain);
   program.set("u_warp_strength", params.warp_strength);
   program.set("u_warp_levels", params.warp_levels);
+  program.set("u_warp_octaves", params.warp_octaves);
   for (int k = 0; k < params.octaves; ++k) {
     const noise::OctaveShift shift = noise::octave_shift(params.seed, k);
     program.set("u_octave_shift[" + std::to_string(k) + "]", glm::vec3(shift.x, shift.y, shift.z));

@@ -307,6 +307,7 @@ float relief_combine(float n[RELIEF_OCTAVES]) {
 // Fbm::octave_sum and Fbm::at do it.
 uniform float u_warp_strength;
 uniform int u_warp_levels;
+uniform int u_warp_octaves;
 const vec3 relief_warp_a = vec3(5.2, 1.3, 2.9);
 const vec3 relief_warp_b = vec3(1.7, 9.2, 4.1);
 const vec3 relief_warp_c = vec3(8.3, 2.8, 6.5);
@@ -314,6 +315,7 @@ const vec3 relief_warp_c = vec3(8.3, 2.8, 6.5);
 float relief_octave_sum2(vec2 p) {
   float weight = 1.0, sum = 0.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    if (k >= u_warp_octaves) break;
     sum += weight * relief_basis2(p + u_octave_shift[k].xy);
     p *= u_lacunarity;
     weight *= u_gain;
@@ -324,6 +326,7 @@ float relief_octave_sum2(vec2 p) {
 float relief_octave_sum3(vec3 p) {
   float weight = 1.0, sum = 0.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    if (k >= u_warp_octaves) break;
     sum += weight * relief_basis3(p + u_octave_shift[k]);
     p *= u_lacunarity;
     weight *= u_gain;
