@@ -28,13 +28,8 @@ GLuint RenderbufferKind::create() {
   return id;
 }
 
-Buffer::Buffer(std::size_t bytes, const void* data, bool dynamic) : bytes_(bytes) {
-  glNamedBufferStorage(object_.id(), static_cast<GLsizeiptr>(bytes), data,
-                       dynamic ? GL_DYNAMIC_STORAGE_BIT : 0);
-}
-
-void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) {
-  glNamedBufferSubData(object_.id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+Buffer::Buffer(std::size_t bytes, const void* data) : bytes_(bytes) {
+  glNamedBufferStorage(object_.id(), static_cast<GLsizeiptr>(bytes), data, 0);
 }
 
 void Buffer::read_bytes(std::size_t offset, std::size_t bytes, void* out) const {
@@ -60,12 +55,8 @@ Texture::Texture(const TextureDesc& desc) : desc_(desc) {
     throw Error("texture size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
                 " must be positive");
   }
-  glCreateTextures(desc.target, 1, &id_);
-  if (desc.target == GL_TEXTURE_1D) {
-    glTextureStorage1D(id_, 1, desc.internal_format, desc.width);
-  } else {
-    glTextureStorage2D(id_, 1, desc.internal_format, desc.width, desc.height);
-  }
+  glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+  glTextureStorage2D(id_, 1, desc.internal_format, desc.width, desc.height);
   glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(desc.min_filter));
   glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(desc.mag_filter));
   glTextureParameteri(id_, GL_TEXTURE_WRAP_S, static_cast<GLint>(desc.wrap));
@@ -89,11 +80,7 @@ Texture& Texture::operator=(Texture&& other) noexcept {
 
 void Texture::upload(GLenum format, GLenum type, const void* pixels) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  if (desc_.target == GL_TEXTURE_1D) {
-    glTextureSubImage1D(id_, 0, 0, desc_.width, format, type, pixels);
-  } else {
-    glTextureSubImage2D(id_, 0, 0, 0, desc_.width, desc_.height, format, type, pixels);
-  }
+  glTextureSubImage2D(id_, 0, 0, 0, desc_.width, desc_.height, format, type, pixels);
 }
 
 GLenum Texture::internal_format() const {

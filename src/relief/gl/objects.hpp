@@ -14,7 +14,6 @@ template <class Kind>
 class Object {
  public:
   Object() : id_(Kind::create()) {}
-  explicit Object(GLuint adopted) : id_(adopted) {}
   ~Object() {
     if (id_ != 0) Kind::destroy(id_);
   }
@@ -52,16 +51,13 @@ struct RenderbufferKind {
   static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
 };
 
-// Immutable storage buffer (glNamedBufferStorage): contents given at creation, or updated through
-// update() when made with dynamic = true.
+// Immutable storage buffer (glNamedBufferStorage) with its contents given at creation.
 class Buffer {
  public:
-  Buffer(std::size_t bytes, const void* data, bool dynamic = false);
+  Buffer(std::size_t bytes, const void* data);
   template <class T>
-  explicit Buffer(std::span<const T> items, bool dynamic = false)
-      : Buffer(items.size_bytes(), items.data(), dynamic) {}
+  explicit Buffer(std::span<const T> items) : Buffer(items.size_bytes(), items.data()) {}
 
-  void update(std::size_t offset, std::size_t bytes, const void* data);
   template <class T>
   std::vector<T> read(std::size_t count) const {
     std::vector<T> items(count);
@@ -93,7 +89,6 @@ class VertexArray {
 };
 
 struct TextureDesc {
-  GLenum target = GL_TEXTURE_2D;
   GLenum internal_format = GL_RGBA8;
   int width = 1;
   int height = 1;

@@ -23,7 +23,6 @@ class HeightmapGenerator {
   void generate(const noise::FbmParams& params, const noise::WorldWindow& window, int size);
 
   const gl::Texture& texture() const { return *texture_; }
-  bool has_texture() const { return texture_ != nullptr; }
   // Copies the last height map back to the CPU (row j = z index).
   HeightField read_back() const;
 

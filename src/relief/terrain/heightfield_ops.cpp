@@ -5,12 +5,6 @@
 
 namespace relief::terrain {
 
-HeightRange height_range(const HeightField& heights) {
-  if (heights.empty()) return {};
-  auto [low, high] = std::minmax_element(heights.values().begin(), heights.values().end());
-  return {*low, *high};
-}
-
 glm::vec3 normal_at(const HeightField& heights, int i, int j, float spacing) {
   const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, heights.width() - 1);
   const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, heights.height() - 1);
