@@ -14,6 +14,35 @@ struct Case {
   std::uint32_t seed;
   int octaves;
 };
+
+// The GPU height map of `window` against the CPU reference, texel by texel.
+struct MapComparison {
+  double worst = 0.0;  // largest |gpu - cpu|, metres
+  std::size_t worst_texel = 0;
+  float worst_gpu = 0.0f, worst_cpu = 0.0f;
+  double largest = 0.0;  // largest |cpu|, metres
+};
+
+MapComparison compare_gpu_with_cpu(const gl::ShaderLibrary& library, const noise::FbmParams& params,
+                                   const noise::WorldWindow& window, int size) {
+  render::HeightmapGenerator generator(library);
+  generator.generate(params, window, size);
+  const HeightField gpu = generator.read_back();
+  const HeightField cpu = noise::generate_heightmap_cpu(params, window, size);
+  EXPECT_EQ(gpu.width(), size);
+  MapComparison result;
+  for (std::size_t k = 0; k < cpu.size(); ++k) {
+    const double error = std::abs(double(gpu.values()[k]) - double(cpu.values()[k]));
+    result.largest = std::max(result.largest, std::abs(double(cpu.values()[k])));
+    if (error > result.worst) {
+      result.worst = error;
+      result.worst_texel = k;
+      result.worst_gpu = gpu.values()[k];
+      result.worst_cpu = cpu.values()[k];
+    }
+  }
+  return result;
+}
 }  // namespace
 
 class HeightmapGpu : public GlTest, public ::testing::WithParamInterface<Case> {};
@@ -26,24 +55,10 @@ TEST_P(HeightmapGpu, EqualsCpuReference) {
   params.amplitude = 500.0f;
   params.offset = 20.0f;
   const noise::WorldWindow window{-1500.0f, 700.0f, 3000.0f};
-  render::HeightmapGenerator generator(shaders());
-  generator.generate(params, window, 256);
-  const HeightField gpu = generator.read_back();
-  const HeightField cpu = noise::generate_heightmap_cpu(params, window, 256);
-  ASSERT_EQ(gpu.width(), 256);
-  double worst = 0.0;
-  int worst_index = -1;
-  for (std::size_t k = 0; k < cpu.size(); ++k) {
-    const double error = std::abs(double(gpu.values()[k]) - double(cpu.values()[k]));
-    if (error > worst) {
-      worst = error;
-      worst_index = int(k);
-    }
-  }
-  RecordProperty("max_abs_error_m", std::to_string(worst));
-  EXPECT_LE(worst / params.amplitude, 1e-4)
-      << "worst texel " << worst_index << ": gpu " << gpu.values()[std::size_t(std::max(worst_index, 0))]
-      << " cpu " << cpu.values()[std::size_t(std::max(worst_index, 0))];
+  const MapComparison c = compare_gpu_with_cpu(shaders(), params, window, 256);
+  RecordProperty("max_abs_error_m", std::to_string(c.worst));
+  EXPECT_LE(c.worst / params.amplitude, 1e-4)
+      << "worst texel " << c.worst_texel << ": gpu " << c.worst_gpu << " cpu " << c.worst_cpu;
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedsAndOctaves, HeightmapGpu,
@@ -130,14 +145,8 @@ TEST_P(EveryBasisOnGpu, EqualsCpuReference) {
   params.octaves = 6;
   params.amplitude = 400.0f;
   const noise::WorldWindow window{-3000.0f, 1000.0f, 5000.0f};
-  render::HeightmapGenerator generator(shaders());
-  generator.generate(params, window, 128);
-  const HeightField gpu = generator.read_back();
-  const HeightField cpu = noise::generate_heightmap_cpu(params, window, 128);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < cpu.size(); ++k)
-    worst = std::max(worst, std::abs(double(gpu.values()[k]) - double(cpu.values()[k])));
-  EXPECT_LE(worst / params.amplitude, 1e-4) << "height map, worst " << worst << " m";
+  const MapComparison c = compare_gpu_with_cpu(shaders(), params, window, 128);
+  EXPECT_LE(c.worst / params.amplitude, 1e-4) << "height map, worst " << c.worst << " m";
 
   std::vector<render::SamplePoint> points;
   for (int i = 0; i < 300; ++i)
@@ -180,18 +189,10 @@ TEST_P(EveryFractalOnGpu, EqualsCpuReference) {
     params.gain = 0.55f;
     params.warp_levels = basis == noise::Basis::perlin ? 2 : 1;  // both levels of the warp, one per basis
     const noise::WorldWindow window{500.0f, -2500.0f, 4000.0f};
-    render::HeightmapGenerator generator(shaders());
-    generator.generate(params, window, 128);
-    const HeightField gpu = generator.read_back();
-    const HeightField cpu = noise::generate_heightmap_cpu(params, window, 128);
-    double worst = 0.0, scale = 0.0;
-    for (std::size_t k = 0; k < cpu.size(); ++k) {
-      worst = std::max(worst, std::abs(double(gpu.values()[k]) - double(cpu.values()[k])));
-      scale = std::max(scale, std::abs(double(cpu.values()[k])));
-    }
+    const MapComparison c = compare_gpu_with_cpu(shaders(), params, window, 128);
     // Relative to the amplitude, or to the field's own size for fractals whose values outgrow it.
-    EXPECT_LE(worst / std::max(double(params.amplitude), scale), 1e-4)
-        << noise::to_string(params.fractal) << " of " << noise::to_string(basis) << ": worst " << worst
+    EXPECT_LE(c.worst / std::max(double(params.amplitude), c.largest), 1e-4)
+        << noise::to_string(params.fractal) << " of " << noise::to_string(basis) << ": worst " << c.worst
         << " m";
   }
 }
