@@ -127,7 +127,7 @@ int run_bench(const BenchOptions& options) {
   for (int size : heightmaps ? sizes : std::vector<int>{}) {
     for (int octaves : octave_counts) {
       noise::FbmParams params;
-      params.octaves = octaves;
+      params.octaves = static_cast<float>(octaves);
       const int runs = size >= 4096 ? 5 : 9;
       const Timing t = time_gpu_heightmap(generator, params, size, runs);
       const double samples = double(size) * double(size);
@@ -144,7 +144,7 @@ int run_bench(const BenchOptions& options) {
   for (int size : heightmaps ? sizes : std::vector<int>{}) {
     for (int octaves : octave_counts) {
       noise::FbmParams params;
-      params.octaves = octaves;
+      params.octaves = static_cast<float>(octaves);
       const int runs = size >= 4096 ? 1 : 3;
       const double ms = time_cpu_heightmap(params, size, runs);
       const double samples = double(size) * double(size);
@@ -177,7 +177,7 @@ int run_bench(const BenchOptions& options) {
       noise::FbmParams params;
       params.basis = basis;
       params.fractal = fractal;
-      params.octaves = octaves;
+      params.octaves = static_cast<float>(octaves);
       const Timing gpu = time_gpu_heightmap(generator, params, gpu_size, 5);
       const double cpu_ms = time_cpu_heightmap(params, cpu_size, 3);
       const double gpu_rate = double(gpu_size) * gpu_size / (gpu.wall_ms * 1e3);

@@ -12,10 +12,12 @@ void GenerationOptions::add_to(CLI::App& command) {
       ->check(CLI::ExistingFile);
   command.add_option("--noise", noise, "Basis noise: perlin, value, simplex, worley");
   command.add_option("--fractal", fractal,
-                     "How octaves combine: fbm, turbulence, ridged, hybrid, hetero, warp");
+                     "How octaves combine: none, fbm, turbulence, ridged, hybrid, hetero, derivative, warp");
   command.add_option("--warp-strength", warp_strength, "Warp: displacement in lattice cells [0, 16]");
   command.add_option("--warp-levels", warp_levels, "Warp: 1 or 2 levels of displacement");
-  command.add_option("--octaves", octaves, "Number of fBm octaves [1, 16]");
+  command.add_option("--octaves", octaves, "Number of octaves [1, 16]; a fraction fades the last one in");
+  command.add_option("--period", period,
+                     "Tileable: lattice cells after which the first octave repeats (0 = not periodic)");
   command.add_option("--lacunarity", lacunarity, "Frequency ratio between octaves [1, 4]");
   command.add_option("--gain", gain, "Amplitude ratio between octaves [0, 1]");
   command.add_option("--frequency", frequency, "Lattice cells per metre at the first octave");
@@ -41,6 +43,7 @@ TerrainPreset GenerationOptions::resolve() const {
   if (jitter) preset.fbm.cellular.jitter = *jitter;
   if (warp_strength) preset.fbm.warp_strength = *warp_strength;
   if (warp_levels) preset.fbm.warp_levels = *warp_levels;
+  if (period) preset.fbm.period = *period;
   noise::validate(preset.fbm);  // names the option's parameter ("octaves = 100 is outside [1, 16]")
   validate(preset);
   return preset;

@@ -14,7 +14,7 @@ struct GenerationOptions {
   std::string preset_path;
   std::optional<std::string> noise;
   std::optional<std::string> fractal;
-  std::optional<int> octaves;
+  std::optional<float> octaves;
   std::optional<float> lacunarity;
   std::optional<float> gain;
   std::optional<float> frequency;
@@ -25,6 +25,7 @@ struct GenerationOptions {
   std::optional<float> jitter;
   std::optional<float> warp_strength;
   std::optional<int> warp_levels;
+  std::optional<int> period;
 
   void add_to(CLI::App& command);
   // The preset (built-in default when none is named) with the overrides applied, validated.

@@ -68,8 +68,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     int basis = static_cast<int>(p.fbm.basis);
     if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
       p.fbm.basis = static_cast<noise::Basis>(basis);
-    const char* fractals[] = {"fbm",    "turbulence", "ridged",
-                              "hybrid", "hetero",     "warp"};  // noise::Fractal order
+    const char* fractals[] = {"fbm",    "turbulence", "ridged",     "hybrid",
+                              "hetero", "warp",       "derivative", "none"};  // noise::Fractal order
     int fractal = static_cast<int>(p.fbm.fractal);
     if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
       p.fbm.fractal = static_cast<noise::Fractal>(fractal);
@@ -95,7 +95,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
         p.fbm.cellular.distance = static_cast<noise::CellularDistance>(distance);
       ImGui::SliderFloat("jitter", &p.fbm.cellular.jitter, 0.0f, 1.0f);
     }
-    ImGui::SliderInt("octaves", &p.fbm.octaves, noise::FbmLimits::min_octaves, noise::FbmLimits::max_octaves);
+    ImGui::SliderFloat("octaves", &p.fbm.octaves, noise::FbmLimits::min_octaves,
+                       static_cast<float>(noise::FbmLimits::max_octaves), "%.2f");
     ImGui::SliderFloat("lacunarity", &p.fbm.lacunarity, 1.0f, 4.0f);
     ImGui::SliderFloat("gain", &p.fbm.gain, 0.0f, 1.0f);
     ImGui::SliderFloat("frequency", &p.fbm.frequency, 1e-5f, 1e-1f, "%.6f", ImGuiSliderFlags_Logarithmic);

@@ -200,5 +200,78 @@ TEST_P(EveryFractalOnGpu, EqualsCpuReference) {
 INSTANTIATE_TEST_SUITE_P(Fractals, EveryFractalOnGpu,
                          ::testing::Values(noise::Fractal::fbm, noise::Fractal::turbulence,
                                            noise::Fractal::ridged, noise::Fractal::hybrid,
-                                           noise::Fractal::hetero, noise::Fractal::warp),
+                                           noise::Fractal::hetero, noise::Fractal::warp,
+                                           noise::Fractal::derivative, noise::Fractal::none),
                          [](const auto& test) { return std::string(noise::to_string(test.param)); });
+
+namespace {
+// The height map (2D) and the compute sampler (2D and 3D points) against the CPU reference, within 1e-4
+// of the amplitude or of the field's own size where that is larger.
+void expect_gpu_equals_cpu(const gl::ShaderLibrary& library, const noise::FbmParams& params,
+                           const std::string& label) {
+  const noise::WorldWindow window{-1700.0f, 900.0f, 3500.0f};
+  const MapComparison c = compare_gpu_with_cpu(library, params, window, 96);
+  const double scale = std::max(double(std::abs(params.amplitude)), c.largest);
+  EXPECT_LE(c.worst / scale, 1e-4) << label << ", height map: worst " << c.worst << " m (gpu " << c.worst_gpu
+                                   << ", cpu " << c.worst_cpu << ")";
+  std::vector<render::SamplePoint> points;
+  for (int i = 0; i < 200; ++i)
+    points.push_back({float(i) * 29.3f - 2900.0f, float(i % 19) * 37.1f - 300.0f, float(i % 31) * -43.9f,
+                      i % 2 == 0 ? 2 : 3});
+  render::GpuSampler sampler(library);
+  const std::vector<float> values = sampler.evaluate(params, points);
+  const noise::Fbm fbm(params);
+  int failures = 0;
+  for (std::size_t i = 0; i < points.size() && failures < 5; ++i) {
+    const auto& p = points[i];
+    const float expected = p.dimensions == 2 ? fbm.at(p.x, p.y) : fbm.at(p.x, p.y, p.z);
+    const bool close = std::abs(values[i] - expected) <= 1e-4 * scale;
+    failures += !close;
+    EXPECT_TRUE(close) << label << ", point " << i << " (" << p.dimensions << "D): gpu " << values[i]
+                       << " cpu " << expected;
+  }
+}
+}  // namespace
+
+TEST_F(GlTest, DerivativeFractalOfEveryGradientBasisEqualsCpu) {
+  for (noise::Basis basis : {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex}) {
+    noise::FbmParams params;
+    params.basis = basis;
+    params.fractal = noise::Fractal::derivative;
+    params.seed = 9;
+    params.octaves = 7;
+    params.amplitude = 350.0f;
+    expect_gpu_equals_cpu(shaders(), params, std::string(noise::to_string(basis)));
+  }
+}
+
+TEST_F(GlTest, PeriodicNoiseEqualsCpu) {
+  for (noise::Basis basis : {noise::Basis::perlin, noise::Basis::value, noise::Basis::worley}) {
+    for (noise::Fractal fractal : {noise::Fractal::fbm, noise::Fractal::derivative, noise::Fractal::warp}) {
+      if (basis == noise::Basis::worley && fractal == noise::Fractal::derivative) continue;  // refused
+      noise::FbmParams params;
+      params.basis = basis;
+      params.fractal = fractal;
+      params.seed = 21;
+      params.octaves = 6;
+      params.period = 3;  // not a divisor of the permutation's 256: wrapping is really exercised
+      params.amplitude = 300.0f;
+      params.frequency = 1.0f / 700.0f;
+      expect_gpu_equals_cpu(
+          shaders(), params,
+          std::string(noise::to_string(basis)) + " " + std::string(noise::to_string(fractal)));
+    }
+  }
+}
+
+TEST_F(GlTest, FractionalOctavesEqualCpu) {
+  for (noise::Fractal fractal : {noise::Fractal::fbm, noise::Fractal::ridged, noise::Fractal::hybrid,
+                                 noise::Fractal::hetero, noise::Fractal::derivative}) {
+    noise::FbmParams params;
+    params.fractal = fractal;
+    params.octaves = 5.3f;
+    params.seed = 3;
+    params.amplitude = 200.0f;
+    expect_gpu_equals_cpu(shaders(), params, std::string(noise::to_string(fractal)) + " at 5.3 octaves");
+  }
+}

@@ -147,7 +147,7 @@ TEST(Preset, JsonShowsTheShortestDecimalOfEachFloat) {
   EXPECT_EQ(text.find("0.9499999"), std::string::npos) << text;
   // Whole-valued floats stay floats in the file, so that they read back into float fields as written.
   EXPECT_TRUE(document["fbm"]["amplitude"].is_number_float());
-  EXPECT_TRUE(document["fbm"]["octaves"].is_number_integer());
+  EXPECT_TRUE(document["fbm"]["warp_octaves"].is_number_integer());
 }
 
 TEST_F(PresetFile, SaveThenLoadKeepsEveryFieldAndWritesShortDecimals) {
@@ -309,8 +309,8 @@ TEST(Preset, WrongTypeNamesKeyAndValue) {
 }
 
 TEST(Preset, IntegerWrittenAsAFloatIsRefused) {
-  EXPECT_HAS(message_of_text(R"({"fbm": {"octaves": 8.0}})"),
-             "preset key 'fbm.octaves' must be an integer, not 8.0");
+  EXPECT_HAS(message_of_text(R"({"fbm": {"warp_octaves": 3.0}})"),
+             "preset key 'fbm.warp_octaves' must be an integer, not 3.0");
   EXPECT_HAS(message_of_text(R"({"grid_size": 512.5})"), "'grid_size' must be an integer, not 512.5");
   EXPECT_HAS(message_of_text(R"({"fbm": {"seed": 1e3}})"), "'fbm.seed' must be an integer, not 1000.0");
 }
@@ -369,7 +369,7 @@ TEST(Preset, NumberBeyondTheRangeOfADoubleIsRefusedNamingTheKey) {
   EXPECT_HAS(message, "line 3, column 18");
   EXPECT_HAS(message_of_text(R"({"shading": {"sea_level": -1e999}})"),
              "'shading.sea_level' = -infinity is outside");
-  EXPECT_HAS(message_of_text(R"({"fbm": {"octaves": 1e400}})"), "'fbm.octaves' must be an integer");
+  EXPECT_HAS(message_of_text(R"({"fbm": {"warp_levels": 1e400}})"), "'fbm.warp_levels' must be an integer");
   EXPECT_HAS(message_of_text(R"({"camera": {"zoom": 1e999}})"), "unknown preset key 'camera.zoom'");
   EXPECT_HAS(message_of_text(R"({"fbm": [0, 1e999]})"), "'fbm' must be an object");
 }

@@ -209,7 +209,7 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   } catch (const Error& error) {
     throw Error("preset key '" + r.child_path("fractal") + "': " + error.what());
   }
-  r.integer("octaves", fbm.octaves, L::min_octaves, L::max_octaves);
+  r.number("octaves", fbm.octaves, L::min_octaves, static_cast<float>(L::max_octaves));
   r.number("lacunarity", fbm.lacunarity, L::min_lacunarity, L::max_lacunarity);
   r.number("gain", fbm.gain, L::min_gain, L::max_gain);
   r.number("frequency", fbm.frequency, L::min_frequency, L::max_frequency);
@@ -220,7 +220,8 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
   r.number("ridge_gain", fbm.ridge_gain, 0.0, 8.0);
   r.number("warp_strength", fbm.warp_strength, 0.0, 16.0);
   r.integer("warp_levels", fbm.warp_levels, 1, 2);
-  r.integer("warp_octaves", fbm.warp_octaves, L::min_octaves, L::max_octaves);
+  r.integer("warp_octaves", fbm.warp_octaves, 1, L::max_octaves);
+  r.integer("period", fbm.period, 0, L::max_period);
   read_section(r, "cellular", [&](ObjectReader& c) {
     std::string result(noise::to_string(fbm.cellular.result));
     std::string distance(noise::to_string(fbm.cellular.distance));
@@ -420,7 +421,7 @@ json to_json(const TerrainPreset& p) {
       {"fbm",
        {{"noise", std::string(noise::to_string(p.fbm.basis))},
         {"fractal", std::string(noise::to_string(p.fbm.fractal))},
-        {"octaves", p.fbm.octaves},
+        {"octaves", float_value(p.fbm.octaves)},
         {"lacunarity", float_value(p.fbm.lacunarity)},
         {"gain", float_value(p.fbm.gain)},
         {"frequency", float_value(p.fbm.frequency)},
@@ -432,6 +433,7 @@ json to_json(const TerrainPreset& p) {
         {"warp_strength", float_value(p.fbm.warp_strength)},
         {"warp_levels", p.fbm.warp_levels},
         {"warp_octaves", p.fbm.warp_octaves},
+        {"period", p.fbm.period},
         {"cellular",
          {{"return", std::string(noise::to_string(p.fbm.cellular.result))},
           {"distance", std::string(noise::to_string(p.fbm.cellular.distance))},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "relief/core/error.hpp"
 #include "relief/noise/perlin.hpp"
@@ -54,40 +55,86 @@ int floor_int(float v) {
 }
 }  // namespace
 
-float value2(std::uint32_t key, float x, float y) {
+float value2(std::uint32_t key, float x, float y, int period) {
   const float fx = std::floor(x), fy = std::floor(y);
   const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
   const float u = fade(x - fx), v = fade(y - fy);
-  const float v00 = hash_to_signed_float(lattice_hash(key, X, Y));
-  const float v10 = hash_to_signed_float(lattice_hash(key, X + 1, Y));
-  const float v01 = hash_to_signed_float(lattice_hash(key, X, Y + 1));
-  const float v11 = hash_to_signed_float(lattice_hash(key, X + 1, Y + 1));
-  return lerp(v, lerp(u, v00, v10), lerp(u, v01, v11));
+  auto at = [&](int dx, int dy) {
+    return hash_to_signed_float(
+        lattice_hash(key, wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period)));
+  };
+  return lerp(v, lerp(u, at(0, 0), at(1, 0)), lerp(u, at(0, 1), at(1, 1)));
 }
 
-float value3(std::uint32_t key, float x, float y, float z) {
+NoiseDerivative2 value2_derivative(std::uint32_t key, float x, float y, int period) {
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
+  const float tx = x - fx, ty = y - fy;
+  const float u = fade(tx), v = fade(ty);
+  auto at = [&](int dx, int dy) {
+    return hash_to_signed_float(
+        lattice_hash(key, wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period)));
+  };
+  const float v00 = at(0, 0), v10 = at(1, 0), v01 = at(0, 1), v11 = at(1, 1);
+  const float near = lerp(u, v00, v10), far = lerp(u, v01, v11);
+  return {lerp(v, near, far), fade_derivative(tx) * lerp(v, v10 - v00, v11 - v01),
+          fade_derivative(ty) * (far - near)};
+}
+
+float value3(std::uint32_t key, float x, float y, float z, int period) {
+  return value3_derivative(key, x, y, z, period).value;
+}
+
+NoiseDerivative3 value3_derivative(std::uint32_t key, float x, float y, float z, int period) {
   const float fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
   const int X = static_cast<int>(fx), Y = static_cast<int>(fy), Z = static_cast<int>(fz);
-  const float u = fade(x - fx), v = fade(y - fy), w = fade(z - fz);
+  const float tx = x - fx, ty = y - fy, tz = z - fz;
+  const float u = fade(tx), v = fade(ty), w = fade(tz);
   auto at = [&](int dx, int dy, int dz) {
-    return hash_to_signed_float(lattice_hash(key, X + dx, Y + dy, Z + dz));
+    return hash_to_signed_float(lattice_hash(key, wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period),
+                                             wrap_lattice(Z + dz, period)));
   };
-  const float near = lerp(v, lerp(u, at(0, 0, 0), at(1, 0, 0)), lerp(u, at(0, 1, 0), at(1, 1, 0)));
-  const float far = lerp(v, lerp(u, at(0, 0, 1), at(1, 0, 1)), lerp(u, at(0, 1, 1), at(1, 1, 1)));
-  return lerp(w, near, far);
+  const float c000 = at(0, 0, 0), c100 = at(1, 0, 0), c010 = at(0, 1, 0), c110 = at(1, 1, 0);
+  const float c001 = at(0, 0, 1), c101 = at(1, 0, 1), c011 = at(0, 1, 1), c111 = at(1, 1, 1);
+  const float x00 = lerp(u, c000, c100), x10 = lerp(u, c010, c110);
+  const float x01 = lerp(u, c001, c101), x11 = lerp(u, c011, c111);
+  const float near = lerp(v, x00, x10), far = lerp(v, x01, x11);
+  const float dx =
+      fade_derivative(tx) * lerp(w, lerp(v, c100 - c000, c110 - c010), lerp(v, c101 - c001, c111 - c011));
+  const float dy = fade_derivative(ty) * lerp(w, x10 - x00, x11 - x01);
+  return {lerp(w, near, far), dx, dy, fade_derivative(tz) * (far - near)};
 }
 
 namespace {
 // The 2D gradients of the simplex corners: the 8 directions (+-1, +-1), (+-1, 0), (0, +-1).
-float simplex_gradient2(std::uint32_t h, float x, float y) {
+struct Gradient2 {
+  float x, y;
+};
+Gradient2 simplex_gradient2(std::uint32_t h) {
   const std::uint32_t g = h & 7U;
   const float gx = g < 4U ? ((g & 1U) ? -1.0f : 1.0f) : (g < 6U ? ((g & 1U) ? -1.0f : 1.0f) : 0.0f);
   const float gy = g < 4U ? ((g & 2U) ? -1.0f : 1.0f) : (g < 6U ? 0.0f : ((g & 1U) ? -1.0f : 1.0f));
-  return gx * x + gy * y;
+  return {gx, gy};
 }
-}  // namespace
 
-float simplex2(std::uint32_t key, float x, float y) {
+// One corner's contribution r^4 (g . d), r = radius^2 - |d|^2 > 0, added to `sum`; its gradient
+// d/dp = r^4 g - 8 r^3 (g . d) d (d = p - corner moves with p) only when asked for.
+template <bool with_derivative, class Sum>
+void add_simplex_corner(Sum& sum, float r, float gd, std::initializer_list<float> g,
+                        std::initializer_list<float> d) {
+  const float r2 = r * r;
+  const float r4 = r2 * r2;
+  sum.value += r4 * gd;
+  if constexpr (with_derivative) {
+    const float k = -8.0f * r2 * r * gd;
+    float* out = &sum.dx;
+    auto gi = g.begin();
+    for (auto di = d.begin(); di != d.end(); ++di, ++gi, ++out) *out += r4 * *gi + k * *di;
+  }
+}
+
+template <bool with_derivative>
+NoiseDerivative2 simplex2_sum(std::uint32_t key, float x, float y) {
   constexpr float skew = 0.366025403784f;    // (sqrt(3) - 1) / 2
   constexpr float unskew = 0.211324865405f;  // (3 - sqrt(3)) / 6
   const float s = (x + y) * skew;
@@ -97,16 +144,21 @@ float simplex2(std::uint32_t key, float x, float y) {
   const int i1 = x0 > y0 ? 1 : 0, j1 = 1 - i1;
   const float x1 = x0 - static_cast<float>(i1) + unskew, y1 = y0 - static_cast<float>(j1) + unskew;
   const float x2 = x0 - 1.0f + 2.0f * unskew, y2 = y0 - 1.0f + 2.0f * unskew;
+  NoiseDerivative2 sum{0.0f, 0.0f, 0.0f};
   auto corner = [&](float cx, float cy, int di, int dj) {
-    float r = 0.5f - cx * cx - cy * cy;
-    if (r <= 0.0f) return 0.0f;
-    r *= r;
-    return r * r * simplex_gradient2(lattice_hash(key, i + di, j + dj), cx, cy);
+    const float r = 0.5f - cx * cx - cy * cy;
+    if (r <= 0.0f) return;
+    const Gradient2 g = simplex_gradient2(lattice_hash(key, i + di, j + dj));
+    add_simplex_corner<with_derivative>(sum, r, g.x * cx + g.y * cy, {g.x, g.y}, {cx, cy});
   };
-  return 70.0f * (corner(x0, y0, 0, 0) + corner(x1, y1, i1, j1) + corner(x2, y2, 1, 1));
+  corner(x0, y0, 0, 0);
+  corner(x1, y1, i1, j1);
+  corner(x2, y2, 1, 1);
+  return {70.0f * sum.value, 70.0f * sum.dx, 70.0f * sum.dy};
 }
 
-float simplex3(std::uint32_t key, float x, float y, float z) {
+template <bool with_derivative>
+NoiseDerivative3 simplex3_sum(std::uint32_t key, float x, float y, float z) {
   constexpr float skew = 1.0f / 3.0f;
   constexpr float unskew = 1.0f / 6.0f;
   const float s = (x + y + z) * skew;
@@ -133,18 +185,35 @@ float simplex3(std::uint32_t key, float x, float y, float z) {
       i1 = 0, j1 = 1, k1 = 0, i2 = 1, j2 = 1, k2 = 0;
     }
   }
+  NoiseDerivative3 sum{0.0f, 0.0f, 0.0f, 0.0f};
   auto corner = [&](float cx, float cy, float cz, int di, int dj, int dk) {
-    float r = 0.6f - cx * cx - cy * cy - cz * cz;
-    if (r <= 0.0f) return 0.0f;
-    r *= r;
-    return r * r * grad(static_cast<int>(lattice_hash(key, i + di, j + dj, k + dk) & 15U), cx, cy, cz);
+    const float r = 0.5f - cx * cx - cy * cy - cz * cz;
+    if (r <= 0.0f) return;
+    const int h = static_cast<int>(lattice_hash(key, i + di, j + dj, k + dk) & 15U);
+    add_simplex_corner<with_derivative>(
+        sum, r, grad(h, cx, cy, cz),
+        {grad(h, 1.0f, 0.0f, 0.0f), grad(h, 0.0f, 1.0f, 0.0f), grad(h, 0.0f, 0.0f, 1.0f)}, {cx, cy, cz});
   };
   auto offset = [](float v, int step, float times) { return v - static_cast<float>(step) + times * unskew; };
-  const float n0 = corner(x0, y0, z0, 0, 0, 0);
-  const float n1 = corner(offset(x0, i1, 1.0f), offset(y0, j1, 1.0f), offset(z0, k1, 1.0f), i1, j1, k1);
-  const float n2 = corner(offset(x0, i2, 2.0f), offset(y0, j2, 2.0f), offset(z0, k2, 2.0f), i2, j2, k2);
-  const float n3 = corner(offset(x0, 1, 3.0f), offset(y0, 1, 3.0f), offset(z0, 1, 3.0f), 1, 1, 1);
-  return 32.0f * (n0 + n1 + n2 + n3);
+  corner(x0, y0, z0, 0, 0, 0);
+  corner(offset(x0, i1, 1.0f), offset(y0, j1, 1.0f), offset(z0, k1, 1.0f), i1, j1, k1);
+  corner(offset(x0, i2, 2.0f), offset(y0, j2, 2.0f), offset(z0, k2, 2.0f), i2, j2, k2);
+  corner(offset(x0, 1, 3.0f), offset(y0, 1, 3.0f), offset(z0, 1, 3.0f), 1, 1, 1);
+  return {76.0f * sum.value, 76.0f * sum.dx, 76.0f * sum.dy, 76.0f * sum.dz};
+}
+}  // namespace
+
+float simplex2(std::uint32_t key, float x, float y) {
+  return simplex2_sum<false>(key, x, y).value;
+}
+NoiseDerivative2 simplex2_derivative(std::uint32_t key, float x, float y) {
+  return simplex2_sum<true>(key, x, y);
+}
+float simplex3(std::uint32_t key, float x, float y, float z) {
+  return simplex3_sum<false>(key, x, y, z).value;
+}
+NoiseDerivative3 simplex3_derivative(std::uint32_t key, float x, float y, float z) {
+  return simplex3_sum<true>(key, x, y, z);
 }
 
 namespace {
@@ -182,14 +251,14 @@ float feature_offset(std::uint32_t h, float jitter) {
 }
 }  // namespace
 
-float cellular2(std::uint32_t key, const CellularParams& params, float x, float y) {
+float cellular2(std::uint32_t key, const CellularParams& params, float x, float y, int period) {
   const float fx = std::floor(x), fy = std::floor(y);
   const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
   const float px = x - fx, py = y - fy;
   float f1 = 1e30f, f2 = 1e30f;
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
-      const std::uint32_t h = lattice_hash(key, X + dx, Y + dy);
+      const std::uint32_t h = lattice_hash(key, wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period));
       const float ox = static_cast<float>(dx) + feature_offset(h, params.jitter) - px;
       const float oy = static_cast<float>(dy) + feature_offset(hash_u32(h), params.jitter) - py;
       const float d = cell_distance(params.distance, ox, oy, 0.0f);
@@ -200,7 +269,7 @@ float cellular2(std::uint32_t key, const CellularParams& params, float x, float 
   return cellular_result(params, f1, f2);
 }
 
-float cellular3(std::uint32_t key, const CellularParams& params, float x, float y, float z) {
+float cellular3(std::uint32_t key, const CellularParams& params, float x, float y, float z, int period) {
   const float fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
   const int X = static_cast<int>(fx), Y = static_cast<int>(fy), Z = static_cast<int>(fz);
   const float px = x - fx, py = y - fy, pz = z - fz;
@@ -208,7 +277,8 @@ float cellular3(std::uint32_t key, const CellularParams& params, float x, float 
   for (int dz = -1; dz <= 1; ++dz) {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        const std::uint32_t h = lattice_hash(key, X + dx, Y + dy, Z + dz);
+        const std::uint32_t h = lattice_hash(key, wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period),
+                                             wrap_lattice(Z + dz, period));
         const std::uint32_t h2 = hash_u32(h);
         const float ox = static_cast<float>(dx) + feature_offset(h, params.jitter) - px;
         const float oy = static_cast<float>(dy) + feature_offset(h2, params.jitter) - py;

@@ -26,14 +26,44 @@ constexpr float hash_to_signed_float(std::uint32_t h) {
   return static_cast<float>(h >> 8) * (2.0f / 16777216.0f) - 1.0f;
 }
 
+// Lattice coordinate c modulo `period`, in [0, period); c itself when period is 0 (not periodic).
+// A noise whose lattice values depend only on the wrapped coordinates repeats every `period` cells.
+constexpr int wrap_lattice(int c, int period) {
+  if (period == 0) return c;
+  const int m = c % period;
+  return m < 0 ? m + period : m;
+}
+
+// A noise value with its analytic gradient (partial derivatives in noise-space units).
+struct NoiseDerivative2 {
+  float value, dx, dy;
+};
+struct NoiseDerivative3 {
+  float value, dx, dy, dz;
+};
+
+// Derivative of the quintic fade 6t^5 - 15t^4 + 10t^3.
+constexpr float fade_derivative(float t) {
+  return 30.0f * t * t * (t * (t - 2.0f) + 1.0f);
+}
+
 // Value noise: a random value in [-1, 1) at each lattice point, blended with the quintic fade.
-float value2(std::uint32_t key, float x, float y);
-float value3(std::uint32_t key, float x, float y, float z);
+// `period` > 0 makes it repeat every `period` cells along each axis (see wrap_lattice).
+float value2(std::uint32_t key, float x, float y, int period = 0);
+float value3(std::uint32_t key, float x, float y, float z, int period = 0);
+// The same value (bit for bit) with its gradient.
+NoiseDerivative2 value2_derivative(std::uint32_t key, float x, float y, int period = 0);
+NoiseDerivative3 value3_derivative(std::uint32_t key, float x, float y, float z, int period = 0);
 
 // Simplex noise (Perlin 2001, in Gustavson's formulation): the sum over the corners of the simplex
-// containing the point of (r^2 - d^2)^4 * (gradient . d), scaled to about [-1, 1].
+// containing the point of (r^2 - d^2)^4 * (gradient . d), scaled to about [-1, 1] (x70 in 2D, x76 in
+// 3D, the measured peak). r^2 = 0.5 in both: Gustavson's 0.6 in 3D reaches past the simplex's
+// neighbours and leaves small jumps that the analytic derivative test finds. Its lattice is skewed, so
+// it has no axis-aligned period; periodic fractals refuse it (fbm.cpp).
 float simplex2(std::uint32_t key, float x, float y);
 float simplex3(std::uint32_t key, float x, float y, float z);
+NoiseDerivative2 simplex2_derivative(std::uint32_t key, float x, float y);
+NoiseDerivative3 simplex3_derivative(std::uint32_t key, float x, float y, float z);
 
 enum class CellularReturn { f1, f2, f2_minus_f1 };
 enum class CellularDistance { euclidean, manhattan, chebyshev };
@@ -56,7 +86,7 @@ struct CellularParams {
 // Worley (cellular) noise: distances to the nearest (F1) and second nearest (F2) of one random feature
 // point per lattice cell, searched in the 3 x 3 (x 3) neighbouring cells. Values are distances in cell
 // units: F1 lies in [0, ~1.1] (Euclidean, jitter 1).
-float cellular2(std::uint32_t key, const CellularParams& params, float x, float y);
-float cellular3(std::uint32_t key, const CellularParams& params, float x, float y, float z);
+float cellular2(std::uint32_t key, const CellularParams& params, float x, float y, int period = 0);
+float cellular3(std::uint32_t key, const CellularParams& params, float x, float y, float z, int period = 0);
 
 }  // namespace relief::noise

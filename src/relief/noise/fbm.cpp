@@ -23,6 +23,10 @@ std::string_view to_string(Fractal fractal) {
       return "hetero";
     case Fractal::warp:
       return "warp";
+    case Fractal::derivative:
+      return "derivative";
+    case Fractal::none:
+      return "none";
     case Fractal::fbm:
       break;
   }
@@ -30,12 +34,12 @@ std::string_view to_string(Fractal fractal) {
 }
 
 Fractal parse_fractal(std::string_view name) {
-  for (Fractal fractal : {Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid,
-                          Fractal::hetero, Fractal::warp}) {
+  for (Fractal fractal : {Fractal::none, Fractal::fbm, Fractal::turbulence, Fractal::ridged, Fractal::hybrid,
+                          Fractal::hetero, Fractal::derivative, Fractal::warp}) {
     if (name == to_string(fractal)) return fractal;
   }
   throw Error("unknown fractal '" + std::string(name) +
-              "' (known: fbm, turbulence, ridged, hybrid, hetero, warp)");
+              "' (known: none, fbm, turbulence, ridged, hybrid, hetero, derivative, warp)");
 }
 
 std::string_view to_string(Basis basis) {
@@ -79,7 +83,7 @@ void check_range(const char* name, T value, T low, T high) {
 
 void validate(const FbmParams& params) {
   using L = FbmLimits;
-  check_range("octaves", params.octaves, L::min_octaves, L::max_octaves);
+  check_range("octaves", params.octaves, L::min_octaves, static_cast<float>(L::max_octaves));
   check_range("lacunarity", params.lacunarity, L::min_lacunarity, L::max_lacunarity);
   check_range("gain", params.gain, L::min_gain, L::max_gain);
   check_range("frequency", params.frequency, L::min_frequency, L::max_frequency);
@@ -91,6 +95,46 @@ void validate(const FbmParams& params) {
   check_range("warp_strength", params.warp_strength, 0.0f, 16.0f);
   check_range("warp_levels", params.warp_levels, 1, 2);
   check_range("warp_octaves", params.warp_octaves, 1, FbmLimits::max_octaves);
+  if (params.fractal == Fractal::derivative && params.basis == Basis::worley) {
+    throw Error(
+        "fractal derivative needs the gradient of its basis: use perlin, value or simplex, not worley");
+  }
+  check_range("period", params.period, 0, L::max_period);
+  if (params.period > 0) {
+    if (params.basis == Basis::simplex) {
+      throw Error(
+          "period = " + std::to_string(params.period) +
+          ": simplex noise has no axis-aligned period (its lattice is skewed); use perlin, value or worley");
+    }
+    if (params.lacunarity != std::floor(params.lacunarity)) {
+      throw Error("period = " + std::to_string(params.period) + " needs a whole lacunarity, not " +
+                  format_value(params.lacunarity) + ", so that every octave repeats with the first");
+    }
+    const double last_period =
+        params.period * std::pow(static_cast<double>(params.lacunarity), octave_count(params) - 1);
+    if (last_period > L::max_octave_period) {
+      throw Error("period = " + std::to_string(params.period) + " makes the last octave's period " +
+                  format_value(last_period) + " cells, above " + std::to_string(L::max_octave_period) +
+                  " (fewer octaves or a smaller period)");
+    }
+  }
+}
+
+int octave_count(const FbmParams& params) {
+  if (params.fractal == Fractal::none) return 1;
+  return std::clamp(static_cast<int>(std::ceil(params.octaves)), 1, FbmLimits::max_octaves);
+}
+
+float last_octave_weight(const FbmParams& params) {
+  if (params.fractal == Fractal::none) return 1.0f;
+  const float fraction = params.octaves - std::floor(params.octaves);
+  return fraction == 0.0f ? 1.0f : fraction;
+}
+
+int octave_period(const FbmParams& params, int octave) {
+  int period = params.period;
+  for (int k = 0; k < octave; ++k) period *= static_cast<int>(params.lacunarity);
+  return period;
 }
 
 OctaveShift octave_shift(std::uint32_t seed, int octave) {
@@ -105,85 +149,126 @@ OctaveShift octave_shift(std::uint32_t seed, int octave) {
 Fbm::Fbm(const FbmParams& params)
     : params_(params), tables_(&noise_tables(params.seed)), key_(seed_key(params.seed)) {
   validate(params);
-  for (int k = 0; k < params.octaves; ++k) shifts_[k] = octave_shift(params.seed, k);
+  count_ = octave_count(params);
+  last_weight_ = last_octave_weight(params);
+  for (int k = 0; k < FbmLimits::max_octaves; ++k) {
+    shifts_[k] = octave_shift(params.seed, k);
+    periods_[k] = k < count_ ? octave_period(params, k) : 0;
+  }
 }
 
-float Fbm::basis(float x, float y) const {
+float Fbm::basis(int octave, float x, float y) const {
+  const int period = periods_[octave];
   switch (params_.basis) {
     case Basis::value:
-      return value2(key_, x, y);
+      return value2(key_, x, y, period);
     case Basis::simplex:
       return simplex2(key_, x, y);
     case Basis::worley:
-      return cellular2(key_, params_.cellular, x, y);
+      return cellular2(key_, params_.cellular, x, y, period);
     case Basis::perlin:
       break;
   }
-  return perlin2(*tables_, x, y);
+  return perlin2(*tables_, x, y, period);
 }
 
-float Fbm::basis(float x, float y, float z) const {
+float Fbm::basis(int octave, float x, float y, float z) const {
+  const int period = periods_[octave];
   switch (params_.basis) {
     case Basis::value:
-      return value3(key_, x, y, z);
+      return value3(key_, x, y, z, period);
     case Basis::simplex:
       return simplex3(key_, x, y, z);
     case Basis::worley:
-      return cellular3(key_, params_.cellular, x, y, z);
+      return cellular3(key_, params_.cellular, x, y, z, period);
     case Basis::perlin:
       break;
   }
-  return perlin3(*tables_, x, y, z);
+  return perlin3(*tables_, x, y, z, period);
+}
+
+NoiseDerivative2 Fbm::basis_derivative(int octave, float x, float y) const {
+  const int period = periods_[octave];
+  switch (params_.basis) {
+    case Basis::value:
+      return value2_derivative(key_, x, y, period);
+    case Basis::simplex:
+      return simplex2_derivative(key_, x, y);
+    case Basis::worley:
+      throw Error("worley noise has no analytic gradient");
+    case Basis::perlin:
+      break;
+  }
+  return perlin2_derivative(*tables_, x, y, period);
+}
+
+NoiseDerivative3 Fbm::basis_derivative(int octave, float x, float y, float z) const {
+  const int period = periods_[octave];
+  switch (params_.basis) {
+    case Basis::value:
+      return value3_derivative(key_, x, y, z, period);
+    case Basis::simplex:
+      return simplex3_derivative(key_, x, y, z);
+    case Basis::worley:
+      throw Error("worley noise has no analytic gradient");
+    case Basis::perlin:
+      break;
+  }
+  return perlin3_derivative(*tables_, x, y, z, period);
 }
 
 namespace {
 // The octave sum shared by 2D and 3D: `noise(k)` is the basis at octave k, already shifted and scaled;
-// it is called once for each k, in increasing order.
+// it is called once for each k, in increasing order. The last octave's contribution is scaled by
+// `last_weight` (fractional octave counts); a weight of 1 leaves every sum bit-identical.
 template <class Noise>
-float combine_octaves(const FbmParams& params, Noise noise) {
+float combine_octaves(const FbmParams& params, int count, float last_weight, Noise noise) {
   float weight = 1.0f;  // gain^k
   float sum = 0.0f;
+  auto fade_in = [&](int k) { return k == count - 1 ? last_weight : 1.0f; };
   switch (params.fractal) {
-    case Fractal::warp:  // the warp's final fBm; the displacement is applied to the domain before
+    case Fractal::derivative:  // has its own loop in Fbm::at
+    case Fractal::warp:        // the warp's final fBm; the displacement is applied to the domain before
+    case Fractal::none:        // count is 1
     case Fractal::fbm:
-      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) sum += weight * noise(k);
+      for (int k = 0; k < count; ++k, weight *= params.gain) sum += weight * noise(k) * fade_in(k);
       break;
     case Fractal::turbulence:
-      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) sum += weight * std::abs(noise(k));
+      for (int k = 0; k < count; ++k, weight *= params.gain) sum += weight * std::abs(noise(k)) * fade_in(k);
       break;
     case Fractal::ridged: {
       float previous = 1.0f;
-      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) {
+      for (int k = 0; k < count; ++k, weight *= params.gain) {
         float signal = params.ridge_offset - std::abs(noise(k));
         signal *= signal;
         // Octaves grow rough only where the last one was on a ridge.
         if (k > 0) signal *= std::clamp(previous * params.ridge_gain, 0.0f, 1.0f);
-        sum += weight * signal;
+        sum += weight * signal * fade_in(k);
         previous = signal;
       }
       break;
     }
     case Fractal::hybrid: {
       float running = 1.0f;
-      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) {
+      for (int k = 0; k < count; ++k, weight *= params.gain) {
         const float signal = (noise(k) + params.ridge_offset) * weight;
         if (k == 0) {
           sum = signal;
           running = signal;
         } else {
           running = std::min(running, 1.0f);
-          sum += running * signal;
+          sum += running * signal * fade_in(k);
           running *= signal;
         }
       }
       break;
     }
     case Fractal::hetero: {
-      for (int k = 0; k < params.octaves; ++k, weight *= params.gain) {
+      for (int k = 0; k < count; ++k, weight *= params.gain) {
         if (k == 0) {
           sum = params.ridge_offset + noise(0);
         } else {
-          sum += (noise(k) + params.ridge_offset) * weight * sum;
+          sum += (noise(k) + params.ridge_offset) * weight * sum * fade_in(k);
         }
       }
       break;
@@ -202,8 +287,8 @@ constexpr float warp_c[3] = {8.3f, 2.8f, 6.5f};
 
 float Fbm::octave_sum(float px, float pz) const {
   float weight = 1.0f, sum = 0.0f;
-  for (int k = 0; k < std::min(params_.warp_octaves, params_.octaves); ++k) {
-    sum += weight * basis(px + shifts_[k].x, pz + shifts_[k].y);
+  for (int k = 0; k < std::min(params_.warp_octaves, count_); ++k) {
+    sum += weight * basis(k, px + shifts_[k].x, pz + shifts_[k].y);
     px *= params_.lacunarity;
     pz *= params_.lacunarity;
     weight *= params_.gain;
@@ -213,8 +298,8 @@ float Fbm::octave_sum(float px, float pz) const {
 
 float Fbm::octave_sum(float px, float py, float pz) const {
   float weight = 1.0f, sum = 0.0f;
-  for (int k = 0; k < std::min(params_.warp_octaves, params_.octaves); ++k) {
-    sum += weight * basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+  for (int k = 0; k < std::min(params_.warp_octaves, count_); ++k) {
+    sum += weight * basis(k, px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
     px *= params_.lacunarity;
     py *= params_.lacunarity;
     pz *= params_.lacunarity;
@@ -238,8 +323,21 @@ float Fbm::at(float x, float z) const {
     px = wx;
     pz = wz;
   }
-  return combine_octaves(params_, [&](int k) {
-    const float n = basis(px + shifts_[k].x, pz + shifts_[k].y);
+  if (params_.fractal == Fractal::derivative) {
+    float weight = 1.0f, sum = 0.0f, slope_x = 0.0f, slope_z = 0.0f;
+    for (int k = 0; k < count_; ++k, weight *= params_.gain) {
+      const NoiseDerivative2 n = basis_derivative(k, px + shifts_[k].x, pz + shifts_[k].y);
+      slope_x += n.dx;
+      slope_z += n.dy;
+      const float fade_in = k == count_ - 1 ? last_weight_ : 1.0f;
+      sum += weight * n.value / (1.0f + (slope_x * slope_x + slope_z * slope_z)) * fade_in;
+      px *= params_.lacunarity;
+      pz *= params_.lacunarity;
+    }
+    return params_.offset + params_.amplitude * sum;
+  }
+  return combine_octaves(params_, count_, last_weight_, [&](int k) {
+    const float n = basis(k, px + shifts_[k].x, pz + shifts_[k].y);
     px *= params_.lacunarity;
     pz *= params_.lacunarity;
     return n;
@@ -265,8 +363,24 @@ float Fbm::at(float x, float y, float z) const {
     py = wy;
     pz = wz;
   }
-  return combine_octaves(params_, [&](int k) {
-    const float n = basis(px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+  if (params_.fractal == Fractal::derivative) {
+    float weight = 1.0f, sum = 0.0f, slope_x = 0.0f, slope_y = 0.0f, slope_z = 0.0f;
+    for (int k = 0; k < count_; ++k, weight *= params_.gain) {
+      const NoiseDerivative3 n = basis_derivative(k, px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
+      slope_x += n.dx;
+      slope_y += n.dy;
+      slope_z += n.dz;
+      const float fade_in = k == count_ - 1 ? last_weight_ : 1.0f;
+      sum +=
+          weight * n.value / (1.0f + (slope_x * slope_x + slope_y * slope_y + slope_z * slope_z)) * fade_in;
+      px *= params_.lacunarity;
+      py *= params_.lacunarity;
+      pz *= params_.lacunarity;
+    }
+    return params_.offset + params_.amplitude * sum;
+  }
+  return combine_octaves(params_, count_, last_weight_, [&](int k) {
+    const float n = basis(k, px + shifts_[k].x, py + shifts_[k].y, pz + shifts_[k].z);
     px *= params_.lacunarity;
     py *= params_.lacunarity;
     pz *= params_.lacunarity;

@@ -19,8 +19,12 @@ enum class Basis { perlin, value, simplex, worley };
 // sharp ridges; hybrid multiplies each octave by the running sum (smooth valleys, rough peaks);
 // hetero scales each octave by the height so far (heterogeneous terrain); warp is fBm of a domain
 // displaced by fBm (Quilez): q = (fbm(p), fbm(p + a)); with two levels r = (fbm(p + s q + b),
-// fbm(p + s q + c)) and the result fbm(p + s r), else fbm(p + s q), s = warp_strength.
-enum class Fractal { fbm, turbulence, ridged, hybrid, hetero, warp };
+// fbm(p + s q + c)) and the result fbm(p + s r), else fbm(p + s q), s = warp_strength;
+// derivative is Quilez's derivative-damped fBm: each octave divided by 1 + |sum of the gradients so far|^2,
+// so slopes stay smooth and detail gathers on flat ground, as after erosion (needs a gradient basis);
+// none is the basis alone (one octave whatever `octaves` says).
+// The order is the GLSL RELIEF_FRACTAL number: append only.
+enum class Fractal { fbm, turbulence, ridged, hybrid, hetero, warp, derivative, none };
 
 std::string_view to_string(Fractal fractal);
 Fractal parse_fractal(std::string_view name);
@@ -32,10 +36,11 @@ Basis parse_basis(std::string_view name);
 // Fractal Brownian motion (Musgrave): height = offset + amplitude * sum_k gain^k * noise(frequency *
 // lacunarity^k * p + shift_k). Octave 0 is unshifted, so one octave is exactly the basis noise; later
 // octaves are shifted by a seed hash so that their lattices do not all meet at the origin.
+// A fractional octave count fades the last octave in: 4.25 is four octaves plus a quarter of the fifth.
 struct FbmParams {
   Basis basis = Basis::perlin;
   Fractal fractal = Fractal::fbm;
-  int octaves = 8;
+  float octaves = 8.0f;
   float lacunarity = 2.0f;
   float gain = 0.5f;
   float frequency = 1.0f / 1024.0f;  // lattice cells per metre at octave 0
@@ -50,14 +55,20 @@ struct FbmParams {
   // warp: octaves of the warping fBm. Few: every octave adds about one to the warp's stretch, and a
   // stretched domain aliases the final fBm's fine octaves into spikes.
   int warp_octaves = 3;
+  // Tileable noise: > 0 makes octave 0 repeat every `period` lattice cells (period / frequency metres),
+  // octave k every period * lacunarity^k cells; needs a whole lacunarity and a lattice-aligned basis.
+  int period = 0;
 
   bool operator==(const FbmParams&) const = default;
 };
 
 // Limits every entry point enforces (presets, CLI, GPU): outside them a value is refused, never clamped.
 struct FbmLimits {
-  static constexpr int min_octaves = 1;
+  static constexpr float min_octaves = 1.0f;
   static constexpr int max_octaves = 16;
+  static constexpr int max_period = 1 << 16;
+  // Octave periods beyond 2^24 cells are no longer exact in float lattice coordinates.
+  static constexpr int max_octave_period = 1 << 24;
   static constexpr float min_lacunarity = 1.0f;
   static constexpr float max_lacunarity = 4.0f;
   static constexpr float min_gain = 0.0f;
@@ -70,6 +81,13 @@ struct FbmLimits {
 
 // Throws relief::Error naming the first parameter that is out of range (or not finite) and its range.
 void validate(const FbmParams& params);
+
+// The octaves evaluated: ceil(octaves), or 1 for Fractal::none.
+int octave_count(const FbmParams& params);
+// The weight of the last octave evaluated: the fractional part of `octaves`, or 1 when it is whole.
+float last_octave_weight(const FbmParams& params);
+// The lattice period of octave k (0: not periodic).
+int octave_period(const FbmParams& params, int octave);
 
 // The shift added to octave k (k >= 1) in noise space. Also computed by the shader from the same hash.
 struct OctaveShift {
@@ -91,14 +109,23 @@ class Fbm {
   float octave_sum(float px, float py, float pz) const;
 
   // The basis alone, as octave 0 evaluates it (noise space, no frequency or amplitude).
-  float basis(float x, float y) const;
-  float basis(float x, float y, float z) const;
+  float basis(float x, float y) const { return basis(0, x, y); }
+  float basis(float x, float y, float z) const { return basis(0, x, y, z); }
+  // The basis as octave k evaluates it (its period), at a noise-space point that includes the shift.
+  float basis(int octave, float x, float y) const;
+  float basis(int octave, float x, float y, float z) const;
+  // With the analytic gradient; only for the gradient bases (perlin, value, simplex).
+  NoiseDerivative2 basis_derivative(int octave, float x, float y) const;
+  NoiseDerivative3 basis_derivative(int octave, float x, float y, float z) const;
 
  private:
   FbmParams params_;
   const NoiseTables* tables_;
   std::uint32_t key_;
+  int count_;
+  float last_weight_;
   OctaveShift shifts_[FbmLimits::max_octaves];
+  int periods_[FbmLimits::max_octaves];
 };
 
 }  // namespace relief::noise

@@ -4,17 +4,89 @@
 
 namespace relief::noise {
 
-float perlin2(const NoiseTables& tables, float x, float y) {
+float perlin2(const NoiseTables& tables, float x, float y, int period) {
   const float fx = std::floor(x), fy = std::floor(y);
   const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
   x -= fx;
   y -= fy;
   const float u = fade(x), v = fade(y);
-  const float n00 = grad(tables.hash2(X, Y), x, y, 0.0f);
-  const float n10 = grad(tables.hash2(X + 1, Y), x - 1.0f, y, 0.0f);
-  const float n01 = grad(tables.hash2(X, Y + 1), x, y - 1.0f, 0.0f);
-  const float n11 = grad(tables.hash2(X + 1, Y + 1), x - 1.0f, y - 1.0f, 0.0f);
+  auto hash = [&](int dx, int dy) {
+    return tables.hash2(wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period));
+  };
+  const float n00 = grad(hash(0, 0), x, y, 0.0f);
+  const float n10 = grad(hash(1, 0), x - 1.0f, y, 0.0f);
+  const float n01 = grad(hash(0, 1), x, y - 1.0f, 0.0f);
+  const float n11 = grad(hash(1, 1), x - 1.0f, y - 1.0f, 0.0f);
   return lerp(v, lerp(u, n00, n10), lerp(u, n01, n11));
+}
+
+namespace {
+struct Gradient3 {
+  float x, y, z;
+};
+Gradient3 gradient_vector(int hash) {
+  return {grad(hash, 1.0f, 0.0f, 0.0f), grad(hash, 0.0f, 1.0f, 0.0f), grad(hash, 0.0f, 0.0f, 1.0f)};
+}
+}  // namespace
+
+NoiseDerivative2 perlin2_derivative(const NoiseTables& tables, float x, float y, int period) {
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
+  x -= fx;
+  y -= fy;
+  const float u = fade(x), v = fade(y);
+  auto hash = [&](int dx, int dy) {
+    return tables.hash2(wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period));
+  };
+  const int h00 = hash(0, 0), h10 = hash(1, 0), h01 = hash(0, 1), h11 = hash(1, 1);
+  const float n00 = grad(h00, x, y, 0.0f);
+  const float n10 = grad(h10, x - 1.0f, y, 0.0f);
+  const float n01 = grad(h01, x, y - 1.0f, 0.0f);
+  const float n11 = grad(h11, x - 1.0f, y - 1.0f, 0.0f);
+  const Gradient3 g00 = gradient_vector(h00), g10 = gradient_vector(h10), g01 = gradient_vector(h01),
+                  g11 = gradient_vector(h11);
+  const float near = lerp(u, n00, n10), far = lerp(u, n01, n11);
+  // d/dx of lerp(u(x), a(x), b(x)) = u' (b - a) + lerp(u, a', b'), and likewise along y.
+  const float du = fade_derivative(x), dv = fade_derivative(y);
+  const float dx =
+      lerp(v, du * (n10 - n00) + lerp(u, g00.x, g10.x), du * (n11 - n01) + lerp(u, g01.x, g11.x));
+  const float dy = dv * (far - near) + lerp(v, lerp(u, g00.y, g10.y), lerp(u, g01.y, g11.y));
+  return {lerp(v, near, far), dx, dy};
+}
+
+NoiseDerivative3 perlin3_derivative(const NoiseTables& tables, float x, float y, float z, int period) {
+  const float fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
+  const int X = static_cast<int>(fx), Y = static_cast<int>(fy), Z = static_cast<int>(fz);
+  x -= fx;
+  y -= fy;
+  z -= fz;
+  const float u = fade(x), v = fade(y), w = fade(z);
+  // Per-corner hashes p[p[p[x] + y] + z] equal the reference's chained offsets (A + 1 and so on).
+  auto hash = [&](int dx, int dy, int dz) {
+    return tables.hash3(wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period),
+                        wrap_lattice(Z + dz, period));
+  };
+  float n[8];
+  Gradient3 g[8];
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+    const int h = hash(dx, dy, dz);
+    n[c] = grad(h, x - static_cast<float>(dx), y - static_cast<float>(dy), z - static_cast<float>(dz));
+    g[c] = gradient_vector(h);
+  }
+  const float x00 = lerp(u, n[0], n[1]), x10 = lerp(u, n[2], n[3]);
+  const float x01 = lerp(u, n[4], n[5]), x11 = lerp(u, n[6], n[7]);
+  const float near = lerp(v, x00, x10), far = lerp(v, x01, x11);
+  auto blend = [&](float Gradient3::*axis) {
+    return lerp(w, lerp(v, lerp(u, g[0].*axis, g[1].*axis), lerp(u, g[2].*axis, g[3].*axis)),
+                lerp(v, lerp(u, g[4].*axis, g[5].*axis), lerp(u, g[6].*axis, g[7].*axis)));
+  };
+  const float du = fade_derivative(x), dv = fade_derivative(y), dw = fade_derivative(z);
+  const float dx = du * lerp(w, lerp(v, n[1] - n[0], n[3] - n[2]), lerp(v, n[5] - n[4], n[7] - n[6])) +
+                   blend(&Gradient3::x);
+  const float dy = dv * lerp(w, x10 - x00, x11 - x01) + blend(&Gradient3::y);
+  const float dz = dw * (far - near) + blend(&Gradient3::z);
+  return {lerp(w, near, far), dx, dy, dz};
 }
 
 int gradient_code_2d(int hash) {

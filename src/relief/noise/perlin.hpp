@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "relief/noise/basis.hpp"
 #include "relief/noise/permutation.hpp"
 
 namespace relief::noise {
@@ -11,6 +12,9 @@ namespace relief::noise {
 // Improved Perlin noise (Perlin, "Improving Noise", SIGGRAPH 2002). The templates follow the reference
 // implementation operation for operation, so perlin3<double> with seed 0 reproduces its published values.
 // Terrain uses float, the precision of the GLSL version in src/relief/shaders/noise.glsl.
+
+// The same value as perlin3 (bit for bit) with its analytic gradient; `period` as for perlin3.
+NoiseDerivative3 perlin3_derivative(const NoiseTables& tables, float x, float y, float z, int period = 0);
 
 template <class T>
 constexpr T fade(T t) {
@@ -31,8 +35,12 @@ constexpr T grad(int hash, T x, T y, T z) {
   return ((h & 1) == 0 ? u : -u) + ((h & 2) == 0 ? v : -v);
 }
 
+// `period` > 0 makes the noise repeat every `period` cells along each axis: corner hashes are taken
+// of the wrapped lattice coordinates. Period 0 is the reference algorithm, operation for operation.
 template <class T>
-T perlin3(const NoiseTables& tables, T x, T y, T z) {
+T perlin3(const NoiseTables& tables, T x, T y, T z, int period = 0) {
+  if (period != 0)
+    return static_cast<T>(perlin3_derivative(tables, float(x), float(y), float(z), period).value);
   const T fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
   const int X = static_cast<int>(fx) & 255, Y = static_cast<int>(fy) & 255, Z = static_cast<int>(fz) & 255;
   x -= fx;
@@ -52,8 +60,11 @@ T perlin3(const NoiseTables& tables, T x, T y, T z) {
 }
 
 // The z = 0 slice of perlin3, computed from the four corners that contribute there (w = fade(0) = 0).
-// Equal to perlin3(x, y, 0) to the last bit; half the work.
-float perlin2(const NoiseTables& tables, float x, float y);
+// Equal to perlin3(x, y, 0) to the last bit; half the work. `period` as for perlin3.
+float perlin2(const NoiseTables& tables, float x, float y, int period = 0);
+
+// The same values (bit for bit) with their analytic gradients.
+NoiseDerivative2 perlin2_derivative(const NoiseTables& tables, float x, float y, int period = 0);
 
 // The GPU form of the z = 0 slice. In that slice grad(h, x, y, 0) is always gx * x + gy * y with gx, gy
 // in {-1, 0, 1}; the code gx * 4 + gy stores both in one signed byte, decoded in noise.glsl as

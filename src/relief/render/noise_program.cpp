@@ -42,12 +42,15 @@ NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vect
     : library_(&library), stages_(std::move(stages)) {}
 
 const gl::Program& NoiseProgramCache::get(const noise::FbmParams& params) {
-  auto& slot = programs_[{params.basis, params.fractal, params.octaves}];
+  const int count = noise::octave_count(params);
+  const bool periodic = params.period > 0;
+  auto& slot = programs_[{params.basis, params.fractal, count, periodic}];
   if (!slot) {
-    const std::string defines = "#define RELIEF_OCTAVES " + std::to_string(params.octaves) +
+    const std::string defines = "#define RELIEF_OCTAVES " + std::to_string(count) +
                                 "\n#define RELIEF_BASIS " + std::to_string(static_cast<int>(params.basis)) +
                                 "\n#define RELIEF_FRACTAL " +
-                                std::to_string(static_cast<int>(params.fractal)) + "\n";
+                                std::to_string(static_cast<int>(params.fractal)) +
+                                "\n#define RELIEF_PERIODIC " + (periodic ? "1" : "0") + "\n";
     slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_, defines);
   }
   return slot->program();
@@ -81,9 +84,12 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   program.set("u_warp_strength", params.warp_strength);
   program.set("u_warp_levels", params.warp_levels);
   program.set("u_warp_octaves", params.warp_octaves);
-  for (int k = 0; k < params.octaves; ++k) {
+  program.set("u_last_octave_weight", noise::last_octave_weight(params));
+  for (int k = 0; k < noise::octave_count(params); ++k) {
     const noise::OctaveShift shift = noise::octave_shift(params.seed, k);
-    program.set("u_octave_shift[" + std::to_string(k) + "]", glm::vec3(shift.x, shift.y, shift.z));
+    const std::string index = "[" + std::to_string(k) + "]";
+    program.set("u_octave_shift" + index, glm::vec3(shift.x, shift.y, shift.z));
+    if (params.period > 0) program.set("u_octave_period" + index, noise::octave_period(params, k));
   }
 }
 

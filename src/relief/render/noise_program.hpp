@@ -35,7 +35,8 @@ class NoiseTextureCache {
   std::unique_ptr<NoiseTextures> textures_;
 };
 
-// Programs that include noise.glsl, one per basis and octave count: both are compile-time constants, so
+// Programs that include noise.glsl, one per basis, fractal, octave count and periodicity: all are
+// compile-time constants, so
 // the octave loop unrolls (on llvmpipe that halves the cost of a height map, see docs/benchmarks.md)
 // and only the chosen basis is compiled.
 class NoiseProgramCache {
@@ -49,7 +50,8 @@ class NoiseProgramCache {
  private:
   const gl::ShaderLibrary* library_;
   std::vector<gl::ShaderStage> stages_;
-  std::map<std::tuple<noise::Basis, noise::Fractal, int>, std::unique_ptr<gl::ReloadableProgram>> programs_;
+  std::map<std::tuple<noise::Basis, noise::Fractal, int, bool>, std::unique_ptr<gl::ReloadableProgram>>
+      programs_;
 };
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it.

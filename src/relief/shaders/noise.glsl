@@ -19,6 +19,9 @@ layout(binding = 1) uniform usampler2D u_perm;
 #ifndef RELIEF_BASIS
 #error "define RELIEF_BASIS (0 perlin, 1 value, 2 simplex, 3 worley) before including noise.glsl"
 #endif
+#ifndef RELIEF_PERIODIC
+#define RELIEF_PERIODIC 0
+#endif
 #define RELIEF_MAX_OCTAVES 16
 
 #include "hash.glsl"
@@ -35,6 +38,27 @@ uniform float u_frequency;
 uniform float u_amplitude;
 uniform float u_offset;
 uniform vec3 u_octave_shift[RELIEF_MAX_OCTAVES];  // octave_shift(seed, k) from fbm.cpp
+uniform float u_last_octave_weight;               // noise::last_octave_weight: fractional octave counts
+uniform int u_octave_period[RELIEF_MAX_OCTAVES];  // noise::octave_period (RELIEF_PERIODIC only)
+
+// The lattice period of the octave being evaluated (noise::wrap_lattice); set by the octave loops.
+int relief_period = 0;
+
+// c modulo relief_period in [0, period): GLSL leaves % undefined for negative operands, so negative c
+// is folded with non-negative ones only.
+int relief_wrap(int c) {
+#if RELIEF_PERIODIC
+  int p = relief_period;
+  return c >= 0 ? c % p : p - 1 - ((-c - 1) % p);
+#else
+  return c;
+#endif
+}
+ivec2 relief_wrap(ivec2 c) { return ivec2(relief_wrap(c.x), relief_wrap(c.y)); }
+ivec3 relief_wrap(ivec3 c) { return ivec3(relief_wrap(c.x), relief_wrap(c.y), relief_wrap(c.z)); }
+
+// Derivative of relief_fade (noise::fade_derivative).
+float relief_fade_derivative(float t) { return 30.0 * t * t * (t * (t - 2.0) + 1.0); }
 
 float relief_fade(float t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 
@@ -48,12 +72,24 @@ float relief_grad(uint hash, float x, float y, float z) {
   return ((h & 1u) == 0u ? u : -u) + ((h & 2u) == 0u ? v : -v);
 }
 
-// The z = 0 slice of improved noise, equal to noise::perlin2. One fetch brings the four corner gradients
-// as codes gx * 4 + gy, decoded without branches.
+// The gradient codes of the four corners of a cell: one fetch of the cell's texel, or with a period four
+// fetches of the wrapped corners' own texels (their first code is their corner's).
+ivec4 relief_corner_codes(ivec2 cell) {
+#if RELIEF_PERIODIC
+  ivec2 c0 = relief_wrap(cell), c1 = relief_wrap(cell + 1);
+  return ivec4(texelFetch(u_cell_gradients, c0 & 255, 0).x, texelFetch(u_cell_gradients, ivec2(c1.x, c0.y) & 255, 0).x,
+               texelFetch(u_cell_gradients, ivec2(c0.x, c1.y) & 255, 0).x, texelFetch(u_cell_gradients, c1 & 255, 0).x);
+#else
+  return texelFetch(u_cell_gradients, cell & 255, 0);
+#endif
+}
+
+// The z = 0 slice of improved noise, equal to noise::perlin2. The corner gradients arrive as codes
+// gx * 4 + gy, decoded without branches.
 float relief_perlin2(vec2 p) {
   vec2 cell = floor(p);
   vec2 f = p - cell;
-  ivec4 code = texelFetch(u_cell_gradients, ivec2(cell) & 255, 0);
+  ivec4 code = relief_corner_codes(ivec2(cell));
   ivec4 gx_int = (code + 1) >> 2;
   vec4 gx = vec4(gx_int);
   vec4 gy = vec4(code - 4 * gx_int);
@@ -67,9 +103,68 @@ float relief_perlin2(vec2 p) {
   return relief_lerp(v, relief_lerp(u, n00, n10), relief_lerp(u, n01, n11));
 }
 
+// noise::perlin2_derivative: (value, d/dx, d/dy).
+vec3 relief_perlin2_derivative(vec2 p) {
+  vec2 cell = floor(p);
+  vec2 f = p - cell;
+  ivec4 code = relief_corner_codes(ivec2(cell));
+  ivec4 gx_int = (code + 1) >> 2;
+  vec4 gx = vec4(gx_int);
+  vec4 gy = vec4(code - 4 * gx_int);
+  float u = relief_fade(f.x);
+  float v = relief_fade(f.y);
+  float x1 = f.x - 1.0, y1 = f.y - 1.0;
+  float n00 = gx.x * f.x + gy.x * f.y;
+  float n10 = gx.y * x1 + gy.y * f.y;
+  float n01 = gx.z * f.x + gy.z * y1;
+  float n11 = gx.w * x1 + gy.w * y1;
+  float near = relief_lerp(u, n00, n10), far = relief_lerp(u, n01, n11);
+  float du = relief_fade_derivative(f.x), dv = relief_fade_derivative(f.y);
+  float dx = relief_lerp(v, du * (n10 - n00) + relief_lerp(u, gx.x, gx.y), du * (n11 - n01) + relief_lerp(u, gx.z, gx.w));
+  float dy = dv * (far - near) + relief_lerp(v, relief_lerp(u, gy.x, gy.y), relief_lerp(u, gy.z, gy.w));
+  return vec3(relief_lerp(v, near, far), dx, dy);
+}
+
 int relief_perm(int i) { return int(texelFetch(u_perm, ivec2(i, 0), 0).r); }
 
+int relief_perm_hash3(ivec3 c) {
+  c &= 255;
+  return relief_perm(relief_perm(relief_perm(c.x) + c.y) + c.z);
+}
+
+// noise::perlin3_derivative: (value, gradient), from per-corner hashes of the wrapped lattice.
+vec4 relief_perlin3_derivative(vec3 p) {
+  vec3 cell = floor(p);
+  vec3 f = p - cell;
+  ivec3 c = ivec3(cell);
+  float n[8];
+  vec3 g[8];
+  for (int k = 0; k < 8; ++k) {
+    ivec3 corner = ivec3(k & 1, (k >> 1) & 1, k >> 2);
+    uint h = uint(relief_perm_hash3(relief_wrap(c + corner)));
+    n[k] = relief_grad(h, f.x - float(corner.x), f.y - float(corner.y), f.z - float(corner.z));
+    g[k] = vec3(relief_grad(h, 1.0, 0.0, 0.0), relief_grad(h, 0.0, 1.0, 0.0), relief_grad(h, 0.0, 0.0, 1.0));
+  }
+  float u = relief_fade(f.x), v = relief_fade(f.y), w = relief_fade(f.z);
+  float x00 = relief_lerp(u, n[0], n[1]), x10 = relief_lerp(u, n[2], n[3]);
+  float x01 = relief_lerp(u, n[4], n[5]), x11 = relief_lerp(u, n[6], n[7]);
+  float near = relief_lerp(v, x00, x10), far = relief_lerp(v, x01, x11);
+  vec3 blend;
+  for (int a = 0; a < 3; ++a) {
+    blend[a] = relief_lerp(w, relief_lerp(v, relief_lerp(u, g[0][a], g[1][a]), relief_lerp(u, g[2][a], g[3][a])),
+                           relief_lerp(v, relief_lerp(u, g[4][a], g[5][a]), relief_lerp(u, g[6][a], g[7][a])));
+  }
+  float du = relief_fade_derivative(f.x), dv = relief_fade_derivative(f.y), dw = relief_fade_derivative(f.z);
+  float dx = du * relief_lerp(w, relief_lerp(v, n[1] - n[0], n[3] - n[2]), relief_lerp(v, n[5] - n[4], n[7] - n[6])) + blend.x;
+  float dy = dv * relief_lerp(w, x10 - x00, x11 - x01) + blend.y;
+  float dz = dw * (far - near) + blend.z;
+  return vec4(relief_lerp(w, near, far), dx, dy, dz);
+}
+
 float relief_perlin3(vec3 p) {
+#if RELIEF_PERIODIC
+  return relief_perlin3_derivative(p).x;
+#endif
   vec3 cell = floor(p);
   vec3 f = p - cell;
   ivec3 l = ivec3(cell) & 255;
@@ -87,48 +182,72 @@ float relief_perlin3(vec3 p) {
   return relief_lerp(w, relief_lerp(v, x00, x10), relief_lerp(v, x01, x11));
 }
 
-// Value noise: noise::value2 / value3.
+// Value noise: noise::value2 / value3 and their derivatives.
+float relief_value_at(ivec2 c) { return relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, relief_wrap(c))); }
+float relief_value_at(ivec3 c) { return relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, relief_wrap(c))); }
+
 float relief_value2(vec2 p) {
   vec2 cell = floor(p);
   ivec2 c = ivec2(cell);
   float u = relief_fade(p.x - cell.x), v = relief_fade(p.y - cell.y);
-  float v00 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c));
-  float v10 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec2(1, 0)));
-  float v01 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec2(0, 1)));
-  float v11 = relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec2(1, 1)));
+  float v00 = relief_value_at(c), v10 = relief_value_at(c + ivec2(1, 0));
+  float v01 = relief_value_at(c + ivec2(0, 1)), v11 = relief_value_at(c + ivec2(1, 1));
   return relief_lerp(v, relief_lerp(u, v00, v10), relief_lerp(u, v01, v11));
 }
 
-float relief_value3(vec3 p) {
-  vec3 cell = floor(p);
-  ivec3 c = ivec3(cell);
-  vec3 f = p - cell;
-  float u = relief_fade(f.x), v = relief_fade(f.y), w = relief_fade(f.z);
-#define RELIEF_VALUE_AT(dx, dy, dz) relief_hash_to_signed_float(relief_lattice_hash(u_seed_key, c + ivec3(dx, dy, dz)))
-  float near = relief_lerp(v, relief_lerp(u, RELIEF_VALUE_AT(0, 0, 0), RELIEF_VALUE_AT(1, 0, 0)),
-                           relief_lerp(u, RELIEF_VALUE_AT(0, 1, 0), RELIEF_VALUE_AT(1, 1, 0)));
-  float far = relief_lerp(v, relief_lerp(u, RELIEF_VALUE_AT(0, 0, 1), RELIEF_VALUE_AT(1, 0, 1)),
-                          relief_lerp(u, RELIEF_VALUE_AT(0, 1, 1), RELIEF_VALUE_AT(1, 1, 1)));
-#undef RELIEF_VALUE_AT
-  return relief_lerp(w, near, far);
+vec3 relief_value2_derivative(vec2 p) {
+  vec2 cell = floor(p);
+  ivec2 c = ivec2(cell);
+  vec2 t = p - cell;
+  float u = relief_fade(t.x), v = relief_fade(t.y);
+  float v00 = relief_value_at(c), v10 = relief_value_at(c + ivec2(1, 0));
+  float v01 = relief_value_at(c + ivec2(0, 1)), v11 = relief_value_at(c + ivec2(1, 1));
+  float near = relief_lerp(u, v00, v10), far = relief_lerp(u, v01, v11);
+  return vec3(relief_lerp(v, near, far), relief_fade_derivative(t.x) * relief_lerp(v, v10 - v00, v11 - v01),
+              relief_fade_derivative(t.y) * (far - near));
 }
 
-// Simplex noise: noise::simplex2 / simplex3.
-float relief_simplex_gradient2(uint h, float x, float y) {
+vec4 relief_value3_derivative(vec3 p) {
+  vec3 cell = floor(p);
+  ivec3 c = ivec3(cell);
+  vec3 t = p - cell;
+  float u = relief_fade(t.x), v = relief_fade(t.y), w = relief_fade(t.z);
+  float c000 = relief_value_at(c), c100 = relief_value_at(c + ivec3(1, 0, 0));
+  float c010 = relief_value_at(c + ivec3(0, 1, 0)), c110 = relief_value_at(c + ivec3(1, 1, 0));
+  float c001 = relief_value_at(c + ivec3(0, 0, 1)), c101 = relief_value_at(c + ivec3(1, 0, 1));
+  float c011 = relief_value_at(c + ivec3(0, 1, 1)), c111 = relief_value_at(c + ivec3(1, 1, 1));
+  float x00 = relief_lerp(u, c000, c100), x10 = relief_lerp(u, c010, c110);
+  float x01 = relief_lerp(u, c001, c101), x11 = relief_lerp(u, c011, c111);
+  float near = relief_lerp(v, x00, x10), far = relief_lerp(v, x01, x11);
+  float dx = relief_fade_derivative(t.x) * relief_lerp(w, relief_lerp(v, c100 - c000, c110 - c010), relief_lerp(v, c101 - c001, c111 - c011));
+  float dy = relief_fade_derivative(t.y) * relief_lerp(w, x10 - x00, x11 - x01);
+  return vec4(relief_lerp(w, near, far), dx, dy, relief_fade_derivative(t.z) * (far - near));
+}
+
+float relief_value3(vec3 p) { return relief_value3_derivative(p).x; }
+
+// Simplex noise: noise::simplex2 / simplex3 with their derivatives. The plain versions take .x; the
+// compiler drops the unused gradient arithmetic.
+vec2 relief_simplex_gradient2(uint h) {
   uint g = h & 7u;
   float gx = g < 4u ? (((g & 1u) != 0u) ? -1.0 : 1.0) : (g < 6u ? (((g & 1u) != 0u) ? -1.0 : 1.0) : 0.0);
   float gy = g < 4u ? (((g & 2u) != 0u) ? -1.0 : 1.0) : (g < 6u ? 0.0 : (((g & 1u) != 0u) ? -1.0 : 1.0));
-  return gx * x + gy * y;
+  return vec2(gx, gy);
 }
 
-float relief_simplex_corner2(vec2 d, ivec2 lattice) {
+// Adds r^4 (g . d) and its gradient r^4 g - 8 r^3 (g . d) d for one corner at offset d.
+void relief_simplex_corner2(inout vec3 sum, vec2 d, ivec2 lattice) {
   float r = 0.5 - d.x * d.x - d.y * d.y;
-  if (r <= 0.0) return 0.0;
-  r *= r;
-  return r * r * relief_simplex_gradient2(relief_lattice_hash(u_seed_key, lattice), d.x, d.y);
+  if (r <= 0.0) return;
+  vec2 g = relief_simplex_gradient2(relief_lattice_hash(u_seed_key, lattice));
+  float gd = g.x * d.x + g.y * d.y;
+  float r2 = r * r;
+  float r4 = r2 * r2;
+  float k = -8.0 * r2 * r * gd;
+  sum += vec3(r4 * gd, r4 * g.x + k * d.x, r4 * g.y + k * d.y);
 }
 
-float relief_simplex2(vec2 p) {
+vec3 relief_simplex2_derivative(vec2 p) {
   const float skew = 0.366025403784;
   const float unskew = 0.211324865405;
   float s = (p.x + p.y) * skew;
@@ -138,18 +257,28 @@ float relief_simplex2(vec2 p) {
   int i1 = x0 > y0 ? 1 : 0, j1 = 1 - i1;
   vec2 d1 = vec2(x0 - float(i1) + unskew, y0 - float(j1) + unskew);
   vec2 d2 = vec2(x0 - 1.0 + 2.0 * unskew, y0 - 1.0 + 2.0 * unskew);
-  return 70.0 * (relief_simplex_corner2(vec2(x0, y0), ivec2(i, j)) + relief_simplex_corner2(d1, ivec2(i + i1, j + j1)) +
-                 relief_simplex_corner2(d2, ivec2(i + 1, j + 1)));
+  vec3 sum = vec3(0.0);
+  relief_simplex_corner2(sum, vec2(x0, y0), ivec2(i, j));
+  relief_simplex_corner2(sum, d1, ivec2(i + i1, j + j1));
+  relief_simplex_corner2(sum, d2, ivec2(i + 1, j + 1));
+  return 70.0 * sum;
 }
 
-float relief_simplex_corner3(vec3 d, ivec3 lattice) {
-  float r = 0.6 - d.x * d.x - d.y * d.y - d.z * d.z;
-  if (r <= 0.0) return 0.0;
-  r *= r;
-  return r * r * relief_grad(relief_lattice_hash(u_seed_key, lattice) & 15u, d.x, d.y, d.z);
+float relief_simplex2(vec2 p) { return relief_simplex2_derivative(p).x; }
+
+void relief_simplex_corner3(inout vec4 sum, vec3 d, ivec3 lattice) {
+  float r = 0.5 - d.x * d.x - d.y * d.y - d.z * d.z;
+  if (r <= 0.0) return;
+  uint h = relief_lattice_hash(u_seed_key, lattice) & 15u;
+  vec3 g = vec3(relief_grad(h, 1.0, 0.0, 0.0), relief_grad(h, 0.0, 1.0, 0.0), relief_grad(h, 0.0, 0.0, 1.0));
+  float gd = relief_grad(h, d.x, d.y, d.z);
+  float r2 = r * r;
+  float r4 = r2 * r2;
+  float k = -8.0 * r2 * r * gd;
+  sum += vec4(r4 * gd, r4 * g.x + k * d.x, r4 * g.y + k * d.y, r4 * g.z + k * d.z);
 }
 
-float relief_simplex3(vec3 p) {
+vec4 relief_simplex3_derivative(vec3 p) {
   const float skew = 1.0 / 3.0;
   const float unskew = 1.0 / 6.0;
   float s = (p.x + p.y + p.z) * skew;
@@ -169,12 +298,15 @@ float relief_simplex3(vec3 p) {
   vec3 d1 = vec3(d0.x - float(o1.x) + unskew, d0.y - float(o1.y) + unskew, d0.z - float(o1.z) + unskew);
   vec3 d2 = vec3(d0.x - float(o2.x) + 2.0 * unskew, d0.y - float(o2.y) + 2.0 * unskew, d0.z - float(o2.z) + 2.0 * unskew);
   vec3 d3 = vec3(d0.x - 1.0 + 3.0 * unskew, d0.y - 1.0 + 3.0 * unskew, d0.z - 1.0 + 3.0 * unskew);
-  float n0 = relief_simplex_corner3(d0, c);
-  float n1 = relief_simplex_corner3(d1, c + o1);
-  float n2 = relief_simplex_corner3(d2, c + o2);
-  float n3 = relief_simplex_corner3(d3, c + ivec3(1));
-  return 32.0 * (n0 + n1 + n2 + n3);
+  vec4 sum = vec4(0.0);
+  relief_simplex_corner3(sum, d0, c);
+  relief_simplex_corner3(sum, d1, c + o1);
+  relief_simplex_corner3(sum, d2, c + o2);
+  relief_simplex_corner3(sum, d3, c + ivec3(1));
+  return 76.0 * sum;
 }
+
+float relief_simplex3(vec3 p) { return relief_simplex3_derivative(p).x; }
 
 // Worley noise: noise::cellular2 / cellular3.
 float relief_cell_distance(vec3 d) {
@@ -202,7 +334,7 @@ float relief_cellular2(vec2 p) {
   float f1 = 1e30, f2 = 1e30;
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
-      uint h = relief_lattice_hash(u_seed_key, c + ivec2(dx, dy));
+      uint h = relief_lattice_hash(u_seed_key, relief_wrap(c + ivec2(dx, dy)));
       float ox = float(dx) + relief_feature_offset(h) - f.x;
       float oy = float(dy) + relief_feature_offset(relief_hash_u32(h)) - f.y;
       float d = relief_cell_distance(vec3(ox, oy, 0.0));
@@ -221,7 +353,7 @@ float relief_cellular3(vec3 p) {
   for (int dz = -1; dz <= 1; ++dz) {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        uint h = relief_lattice_hash(u_seed_key, c + ivec3(dx, dy, dz));
+        uint h = relief_lattice_hash(u_seed_key, relief_wrap(c + ivec3(dx, dy, dz)));
         uint h2 = relief_hash_u32(h);
         float ox = float(dx) + relief_feature_offset(h) - f.x;
         float oy = float(dy) + relief_feature_offset(h2) - f.y;
@@ -260,20 +392,43 @@ float relief_basis3(vec3 p) {
 #endif
 }
 
+// The basis with its gradient (noise::Fbm::basis_derivative); worley has none.
+vec3 relief_basis2_derivative(vec2 p) {
+#if RELIEF_BASIS == 1
+  return relief_value2_derivative(p);
+#elif RELIEF_BASIS == 2
+  return relief_simplex2_derivative(p);
+#else
+  return relief_perlin2_derivative(p);
+#endif
+}
+
+vec4 relief_basis3_derivative(vec3 p) {
+#if RELIEF_BASIS == 1
+  return relief_value3_derivative(p);
+#elif RELIEF_BASIS == 2
+  return relief_simplex3_derivative(p);
+#else
+  return relief_perlin3_derivative(p);
+#endif
+}
+
 // The octave combination of noise::Fractal, chosen at compile time by RELIEF_FRACTAL (enum order):
 // the same operations in the same order as combine_octaves in fbm.cpp.
+float relief_fade_in(int k) { return k == RELIEF_OCTAVES - 1 ? u_last_octave_weight : 1.0; }
+
 float relief_combine(float n[RELIEF_OCTAVES]) {
   float weight = 1.0;
   float sum = 0.0;
 #if RELIEF_FRACTAL == 1
-  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) sum += weight * abs(n[k]);
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) sum += weight * abs(n[k]) * relief_fade_in(k);
 #elif RELIEF_FRACTAL == 2
   float previous = 1.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) {
     float signal = u_ridge_offset - abs(n[k]);
     signal *= signal;
     if (k > 0) signal *= clamp(previous * u_ridge_gain, 0.0, 1.0);
-    sum += weight * signal;
+    sum += weight * signal * relief_fade_in(k);
     previous = signal;
   }
 #elif RELIEF_FRACTAL == 3
@@ -285,7 +440,7 @@ float relief_combine(float n[RELIEF_OCTAVES]) {
       running = signal;
     } else {
       running = min(running, 1.0);
-      sum += running * signal;
+      sum += running * signal * relief_fade_in(k);
       running *= signal;
     }
   }
@@ -294,11 +449,11 @@ float relief_combine(float n[RELIEF_OCTAVES]) {
     if (k == 0) {
       sum = u_ridge_offset + n[0];
     } else {
-      sum += (n[k] + u_ridge_offset) * weight * sum;
+      sum += (n[k] + u_ridge_offset) * weight * sum * relief_fade_in(k);
     }
   }
 #else
-  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) sum += weight * n[k];
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) sum += weight * n[k] * relief_fade_in(k);
 #endif
   return u_offset + u_amplitude * sum;
 }
@@ -316,6 +471,7 @@ float relief_octave_sum2(vec2 p) {
   float weight = 1.0, sum = 0.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
     if (k >= u_warp_octaves) break;
+    relief_period = u_octave_period[k];
     sum += weight * relief_basis2(p + u_octave_shift[k].xy);
     p *= u_lacunarity;
     weight *= u_gain;
@@ -327,6 +483,7 @@ float relief_octave_sum3(vec3 p) {
   float weight = 1.0, sum = 0.0;
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
     if (k >= u_warp_octaves) break;
+    relief_period = u_octave_period[k];
     sum += weight * relief_basis3(p + u_octave_shift[k]);
     p *= u_lacunarity;
     weight *= u_gain;
@@ -364,12 +521,27 @@ float relief_fbm2(vec2 world) {
 #if RELIEF_FRACTAL == 5
   p = relief_warp2(p);
 #endif
+#if RELIEF_FRACTAL == 6
+  // Derivative-damped fBm, as Fbm::at: octaves damped by the slope gathered so far.
+  float weight = 1.0, sum = 0.0;
+  vec2 slope = vec2(0.0);
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) {
+    relief_period = u_octave_period[k];
+    vec3 n = relief_basis2_derivative(p + u_octave_shift[k].xy);
+    slope += n.yz;
+    sum += weight * n.x / (1.0 + (slope.x * slope.x + slope.y * slope.y)) * relief_fade_in(k);
+    p *= u_lacunarity;
+  }
+  return u_offset + u_amplitude * sum;
+#else
   float n[RELIEF_OCTAVES];
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    relief_period = u_octave_period[k];
     n[k] = relief_basis2(p + u_octave_shift[k].xy);
     p *= u_lacunarity;
   }
   return relief_combine(n);
+#endif
 }
 
 float relief_fbm3(vec3 world) {
@@ -377,10 +549,24 @@ float relief_fbm3(vec3 world) {
 #if RELIEF_FRACTAL == 5
   p = relief_warp3(p);
 #endif
+#if RELIEF_FRACTAL == 6
+  float weight = 1.0, sum = 0.0;
+  vec3 slope = vec3(0.0);
+  for (int k = 0; k < RELIEF_OCTAVES; ++k, weight *= u_gain) {
+    relief_period = u_octave_period[k];
+    vec4 n = relief_basis3_derivative(p + u_octave_shift[k]);
+    slope += n.yzw;
+    sum += weight * n.x / (1.0 + (slope.x * slope.x + slope.y * slope.y + slope.z * slope.z)) * relief_fade_in(k);
+    p *= u_lacunarity;
+  }
+  return u_offset + u_amplitude * sum;
+#else
   float n[RELIEF_OCTAVES];
   for (int k = 0; k < RELIEF_OCTAVES; ++k) {
+    relief_period = u_octave_period[k];
     n[k] = relief_basis3(p + u_octave_shift[k]);
     p *= u_lacunarity;
   }
   return relief_combine(n);
+#endif
 }
