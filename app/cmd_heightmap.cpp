@@ -37,7 +37,7 @@ int run_heightmap(const HeightmapOptions& options) {
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   render::HeightmapGenerator generator(shaders);
-  generator.generate(preset.fbm, preset.window, preset.heightmap_size);
+  generator.generate(preset.terrain, preset.window, preset.heightmap_size);
   const HeightField heights = generator.read_back();
 
   nlohmann::json parameters = to_json(preset);

@@ -12,7 +12,7 @@
 #include "generation_options.hpp"
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
-#include "relief/noise/fbm.hpp"
+#include "relief/noise/layered_terrain.hpp"
 #include "relief/render/gpu_sampler.hpp"
 
 namespace relief::app {
@@ -77,9 +77,9 @@ int run_sample(const SampleOptions& options) {
     gl::HeadlessContext context;
     gl::ShaderLibrary shaders;
     render::GpuSampler sampler(shaders);
-    values = sampler.evaluate(preset.fbm, points);
+    values = sampler.evaluate(preset.terrain, points);
   } else {
-    const noise::Fbm fbm(preset.fbm);
+    const noise::TerrainEvaluator fbm(preset.terrain);
     values.reserve(points.size());
     for (const render::SamplePoint& p : points) {
       values.push_back(p.dimensions == 2 ? fbm.at(p.x, p.y) : fbm.at(p.x, p.y, p.z));

@@ -30,21 +30,22 @@ void GenerationOptions::add_to(CLI::App& command) {
 
 TerrainPreset GenerationOptions::resolve() const {
   TerrainPreset preset = preset_path.empty() ? TerrainPreset{} : load_preset(preset_path);
-  if (noise) preset.fbm.basis = noise::parse_basis(*noise);
-  if (fractal) preset.fbm.fractal = noise::parse_fractal(*fractal);
-  if (octaves) preset.fbm.octaves = *octaves;
-  if (lacunarity) preset.fbm.lacunarity = *lacunarity;
-  if (gain) preset.fbm.gain = *gain;
-  if (frequency) preset.fbm.frequency = *frequency;
-  if (amplitude) preset.fbm.amplitude = *amplitude;
-  if (seed) preset.fbm.seed = *seed;
-  if (worley_return) preset.fbm.cellular.result = noise::parse_cellular_return(*worley_return);
-  if (worley_distance) preset.fbm.cellular.distance = noise::parse_cellular_distance(*worley_distance);
-  if (jitter) preset.fbm.cellular.jitter = *jitter;
-  if (warp_strength) preset.fbm.warp_strength = *warp_strength;
-  if (warp_levels) preset.fbm.warp_levels = *warp_levels;
-  if (period) preset.fbm.period = *period;
-  noise::validate(preset.fbm);  // names the option's parameter ("octaves = 100 is outside [1, 16]")
+  noise::FbmParams& fbm = preset.terrain.layers.front().noise;  // the options change the first layer
+  if (noise) fbm.basis = noise::parse_basis(*noise);
+  if (fractal) fbm.fractal = noise::parse_fractal(*fractal);
+  if (octaves) fbm.octaves = *octaves;
+  if (lacunarity) fbm.lacunarity = *lacunarity;
+  if (gain) fbm.gain = *gain;
+  if (frequency) fbm.frequency = *frequency;
+  if (amplitude) fbm.amplitude = *amplitude;
+  if (seed) fbm.seed = *seed;
+  if (worley_return) fbm.cellular.result = noise::parse_cellular_return(*worley_return);
+  if (worley_distance) fbm.cellular.distance = noise::parse_cellular_distance(*worley_distance);
+  if (jitter) fbm.cellular.jitter = *jitter;
+  if (warp_strength) fbm.warp_strength = *warp_strength;
+  if (warp_levels) fbm.warp_levels = *warp_levels;
+  if (period) fbm.period = *period;
+  noise::validate(preset.terrain);  // names the option's parameter ("octaves = 100 is outside [1, 16]")
   validate(preset);
   return preset;
 }

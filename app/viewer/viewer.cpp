@@ -65,50 +65,54 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
 
   if (ImGui::CollapsingHeader("Generation", ImGuiTreeNodeFlags_DefaultOpen)) {
     const char* bases[] = {"perlin", "value", "simplex", "worley"};  // noise::Basis order
-    int basis = static_cast<int>(p.fbm.basis);
+    int basis = static_cast<int>(p.terrain.layers.front().noise.basis);
     if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
-      p.fbm.basis = static_cast<noise::Basis>(basis);
+      p.terrain.layers.front().noise.basis = static_cast<noise::Basis>(basis);
     const char* fractals[] = {"fbm",    "turbulence", "ridged",     "hybrid",
                               "hetero", "warp",       "derivative", "none"};  // noise::Fractal order
-    int fractal = static_cast<int>(p.fbm.fractal);
+    int fractal = static_cast<int>(p.terrain.layers.front().noise.fractal);
     if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
-      p.fbm.fractal = static_cast<noise::Fractal>(fractal);
-    if (p.fbm.fractal == noise::Fractal::ridged || p.fbm.fractal == noise::Fractal::hybrid ||
-        p.fbm.fractal == noise::Fractal::hetero) {
-      ImGui::SliderFloat("ridge offset", &p.fbm.ridge_offset, 0.0f, 4.0f);
+      p.terrain.layers.front().noise.fractal = static_cast<noise::Fractal>(fractal);
+    if (p.terrain.layers.front().noise.fractal == noise::Fractal::ridged ||
+        p.terrain.layers.front().noise.fractal == noise::Fractal::hybrid ||
+        p.terrain.layers.front().noise.fractal == noise::Fractal::hetero) {
+      ImGui::SliderFloat("ridge offset", &p.terrain.layers.front().noise.ridge_offset, 0.0f, 4.0f);
     }
-    if (p.fbm.fractal == noise::Fractal::ridged)
-      ImGui::SliderFloat("ridge gain", &p.fbm.ridge_gain, 0.0f, 8.0f);
-    if (p.fbm.fractal == noise::Fractal::warp) {
-      ImGui::SliderFloat("warp strength", &p.fbm.warp_strength, 0.0f, 16.0f);
-      ImGui::SliderInt("warp levels", &p.fbm.warp_levels, 1, 2);
-      ImGui::SliderInt("warp octaves", &p.fbm.warp_octaves, 1, noise::FbmLimits::max_octaves);
+    if (p.terrain.layers.front().noise.fractal == noise::Fractal::ridged)
+      ImGui::SliderFloat("ridge gain", &p.terrain.layers.front().noise.ridge_gain, 0.0f, 8.0f);
+    if (p.terrain.layers.front().noise.fractal == noise::Fractal::warp) {
+      ImGui::SliderFloat("warp strength", &p.terrain.layers.front().noise.warp_strength, 0.0f, 16.0f);
+      ImGui::SliderInt("warp levels", &p.terrain.layers.front().noise.warp_levels, 1, 2);
+      ImGui::SliderInt("warp octaves", &p.terrain.layers.front().noise.warp_octaves, 1,
+                       noise::FbmLimits::max_octaves);
     }
-    if (p.fbm.basis == noise::Basis::worley) {
+    if (p.terrain.layers.front().noise.basis == noise::Basis::worley) {
       const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
       const char* distances[] = {"euclidean", "manhattan", "chebyshev"};
-      int result = static_cast<int>(p.fbm.cellular.result),
-          distance = static_cast<int>(p.fbm.cellular.distance);
+      int result = static_cast<int>(p.terrain.layers.front().noise.cellular.result),
+          distance = static_cast<int>(p.terrain.layers.front().noise.cellular.distance);
       if (ImGui::Combo("worley return", &result, results, 3))
-        p.fbm.cellular.result = static_cast<noise::CellularReturn>(result);
+        p.terrain.layers.front().noise.cellular.result = static_cast<noise::CellularReturn>(result);
       if (ImGui::Combo("worley distance", &distance, distances, 3))
-        p.fbm.cellular.distance = static_cast<noise::CellularDistance>(distance);
-      ImGui::SliderFloat("jitter", &p.fbm.cellular.jitter, 0.0f, 1.0f);
+        p.terrain.layers.front().noise.cellular.distance = static_cast<noise::CellularDistance>(distance);
+      ImGui::SliderFloat("jitter", &p.terrain.layers.front().noise.cellular.jitter, 0.0f, 1.0f);
     }
-    ImGui::SliderFloat("octaves", &p.fbm.octaves, noise::FbmLimits::min_octaves,
+    ImGui::SliderFloat("octaves", &p.terrain.layers.front().noise.octaves, noise::FbmLimits::min_octaves,
                        static_cast<float>(noise::FbmLimits::max_octaves), "%.2f");
-    ImGui::SliderFloat("lacunarity", &p.fbm.lacunarity, 1.0f, 4.0f);
-    ImGui::SliderFloat("gain", &p.fbm.gain, 0.0f, 1.0f);
-    ImGui::SliderFloat("frequency", &p.fbm.frequency, 1e-5f, 1e-1f, "%.6f", ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("amplitude (m)", &p.fbm.amplitude, 0.0f, 3000.0f);
-    ImGui::SliderFloat("offset (m)", &p.fbm.offset, -1000.0f, 1000.0f);
-    int seed = static_cast<int>(p.fbm.seed);
-    if (ImGui::InputInt("seed", &seed)) p.fbm.seed = static_cast<std::uint32_t>(seed);
+    ImGui::SliderFloat("lacunarity", &p.terrain.layers.front().noise.lacunarity, 1.0f, 4.0f);
+    ImGui::SliderFloat("gain", &p.terrain.layers.front().noise.gain, 0.0f, 1.0f);
+    ImGui::SliderFloat("frequency", &p.terrain.layers.front().noise.frequency, 1e-5f, 1e-1f, "%.6f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("amplitude (m)", &p.terrain.layers.front().noise.amplitude, 0.0f, 3000.0f);
+    ImGui::SliderFloat("offset (m)", &p.terrain.layers.front().noise.offset, -1000.0f, 1000.0f);
+    int seed = static_cast<int>(p.terrain.layers.front().noise.seed);
+    if (ImGui::InputInt("seed", &seed))
+      p.terrain.layers.front().noise.seed = static_cast<std::uint32_t>(seed);
     ImGui::SameLine();
     if (ImGui::Button("randomize")) {
       const auto ticks =
           static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
-      p.fbm.seed = hash_combine(p.fbm.seed, ticks);
+      p.terrain.layers.front().noise.seed = hash_combine(p.terrain.layers.front().noise.seed, ticks);
     }
     ImGui::DragFloat("origin x (m)", &p.window.origin_x, 10.0f);
     ImGui::DragFloat("origin z (m)", &p.window.origin_z, 10.0f);

@@ -297,7 +297,7 @@ TEST_F(Cli, HeightmapWritesEveryFormatWithSidecar) {
     const double min = sidecar.at("min_height").get<double>();
     const double max = sidecar.at("max_height").get<double>();
     EXPECT_LT(min, max);
-    const nlohmann::json& fbm = sidecar.at("parameters").at("fbm");
+    const nlohmann::json& fbm = sidecar.at("parameters").at("layers").at(0).at("noise");
     EXPECT_EQ(fbm.at("seed"), 7);
     EXPECT_EQ(fbm.at("octaves"), 5);
     EXPECT_EQ(fbm.at("noise"), "perlin");
@@ -506,8 +506,8 @@ TEST_F(Cli, PresetChangesTheResult) {
   ASSERT_EQ(relief({"heightmap", "--size", "16", "--preset", in_work("seeded.json"), "--out", out}).exit_code,
             0);
   const nlohmann::json parameters = nlohmann::json::parse(read_text(out + ".json")).at("parameters");
-  EXPECT_EQ(parameters.at("fbm").at("seed"), 1234);
-  EXPECT_EQ(parameters.at("fbm").at("octaves"), 4);
+  EXPECT_EQ(parameters.at("layers").at(0).at("noise").at("seed"), 1234);
+  EXPECT_EQ(parameters.at("layers").at(0).at("noise").at("octaves"), 4);
   EXPECT_EQ(parameters.at("name"), "seeded");
 }
 

@@ -275,3 +275,74 @@ TEST_F(GlTest, FractionalOctavesEqualCpu) {
     expect_gpu_equals_cpu(shaders(), params, std::string(noise::to_string(fractal)) + " at 5.3 octaves");
   }
 }
+
+// A terrain of five layers using every blend mode and every shaping operation, a mask among them, on the
+// height-map passes and the compute sampler, against the CPU reference.
+TEST_F(GlTest, LayeredTerrainEqualsCpu) {
+  noise::LayeredTerrain terrain;
+  terrain.layers[0].noise.amplitude = 300.0f;
+  terrain.layers[0].shape.power = 1.6f;
+  noise::TerrainLayer ridges;
+  ridges.noise.fractal = noise::Fractal::ridged;
+  ridges.noise.basis = noise::Basis::simplex;
+  ridges.noise.amplitude = 250.0f;
+  ridges.noise.seed = 4;
+  ridges.shape.terrace_step = 45.0f;
+  ridges.shape.terrace_sharpness = 0.7f;
+  ridges.blend = noise::LayerBlend::mask;
+  ridges.mask_noise.amplitude = 0.9f;
+  ridges.mask_noise.offset = 0.4f;
+  ridges.mask_noise.frequency = 1.0f / 2500.0f;
+  ridges.mask_shape.power = 2.0f;
+  noise::TerrainLayer detail;
+  detail.noise.basis = noise::Basis::value;
+  detail.noise.fractal = noise::Fractal::derivative;
+  detail.noise.amplitude = 30.0f;
+  detail.noise.frequency = 1.0f / 200.0f;
+  detail.shape.absolute = true;
+  detail.shape.invert = true;
+  detail.blend = noise::LayerBlend::add;
+  noise::TerrainLayer scale;
+  scale.noise.fractal = noise::Fractal::none;
+  scale.noise.amplitude = 0.2f;
+  scale.noise.offset = 1.0f;
+  scale.blend = noise::LayerBlend::multiply;
+  noise::TerrainLayer cap;
+  cap.noise.basis = noise::Basis::worley;
+  cap.noise.amplitude = 100.0f;
+  cap.noise.octaves = 2.5f;
+  cap.shape.scale = 2.0f;
+  cap.shape.offset = 300.0f;
+  cap.shape.clamp_low = 200.0f;
+  cap.shape.clamp_high = 900.0f;
+  cap.blend = noise::LayerBlend::min;
+  terrain.layers = {terrain.layers[0], ridges, detail, scale, cap};
+
+  const noise::WorldWindow window{-2000.0f, -1000.0f, 4000.0f};
+  render::HeightmapGenerator generator(shaders());
+  generator.generate(terrain, window, 128);
+  const HeightField gpu = generator.read_back();
+  const HeightField cpu = noise::generate_heightmap_cpu(terrain, window, 128);
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t k = 0; k < cpu.size(); ++k) {
+    worst = std::max(worst, std::abs(double(gpu.values()[k]) - cpu.values()[k]));
+    largest = std::max(largest, std::abs(double(cpu.values()[k])));
+  }
+  RecordProperty("max_abs_error_m", std::to_string(worst));
+  EXPECT_LE(worst / largest, 1e-4) << "worst " << worst << " m of " << largest;
+
+  std::vector<render::SamplePoint> points;
+  for (int i = 0; i < 200; ++i)
+    points.push_back({float(i) * 19.7f - 1900.0f, float(i % 23) * 41.3f, 0.0f, 2});
+  render::GpuSampler sampler(shaders());
+  const std::vector<float> values = sampler.evaluate(terrain, points);
+  const noise::TerrainEvaluator evaluator(terrain);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_NEAR(values[i], evaluator.at(points[i].x, points[i].y), 1e-4 * largest) << i;
+  }
+  // Regenerating a plain terrain afterwards reuses the textures and gives the plain map again.
+  generator.generate(terrain.layers[0].noise, window, 128);
+  const HeightField plain = generator.read_back();
+  EXPECT_EQ(plain.values()[77],
+            noise::generate_heightmap_cpu(terrain.layers[0].noise, window, 128).values()[77]);
+}

@@ -25,20 +25,20 @@ namespace {
 // Every member compared on its own, so that a field to_json forgot would still be caught.
 void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
   EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.fbm.basis, b.fbm.basis);
-  EXPECT_TRUE(a.fbm.cellular == b.fbm.cellular);
-  EXPECT_EQ(a.fbm.fractal, b.fbm.fractal);
-  EXPECT_EQ(a.fbm.ridge_offset, b.fbm.ridge_offset);
-  EXPECT_EQ(a.fbm.ridge_gain, b.fbm.ridge_gain);
-  EXPECT_EQ(a.fbm.warp_strength, b.fbm.warp_strength);
-  EXPECT_EQ(a.fbm.warp_levels, b.fbm.warp_levels);
-  EXPECT_EQ(a.fbm.octaves, b.fbm.octaves);
-  EXPECT_EQ(a.fbm.lacunarity, b.fbm.lacunarity);
-  EXPECT_EQ(a.fbm.gain, b.fbm.gain);
-  EXPECT_EQ(a.fbm.frequency, b.fbm.frequency);
-  EXPECT_EQ(a.fbm.amplitude, b.fbm.amplitude);
-  EXPECT_EQ(a.fbm.offset, b.fbm.offset);
-  EXPECT_EQ(a.fbm.seed, b.fbm.seed);
+  EXPECT_EQ(a.terrain.layers[0].noise.basis, b.terrain.layers[0].noise.basis);
+  EXPECT_TRUE(a.terrain.layers[0].noise.cellular == b.terrain.layers[0].noise.cellular);
+  EXPECT_EQ(a.terrain.layers[0].noise.fractal, b.terrain.layers[0].noise.fractal);
+  EXPECT_EQ(a.terrain.layers[0].noise.ridge_offset, b.terrain.layers[0].noise.ridge_offset);
+  EXPECT_EQ(a.terrain.layers[0].noise.ridge_gain, b.terrain.layers[0].noise.ridge_gain);
+  EXPECT_EQ(a.terrain.layers[0].noise.warp_strength, b.terrain.layers[0].noise.warp_strength);
+  EXPECT_EQ(a.terrain.layers[0].noise.warp_levels, b.terrain.layers[0].noise.warp_levels);
+  EXPECT_EQ(a.terrain.layers[0].noise.octaves, b.terrain.layers[0].noise.octaves);
+  EXPECT_EQ(a.terrain.layers[0].noise.lacunarity, b.terrain.layers[0].noise.lacunarity);
+  EXPECT_EQ(a.terrain.layers[0].noise.gain, b.terrain.layers[0].noise.gain);
+  EXPECT_EQ(a.terrain.layers[0].noise.frequency, b.terrain.layers[0].noise.frequency);
+  EXPECT_EQ(a.terrain.layers[0].noise.amplitude, b.terrain.layers[0].noise.amplitude);
+  EXPECT_EQ(a.terrain.layers[0].noise.offset, b.terrain.layers[0].noise.offset);
+  EXPECT_EQ(a.terrain.layers[0].noise.seed, b.terrain.layers[0].noise.seed);
   EXPECT_EQ(a.window.origin_x, b.window.origin_x);
   EXPECT_EQ(a.window.origin_z, b.window.origin_z);
   EXPECT_EQ(a.window.extent, b.window.extent);
@@ -60,6 +60,7 @@ void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
   EXPECT_EQ(a.camera.distance, b.camera.distance);
   EXPECT_EQ(a.camera.target_height, b.camera.target_height);
   EXPECT_EQ(a.camera.fov_deg, b.camera.fov_deg);
+  EXPECT_TRUE(a.terrain == b.terrain);  // every layer, shape and mask
   EXPECT_EQ(relief::to_json(a), relief::to_json(b));
 }
 
@@ -67,18 +68,33 @@ void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
 TerrainPreset unusual_preset() {
   TerrainPreset p;
   p.name = "unusual \u00e9t\u00e9";
-  p.fbm.octaves = 11;
-  p.fbm.lacunarity = 2.13f;
-  p.fbm.gain = 0.47f;
-  p.fbm.frequency = 0.0007f;
-  p.fbm.amplitude = 812.3f;
-  p.fbm.offset = -41.7f;
-  p.fbm.seed = 4294967295u;
+  p.terrain.layers[0].noise.octaves = 11;
+  p.terrain.layers[0].noise.lacunarity = 2.13f;
+  p.terrain.layers[0].noise.gain = 0.47f;
+  p.terrain.layers[0].noise.frequency = 0.0007f;
+  p.terrain.layers[0].noise.amplitude = 812.3f;
+  p.terrain.layers[0].noise.offset = -41.7f;
+  p.terrain.layers[0].noise.seed = 4294967295u;
   p.window = {123.4f, -987.6f, 3000.1f};
   p.heightmap_size = 300;
   p.grid_size = 257;
   p.shading = {201.5f, 12.3f, 0.31f, 1.7f, -12.5f, false, 7.7f, 333.3f, 777.7f, 51.1f, 0.9f};
   p.camera = {44.4f, 17.7f, 1.3f, 55.5f, 61.1f};
+  p.terrain.layers[0].noise.octaves = 6.35f;
+  relief::noise::TerrainLayer ridges;
+  ridges.noise.fractal = relief::noise::Fractal::ridged;
+  ridges.noise.warp_octaves = 5;
+  ridges.shape = {true, true, 1.7f, 33.3f, 0.71f, -0.4f, 12.5f, -250.5f, 600.25f};
+  ridges.blend = relief::noise::LayerBlend::mask;
+  ridges.mask_noise.basis = relief::noise::Basis::worley;
+  ridges.mask_noise.cellular.jitter = 0.3f;
+  ridges.mask_shape.clamp_high = 0.8f;
+  relief::noise::TerrainLayer dunes;
+  dunes.noise.basis = relief::noise::Basis::value;
+  dunes.blend = relief::noise::LayerBlend::max;
+  dunes.noise.period = 5;
+  dunes.noise.lacunarity = 3.0f;
+  p.terrain.layers = {p.terrain.layers[0], ridges, dunes};
   return p;
 }
 
@@ -146,8 +162,8 @@ TEST(Preset, JsonShowsTheShortestDecimalOfEachFloat) {
   EXPECT_EQ(text.find("0.2199999"), std::string::npos) << text;
   EXPECT_EQ(text.find("0.9499999"), std::string::npos) << text;
   // Whole-valued floats stay floats in the file, so that they read back into float fields as written.
-  EXPECT_TRUE(document["fbm"]["amplitude"].is_number_float());
-  EXPECT_TRUE(document["fbm"]["warp_octaves"].is_number_integer());
+  EXPECT_TRUE(document["layers"][0]["noise"]["amplitude"].is_number_float());
+  EXPECT_TRUE(document["layers"][0]["noise"]["warp_octaves"].is_number_integer());
 }
 
 TEST_F(PresetFile, SaveThenLoadKeepsEveryFieldAndWritesShortDecimals) {
@@ -202,18 +218,20 @@ TEST(Preset, ExamplePresetsDifferFromTheDefault) {
   for (const char* name : {"alpine.json", "archipelago.json", "rolling-hills.json", "desert.json"}) {
     SCOPED_TRACE(name);
     const TerrainPreset preset = relief::load_preset(folder / name);
-    EXPECT_NE(relief::to_json(preset)["fbm"], relief::to_json(TerrainPreset{})["fbm"]);
+    EXPECT_NE(relief::to_json(preset)["layers"], relief::to_json(TerrainPreset{})["layers"]);
   }
   // What the files say they show.
   const TerrainPreset alpine = relief::load_preset(folder / "alpine.json");
-  EXPECT_GT(alpine.fbm.offset + alpine.fbm.amplitude, alpine.shading.sea_level + alpine.shading.snow_height);
+  EXPECT_GT(alpine.terrain.layers[0].noise.offset + alpine.terrain.layers[0].noise.amplitude,
+            alpine.shading.sea_level + alpine.shading.snow_height);
   const TerrainPreset archipelago = relief::load_preset(folder / "archipelago.json");
-  EXPECT_LT(archipelago.fbm.offset, archipelago.shading.sea_level);
+  EXPECT_LT(archipelago.terrain.layers[0].noise.offset, archipelago.shading.sea_level);
   EXPECT_TRUE(archipelago.shading.water);
   const TerrainPreset hills = relief::load_preset(folder / "rolling-hills.json");
-  EXPECT_LT(hills.fbm.octaves, TerrainPreset{}.fbm.octaves);
-  EXPECT_LT(hills.fbm.amplitude, TerrainPreset{}.fbm.amplitude);
-  EXPECT_GT(hills.shading.snow_height, 2.0f * (hills.fbm.offset + 1.9f * hills.fbm.amplitude));
+  EXPECT_LT(hills.terrain.layers[0].noise.octaves, TerrainPreset{}.terrain.layers[0].noise.octaves);
+  EXPECT_LT(hills.terrain.layers[0].noise.amplitude, TerrainPreset{}.terrain.layers[0].noise.amplitude);
+  EXPECT_GT(hills.shading.snow_height,
+            2.0f * (hills.terrain.layers[0].noise.offset + 1.9f * hills.terrain.layers[0].noise.amplitude));
   EXPECT_FALSE(relief::load_preset(folder / "desert.json").shading.water);
 }
 
@@ -228,7 +246,7 @@ TEST(Preset, PartialSectionsKeepTheOtherDefaults) {
   const TerrainPreset preset = relief::parse_preset(
       R"({"fbm": {"octaves": 3}, "shading": {"water": false}, "camera": {"fov_deg": 70}})");
   TerrainPreset expected;
-  expected.fbm.octaves = 3;
+  expected.terrain.layers[0].noise.octaves = 3;
   expected.shading.water = false;
   expected.camera.fov_deg = 70.0f;
   expect_same(preset, expected);
@@ -265,8 +283,9 @@ TEST(Preset, OutOfRangeIntegerNamesKeyValueAndRange) {
 }
 
 TEST(Preset, SeedTakesEveryUnsigned32BitValueAndNothingElse) {
-  EXPECT_EQ(relief::preset_from_json(json{{"fbm", {{"seed", 4294967295u}}}}).fbm.seed, 4294967295u);
-  EXPECT_EQ(relief::preset_from_json(json{{"fbm", {{"seed", 0}}}}).fbm.seed, 0u);
+  EXPECT_EQ(relief::preset_from_json(json{{"fbm", {{"seed", 4294967295u}}}}).terrain.layers[0].noise.seed,
+            4294967295u);
+  EXPECT_EQ(relief::preset_from_json(json{{"fbm", {{"seed", 0}}}}).terrain.layers[0].noise.seed, 0u);
   EXPECT_HAS(message_of(json{{"fbm", {{"seed", 4294967296ll}}}}),
              "'fbm.seed' = 4294967296 is outside [0, 4294967295]");
   EXPECT_HAS(message_of(json{{"fbm", {{"seed", -1}}}}), "'fbm.seed' = -1 is outside [0, 4294967295]");
@@ -285,12 +304,12 @@ TEST(Preset, OutOfRangeNumberNamesKeyValueAndRange) {
 
 TEST(Preset, LimitsWrittenInFullAreAccepted) {
   const TerrainPreset low = relief::preset_from_json(json{{"fbm", {{"frequency", 1e-7}, {"gain", 0}}}});
-  EXPECT_EQ(low.fbm.frequency, 1e-7f);
-  EXPECT_EQ(low.fbm.gain, 0.0f);
+  EXPECT_EQ(low.terrain.layers[0].noise.frequency, 1e-7f);
+  EXPECT_EQ(low.terrain.layers[0].noise.gain, 0.0f);
   const TerrainPreset high =
       relief::preset_from_json(json{{"fbm", {{"frequency", 10}, {"lacunarity", 4.0}}}});
-  EXPECT_EQ(high.fbm.frequency, 10.0f);
-  EXPECT_EQ(high.fbm.lacunarity, 4.0f);
+  EXPECT_EQ(high.terrain.layers[0].noise.frequency, 10.0f);
+  EXPECT_EQ(high.terrain.layers[0].noise.lacunarity, 4.0f);
 }
 
 TEST(Preset, WrongTypeNamesKeyAndValue) {
@@ -350,12 +369,12 @@ TEST(Preset, NanAndInfinityAreRefusedNamingTheKey) {
   EXPECT_HAS(message_of(json{{"camera", {{"yaw_deg", -inf}}}}), "'camera.yaw_deg' = -infinity");
 
   TerrainPreset preset;
-  preset.fbm.amplitude = std::numeric_limits<float>::quiet_NaN();
+  preset.terrain.layers[0].noise.amplitude = std::numeric_limits<float>::quiet_NaN();
   try {
     relief::validate(preset);
     ADD_FAILURE() << "NaN amplitude validated";
   } catch (const relief::Error& error) {
-    EXPECT_HAS(std::string(error.what()), "'fbm.amplitude' = NaN");
+    EXPECT_HAS(std::string(error.what()), "'layers[0].noise.amplitude' = NaN");
   }
   preset = TerrainPreset{};
   preset.camera.distance = std::numeric_limits<float>::infinity();
@@ -444,7 +463,7 @@ TEST_F(PresetFile, SavingAnInvalidPresetThrowsAndLeavesTheOldFile) {
   relief::save_preset(path, TerrainPreset{});
   const std::string before = read_text(path);
   TerrainPreset invalid;
-  invalid.fbm.octaves = 0;
+  invalid.terrain.layers[0].noise.octaves = 0;
   EXPECT_THROW(relief::save_preset(path, invalid), relief::Error);
   EXPECT_EQ(read_text(path), before);
   EXPECT_EQ(std::distance(fs::directory_iterator(folder()), fs::directory_iterator()), 1);
@@ -457,9 +476,76 @@ TEST(Preset, EveryFloatReadsBackAsItself) {
     state = state * 1664525u + 1013904223u;
     TerrainPreset preset;
     preset.shading.ambient = static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
-    preset.fbm.amplitude = (static_cast<float>(state % 2000001u) - 1000000.0f) * 0.0999f;
+    preset.terrain.layers[0].noise.amplitude = (static_cast<float>(state % 2000001u) - 1000000.0f) * 0.0999f;
     const TerrainPreset back = relief::preset_from_json(json::parse(relief::to_json(preset).dump()));
     ASSERT_EQ(back.shading.ambient, preset.shading.ambient) << i;
-    ASSERT_EQ(back.fbm.amplitude, preset.fbm.amplitude) << i;
+    ASSERT_EQ(back.terrain.layers[0].noise.amplitude, preset.terrain.layers[0].noise.amplitude) << i;
   }
+}
+
+// A version 1 file (one "fbm" object, as Relief 0.1 wrote them) loads as the one-layer terrain: the
+// shipped alpine preset, upgraded to version 2, is the same terrain.
+TEST(Preset, VersionOneFilesLoadAsTheOneLayerTerrain) {
+  const fs::path source(RELIEF_SOURCE_DIR);
+  const TerrainPreset old = relief::load_preset(source / "tests/data/preset-v1-alpine.json");
+  const TerrainPreset current = relief::load_preset(source / "presets/alpine.json");
+  EXPECT_EQ(json::parse(read_text(source / "tests/data/preset-v1-alpine.json")).at("version"), 1);
+  ASSERT_EQ(old.terrain.layers.size(), 1u);
+  EXPECT_EQ(old.terrain.layers[0].noise.amplitude, 950.0f);
+  expect_same(old, current);
+  // Saved again, it is written as version 2 with a "layers" list.
+  const json upgraded = relief::to_json(old);
+  EXPECT_EQ(upgraded.at("version"), 2);
+  EXPECT_FALSE(upgraded.contains("fbm"));
+  EXPECT_EQ(upgraded.at("layers").size(), 1u);
+}
+
+TEST(Preset, LayersAreReadInOrderWithTheirShapesAndMasks) {
+  const TerrainPreset preset = relief::parse_preset(R"({"version": 2, "layers": [
+      {"noise": {"amplitude": 300}},
+      {"noise": {"fractal": "ridged", "seed": 4}, "blend": "mask",
+       "shape": {"terrace_step": 40, "clamp_low": 0},
+       "mask": {"noise": {"amplitude": 0.5, "offset": 0.5}, "shape": {"power": 2}}},
+      {"noise": {"noise": "simplex"}, "blend": "min", "shape": {"invert": true, "scale": 0.5}}]})");
+  ASSERT_EQ(preset.terrain.layers.size(), 3u);
+  const auto& layers = preset.terrain.layers;
+  EXPECT_EQ(layers[0].noise.amplitude, 300.0f);
+  EXPECT_EQ(layers[1].noise.fractal, relief::noise::Fractal::ridged);
+  EXPECT_EQ(layers[1].blend, relief::noise::LayerBlend::mask);
+  EXPECT_EQ(layers[1].shape.terrace_step, 40.0f);
+  EXPECT_EQ(layers[1].shape.clamp_low, 0.0f);
+  EXPECT_FALSE(layers[1].shape.clamp_high.has_value());
+  EXPECT_EQ(layers[1].mask_noise.offset, 0.5f);
+  EXPECT_EQ(layers[1].mask_shape.power, 2.0f);
+  EXPECT_EQ(layers[2].blend, relief::noise::LayerBlend::min);
+  EXPECT_TRUE(layers[2].shape.invert);
+  EXPECT_EQ(layers[2].shape.scale, 0.5f);
+  EXPECT_EQ(relief::preset_from_json(relief::to_json(preset)), preset);
+}
+
+TEST(Preset, BadLayersAreRefusedNamingTheirPath) {
+  EXPECT_HAS(message_of_text(R"({"layers": {"noise": {}}})"), "'layers' must be an array");
+  EXPECT_HAS(message_of_text(R"({"layers": []})"), "'layers' has 0 layers, outside [1, 8]");
+  EXPECT_HAS(message_of_text(R"({"layers": [{},{},{},{},{},{},{},{},{}]})"), "9 layers, outside [1, 8]");
+  EXPECT_HAS(message_of_text(R"({"layers": [{}, {"noise": {"octaves": 40}}]})"),
+             "'layers[1].noise.octaves' = 40 is outside [1, 16]");
+  EXPECT_HAS(message_of_text(R"({"layers": [{}, {"blend": "screen"}]})"),
+             "'layers[1].blend': unknown blend 'screen'");
+  EXPECT_HAS(message_of_text(R"({"layers": [{}, {"blend": "mask"}]})"), "'layers[1].mask' is missing");
+  EXPECT_HAS(message_of_text(R"({"layers": [{}, {"mask": {}}]})"),
+             "'layers[1].mask' is only used by blend 'mask'");
+  EXPECT_HAS(message_of_text(R"({"layers": [{"shape": {"power": 0}}]})"),
+             "'layers[0].shape.power' = 0 is outside");
+  EXPECT_HAS(message_of_text(R"({"layers": [{"shape": {"clamp_low": 5, "clamp_high": 1}}]})"),
+             "'layers[0].shape.clamp_low' = 5 is above clamp_high = 1");
+  EXPECT_HAS(message_of_text(R"({"layers": [{"shape": {"terrace": 5}}]})"),
+             "unknown preset key 'layers[0].shape.terrace'");
+  EXPECT_HAS(message_of_text(R"({"layers": [{"colour": 5}]})"), "unknown preset key 'layers[0].colour'");
+  EXPECT_HAS(message_of_text(R"({"fbm": {}, "layers": [{}]})"), "'fbm' and 'layers' are both given");
+  EXPECT_HAS(
+      message_of_text(
+          R"({"layers": [{}, {"blend": "mask", "mask": {"noise": {"fractal": "derivative", "noise": "worley"}}}]})"),
+      "layers[1]: mask: fractal derivative needs the gradient of its basis");
+  EXPECT_HAS(message_of_text(R"({"layers": [{"noise": {"period": 4, "lacunarity": 2.5}}]})"),
+             "layers[0]: period = 4 needs a whole lacunarity");
 }

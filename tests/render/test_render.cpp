@@ -86,7 +86,8 @@ TEST_F(GlTest, SunFacingSlopesAreBrighter) {
   scene.set_preset(preset);
   const ImageRgba8 west = render::render_image(scene, camera, width, height, 1);
 
-  const HeightField heights = noise::generate_heightmap_cpu(preset.fbm, preset.window, preset.heightmap_size);
+  const HeightField heights =
+      noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size);
   const float spacing = preset.window.extent / float(preset.heightmap_size - 1);
   int east_facing = 0, east_brighter = 0, west_facing = 0, west_brighter = 0;
   for (int j = 4; j < heights.height() - 4; j += 3) {
@@ -121,12 +122,13 @@ TEST_F(GlTest, ColourOrderByHeightHolds) {
   preset.shading.fog_density = 0.0f;
   preset.shading.rock_slope_deg = 90.0f;
   preset.shading.sun_elevation_deg = 90.0f;  // every flat surface equally lit
-  preset.fbm.amplitude = 700.0f;
+  preset.terrain.layers[0].noise.amplitude = 700.0f;
   const int width = 256, height = 256;
   const render::Camera camera = top_down(preset);
   render::TerrainScene scene(shaders(), preset);
   const ImageRgba8 image = render::render_image(scene, camera, width, height, 1);
-  const HeightField heights = noise::generate_heightmap_cpu(preset.fbm, preset.window, preset.heightmap_size);
+  const HeightField heights =
+      noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size);
   const auto& s = preset.shading;
 
   // Mean colour of the samples in each band, away from band edges.
@@ -182,7 +184,7 @@ TEST_F(GlTest, RegeneratesOnlyWhenGenerationChanges) {
   preset.camera.yaw_deg += 5.0f;
   scene.set_preset(preset);
   EXPECT_EQ(scene.generation_count(), 1);
-  preset.fbm.seed += 1;
+  preset.terrain.layers[0].noise.seed += 1;
   scene.set_preset(preset);
   EXPECT_EQ(scene.generation_count(), 2);
 }

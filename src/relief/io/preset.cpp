@@ -80,6 +80,31 @@ class ObjectReader {
     value = converted;
   }
 
+  // A number that may be absent, meaning "no bound".
+  void optional_number(const char* key, std::optional<float>& value, float low, float high) {
+    if (object_.find(key) == object_.end()) {
+      (void)take(key);
+      return;
+    }
+    float number_value = 0.0f;
+    number(key, number_value, low, high);
+    value = number_value;
+  }
+
+  // The elements of an array, each with its path ("layers[2]"); nothing when the key is absent.
+  std::vector<std::pair<const json*, std::string>> array(const char* key) {
+    const json* item = take(key);
+    std::vector<std::pair<const json*, std::string>> elements;
+    if (!item) return elements;
+    if (!item->is_array()) throw Error(where(key) + " must be an array, not " + describe(*item));
+    for (std::size_t i = 0; i < item->size(); ++i) {
+      elements.emplace_back(&(*item)[i], child_path(key) + "[" + std::to_string(i) + "]");
+    }
+    return elements;
+  }
+
+  bool has(const char* key) const { return object_.find(key) != object_.end(); }
+
   void integer(const char* key, int& value, int low, int high) {
     if (const auto taken = whole_number(key, low, high)) value = static_cast<int>(*taken);
   }
@@ -239,6 +264,97 @@ void read_fbm(ObjectReader& r, noise::FbmParams& fbm) {
     }
     c.number("jitter", fbm.cellular.jitter, 0.0, 1.0);
   });
+}
+
+void read_shape(ObjectReader& r, noise::LayerShape& shape) {
+  using L = noise::LayerShapeLimits;
+  r.boolean("absolute", shape.absolute);
+  r.boolean("invert", shape.invert);
+  r.number("power", shape.power, L::min_power, L::max_power);
+  r.number("terrace_step", shape.terrace_step, 0.0f, L::max_terrace_step);
+  r.number("terrace_sharpness", shape.terrace_sharpness, 0.0f, L::max_terrace_sharpness);
+  r.number("scale", shape.scale, -L::max_abs_scale, L::max_abs_scale);
+  r.number("offset", shape.offset, -L::max_abs_offset, L::max_abs_offset);
+  r.optional_number("clamp_low", shape.clamp_low, -L::max_abs_offset, L::max_abs_offset);
+  r.optional_number("clamp_high", shape.clamp_high, -L::max_abs_offset, L::max_abs_offset);
+  if (shape.clamp_low && shape.clamp_high && *shape.clamp_low > *shape.clamp_high) {
+    throw Error("preset key '" + r.child_path("clamp_low") + "' = " + format_number(*shape.clamp_low) +
+                " is above clamp_high = " + format_number(*shape.clamp_high));
+  }
+}
+
+void read_layer(ObjectReader& r, noise::TerrainLayer& layer) {
+  read_section(r, "noise", [&](ObjectReader& n) { read_fbm(n, layer.noise); });
+  read_section(r, "shape", [&](ObjectReader& n) { read_shape(n, layer.shape); });
+  std::string blend(noise::to_string(layer.blend));
+  r.string("blend", blend);
+  try {
+    layer.blend = noise::parse_layer_blend(blend);
+  } catch (const Error& error) {
+    throw Error("preset key '" + r.child_path("blend") + "': " + error.what());
+  }
+  const bool has_mask = r.has("mask");
+  read_section(r, "mask", [&](ObjectReader& m) {
+    read_section(m, "noise", [&](ObjectReader& n) { read_fbm(n, layer.mask_noise); });
+    read_section(m, "shape", [&](ObjectReader& n) { read_shape(n, layer.mask_shape); });
+  });
+  if (layer.blend == noise::LayerBlend::mask && !has_mask) {
+    throw Error("preset key '" + r.child_path("mask") + "' is missing: blend 'mask' needs it");
+  }
+  if (layer.blend != noise::LayerBlend::mask && has_mask) {
+    throw Error("preset key '" + r.child_path("mask") +
+                "' is only used by blend 'mask' (this layer's blend is '" + blend + "')");
+  }
+}
+
+json fbm_json(const noise::FbmParams& fbm) {
+  return {{"noise", std::string(noise::to_string(fbm.basis))},
+          {"fractal", std::string(noise::to_string(fbm.fractal))},
+          {"octaves", float_value(fbm.octaves)},
+          {"lacunarity", float_value(fbm.lacunarity)},
+          {"gain", float_value(fbm.gain)},
+          {"frequency", float_value(fbm.frequency)},
+          {"amplitude", float_value(fbm.amplitude)},
+          {"offset", float_value(fbm.offset)},
+          {"seed", fbm.seed},
+          {"ridge_offset", float_value(fbm.ridge_offset)},
+          {"ridge_gain", float_value(fbm.ridge_gain)},
+          {"warp_strength", float_value(fbm.warp_strength)},
+          {"warp_levels", fbm.warp_levels},
+          {"warp_octaves", fbm.warp_octaves},
+          {"period", fbm.period},
+          {"cellular",
+           {{"return", std::string(noise::to_string(fbm.cellular.result))},
+            {"distance", std::string(noise::to_string(fbm.cellular.distance))},
+            {"jitter", float_value(fbm.cellular.jitter)}}}};
+}
+
+// Only what differs from the identity shape, so that a plain layer reads as plain.
+json shape_json(const noise::LayerShape& shape) {
+  const noise::LayerShape identity;
+  json out = json::object();
+  if (shape.absolute != identity.absolute) out["absolute"] = shape.absolute;
+  if (shape.invert != identity.invert) out["invert"] = shape.invert;
+  if (shape.power != identity.power) out["power"] = float_value(shape.power);
+  if (shape.terrace_step != identity.terrace_step) out["terrace_step"] = float_value(shape.terrace_step);
+  if (shape.terrace_sharpness != identity.terrace_sharpness)
+    out["terrace_sharpness"] = float_value(shape.terrace_sharpness);
+  if (shape.scale != identity.scale) out["scale"] = float_value(shape.scale);
+  if (shape.offset != identity.offset) out["offset"] = float_value(shape.offset);
+  if (shape.clamp_low) out["clamp_low"] = float_value(*shape.clamp_low);
+  if (shape.clamp_high) out["clamp_high"] = float_value(*shape.clamp_high);
+  return out;
+}
+
+json layer_json(const noise::TerrainLayer& layer) {
+  json out = {{"noise", fbm_json(layer.noise)}, {"blend", std::string(noise::to_string(layer.blend))}};
+  if (layer.shape != noise::LayerShape{}) out["shape"] = shape_json(layer.shape);
+  if (layer.blend == noise::LayerBlend::mask) {
+    json mask = {{"noise", fbm_json(layer.mask_noise)}};
+    if (layer.mask_shape != noise::LayerShape{}) mask["shape"] = shape_json(layer.mask_shape);
+    out["mask"] = std::move(mask);
+  }
+  return out;
 }
 
 void read_window(ObjectReader& r, noise::WorldWindow& window) {
@@ -415,29 +531,12 @@ void validate(const TerrainPreset& preset) {
 }
 
 json to_json(const TerrainPreset& p) {
+  json layers = json::array();
+  for (const noise::TerrainLayer& layer : p.terrain.layers) layers.push_back(layer_json(layer));
   return json{
       {"version", TerrainPreset::format_version},
       {"name", p.name},
-      {"fbm",
-       {{"noise", std::string(noise::to_string(p.fbm.basis))},
-        {"fractal", std::string(noise::to_string(p.fbm.fractal))},
-        {"octaves", float_value(p.fbm.octaves)},
-        {"lacunarity", float_value(p.fbm.lacunarity)},
-        {"gain", float_value(p.fbm.gain)},
-        {"frequency", float_value(p.fbm.frequency)},
-        {"amplitude", float_value(p.fbm.amplitude)},
-        {"offset", float_value(p.fbm.offset)},
-        {"seed", p.fbm.seed},
-        {"ridge_offset", float_value(p.fbm.ridge_offset)},
-        {"ridge_gain", float_value(p.fbm.ridge_gain)},
-        {"warp_strength", float_value(p.fbm.warp_strength)},
-        {"warp_levels", p.fbm.warp_levels},
-        {"warp_octaves", p.fbm.warp_octaves},
-        {"period", p.fbm.period},
-        {"cellular",
-         {{"return", std::string(noise::to_string(p.fbm.cellular.result))},
-          {"distance", std::string(noise::to_string(p.fbm.cellular.distance))},
-          {"jitter", float_value(p.fbm.cellular.jitter)}}}}},
+      {"layers", layers},
       {"window",
        {{"origin_x", float_value(p.window.origin_x)},
         {"origin_z", float_value(p.window.origin_z)},
@@ -470,13 +569,39 @@ TerrainPreset preset_from_json(const json& document) {
   ObjectReader top(document, "");
   top.version("version", TerrainPreset::format_version);
   top.string("name", preset.name);
-  read_section(top, "fbm", [&](ObjectReader& r) { read_fbm(r, preset.fbm); });
+  // Version 1 stored one fBm; it is the one-layer terrain, and "fbm" stays accepted as that shorthand.
+  if (top.has("fbm") && top.has("layers")) {
+    throw Error("preset keys 'fbm' and 'layers' are both given: 'fbm' is the one-layer form of 'layers'");
+  }
+  read_section(top, "fbm", [&](ObjectReader& r) { read_fbm(r, preset.terrain.layers.front().noise); });
+  if (top.has("layers")) {
+    const auto elements = top.array("layers");
+    if (elements.empty() || elements.size() > noise::LayeredTerrain::max_layers) {
+      throw Error("preset key 'layers' has " + std::to_string(elements.size()) + " layers, outside [1, " +
+                  std::to_string(noise::LayeredTerrain::max_layers) + "]");
+    }
+    preset.terrain.layers.assign(elements.size(), noise::TerrainLayer{});
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      ObjectReader layer(*elements[i].first, elements[i].second);
+      read_layer(layer, preset.terrain.layers[i]);
+      layer.finish();
+    }
+  } else {
+    (void)top.array("layers");  // known here, for the message about unknown keys
+  }
   read_section(top, "window", [&](ObjectReader& r) { read_window(r, preset.window); });
   top.integer("heightmap_size", preset.heightmap_size, noise::min_heightmap_size, noise::max_heightmap_size);
   top.integer("grid_size", preset.grid_size, min_grid_size, max_grid_size);
   read_section(top, "shading", [&](ObjectReader& r) { read_shading(r, preset.shading); });
   read_section(top, "camera", [&](ObjectReader& r) { read_camera(r, preset.camera); });
   top.finish();
+  // What single keys cannot show: combinations (a derivative fractal of Worley noise, a period with a
+  // fractional lacunarity).
+  try {
+    noise::validate(preset.terrain);
+  } catch (const Error& error) {
+    throw Error(std::string("preset terrain: ") + error.what());
+  }
   return preset;
 }
 

@@ -7,6 +7,7 @@
 
 #include "relief/noise/fbm.hpp"
 #include "relief/noise/heightmap.hpp"
+#include "relief/noise/layered_terrain.hpp"
 
 namespace relief {
 
@@ -39,10 +40,12 @@ struct CameraSettings {
 };
 
 // Everything that defines a terrain and how it is shown: what presets store.
+// Format version 2 stores the terrain as "layers"; version 1 files (one "fbm" object) load as the
+// one-layer terrain, and "fbm" stays accepted as that shorthand.
 struct TerrainPreset {
-  static constexpr int format_version = 1;
+  static constexpr int format_version = 2;
   std::string name = "default";
-  noise::FbmParams fbm;
+  noise::LayeredTerrain terrain;
   noise::WorldWindow window;
   int heightmap_size = 1024;  // texels per side of the generated height map
   int grid_size = 1024;       // vertices per side of the rendered grid

@@ -3,6 +3,7 @@ add_library(relief_noise
   perlin.cpp
   basis.cpp
   fbm.cpp
+  layered_terrain.cpp
   heightmap.cpp)
 add_library(relief::noise ALIAS relief_noise)
 target_link_libraries(relief_noise PUBLIC relief::core PRIVATE relief_warnings)

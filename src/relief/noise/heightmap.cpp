@@ -27,11 +27,11 @@ void validate_heightmap_size(int size) {
   }
 }
 
-HeightField generate_heightmap_cpu(const FbmParams& params, const WorldWindow& window, int size) {
-  validate(params);
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size) {
+  validate(terrain);
   validate(window);
   validate_heightmap_size(size);
-  const Fbm fbm(params);
+  const TerrainEvaluator fbm(terrain);
   HeightField heights(size, size);
   const int thread_count = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 64);
   auto rows = [&](int first_row) {

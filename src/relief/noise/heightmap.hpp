@@ -1,7 +1,7 @@
 #pragma once
 
 #include "relief/core/grid.hpp"
-#include "relief/noise/fbm.hpp"
+#include "relief/noise/layered_terrain.hpp"
 
 namespace relief::noise {
 
@@ -27,7 +27,7 @@ inline float sample_coordinate(float origin, float extent, int i, int size) {
   return origin + t * extent;
 }
 
-// The CPU reference height map, on all hardware threads.
-HeightField generate_heightmap_cpu(const FbmParams& params, const WorldWindow& window, int size);
+// The CPU reference height map, on all hardware threads. A plain FbmParams is the one-layer terrain.
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size);
 
 }  // namespace relief::noise

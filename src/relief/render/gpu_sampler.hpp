@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "relief/gl/shader.hpp"
-#include "relief/noise/fbm.hpp"
+#include "relief/noise/layered_terrain.hpp"
 #include "relief/render/noise_program.hpp"
 
 namespace relief::render {
@@ -22,7 +22,8 @@ struct SamplePoint {
 class GpuSampler {
  public:
   explicit GpuSampler(const gl::ShaderLibrary& library);
-  std::vector<float> evaluate(const noise::FbmParams& params, std::span<const SamplePoint> points);
+  // A plain FbmParams is the one-layer terrain. One dispatch per layer and per mask.
+  std::vector<float> evaluate(const noise::LayeredTerrain& terrain, std::span<const SamplePoint> points);
 
  private:
   NoiseProgramCache programs_;

@@ -1,5 +1,6 @@
 #include "relief/render/heightmap_generator.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "relief/gl/debug.hpp"
@@ -19,36 +20,67 @@ HeightmapGenerator::HeightmapGenerator(const gl::ShaderLibrary& library)
   vertex_array_.float_attribute(0, 0, 3, 0);
 }
 
-void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::WorldWindow& window,
+HeightmapGenerator::Target HeightmapGenerator::make_target(int size) {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_R32F;  // unclamped float heights in metres
+  desc.width = size;
+  desc.height = size;
+  desc.min_filter = GL_LINEAR;
+  desc.mag_filter = GL_LINEAR;
+  desc.wrap = GL_CLAMP_TO_EDGE;
+  Target target{std::make_unique<gl::Texture>(desc), std::make_unique<gl::Framebuffer>()};
+  target.framebuffer->attach_color(*target.texture);
+  target.framebuffer->check_complete();
+  return target;
+}
+
+void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window,
                                   int size) {
-  noise::validate(params);
+  noise::validate(terrain);
   noise::validate(window);
   noise::validate_heightmap_size(size);
-  if (!texture_ || texture_->width() != size) {
-    gl::TextureDesc desc;
-    desc.internal_format = GL_R32F;  // unclamped float heights in metres
-    desc.width = size;
-    desc.height = size;
-    desc.min_filter = GL_LINEAR;
-    desc.mag_filter = GL_LINEAR;
-    desc.wrap = GL_CLAMP_TO_EDGE;
-    auto texture = std::make_unique<gl::Texture>(desc);
-    auto framebuffer = std::make_unique<gl::Framebuffer>();
-    framebuffer->attach_color(*texture);
-    framebuffer->check_complete();
-    texture_ = std::move(texture);
-    framebuffer_ = std::move(framebuffer);
+  if (!result_.texture || result_.texture->width() != size) {
+    result_ = make_target(size);
+    scratch_ = {};
+    mask_ = {};
   }
+  const std::size_t count = terrain.layers.size();
+  if (count > 1 && !scratch_.texture) scratch_ = make_target(size);
+  const bool masked = std::any_of(terrain.layers.begin() + 1, terrain.layers.end(),
+                                  [](const auto& layer) { return layer.blend == noise::LayerBlend::mask; });
+  if (masked && !mask_.texture) mask_ = make_target(size);
 
-  const gl::Program& program = programs_.get(params);
-  set_fbm_uniforms(program, params);
+  // Pass i writes the result when count - 1 - i is even, so the last pass always does.
+  auto target_of = [&](std::size_t i) -> const Target& {
+    return (count - 1 - i) % 2 == 0 ? result_ : scratch_;
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    const noise::TerrainLayer& layer = terrain.layers[i];
+    const bool uses_mask = i > 0 && layer.blend == noise::LayerBlend::mask;
+    if (uses_mask)
+      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, window, size, mask_);
+    draw_pass(layer.noise, layer.shape, i == 0 ? std::nullopt : std::optional(layer.blend),
+              i == 0 ? nullptr : target_of(i - 1).texture.get(), uses_mask ? mask_.texture.get() : nullptr,
+              window, size, target_of(i));
+  }
+}
+
+void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
+                                   std::optional<noise::LayerBlend> blend, const gl::Texture* below,
+                                   const gl::Texture* mask, const noise::WorldWindow& window, int size,
+                                   const Target& target) {
+  const gl::Program& program = programs_.get(noise);
+  set_fbm_uniforms(program, noise);
+  set_layer_uniforms(program, shape, noise.amplitude, blend);
   program.set("u_origin", glm::vec2(window.origin_x, window.origin_z));
   program.set("u_extent", window.extent);
   program.set("u_size", size);
-  noise_textures_.get(params.seed).bind();
+  noise_textures_.get(noise.seed).bind();
+  if (below) below->bind(2);
+  if (mask) mask->bind(3);
 
   gl::FramebufferScope restore;  // viewport and framebuffer binding come back at the end of the pass
-  framebuffer_->bind();
+  target.framebuffer->bind();
   glViewport(0, 0, size, size);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -62,9 +94,10 @@ void HeightmapGenerator::generate(const noise::FbmParams& params, const noise::W
 }
 
 HeightField HeightmapGenerator::read_back() const {
-  HeightField heights(texture_->width(), texture_->height());
+  const gl::Texture& texture = *result_.texture;
+  HeightField heights(texture.width(), texture.height());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTextureImage(texture_->id(), 0, GL_RED, GL_FLOAT, static_cast<GLsizei>(heights.size() * sizeof(float)),
+  glGetTextureImage(texture.id(), 0, GL_RED, GL_FLOAT, static_cast<GLsizei>(heights.size() * sizeof(float)),
                     heights.data());
   return heights;
 }

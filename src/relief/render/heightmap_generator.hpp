@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "relief/core/grid.hpp"
 #include "relief/gl/objects.hpp"
@@ -14,15 +15,19 @@ namespace relief::render {
 // Generates height maps on the GPU as the assignment describes: a full-screen quad of two triangles
 // drawn into a framebuffer whose only attachment is a GL_R32F texture, the fragment shader evaluating
 // fBm per texel. The viewport and framebuffer binding in force before are restored afterwards.
+// A layered terrain takes one pass per layer (plus one per mask): each layer's noise is its own
+// specialised program, and the pass blends it onto the previous pass's texture (ping-pong between
+// two R32F textures, so no pass reads the texture it writes).
 class HeightmapGenerator {
  public:
   explicit HeightmapGenerator(const gl::ShaderLibrary& library);
 
-  // Renders the height map of `window` at `size` x `size` texels into texture(); reuses the texture and
-  // framebuffer while the size stays the same. Throws relief::Error for out-of-range parameters.
-  void generate(const noise::FbmParams& params, const noise::WorldWindow& window, int size);
+  // Renders the height map of `window` at `size` x `size` texels into texture(); reuses the textures and
+  // framebuffers while the size stays the same. Throws relief::Error for out-of-range parameters.
+  // A plain FbmParams is the one-layer terrain.
+  void generate(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window, int size);
 
-  const gl::Texture& texture() const { return *texture_; }
+  const gl::Texture& texture() const { return *result_.texture; }
   // Copies the last height map back to the CPU (row j = z index).
   HeightField read_back() const;
 
@@ -31,12 +36,23 @@ class HeightmapGenerator {
   std::string shader_error() const { return programs_.last_error(); }
 
  private:
+  struct Target {
+    std::unique_ptr<gl::Texture> texture;
+    std::unique_ptr<gl::Framebuffer> framebuffer;
+  };
+  static Target make_target(int size);
+  // One full-screen pass of `noise` shaped by `shape` into `target`, blended onto `below` when given.
+  void draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
+                 std::optional<noise::LayerBlend> blend, const gl::Texture* below, const gl::Texture* mask,
+                 const noise::WorldWindow& window, int size, const Target& target);
+
   NoiseProgramCache programs_;
   gl::Buffer quad_;
   gl::VertexArray vertex_array_;
   NoiseTextureCache noise_textures_;
-  std::unique_ptr<gl::Texture> texture_;
-  std::unique_ptr<gl::Framebuffer> framebuffer_;
+  Target result_;
+  Target scratch_;  // the other half of the ping-pong, made for terrains of two layers or more
+  Target mask_;     // made for terrains with a mask
 };
 
 }  // namespace relief::render

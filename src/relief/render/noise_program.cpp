@@ -1,5 +1,7 @@
 #include "relief/render/noise_program.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -91,6 +93,23 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
     program.set("u_octave_shift" + index, glm::vec3(shift.x, shift.y, shift.z));
     if (params.period > 0) program.set("u_octave_period" + index, noise::octave_period(params, k));
   }
+}
+
+void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& shape, float amplitude,
+                        std::optional<noise::LayerBlend> blend) {
+  noise::validate(shape);
+  constexpr float unbounded = std::numeric_limits<float>::max();
+  program.set("u_shape_absolute", shape.absolute ? 1 : 0);
+  program.set("u_shape_invert", shape.invert ? 1 : 0);
+  program.set("u_shape_power", shape.power);
+  program.set("u_shape_reference", std::abs(amplitude));
+  program.set("u_terrace_step", shape.terrace_step);
+  program.set("u_terrace_sharpness", shape.terrace_sharpness);
+  program.set("u_shape_scale", shape.scale);
+  program.set("u_shape_offset", shape.offset);
+  program.set("u_shape_clamp",
+              glm::vec2(shape.clamp_low.value_or(-unbounded), shape.clamp_high.value_or(unbounded)));
+  program.set("u_blend", blend ? static_cast<int>(*blend) : -1);
 }
 
 }  // namespace relief::render

@@ -3,12 +3,14 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <tuple>
 #include <vector>
 
 #include "relief/gl/objects.hpp"
 #include "relief/gl/shader.hpp"
 #include "relief/noise/fbm.hpp"
+#include "relief/noise/layered_terrain.hpp"
 
 namespace relief::render {
 
@@ -56,5 +58,10 @@ class NoiseProgramCache {
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it.
 void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params);
+
+// Sets the shaping and blending uniforms of layers.glsl: `blend` is a noise::LayerBlend, or nullopt
+// for a pass that writes the shaped value itself (the first layer, a mask).
+void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& shape, float amplitude,
+                        std::optional<noise::LayerBlend> blend);
 
 }  // namespace relief::render

@@ -6,7 +6,7 @@ namespace relief::render {
 
 namespace {
 bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
-  return a.fbm == b.fbm && a.window == b.window && a.heightmap_size == b.heightmap_size;
+  return a.terrain == b.terrain && a.window == b.window && a.heightmap_size == b.heightmap_size;
 }
 }  // namespace
 
@@ -27,7 +27,7 @@ void TerrainScene::set_preset(const TerrainPreset& preset) {
 
 void TerrainScene::regenerate() {
   generation_timer_.begin();
-  generator_.generate(preset_.fbm, preset_.window, preset_.heightmap_size);
+  generator_.generate(preset_.terrain, preset_.window, preset_.heightmap_size);
   generation_timer_.end();
   ++generation_count_;
 }

@@ -1,11 +1,15 @@
 #version 450 core
 // One fragment per height-map texel: texel (i, j) is the world point origin + extent * (i, j) / (size - 1),
-// the formula of noise::sample_coordinate, so the GPU map equals generate_heightmap_cpu.
+// the formula of noise::sample_coordinate, so the GPU map equals generate_heightmap_cpu. A layered
+// terrain draws one such pass per layer (and per mask), each blending onto the map of the layers before.
 #include "noise.glsl"
+#include "layers.glsl"
 
 uniform vec2 u_origin;   // world x, z of texel (0, 0)
 uniform float u_extent;  // metres from the first to the last texel
 uniform int u_size;
+layout(binding = 2) uniform sampler2D u_below;  // the height of the layers so far (u_blend >= 0)
+layout(binding = 3) uniform sampler2D u_mask;   // this layer's blend factor (u_blend == mask)
 
 layout(location = 0) out float out_height;
 
@@ -14,5 +18,11 @@ void main() {
   float last = float(u_size - 1);
   float x = u_origin.x + (float(texel.x) / last) * u_extent;
   float z = u_origin.y + (float(texel.y) / last) * u_extent;
-  out_height = relief_fbm2(vec2(x, z));
+  float value = relief_shape(relief_fbm2(vec2(x, z)));
+  if (u_blend < 0) {
+    out_height = value;
+  } else {
+    float mask = u_blend == 4 ? texelFetch(u_mask, texel, 0).r : 0.0;
+    out_height = relief_blend(texelFetch(u_below, texel, 0).r, value, mask);
+  }
 }
