@@ -76,6 +76,31 @@ double time_cpu_heightmap(const noise::FbmParams& params, int size, int runs) {
   return median(wall);
 }
 
+// Basis evaluations per texel: one per octave, plus the warp field's (two per level and warp octave).
+double basis_evaluations(const noise::FbmParams& params) {
+  const int count = noise::octave_count(params);
+  double evaluations = count;
+  if (params.fractal == noise::Fractal::warp)
+    evaluations += 2.0 * params.warp_levels * std::min(params.warp_octaves, count);
+  return evaluations;
+}
+
+// FastNoiseLite, one thread, 2D, read on these 2-core machines (docs/benchmarks.md): Perlin 172 M/s,
+// OpenSimplex2 114 M/s (its simplex), Cellular 60 M/s. It has no plain value-noise figure.
+double fastnoiselite_rate(noise::Basis basis) {
+  switch (basis) {
+    case noise::Basis::perlin:
+      return 172.0;
+    case noise::Basis::simplex:
+      return 114.0;
+    case noise::Basis::worley:
+      return 60.0;
+    case noise::Basis::value:
+      break;
+  }
+  return 0.0;
+}
+
 Timing time_frames(render::TerrainScene& scene, int width, int height, int samples, int frames) {
   render::OffscreenTarget target(width, height, samples);
   const render::Camera camera = render::orbit_camera(scene.preset().camera, scene.preset().window);
@@ -158,44 +183,67 @@ int run_bench(const BenchOptions& options) {
     }
   }
 
-  // Every basis (as fBm) and every fractal (of Perlin noise) on both paths: GPU at 1024² (256² quick),
-  // CPU at 512² (128² quick).
+  // Every basis (as fBm) and every fractal (of Perlin noise) at 8 octaves, and each basis alone (one
+  // octave), on both paths: GPU at 1024² (256² quick), CPU at 512² (128² quick). Rates are given per
+  // texel and per basis evaluation (texels x octaves, plus the warp field's), the unit of the
+  // FastNoiseLite figures they are printed next to.
   const bool bases = options.only.empty() || options.only == "basis";
   const int gpu_size = options.quick ? 256 : 1024, cpu_size = options.quick ? 128 : 512;
-  std::vector<std::pair<noise::Basis, noise::Fractal>> kinds;
+  struct Kind {
+    noise::Basis basis;
+    noise::Fractal fractal;
+    int octaves;
+  };
+  std::vector<Kind> kinds;
   if (bases) {
-    for (noise::Basis basis :
-         {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley})
-      kinds.emplace_back(basis, noise::Fractal::fbm);
-    for (noise::Fractal fractal : {noise::Fractal::turbulence, noise::Fractal::ridged, noise::Fractal::hybrid,
-                                   noise::Fractal::hetero, noise::Fractal::warp})
-      kinds.emplace_back(noise::Basis::perlin, fractal);
-  }
-  for (const auto& [basis, fractal] : kinds) {
-    for (int octaves : octave_counts) {
-      if (fractal != noise::Fractal::fbm && octaves == 1) continue;  // one octave is the basis itself
-      noise::FbmParams params;
-      params.basis = basis;
-      params.fractal = fractal;
-      params.octaves = static_cast<float>(octaves);
-      const Timing gpu = time_gpu_heightmap(generator, params, gpu_size, 5);
-      const double cpu_ms = time_cpu_heightmap(params, cpu_size, 3);
-      const double gpu_rate = double(gpu_size) * gpu_size / (gpu.wall_ms * 1e3);
-      const double cpu_rate = double(cpu_size) * cpu_size / (cpu_ms * 1e3);
-      const std::string name =
-          std::string(noise::to_string(fractal)) + " of " + std::string(noise::to_string(basis));
-      report["basis"].push_back({{"basis", std::string(noise::to_string(basis))},
-                                 {"fractal", std::string(noise::to_string(fractal))},
-                                 {"octaves", octaves},
-                                 {"gpu_size", gpu_size},
-                                 {"gpu_median_ms", gpu.wall_ms},
-                                 {"gpu_msamples_per_s", gpu_rate},
-                                 {"cpu_size", cpu_size},
-                                 {"cpu_median_ms", cpu_ms},
-                                 {"cpu_msamples_per_s", cpu_rate}});
-      log("%-26s %6d %8d %12.2f %12s %12.1f   CPU %d²: %.2f ms, %.1f Msamples/s\n", (name + ", GPU").c_str(),
-          gpu_size, octaves, gpu.wall_ms, "-", gpu_rate, cpu_size, cpu_ms, cpu_rate);
+    for (int octaves : {1, 8}) {
+      for (noise::Basis basis :
+           {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley})
+        kinds.push_back({basis, octaves == 1 ? noise::Fractal::none : noise::Fractal::fbm, octaves});
     }
+    for (noise::Fractal fractal : {noise::Fractal::turbulence, noise::Fractal::ridged, noise::Fractal::hybrid,
+                                   noise::Fractal::hetero, noise::Fractal::derivative, noise::Fractal::warp})
+      kinds.push_back({noise::Basis::perlin, fractal, 8});
+    log("\n%-24s %8s %11s %11s %11s %11s %12s %8s\n", "basis rates (M/s)", "octaves", "GPU texel", "GPU eval",
+        "CPU texel", "CPU eval", "FNL 1-thread", "GPU/FNL");
+  }
+  for (const Kind& kind : kinds) {
+    noise::FbmParams params;
+    params.basis = kind.basis;
+    params.fractal = kind.fractal;
+    params.octaves = static_cast<float>(kind.octaves);
+    const Timing gpu = time_gpu_heightmap(generator, params, gpu_size, 5);
+    const double cpu_ms = time_cpu_heightmap(params, cpu_size, 3);
+    const double evaluations = basis_evaluations(params);
+    const double gpu_rate = double(gpu_size) * gpu_size / (gpu.wall_ms * 1e3);
+    const double cpu_rate = double(cpu_size) * cpu_size / (cpu_ms * 1e3);
+    const double reference = fastnoiselite_rate(kind.basis);
+    const std::string name = kind.fractal == noise::Fractal::none
+                                 ? std::string(noise::to_string(kind.basis)) + " alone"
+                                 : std::string(noise::to_string(kind.fractal)) + " of " +
+                                       std::string(noise::to_string(kind.basis));
+    nlohmann::json row = {{"basis", std::string(noise::to_string(kind.basis))},
+                          {"fractal", std::string(noise::to_string(kind.fractal))},
+                          {"octaves", kind.octaves},
+                          {"evaluations_per_texel", evaluations},
+                          {"gpu_size", gpu_size},
+                          {"gpu_median_ms", gpu.wall_ms},
+                          {"gpu_mtexels_per_s", gpu_rate},
+                          {"gpu_mevaluations_per_s", gpu_rate * evaluations},
+                          {"cpu_size", cpu_size},
+                          {"cpu_threads", std::thread::hardware_concurrency()},
+                          {"cpu_median_ms", cpu_ms},
+                          {"cpu_mtexels_per_s", cpu_rate},
+                          {"cpu_mevaluations_per_s", cpu_rate * evaluations}};
+    if (reference > 0) {
+      row["fastnoiselite_1thread_mevaluations_per_s"] = reference;
+      row["gpu_over_fastnoiselite"] = gpu_rate * evaluations / reference;
+    }
+    report["basis"].push_back(row);
+    const std::string ratio = reference > 0 ? std::to_string(gpu_rate * evaluations / reference).substr(0, 4) : "-";
+    const std::string fnl = reference > 0 ? std::to_string(static_cast<int>(reference)) : "-";
+    log("%-24s %8d %11.1f %11.1f %11.1f %11.1f %12s %8s\n", name.c_str(), kind.octaves, gpu_rate,
+        gpu_rate * evaluations, cpu_rate, cpu_rate * evaluations, fnl.c_str(), ratio.c_str());
   }
 
   TerrainPreset preset;

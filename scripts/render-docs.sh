@@ -33,6 +33,16 @@ for fractal in ridged hybrid hetero; do
   render "fractal-$fractal" "{\"fbm\": {\"fractal\": \"$fractal\", \"amplitude\": 250, \"offset\": -150}}"
 done
 render "fractal-warp" '{"fbm": {"fractal": "warp"}}'
+render "fractal-derivative" '{"fbm": {"fractal": "derivative", "amplitude": 600}}'
+render "fractal-none" '{"fbm": {"fractal": "none", "amplitude": 600}}'
+render "shape-terrace" '{"layers": [{"noise": {"amplitude": 500}, "shape": {"terrace_step": 60, "terrace_sharpness": 0.6}}]}'
+render "shape-power" '{"layers": [{"noise": {"amplitude": 500, "offset": 0}, "shape": {"power": 2, "offset": 50}}]}'
+render "shape-abs-invert" '{"layers": [{"noise": {"amplitude": 500}, "shape": {"absolute": true, "invert": true, "offset": 400}}]}'
+render "blend-mask" '{"layers": [{"noise": {"amplitude": 150, "gain": 0.45}},
+  {"noise": {"fractal": "ridged", "amplitude": 700, "offset": -100, "seed": 3}, "blend": "mask",
+   "mask": {"noise": {"fractal": "none", "amplitude": 1.2, "offset": 0.3, "frequency": 0.0004, "seed": 9}}}]}'
+render "period-2x2" '{"fbm": {"period": 2, "frequency": 0.00048828125},
+  "window": {"origin_x": -4096, "origin_z": -4096, "extent": 8192}}' --pitch 60 --distance 1.1
 for octaves in 1 3 8; do render "octaves-$octaves" "{\"fbm\": {\"octaves\": $octaves}}"; done
 for gain in 0.35 0.5 0.65; do render "gain-$gain" "{\"fbm\": {\"gain\": $gain}}"; done
 for lacunarity in 1.6 2.0 2.8; do render "lacunarity-$lacunarity" "{\"fbm\": {\"lacunarity\": $lacunarity}}"; done

@@ -6,12 +6,15 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "relief/core/error.hpp"
 #include "relief/core/hash.hpp"
@@ -34,6 +37,7 @@ struct ViewerState {
   bool screenshot_requested = false;
   bool frame_requested = false;
   std::array<char, 512> preset_path{};
+  std::size_t selected_layer = 0;  // in the layer list of the panel
   std::string status;  // last message for the panel (saved file, load error, ...)
   double frame_ms = 0.0;
   double gpu_ms = 0.0;
@@ -50,6 +54,150 @@ std::string timestamped_name() {
   return buffer;
 }
 
+void edit_noise(noise::FbmParams& n) {
+  const char* bases[] = {"perlin", "value", "simplex", "worley"};  // noise::Basis order
+  int basis = static_cast<int>(n.basis);
+  if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases))) n.basis = static_cast<noise::Basis>(basis);
+  const char* fractals[] = {"fbm",    "turbulence", "ridged",     "hybrid",
+                            "hetero", "warp",       "derivative", "none"};  // noise::Fractal order
+  int fractal = static_cast<int>(n.fractal);
+  if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
+    n.fractal = static_cast<noise::Fractal>(fractal);
+  if (n.fractal == noise::Fractal::ridged || n.fractal == noise::Fractal::hybrid ||
+      n.fractal == noise::Fractal::hetero) {
+    ImGui::SliderFloat("ridge offset", &n.ridge_offset, 0.0f, 4.0f);
+  }
+  if (n.fractal == noise::Fractal::ridged) ImGui::SliderFloat("ridge gain", &n.ridge_gain, 0.0f, 8.0f);
+  if (n.fractal == noise::Fractal::warp) {
+    ImGui::SliderFloat("warp strength", &n.warp_strength, 0.0f, 16.0f);
+    ImGui::SliderInt("warp levels", &n.warp_levels, 1, 2);
+    ImGui::SliderInt("warp octaves", &n.warp_octaves, 1, noise::FbmLimits::max_octaves);
+  }
+  if (n.basis == noise::Basis::worley) {
+    const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
+    const char* distances[] = {"euclidean", "manhattan", "chebyshev"};
+    int result = static_cast<int>(n.cellular.result), distance = static_cast<int>(n.cellular.distance);
+    if (ImGui::Combo("worley return", &result, results, 3))
+      n.cellular.result = static_cast<noise::CellularReturn>(result);
+    if (ImGui::Combo("worley distance", &distance, distances, 3))
+      n.cellular.distance = static_cast<noise::CellularDistance>(distance);
+    ImGui::SliderFloat("jitter", &n.cellular.jitter, 0.0f, 1.0f);
+  }
+  if (n.fractal != noise::Fractal::none) {
+    ImGui::SliderFloat("octaves", &n.octaves, noise::FbmLimits::min_octaves,
+                       static_cast<float>(noise::FbmLimits::max_octaves), "%.2f");
+    ImGui::SliderFloat("lacunarity", &n.lacunarity, 1.0f, 4.0f);
+    ImGui::SliderFloat("gain", &n.gain, 0.0f, 1.0f);
+  }
+  ImGui::SliderFloat("frequency", &n.frequency, 1e-5f, 1e-1f, "%.6f", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("amplitude (m)", &n.amplitude, 0.0f, 3000.0f);
+  ImGui::SliderFloat("offset (m)", &n.offset, -1000.0f, 1000.0f);
+  ImGui::SliderInt("period (cells)", &n.period, 0, 64);
+  int seed = static_cast<int>(n.seed);
+  if (ImGui::InputInt("seed", &seed)) n.seed = static_cast<std::uint32_t>(seed);
+  ImGui::SameLine();
+  if (ImGui::Button("randomize")) {
+    const auto ticks = static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+    n.seed = hash_combine(n.seed, ticks);
+  }
+}
+
+void edit_optional(const char* label, std::optional<float>& value, float fallback) {
+  bool on = value.has_value();
+  if (ImGui::Checkbox(label, &on)) value = on ? std::optional<float>(value.value_or(fallback)) : std::nullopt;
+  if (value) {
+    ImGui::SameLine();
+    ImGui::PushID(label);
+    ImGui::DragFloat("##value", &*value, 1.0f);
+    ImGui::PopID();
+  }
+}
+
+void edit_shape(noise::LayerShape& shape) {
+  ImGui::Checkbox("absolute", &shape.absolute);
+  ImGui::SameLine();
+  ImGui::Checkbox("invert", &shape.invert);
+  ImGui::SliderFloat("power", &shape.power, noise::LayerShapeLimits::min_power, 4.0f, "%.2f");
+  ImGui::SliderFloat("terrace step (m)", &shape.terrace_step, 0.0f, 200.0f);
+  if (shape.terrace_step > 0.0f)
+    ImGui::SliderFloat("terrace sharpness", &shape.terrace_sharpness, 0.0f, noise::LayerShapeLimits::max_terrace_sharpness);
+  ImGui::SliderFloat("scale", &shape.scale, -4.0f, 4.0f);
+  ImGui::SliderFloat("shift (m)", &shape.offset, -1000.0f, 1000.0f);
+  edit_optional("clamp low", shape.clamp_low, 0.0f);
+  edit_optional("clamp high", shape.clamp_high, 500.0f);
+}
+
+std::string layer_title(const noise::TerrainLayer& layer, std::size_t index) {
+  std::string title = std::to_string(index + 1) + ": " + std::string(noise::to_string(layer.noise.basis)) + " " +
+                      std::string(noise::to_string(layer.noise.fractal));
+  if (index > 0) title += " (" + std::string(noise::to_string(layer.blend)) + ")";
+  return title;
+}
+
+// The layer list: select, add, remove, reorder; then the selected layer's blend, noise, shape and mask.
+void edit_layers(ViewerState& state, noise::LayeredTerrain& terrain) {
+  auto& layers = terrain.layers;
+  state.selected_layer = std::min(state.selected_layer, layers.size() - 1);
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::Selectable(layer_title(layers[i], i).c_str(), state.selected_layer == i)) state.selected_layer = i;
+    ImGui::PopID();
+  }
+  std::size_t& selected = state.selected_layer;
+  if (layers.size() < noise::LayeredTerrain::max_layers && ImGui::Button("add")) {
+    noise::TerrainLayer added;
+    added.noise.amplitude = 100.0f;
+    added.noise.seed = static_cast<std::uint32_t>(layers.size());
+    layers.insert(layers.begin() + static_cast<std::ptrdiff_t>(selected) + 1, added);
+    ++selected;
+  }
+  ImGui::SameLine();
+  if (layers.size() > 1 && ImGui::Button("remove")) {
+    layers.erase(layers.begin() + static_cast<std::ptrdiff_t>(selected));
+    selected = std::min(selected, layers.size() - 1);
+  }
+  ImGui::SameLine();
+  if (selected > 0 && ImGui::Button("up")) {
+    std::swap(layers[selected], layers[selected - 1]);
+    --selected;
+  }
+  ImGui::SameLine();
+  if (selected + 1 < layers.size() && ImGui::Button("down")) {
+    std::swap(layers[selected], layers[selected + 1]);
+    ++selected;
+  }
+  noise::TerrainLayer& layer = layers[selected];
+  ImGui::PushID(static_cast<int>(selected));
+  ImGui::Separator();
+  if (selected > 0) {
+    const char* blends[] = {"add", "multiply", "max", "min", "mask"};  // noise::LayerBlend order
+    int blend = static_cast<int>(layer.blend);
+    if (ImGui::Combo("blend", &blend, blends, IM_ARRAYSIZE(blends))) {
+      layer.blend = static_cast<noise::LayerBlend>(blend);
+      if (layer.blend == noise::LayerBlend::mask && layer.mask_noise == noise::FbmParams{}) {
+        layer.mask_noise.amplitude = 0.5f;  // a mask in about [0, 1] to start from
+        layer.mask_noise.offset = 0.5f;
+        layer.mask_noise.octaves = 3.0f;
+      }
+    }
+  } else {
+    ImGui::TextDisabled("the first layer sets the height");
+  }
+  edit_noise(layer.noise);
+  if (ImGui::TreeNode("shape")) {
+    edit_shape(layer.shape);
+    ImGui::TreePop();
+  }
+  if (selected > 0 && layer.blend == noise::LayerBlend::mask && ImGui::TreeNode("mask (factor in [0, 1])")) {
+    ImGui::PushID("mask");
+    edit_noise(layer.mask_noise);
+    edit_shape(layer.mask_shape);
+    ImGui::PopID();
+    ImGui::TreePop();
+  }
+  ImGui::PopID();
+}
+
 void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl::ContextInfo& info,
                 const std::string& shader_error) {
   TerrainPreset& p = state.edited;
@@ -63,57 +211,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
 
-  if (ImGui::CollapsingHeader("Generation", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const char* bases[] = {"perlin", "value", "simplex", "worley"};  // noise::Basis order
-    int basis = static_cast<int>(p.terrain.layers.front().noise.basis);
-    if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases)))
-      p.terrain.layers.front().noise.basis = static_cast<noise::Basis>(basis);
-    const char* fractals[] = {"fbm",    "turbulence", "ridged",     "hybrid",
-                              "hetero", "warp",       "derivative", "none"};  // noise::Fractal order
-    int fractal = static_cast<int>(p.terrain.layers.front().noise.fractal);
-    if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
-      p.terrain.layers.front().noise.fractal = static_cast<noise::Fractal>(fractal);
-    if (p.terrain.layers.front().noise.fractal == noise::Fractal::ridged ||
-        p.terrain.layers.front().noise.fractal == noise::Fractal::hybrid ||
-        p.terrain.layers.front().noise.fractal == noise::Fractal::hetero) {
-      ImGui::SliderFloat("ridge offset", &p.terrain.layers.front().noise.ridge_offset, 0.0f, 4.0f);
-    }
-    if (p.terrain.layers.front().noise.fractal == noise::Fractal::ridged)
-      ImGui::SliderFloat("ridge gain", &p.terrain.layers.front().noise.ridge_gain, 0.0f, 8.0f);
-    if (p.terrain.layers.front().noise.fractal == noise::Fractal::warp) {
-      ImGui::SliderFloat("warp strength", &p.terrain.layers.front().noise.warp_strength, 0.0f, 16.0f);
-      ImGui::SliderInt("warp levels", &p.terrain.layers.front().noise.warp_levels, 1, 2);
-      ImGui::SliderInt("warp octaves", &p.terrain.layers.front().noise.warp_octaves, 1,
-                       noise::FbmLimits::max_octaves);
-    }
-    if (p.terrain.layers.front().noise.basis == noise::Basis::worley) {
-      const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
-      const char* distances[] = {"euclidean", "manhattan", "chebyshev"};
-      int result = static_cast<int>(p.terrain.layers.front().noise.cellular.result),
-          distance = static_cast<int>(p.terrain.layers.front().noise.cellular.distance);
-      if (ImGui::Combo("worley return", &result, results, 3))
-        p.terrain.layers.front().noise.cellular.result = static_cast<noise::CellularReturn>(result);
-      if (ImGui::Combo("worley distance", &distance, distances, 3))
-        p.terrain.layers.front().noise.cellular.distance = static_cast<noise::CellularDistance>(distance);
-      ImGui::SliderFloat("jitter", &p.terrain.layers.front().noise.cellular.jitter, 0.0f, 1.0f);
-    }
-    ImGui::SliderFloat("octaves", &p.terrain.layers.front().noise.octaves, noise::FbmLimits::min_octaves,
-                       static_cast<float>(noise::FbmLimits::max_octaves), "%.2f");
-    ImGui::SliderFloat("lacunarity", &p.terrain.layers.front().noise.lacunarity, 1.0f, 4.0f);
-    ImGui::SliderFloat("gain", &p.terrain.layers.front().noise.gain, 0.0f, 1.0f);
-    ImGui::SliderFloat("frequency", &p.terrain.layers.front().noise.frequency, 1e-5f, 1e-1f, "%.6f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("amplitude (m)", &p.terrain.layers.front().noise.amplitude, 0.0f, 3000.0f);
-    ImGui::SliderFloat("offset (m)", &p.terrain.layers.front().noise.offset, -1000.0f, 1000.0f);
-    int seed = static_cast<int>(p.terrain.layers.front().noise.seed);
-    if (ImGui::InputInt("seed", &seed))
-      p.terrain.layers.front().noise.seed = static_cast<std::uint32_t>(seed);
-    ImGui::SameLine();
-    if (ImGui::Button("randomize")) {
-      const auto ticks =
-          static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
-      p.terrain.layers.front().noise.seed = hash_combine(p.terrain.layers.front().noise.seed, ticks);
-    }
+  if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state, p.terrain);
+  if (ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::DragFloat("origin x (m)", &p.window.origin_x, 10.0f);
     ImGui::DragFloat("origin z (m)", &p.window.origin_z, 10.0f);
     ImGui::DragFloat("extent (m)", &p.window.extent, 10.0f, 10.0f, 1e6f);

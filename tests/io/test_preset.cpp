@@ -25,6 +25,7 @@ namespace {
 // Every member compared on its own, so that a field to_json forgot would still be caught.
 void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
   EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
   EXPECT_EQ(a.terrain.layers[0].noise.basis, b.terrain.layers[0].noise.basis);
   EXPECT_TRUE(a.terrain.layers[0].noise.cellular == b.terrain.layers[0].noise.cellular);
   EXPECT_EQ(a.terrain.layers[0].noise.fractal, b.terrain.layers[0].noise.fractal);
@@ -68,6 +69,7 @@ void expect_same(const TerrainPreset& a, const TerrainPreset& b) {
 TerrainPreset unusual_preset() {
   TerrainPreset p;
   p.name = "unusual \u00e9t\u00e9";
+  p.description = "a test \"preset\"";
   p.terrain.layers[0].noise.octaves = 11;
   p.terrain.layers[0].noise.lacunarity = 2.13f;
   p.terrain.layers[0].noise.gain = 0.47f;
@@ -492,7 +494,10 @@ TEST(Preset, VersionOneFilesLoadAsTheOneLayerTerrain) {
   EXPECT_EQ(json::parse(read_text(source / "tests/data/preset-v1-alpine.json")).at("version"), 1);
   ASSERT_EQ(old.terrain.layers.size(), 1u);
   EXPECT_EQ(old.terrain.layers[0].noise.amplitude, 950.0f);
-  expect_same(old, current);
+  TerrainPreset described = old;
+  described.name = current.name;  // both written into the upgraded file by hand
+  described.description = current.description;
+  expect_same(described, current);
   // Saved again, it is written as version 2 with a "layers" list.
   const json upgraded = relief::to_json(old);
   EXPECT_EQ(upgraded.at("version"), 2);

@@ -536,6 +536,7 @@ json to_json(const TerrainPreset& p) {
   return json{
       {"version", TerrainPreset::format_version},
       {"name", p.name},
+      {"description", p.description},
       {"layers", layers},
       {"window",
        {{"origin_x", float_value(p.window.origin_x)},
@@ -569,6 +570,7 @@ TerrainPreset preset_from_json(const json& document) {
   ObjectReader top(document, "");
   top.version("version", TerrainPreset::format_version);
   top.string("name", preset.name);
+  top.string("description", preset.description);
   // Version 1 stored one fBm; it is the one-layer terrain, and "fbm" stays accepted as that shorthand.
   if (top.has("fbm") && top.has("layers")) {
     throw Error("preset keys 'fbm' and 'layers' are both given: 'fbm' is the one-layer form of 'layers'");

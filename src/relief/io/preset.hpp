@@ -45,6 +45,7 @@ struct CameraSettings {
 struct TerrainPreset {
   static constexpr int format_version = 2;
   std::string name = "default";
+  std::string description;  // one line for galleries and the viewer
   noise::LayeredTerrain terrain;
   noise::WorldWindow window;
   int heightmap_size = 1024;  // texels per side of the generated height map
