@@ -240,7 +240,8 @@ int run_bench(const BenchOptions& options) {
       row["gpu_over_fastnoiselite"] = gpu_rate * evaluations / reference;
     }
     report["basis"].push_back(row);
-    const std::string ratio = reference > 0 ? std::to_string(gpu_rate * evaluations / reference).substr(0, 4) : "-";
+    const std::string ratio =
+        reference > 0 ? std::to_string(gpu_rate * evaluations / reference).substr(0, 4) : "-";
     const std::string fnl = reference > 0 ? std::to_string(static_cast<int>(reference)) : "-";
     log("%-24s %8d %11.1f %11.1f %11.1f %11.1f %12s %8s\n", name.c_str(), kind.octaves, gpu_rate,
         gpu_rate * evaluations, cpu_rate, cpu_rate * evaluations, fnl.c_str(), ratio.c_str());

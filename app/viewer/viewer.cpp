@@ -38,7 +38,7 @@ struct ViewerState {
   bool frame_requested = false;
   std::array<char, 512> preset_path{};
   std::size_t selected_layer = 0;  // in the layer list of the panel
-  std::string status;  // last message for the panel (saved file, load error, ...)
+  std::string status;              // last message for the panel (saved file, load error, ...)
   double frame_ms = 0.0;
   double gpu_ms = 0.0;
 };
@@ -97,7 +97,8 @@ void edit_noise(noise::FbmParams& n) {
   if (ImGui::InputInt("seed", &seed)) n.seed = static_cast<std::uint32_t>(seed);
   ImGui::SameLine();
   if (ImGui::Button("randomize")) {
-    const auto ticks = static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+    const auto ticks =
+        static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
     n.seed = hash_combine(n.seed, ticks);
   }
 }
@@ -120,7 +121,8 @@ void edit_shape(noise::LayerShape& shape) {
   ImGui::SliderFloat("power", &shape.power, noise::LayerShapeLimits::min_power, 4.0f, "%.2f");
   ImGui::SliderFloat("terrace step (m)", &shape.terrace_step, 0.0f, 200.0f);
   if (shape.terrace_step > 0.0f)
-    ImGui::SliderFloat("terrace sharpness", &shape.terrace_sharpness, 0.0f, noise::LayerShapeLimits::max_terrace_sharpness);
+    ImGui::SliderFloat("terrace sharpness", &shape.terrace_sharpness, 0.0f,
+                       noise::LayerShapeLimits::max_terrace_sharpness);
   ImGui::SliderFloat("scale", &shape.scale, -4.0f, 4.0f);
   ImGui::SliderFloat("shift (m)", &shape.offset, -1000.0f, 1000.0f);
   edit_optional("clamp low", shape.clamp_low, 0.0f);
@@ -128,8 +130,8 @@ void edit_shape(noise::LayerShape& shape) {
 }
 
 std::string layer_title(const noise::TerrainLayer& layer, std::size_t index) {
-  std::string title = std::to_string(index + 1) + ": " + std::string(noise::to_string(layer.noise.basis)) + " " +
-                      std::string(noise::to_string(layer.noise.fractal));
+  std::string title = std::to_string(index + 1) + ": " + std::string(noise::to_string(layer.noise.basis)) +
+                      " " + std::string(noise::to_string(layer.noise.fractal));
   if (index > 0) title += " (" + std::string(noise::to_string(layer.blend)) + ")";
   return title;
 }
@@ -140,7 +142,8 @@ void edit_layers(ViewerState& state, noise::LayeredTerrain& terrain) {
   state.selected_layer = std::min(state.selected_layer, layers.size() - 1);
   for (std::size_t i = 0; i < layers.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
-    if (ImGui::Selectable(layer_title(layers[i], i).c_str(), state.selected_layer == i)) state.selected_layer = i;
+    if (ImGui::Selectable(layer_title(layers[i], i).c_str(), state.selected_layer == i))
+      state.selected_layer = i;
     ImGui::PopID();
   }
   std::size_t& selected = state.selected_layer;

@@ -150,10 +150,10 @@ double expected_exponent(double gain) {
 // The gains tested; their exponents are 4, 5.03 and 3.47, at least 0.53 apart.
 const float slope_gains[] = {0.5f, 0.35f, 0.6f};
 
-// Measured over seeds 1..6 for each of these gains, the fitted exponent stayed within 0.075 of
-// 2H + 2 (the spread is that of one periodogram: its octave-to-octave ripple and the chi-square
-// scatter of the coarse bins). 0.15 is twice that, and less than a third of the distance to the
-// exponent of any other gain tested, so an fBm whose H were wrong by 0.075 or more fails.
+// Measured over seeds 1..8 for each of these gains, the fitted exponent stayed within 0.071 of
+// 2H + 2 (seed 1: 3.99, 5.05, 3.46; the spread is that of one periodogram: its octave-to-octave ripple
+// and the chi-square scatter of the coarse bins). 0.15 is twice that, and less than a third of the
+// distance to the exponent of any other gain tested, so an fBm whose H were off by 0.075 or more fails.
 constexpr double slope_tolerance = 0.15;
 
 class FbmSpectrumSlope : public ::testing::TestWithParam<float> {};

@@ -4,19 +4,28 @@
 
 namespace relief::noise {
 
+namespace {
+// Corner (dx, dy) of cell (X, Y): its gradient in the z = 0 plane, and the dot product with the offset.
+struct Corner {
+  float gx, gy, n;
+};
+Corner corner(const NoiseTables& tables, int X, int Y, int dx, int dy, int period, float x, float y) {
+  const auto& g = tables.gradient2(wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period));
+  const float gx = g[0], gy = g[1];
+  return {gx, gy, gx * (x - static_cast<float>(dx)) + gy * (y - static_cast<float>(dy))};
+}
+}  // namespace
+
 float perlin2(const NoiseTables& tables, float x, float y, int period) {
   const float fx = std::floor(x), fy = std::floor(y);
   const int X = static_cast<int>(fx), Y = static_cast<int>(fy);
   x -= fx;
   y -= fy;
   const float u = fade(x), v = fade(y);
-  auto hash = [&](int dx, int dy) {
-    return tables.hash2(wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period));
-  };
-  const float n00 = grad(hash(0, 0), x, y, 0.0f);
-  const float n10 = grad(hash(1, 0), x - 1.0f, y, 0.0f);
-  const float n01 = grad(hash(0, 1), x, y - 1.0f, 0.0f);
-  const float n11 = grad(hash(1, 1), x - 1.0f, y - 1.0f, 0.0f);
+  const float n00 = corner(tables, X, Y, 0, 0, period, x, y).n;
+  const float n10 = corner(tables, X, Y, 1, 0, period, x, y).n;
+  const float n01 = corner(tables, X, Y, 0, 1, period, x, y).n;
+  const float n11 = corner(tables, X, Y, 1, 1, period, x, y).n;
   return lerp(v, lerp(u, n00, n10), lerp(u, n01, n11));
 }
 
@@ -35,22 +44,14 @@ NoiseDerivative2 perlin2_derivative(const NoiseTables& tables, float x, float y,
   x -= fx;
   y -= fy;
   const float u = fade(x), v = fade(y);
-  auto hash = [&](int dx, int dy) {
-    return tables.hash2(wrap_lattice(X + dx, period), wrap_lattice(Y + dy, period));
-  };
-  const int h00 = hash(0, 0), h10 = hash(1, 0), h01 = hash(0, 1), h11 = hash(1, 1);
-  const float n00 = grad(h00, x, y, 0.0f);
-  const float n10 = grad(h10, x - 1.0f, y, 0.0f);
-  const float n01 = grad(h01, x, y - 1.0f, 0.0f);
-  const float n11 = grad(h11, x - 1.0f, y - 1.0f, 0.0f);
-  const Gradient3 g00 = gradient_vector(h00), g10 = gradient_vector(h10), g01 = gradient_vector(h01),
-                  g11 = gradient_vector(h11);
-  const float near = lerp(u, n00, n10), far = lerp(u, n01, n11);
+  const Corner c00 = corner(tables, X, Y, 0, 0, period, x, y), c10 = corner(tables, X, Y, 1, 0, period, x, y),
+               c01 = corner(tables, X, Y, 0, 1, period, x, y), c11 = corner(tables, X, Y, 1, 1, period, x, y);
+  const float near = lerp(u, c00.n, c10.n), far = lerp(u, c01.n, c11.n);
   // d/dx of lerp(u(x), a(x), b(x)) = u' (b - a) + lerp(u, a', b'), and likewise along y.
   const float du = fade_derivative(x), dv = fade_derivative(y);
   const float dx =
-      lerp(v, du * (n10 - n00) + lerp(u, g00.x, g10.x), du * (n11 - n01) + lerp(u, g01.x, g11.x));
-  const float dy = dv * (far - near) + lerp(v, lerp(u, g00.y, g10.y), lerp(u, g01.y, g11.y));
+      lerp(v, du * (c10.n - c00.n) + lerp(u, c00.gx, c10.gx), du * (c11.n - c01.n) + lerp(u, c01.gx, c11.gx));
+  const float dy = dv * (far - near) + lerp(v, lerp(u, c00.gy, c10.gy), lerp(u, c01.gy, c11.gy));
   return {lerp(v, near, far), dx, dy};
 }
 

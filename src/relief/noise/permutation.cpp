@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "relief/core/hash.hpp"
+#include "relief/noise/perlin.hpp"
 
 namespace relief::noise {
 
@@ -40,10 +41,14 @@ NoiseTables make_noise_tables(std::uint32_t seed) {
   tables.seed = seed;
   for (std::size_t i = 0; i < 512; ++i) tables.perm[i] = base[i & 255];
   tables.corner_hash.resize(256 * 256);
+  tables.corner_gradient.resize(256 * 256);
   for (int y = 0; y < 256; ++y) {
     for (int x = 0; x < 256; ++x) {
-      tables.corner_hash[static_cast<std::size_t>(y * 256 + x)] =
-          static_cast<std::uint8_t>(tables.hash3(x, y, 0));
+      const int hash = tables.hash3(x, y, 0);
+      const auto k = static_cast<std::size_t>(y * 256 + x);
+      tables.corner_hash[k] = static_cast<std::uint8_t>(hash);
+      tables.corner_gradient[k] = {static_cast<std::int8_t>(grad(hash, 1, 0, 0)),
+                                   static_cast<std::int8_t>(grad(hash, 0, 1, 0))};
     }
   }
   return tables;

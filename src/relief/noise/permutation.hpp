@@ -19,11 +19,17 @@ struct NoiseTables {
   // needs one table read per corner (the GPU reads the four corners' gradients in one fetch, see
   // cell_gradient_codes). 256 x 256, periodic.
   std::vector<std::uint8_t> corner_hash;
+  // The gradient of each corner in the z = 0 plane, (gx, gy) in {-1, 0, 1}: grad(corner_hash, x, y, 0) is
+  // gx * x + gy * y, computed without the reference's branches (the same products, so the same floats).
+  std::vector<std::array<std::int8_t, 2>> corner_gradient;
 
   int p(int i) const { return perm[static_cast<std::size_t>(i)]; }
   int hash3(int x, int y, int z) const { return p(p(p(x & 255) + (y & 255)) + (z & 255)); }
   int hash2(int x, int y) const {
     return corner_hash[static_cast<std::size_t>(((y & 255) << 8) | (x & 255))];
+  }
+  const std::array<std::int8_t, 2>& gradient2(int x, int y) const {
+    return corner_gradient[static_cast<std::size_t>(((y & 255) << 8) | (x & 255))];
   }
 };
 
