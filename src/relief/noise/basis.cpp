@@ -110,12 +110,21 @@ namespace {
 struct Gradient2 {
   float x, y;
 };
+// Indexed by h & 7 (a table rather than branches on random bits): the order noise.glsl decodes.
+constexpr Gradient2 simplex_gradients2[8] = {{1, 1}, {-1, 1}, {1, -1}, {-1, -1},
+                                             {1, 0}, {-1, 0}, {0, 1},  {0, -1}};
 Gradient2 simplex_gradient2(std::uint32_t h) {
-  const std::uint32_t g = h & 7U;
-  const float gx = g < 4U ? ((g & 1U) ? -1.0f : 1.0f) : (g < 6U ? ((g & 1U) ? -1.0f : 1.0f) : 0.0f);
-  const float gy = g < 4U ? ((g & 2U) ? -1.0f : 1.0f) : (g < 6U ? 0.0f : ((g & 1U) ? -1.0f : 1.0f));
-  return {gx, gy};
+  return simplex_gradients2[h & 7U];
 }
+
+// The 12 (+4) directions of grad() in perlin.hpp as vectors, by hash & 15: g . d is the same float as
+// grad(h, d) (one component is zero, and adding a zero changes no sum).
+struct Gradient3 {
+  float x, y, z;
+};
+constexpr Gradient3 gradients3[16] = {
+    {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
+    {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}, {1, 1, 0}, {0, -1, 1}, {-1, 1, 0}, {0, -1, -1}};
 
 // One corner's contribution r^4 (g . d), r = radius^2 - |d|^2 > 0, added to `sum`; its gradient
 // d/dp = r^4 g - 8 r^3 (g . d) d (d = p - corner moves with p) only when asked for.
@@ -189,10 +198,9 @@ NoiseDerivative3 simplex3_sum(std::uint32_t key, float x, float y, float z) {
   auto corner = [&](float cx, float cy, float cz, int di, int dj, int dk) {
     const float r = 0.5f - cx * cx - cy * cy - cz * cz;
     if (r <= 0.0f) return;
-    const int h = static_cast<int>(lattice_hash(key, i + di, j + dj, k + dk) & 15U);
-    add_simplex_corner<with_derivative>(
-        sum, r, grad(h, cx, cy, cz),
-        {grad(h, 1.0f, 0.0f, 0.0f), grad(h, 0.0f, 1.0f, 0.0f), grad(h, 0.0f, 0.0f, 1.0f)}, {cx, cy, cz});
+    const Gradient3 g = gradients3[lattice_hash(key, i + di, j + dj, k + dk) & 15U];
+    add_simplex_corner<with_derivative>(sum, r, g.x * cx + g.y * cy + g.z * cz, {g.x, g.y, g.z},
+                                        {cx, cy, cz});
   };
   auto offset = [](float v, int step, float times) { return v - static_cast<float>(step) + times * unskew; };
   corner(x0, y0, z0, 0, 0, 0);
