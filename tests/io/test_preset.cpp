@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -204,8 +205,12 @@ TEST(Preset, EveryExamplePresetLoadsAndValidates) {
     expect_same(relief::preset_from_json(relief::to_json(preset)), preset);
     const json raw = json::parse(read_text(entry.path()));
     EXPECT_EQ(raw.value("version", 0), TerrainPreset::format_version);
+    // The gallery (scripts/render-gallery.sh) shows every preset but the default with its description.
+    if (entry.path().stem() != "default") {
+      EXPECT_FALSE(preset.description.empty());
+    }
   }
-  EXPECT_GE(count, 4);
+  EXPECT_GE(count, 9);  // the default and at least eight named places
 }
 
 TEST(Preset, DefaultFileIsTheBuiltInDefaultWithEveryKey) {
@@ -217,7 +222,8 @@ TEST(Preset, DefaultFileIsTheBuiltInDefaultWithEveryKey) {
 
 TEST(Preset, ExamplePresetsDifferFromTheDefault) {
   const fs::path folder = fs::path(RELIEF_SOURCE_DIR) / "presets";
-  for (const char* name : {"alpine.json", "archipelago.json", "rolling-hills.json", "desert.json"}) {
+  for (const char* name : {"alpine.json", "archipelago.json", "rolling-hills.json", "desert.json",
+                           "canyons.json", "volcanic-islands.json", "mesas.json", "glacial-valleys.json"}) {
     SCOPED_TRACE(name);
     const TerrainPreset preset = relief::load_preset(folder / name);
     EXPECT_NE(relief::to_json(preset)["layers"], relief::to_json(TerrainPreset{})["layers"]);
@@ -235,6 +241,16 @@ TEST(Preset, ExamplePresetsDifferFromTheDefault) {
   EXPECT_GT(hills.shading.snow_height,
             2.0f * (hills.terrain.layers[0].noise.offset + 1.9f * hills.terrain.layers[0].noise.amplitude));
   EXPECT_FALSE(relief::load_preset(folder / "desert.json").shading.water);
+  // The layered places use the layer system: terraces for the mesas and canyons, a crater by min.
+  const TerrainPreset mesas = relief::load_preset(folder / "mesas.json");
+  EXPECT_GE(mesas.terrain.layers.size(), 2u);
+  EXPECT_TRUE(std::any_of(mesas.terrain.layers.begin(), mesas.terrain.layers.end(),
+                          [](const auto& layer) { return layer.shape.terrace_step > 0.0f; }));
+  const TerrainPreset volcanoes = relief::load_preset(folder / "volcanic-islands.json");
+  EXPECT_TRUE(std::any_of(volcanoes.terrain.layers.begin(), volcanoes.terrain.layers.end(),
+                          [](const auto& layer) { return layer.blend == relief::noise::LayerBlend::min; }));
+  EXPECT_GE(relief::load_preset(folder / "canyons.json").terrain.layers.size(), 3u);
+  EXPECT_GE(relief::load_preset(folder / "glacial-valleys.json").terrain.layers.size(), 2u);
 }
 
 TEST(Preset, EmptyObjectGivesTheDefaults) {

@@ -1,5 +1,6 @@
 // The viewer in a real window: GLFW on an X server (Xvfb), GLX on llvmpipe, Dear ImGui on top. The
-// test runs `relief view` for a few frames and checks the screenshot it saves.
+// test runs `relief view` for a few frames of a five-layer preset (so the panel's layer editor draws its
+// list) and checks the screenshot it saves.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -21,7 +22,7 @@ TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
   // xvfb-run starts a private X server for the command; -a picks a free display number.
   const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
                               " view --width 480 --height 270 --frames 4 --screenshot " + shot.string() +
-                              " --preset " + RELIEF_SOURCE_DIR + "/presets/default.json > " +
+                              " --preset " + RELIEF_SOURCE_DIR + "/presets/canyons.json > " +
                               (folder / "log").string() + " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream log_file(folder / "log");
