@@ -42,7 +42,7 @@ render "blend-mask" '{"layers": [{"noise": {"amplitude": 150, "gain": 0.45}},
   {"noise": {"fractal": "ridged", "amplitude": 700, "offset": -100, "seed": 3}, "blend": "mask",
    "mask": {"noise": {"fractal": "none", "amplitude": 1.2, "offset": 0.3, "frequency": 0.0004, "seed": 9}}}]}'
 render "period-2x2" '{"fbm": {"period": 2, "frequency": 0.00048828125},
-  "window": {"origin_x": -4096, "origin_z": -4096, "extent": 8192}}' --pitch 60 --distance 1.1
+  "window": {"origin_x": -4096, "origin_z": -4096, "extent": 8192}}' --pitch 89 --distance 0.75 --yaw 0
 for octaves in 1 3 8; do render "octaves-$octaves" "{\"fbm\": {\"octaves\": $octaves}}"; done
 for gain in 0.35 0.5 0.65; do render "gain-$gain" "{\"fbm\": {\"gain\": $gain}}"; done
 for lacunarity in 1.6 2.0 2.8; do render "lacunarity-$lacunarity" "{\"fbm\": {\"lacunarity\": $lacunarity}}"; done

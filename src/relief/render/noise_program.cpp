@@ -1,5 +1,6 @@
 #include "relief/render/noise_program.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -46,13 +47,18 @@ NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vect
 const gl::Program& NoiseProgramCache::get(const noise::FbmParams& params) {
   const int count = noise::octave_count(params);
   const bool periodic = params.period > 0;
-  auto& slot = programs_[{params.basis, params.fractal, count, periodic}];
+  const bool warp = params.fractal == noise::Fractal::warp;
+  const int warp_octaves = warp ? std::min(params.warp_octaves, count) : 0;
+  const int warp_levels = warp ? params.warp_levels : 0;
+  auto& slot = programs_[{params.basis, params.fractal, count, periodic, warp_octaves, warp_levels}];
   if (!slot) {
-    const std::string defines = "#define RELIEF_OCTAVES " + std::to_string(count) +
-                                "\n#define RELIEF_BASIS " + std::to_string(static_cast<int>(params.basis)) +
-                                "\n#define RELIEF_FRACTAL " +
-                                std::to_string(static_cast<int>(params.fractal)) +
-                                "\n#define RELIEF_PERIODIC " + (periodic ? "1" : "0") + "\n";
+    const std::string defines =
+        "#define RELIEF_OCTAVES " + std::to_string(count) + "\n#define RELIEF_BASIS " +
+        std::to_string(static_cast<int>(params.basis)) + "\n#define RELIEF_FRACTAL " +
+        std::to_string(static_cast<int>(params.fractal)) + "\n#define RELIEF_PERIODIC " +
+        (periodic ? "1" : "0") + "\n#define RELIEF_WARP_OCTAVES " +
+        std::to_string(std::max(warp_octaves, 1)) + "\n#define RELIEF_WARP_LEVELS " +
+        std::to_string(std::max(warp_levels, 1)) + "\n";
     slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_, defines);
   }
   return slot->program();
@@ -84,8 +90,6 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   program.set("u_ridge_offset", params.ridge_offset);
   program.set("u_ridge_gain", params.ridge_gain);
   program.set("u_warp_strength", params.warp_strength);
-  program.set("u_warp_levels", params.warp_levels);
-  program.set("u_warp_octaves", params.warp_octaves);
   program.set("u_last_octave_weight", noise::last_octave_weight(params));
   for (int k = 0; k < noise::octave_count(params); ++k) {
     const noise::OctaveShift shift = noise::octave_shift(params.seed, k);

@@ -37,7 +37,7 @@ class NoiseTextureCache {
   std::unique_ptr<NoiseTextures> textures_;
 };
 
-// Programs that include noise.glsl, one per basis, fractal, octave count and periodicity: all are
+// Programs that include noise.glsl, one per basis, fractal, octave count, periodicity and warp shape: all are
 // compile-time constants, so
 // the octave loop unrolls (on llvmpipe that halves the cost of a height map, see docs/benchmarks.md)
 // and only the chosen basis is compiled.
@@ -52,8 +52,9 @@ class NoiseProgramCache {
  private:
   const gl::ShaderLibrary* library_;
   std::vector<gl::ShaderStage> stages_;
-  std::map<std::tuple<noise::Basis, noise::Fractal, int, bool>, std::unique_ptr<gl::ReloadableProgram>>
-      programs_;
+  // (basis, fractal, octave count, periodic, warp octaves, warp levels)
+  using Key = std::tuple<noise::Basis, noise::Fractal, int, bool, int, int>;
+  std::map<Key, std::unique_ptr<gl::ReloadableProgram>> programs_;
 };
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it.

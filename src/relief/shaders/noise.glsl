@@ -461,16 +461,21 @@ float relief_combine(float n[RELIEF_OCTAVES]) {
 // The warp fractal (noise::Fractal::warp): the plain octave sum and the displaced domain, as
 // Fbm::octave_sum and Fbm::at do it.
 uniform float u_warp_strength;
-uniform int u_warp_levels;
-uniform int u_warp_octaves;
+// The warp field's octave count and level count are compile-time constants too (set by
+// NoiseProgramCache for the warp fractal), so its loops unroll like the main one.
+#ifndef RELIEF_WARP_OCTAVES
+#define RELIEF_WARP_OCTAVES 1
+#endif
+#ifndef RELIEF_WARP_LEVELS
+#define RELIEF_WARP_LEVELS 1
+#endif
 const vec3 relief_warp_a = vec3(5.2, 1.3, 2.9);
 const vec3 relief_warp_b = vec3(1.7, 9.2, 4.1);
 const vec3 relief_warp_c = vec3(8.3, 2.8, 6.5);
 
 float relief_octave_sum2(vec2 p) {
   float weight = 1.0, sum = 0.0;
-  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
-    if (k >= u_warp_octaves) break;
+  for (int k = 0; k < RELIEF_WARP_OCTAVES; ++k) {
     relief_period = u_octave_period[k];
     sum += weight * relief_basis2(p + u_octave_shift[k].xy);
     p *= u_lacunarity;
@@ -481,8 +486,7 @@ float relief_octave_sum2(vec2 p) {
 
 float relief_octave_sum3(vec3 p) {
   float weight = 1.0, sum = 0.0;
-  for (int k = 0; k < RELIEF_OCTAVES; ++k) {
-    if (k >= u_warp_octaves) break;
+  for (int k = 0; k < RELIEF_WARP_OCTAVES; ++k) {
     relief_period = u_octave_period[k];
     sum += weight * relief_basis3(p + u_octave_shift[k]);
     p *= u_lacunarity;
@@ -495,7 +499,7 @@ vec2 relief_warp2(vec2 p) {
   float s = u_warp_strength;
   vec2 q = vec2(relief_octave_sum2(p), relief_octave_sum2(vec2(p.x + relief_warp_a.x, p.y + relief_warp_a.y)));
   vec2 w = vec2(p.x + s * q.x, p.y + s * q.y);
-  if (u_warp_levels == 2) {
+  if (RELIEF_WARP_LEVELS == 2) {
     vec2 r = vec2(relief_octave_sum2(vec2(w.x + relief_warp_b.x, w.y + relief_warp_b.y)),
                   relief_octave_sum2(vec2(w.x + relief_warp_c.x, w.y + relief_warp_c.y)));
     w = vec2(p.x + s * r.x, p.y + s * r.y);
@@ -507,7 +511,7 @@ vec3 relief_warp3(vec3 p) {
   float s = u_warp_strength;
   vec3 q = vec3(relief_octave_sum3(p), relief_octave_sum3(p + relief_warp_a), relief_octave_sum3(p + relief_warp_b));
   vec3 w = vec3(p.x + s * q.x, p.y + s * q.y, p.z + s * q.z);
-  if (u_warp_levels == 2) {
+  if (RELIEF_WARP_LEVELS == 2) {
     vec3 r = vec3(relief_octave_sum3(w + relief_warp_c),
                   relief_octave_sum3(w + vec3(relief_warp_a.z, relief_warp_b.x, relief_warp_c.y)),
                   relief_octave_sum3(w + vec3(relief_warp_b.y, relief_warp_c.x, relief_warp_a.x)));
