@@ -19,6 +19,7 @@ constexpr int max_image_size = 16384;  // OffscreenTarget's limit
 
 struct RenderOptions {
   GenerationOptions generation;
+  LodOptions lod;
   std::string out;
   int width = 1280;
   int height = 720;
@@ -34,6 +35,7 @@ int run_render(const RenderOptions& options) {
   if (out.extension() != ".png") throw Error("--out '" + options.out + "' must end in .png");
   require_output_folder(out);
   TerrainPreset preset = options.generation.resolve();
+  options.lod.apply(preset);
   if (options.heightmap_size) preset.heightmap_size = *options.heightmap_size;
   if (options.grid_size) preset.grid_size = *options.grid_size;
   if (options.yaw) preset.camera.yaw_deg = *options.yaw;
@@ -72,6 +74,7 @@ void add_render_command(CLI::App& app, Runner& run) {
   CLI::App* command = app.add_subcommand("render", "Render the terrain headless to a PNG file");
   options->generation.add_to(*command);
   command->add_option("--out", options->out, "Output PNG file")->required();
+  options->lod.add_to(*command);
   command->add_option("--width", options->width, "Image width in pixels [1, 16384]");
   command->add_option("--height", options->height, "Image height in pixels [1, 16384]");
   command->add_option("--samples", options->samples, "Multisample count [1, 16]");

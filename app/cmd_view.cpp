@@ -14,6 +14,7 @@ namespace relief::app {
 namespace {
 struct ViewOptions {
   GenerationOptions generation;
+  LodOptions lod;
   std::string shader_dir;
   int width = 1280;
   int height = 720;
@@ -27,6 +28,7 @@ void add_view_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* command = app.add_subcommand("view", "Open the interactive viewer");
   options->generation.add_to(*command);
+  options->lod.add_to(*command);
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder and reload them when they change (src/relief/shaders)");
   command->add_option("--width", options->width, "Window width");
@@ -42,6 +44,7 @@ void add_view_command(CLI::App& app, Runner& run) {
 #ifdef RELIEF_HAS_VIEWER
       ViewerOptions viewer;
       viewer.preset = options->generation.resolve();
+      options->lod.apply(viewer.preset);
       viewer.preset_path = options->generation.preset_path;
       viewer.shader_dir = options->shader_dir;
       viewer.width = options->width;

@@ -50,6 +50,25 @@ TerrainPreset GenerationOptions::resolve() const {
   return preset;
 }
 
+void LodOptions::add_to(CLI::App& command) {
+  command.add_option("--lod", mode, "Level of detail: grid (every vertex, the reference) or tess (tessellated patches)");
+  command.add_option("--target-edge-px", target_edge_px, "tess: on-screen length of a tessellated edge [0.5, 256]");
+  command.add_option("--patches", patches, "tess: patches per side of the window [1, 256]");
+}
+
+void LodOptions::apply(TerrainPreset& preset) const {
+  if (mode) {
+    try {
+      preset.lod.mode = parse_lod_mode(*mode);
+    } catch (const Error& error) {
+      throw Error(std::string("--lod: ") + error.what());
+    }
+  }
+  if (target_edge_px) preset.lod.target_edge_px = *target_edge_px;
+  if (patches) preset.lod.patches = *patches;
+  validate(preset);  // names the key ("lod.target_edge_px = 0 is outside ...")
+}
+
 std::pair<float, float> parse_pair(const std::string& option, const std::string& text) {
   const auto comma = text.find(',');
   auto parse = [&](std::string_view part) {

@@ -32,6 +32,18 @@ struct GenerationOptions {
   TerrainPreset resolve() const;
 };
 
+// How the rendering commands (render, view) turn the terrain into triangles: overrides of the preset's
+// "lod" settings.
+struct LodOptions {
+  std::optional<std::string> mode;
+  std::optional<float> target_edge_px;
+  std::optional<int> patches;
+
+  void add_to(CLI::App& command);
+  // Applies the overrides; throws relief::Error naming a bad value.
+  void apply(TerrainPreset& preset) const;
+};
+
 // Parses "X,Z" into two finite floats; throws relief::Error naming the option and the text.
 std::pair<float, float> parse_pair(const std::string& option, const std::string& text);
 

@@ -34,6 +34,7 @@ struct ViewerState {
   TerrainPreset edited;  // what the panel shows; handed to the scene when it validates
   CameraController camera;
   bool wireframe = false;
+  bool show_levels = false;  // tess: colour by tessellation level
   bool screenshot_requested = false;
   bool frame_requested = false;
   std::array<char, 512> preset_path{};
@@ -244,6 +245,14 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
     ImGui::SliderFloat("fog", &p.shading.fog_density, 0.0f, 10.0f);
     ImGui::SliderFloat("field of view", &state.camera.fov_deg, 10.0f, 120.0f, "%.0f deg");
     ImGui::Checkbox("wireframe", &state.wireframe);
+    const char* lod_modes[] = {"grid", "tess"};  // LodMode order
+    int lod = static_cast<int>(p.lod.mode);
+    if (ImGui::Combo("level of detail", &lod, lod_modes, 2)) p.lod.mode = static_cast<LodMode>(lod);
+    if (p.lod.mode == LodMode::tess) {
+      ImGui::SliderFloat("target edge (px)", &p.lod.target_edge_px, 1.0f, 32.0f);
+      ImGui::SliderInt("patches", &p.lod.patches, 4, 128);
+      ImGui::Checkbox("show tessellation levels", &state.show_levels);
+    }
   }
   if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::InputText("file", state.preset_path.data(), state.preset_path.size());
@@ -361,7 +370,7 @@ int run_viewer(const ViewerOptions& options) {
       gl::bind_window_framebuffer(width, height);
       frame_timer.begin();
       scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height),
-                 state.wireframe);
+                 {state.wireframe, state.show_levels});
       frame_timer.end();
       const double gpu = frame_timer.last_ms();
       if (gpu >= 0.0) state.gpu_ms = gpu;

@@ -163,3 +163,27 @@ double GpuTimer::wait_ms() {
 }
 
 }  // namespace relief::gl
+
+namespace relief::gl {
+
+PrimitiveCounter::PrimitiveCounter() {
+  glCreateQueries(GL_PRIMITIVES_GENERATED, 1, &query_);
+  glBeginQuery(GL_PRIMITIVES_GENERATED, query_);
+}
+
+PrimitiveCounter::~PrimitiveCounter() {
+  if (running_) glEndQuery(GL_PRIMITIVES_GENERATED);
+  glDeleteQueries(1, &query_);
+}
+
+std::size_t PrimitiveCounter::finish() {
+  if (running_) {
+    glEndQuery(GL_PRIMITIVES_GENERATED);
+    running_ = false;
+  }
+  GLuint64 count = 0;
+  glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &count);
+  return static_cast<std::size_t>(count);
+}
+
+}  // namespace relief::gl

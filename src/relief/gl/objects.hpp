@@ -152,6 +152,21 @@ class Framebuffer {
 
 // GPU time of a span of commands (GL_TIME_ELAPSED). Two queries alternate so that reading the previous
 // result never stalls the pipeline.
+// Counts the primitives (triangles) the draws between construction and finish() produce: a
+// GL_PRIMITIVES_GENERATED query. finish() waits for the GPU.
+class PrimitiveCounter {
+ public:
+  PrimitiveCounter();
+  ~PrimitiveCounter();
+  PrimitiveCounter(const PrimitiveCounter&) = delete;
+  PrimitiveCounter& operator=(const PrimitiveCounter&) = delete;
+  std::size_t finish();
+
+ private:
+  GLuint query_ = 0;
+  bool running_ = true;
+};
+
 class GpuTimer {
  public:
   GpuTimer();

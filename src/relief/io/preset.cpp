@@ -377,6 +377,18 @@ void read_shading(ObjectReader& r, ShadingSettings& s) {
   r.number("fog_density", s.fog_density, 0.0f, 100.0f);
 }
 
+void read_lod(ObjectReader& r, LodSettings& lod) {
+  std::string mode(to_string(lod.mode));
+  r.string("mode", mode);
+  try {
+    lod.mode = parse_lod_mode(mode);
+  } catch (const Error& error) {
+    throw Error("preset key '" + r.child_path("mode") + "': " + error.what());
+  }
+  r.number("target_edge_px", lod.target_edge_px, 0.5f, 256.0f);
+  r.integer("patches", lod.patches, 1, 256);
+}
+
 void read_camera(ObjectReader& r, CameraSettings& c) {
   r.number("yaw_deg", c.yaw_deg, -360.0f, 360.0f);
   r.number("pitch_deg", c.pitch_deg, -89.0f, 89.0f);
@@ -525,6 +537,16 @@ std::string describe_overflow(const DocumentBuilder::Failure& failure) {
 
 }  // namespace
 
+std::string_view to_string(LodMode mode) {
+  return mode == LodMode::tess ? "tess" : "grid";
+}
+
+LodMode parse_lod_mode(std::string_view name) {
+  if (name == "grid") return LodMode::grid;
+  if (name == "tess") return LodMode::tess;
+  throw Error("unknown level-of-detail mode '" + std::string(name) + "' (known: grid, tess)");
+}
+
 void validate(const TerrainPreset& preset) {
   // One set of ranges: a round trip through JSON applies exactly the checks a file gets.
   (void)preset_from_json(to_json(preset));
@@ -556,6 +578,10 @@ json to_json(const TerrainPreset& p) {
         {"snow_height", float_value(p.shading.snow_height)},
         {"rock_slope_deg", float_value(p.shading.rock_slope_deg)},
         {"fog_density", float_value(p.shading.fog_density)}}},
+      {"lod",
+       {{"mode", std::string(to_string(p.lod.mode))},
+        {"target_edge_px", float_value(p.lod.target_edge_px)},
+        {"patches", p.lod.patches}}},
       {"camera",
        {{"yaw_deg", float_value(p.camera.yaw_deg)},
         {"pitch_deg", float_value(p.camera.pitch_deg)},
@@ -596,6 +622,7 @@ TerrainPreset preset_from_json(const json& document) {
   top.integer("grid_size", preset.grid_size, min_grid_size, max_grid_size);
   read_section(top, "shading", [&](ObjectReader& r) { read_shading(r, preset.shading); });
   read_section(top, "camera", [&](ObjectReader& r) { read_camera(r, preset.camera); });
+  read_section(top, "lod", [&](ObjectReader& r) { read_lod(r, preset.lod); });
   top.finish();
   // What single keys cannot show: combinations (a derivative fractal of Worley noise, a period with a
   // fractional lacunarity).

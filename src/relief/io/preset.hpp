@@ -39,6 +39,20 @@ struct CameraSettings {
   bool operator==(const CameraSettings&) const = default;
 };
 
+// How the terrain is turned into triangles: the regular grid of grid_size² vertices (the reference), or
+// tessellated patches whose detail follows the camera (level of detail).
+enum class LodMode { grid, tess };
+std::string_view to_string(LodMode mode);
+LodMode parse_lod_mode(std::string_view name);  // throws relief::Error naming the value
+
+struct LodSettings {
+  LodMode mode = LodMode::grid;
+  float target_edge_px = 6.0f;  // tess: wanted on-screen length of a tessellated edge
+  int patches = 32;             // tess: patches per side of the window
+
+  bool operator==(const LodSettings&) const = default;
+};
+
 // Everything that defines a terrain and how it is shown: what presets store.
 // Format version 2 stores the terrain as "layers"; version 1 files (one "fbm" object) load as the
 // one-layer terrain, and "fbm" stays accepted as that shorthand.
@@ -52,6 +66,7 @@ struct TerrainPreset {
   int grid_size = 1024;       // vertices per side of the rendered grid
   ShadingSettings shading;
   CameraSettings camera;
+  LodSettings lod;
 
   bool operator==(const TerrainPreset&) const = default;
 };

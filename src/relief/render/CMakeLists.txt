@@ -4,6 +4,7 @@ add_library(relief_render
   gpu_sampler.cpp
   camera.cpp
   terrain_renderer.cpp
+  tessellation_lod.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)

@@ -1,13 +1,17 @@
 #include "relief/render/terrain_renderer.hpp"
 
+#include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <cmath>
 #include <glm/trigonometric.hpp>
 #include <string>
 #include <vector>
 
 #include "relief/core/error.hpp"
+#include "relief/core/log.hpp"
 #include "relief/gl/debug.hpp"
+#include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
 
@@ -23,7 +27,8 @@ TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size
       water_program_(library,
                      {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
-      water_vertices_(std::span<const float>(water_quad)) {
+      water_vertices_(std::span<const float>(water_quad)),
+      library_(&library) {
   water_array_.attach_vertices(0, water_vertices_, 2 * sizeof(float));
   water_array_.float_attribute(0, 0, 2, 0);
   set_grid_size(grid_size);
@@ -75,13 +80,108 @@ bool TerrainRenderer::reload_shaders() {
   const bool terrain = terrain_program_.reload_if_changed();
   const bool water = water_program_.reload_if_changed();
   const bool sky = sky_program_.reload_if_changed();
-  return terrain || water || sky;
+  const bool tess = tess_program_ && tess_program_->reload_if_changed();
+  const bool ranges = ranges_program_ && ranges_program_->reload_if_changed();
+  if (ranges) ranges_generation_ = -1;
+  return terrain || water || sky || tess || ranges;
 }
 
 std::string TerrainRenderer::shader_error() const {
-  for (const gl::ReloadableProgram* program : {&terrain_program_, &water_program_, &sky_program_})
-    if (!program->last_error().empty()) return program->last_error();
+  for (const gl::ReloadableProgram* program : std::initializer_list<const gl::ReloadableProgram*>{
+           &terrain_program_, &water_program_, &sky_program_, tess_program_.get(), ranges_program_.get()})
+    if (program && !program->last_error().empty()) return program->last_error();
   return {};
+}
+
+bool TerrainRenderer::tessellation_available() {
+  if (tessellation_available_) return *tessellation_available_;
+  GLint max_level = 0;
+  glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
+  (void)glGetError();  // a context without tessellation reports GL_INVALID_ENUM here
+  max_tess_level_ = std::min(max_level, 64);
+  bool available = max_tess_level_ > 0;
+  if (available) {
+    try {
+      tess_program_ = std::make_unique<gl::ReloadableProgram>(
+          *library_,
+          std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "terrain_tess.vert.glsl"},
+                                       {GL_TESS_CONTROL_SHADER, "terrain.tesc.glsl"},
+                                       {GL_TESS_EVALUATION_SHADER, "terrain.tese.glsl"},
+                                       {GL_FRAGMENT_SHADER, "terrain.frag.glsl"}},
+          "#define RELIEF_TESSELLATED 1\n");
+      ranges_program_ = std::make_unique<gl::ReloadableProgram>(
+          *library_, std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "patch_ranges.comp.glsl"}});
+    } catch (const Error& error) {
+      log::warning(std::string("tessellation shaders failed to build: ") + error.what());
+      available = false;
+    }
+  }
+  if (!available) log::warning("tessellation is not available here: drawing the terrain as a grid (--lod grid)");
+  tessellation_available_ = available;
+  return available;
+}
+
+// Patch corners as separate vertices (4 per patch, GL_PATCHES), and each patch's height range, made
+// again when the patch count or the height map changes.
+void TerrainRenderer::prepare_patches(const Frame& frame) {
+  const int patches = frame.lod.patches;
+  if (patches != patches_) {
+    std::vector<float> corners;
+    corners.reserve(static_cast<std::size_t>(patches) * static_cast<std::size_t>(patches) * 8);
+    const float step = 1.0f / static_cast<float>(patches);
+    for (int j = 0; j < patches; ++j) {
+      for (int i = 0; i < patches; ++i) {
+        const float u0 = static_cast<float>(i) * step, v0 = static_cast<float>(j) * step;
+        // The last row and column end exactly at 1, the window's edge.
+        const float u1 = i + 1 == patches ? 1.0f : static_cast<float>(i + 1) * step;
+        const float v1 = j + 1 == patches ? 1.0f : static_cast<float>(j + 1) * step;
+        for (float value : {u0, v0, u1, v0, u1, v1, u0, v1}) corners.push_back(value);
+      }
+    }
+    patch_vertices_ = std::make_unique<gl::Buffer>(std::span<const float>(corners));
+    patch_array_.attach_vertices(0, *patch_vertices_, 2 * sizeof(float));
+    patch_array_.float_attribute(0, 0, 2, 0);
+    patch_ranges_ = std::make_unique<gl::Buffer>(
+        static_cast<std::size_t>(patches) * static_cast<std::size_t>(patches) * 2 * sizeof(float), nullptr);
+    patches_ = patches;
+    ranges_generation_ = -1;
+  }
+  if (ranges_heightmap_ != frame.heightmap || ranges_generation_ != frame.heightmap_generation) {
+    const gl::Program& ranges = ranges_program_->program();
+    ranges.set("u_patches", patches_);
+    frame.heightmap->bind(2);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, patch_ranges_->id());
+    ranges.use();
+    glDispatchCompute(static_cast<GLuint>((patches_ * patches_ + 63) / 64), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    ranges_heightmap_ = frame.heightmap;
+    ranges_generation_ = frame.heightmap_generation;
+  }
+}
+
+void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view_projection) {
+  const gl::Program& terrain = tess_program_->program();
+  set_common_uniforms(terrain, frame);
+  set_ground_uniforms(terrain, frame);
+  terrain.set("u_view_projection", view_projection);
+  const float viewport_height = [] {
+    GLint viewport[4] = {0, 0, 1, 1};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    return static_cast<float>(viewport[3]);
+  }();
+  terrain.set("u_pixels_per_radian",
+              viewport_height / (2.0f * std::tan(glm::radians(frame.camera.fov_deg) * 0.5f)));
+  terrain.set("u_target_edge_px", frame.lod.target_edge_px);
+  terrain.set("u_max_level", static_cast<float>(max_tess_level_));
+  terrain.set("u_cull", frame.view.cull ? 1 : 0);
+  terrain.set("u_show_levels", frame.view.show_levels ? 1 : 0);
+  const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
+  for (std::size_t i = 0; i < planes.size(); ++i) terrain.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, patch_ranges_->id());
+  terrain.use();
+  patch_array_.bind();
+  glPatchParameteri(GL_PATCH_VERTICES, 4);
+  glDrawArrays(GL_PATCHES, 0, 4 * patches_ * patches_);
 }
 
 void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Frame& frame) const {
@@ -95,10 +195,17 @@ void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Fram
   program.set("u_ambient", frame.shading.ambient);
 }
 
+void TerrainRenderer::set_ground_uniforms(const gl::Program& program, const Frame& frame) const {
+  program.set("u_beach_height", frame.shading.beach_height);
+  program.set("u_rock_height", frame.shading.rock_height);
+  program.set("u_snow_height", frame.shading.snow_height);
+  program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
+  program.set("u_wireframe", frame.view.wireframe ? 1 : 0);
+}
+
 void TerrainRenderer::draw(const Frame& frame) {
   if (!frame.heightmap) throw Error("TerrainRenderer::draw needs a height map");
   const glm::mat4 view_projection = frame.camera.projection(frame.aspect) * frame.camera.view();
-  frame.heightmap->bind(2);
 
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -110,34 +217,43 @@ void TerrainRenderer::draw(const Frame& frame) {
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
 
-  const gl::Program& terrain = terrain_program_.program();
-  set_common_uniforms(terrain, frame);
-  terrain.set("u_view_projection", view_projection);
-  terrain.set("u_beach_height", frame.shading.beach_height);
-  terrain.set("u_rock_height", frame.shading.rock_height);
-  terrain.set("u_snow_height", frame.shading.snow_height);
-  terrain.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
-  terrain.set("u_wireframe", frame.wireframe ? 1 : 0);
-  terrain.use();
-  grid_array_.bind();
-  if (frame.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-  glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
-  glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+  const bool tessellated = frame.lod.mode == LodMode::tess && tessellation_available();
+  if (tessellated) prepare_patches(frame);
+  frame.heightmap->bind(2);
+  std::optional<gl::PrimitiveCounter> counter;
+  if (frame.view.count_triangles) counter.emplace();
+  if (frame.view.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  if (tessellated) {
+    draw_tessellated(frame, view_projection);
+  } else {
+    const gl::Program& terrain = terrain_program_.program();
+    set_common_uniforms(terrain, frame);
+    set_ground_uniforms(terrain, frame);
+    terrain.set("u_view_projection", view_projection);
+    terrain.use();
+    grid_array_.bind();
+    glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+    glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+  }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  if (counter) last_triangle_count_ = counter->finish();
+  last_mode_ = tessellated ? LodMode::tess : LodMode::grid;
 
   // The sky goes after the terrain, at the far plane: the depth test leaves only the pixels no terrain
   // covers to its (costly) shader.
-  const gl::Program& sky = sky_program_.program();
-  set_common_uniforms(sky, frame);
-  sky.set("u_inverse_view_projection", glm::inverse(view_projection));
-  sky.use();
-  glDepthMask(GL_FALSE);
-  empty_array_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
+  if (frame.view.sky) {
+    const gl::Program& sky = sky_program_.program();
+    set_common_uniforms(sky, frame);
+    sky.set("u_inverse_view_projection", glm::inverse(view_projection));
+    sky.use();
+    glDepthMask(GL_FALSE);
+    empty_array_.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+  }
 
-  if (frame.shading.water && !frame.wireframe) {
+  if (frame.shading.water && !frame.view.wireframe) {
     const gl::Program& water = water_program_.program();
     set_common_uniforms(water, frame);
     water.set("u_view_projection", view_projection);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "relief/gl/objects.hpp"
 #include "relief/gl/shader.hpp"
@@ -9,8 +10,13 @@
 
 namespace relief::render {
 
-// Draws sky, terrain and water from a height-map texture: a regular N x N vertex grid in a VBO with a
-// 32-bit index buffer (triangle strips, one per row), displaced in the vertex shader.
+// Draws sky, terrain and water from a height-map texture, in one of two level-of-detail modes:
+// - grid (the reference): a regular N x N vertex grid in a VBO with a 32-bit index buffer (triangle
+//   strips, one per row), displaced in the vertex shader;
+// - tess: P x P patches whose tessellation control shader sets each edge's level from its projected
+//   size (target pixels per edge) and drops the patches outside the frustum (bounded by their height
+//   range, computed on the GPU when the height map changes); the evaluation shader displaces.
+// Normals come from the height map per pixel in both, so they do not depend on the level.
 class TerrainRenderer {
  public:
   TerrainRenderer(const gl::ShaderLibrary& library, int grid_size);
@@ -20,22 +26,45 @@ class TerrainRenderer {
   int grid_size() const { return grid_size_; }
   std::size_t triangle_count() const;
 
+  // What a frame shows besides the terrain itself.
+  struct View {
+    bool wireframe = false;
+    bool show_levels = false;  // tess: colour by tessellation level
+    bool cull = true;          // tess: frustum culling of patches (off to compare)
+    bool sky = true;           // off: the background stays as cleared (tests look for holes with it)
+    bool count_triangles = false;  // count what the terrain draw produced (a query that waits)
+  };
+
   struct Frame {
     const gl::Texture* heightmap = nullptr;
+    int heightmap_generation = 0;  // changes when the height map's contents change
     noise::WorldWindow window;
     ShadingSettings shading;
+    LodSettings lod;
     Camera camera;
     float aspect = 16.0f / 9.0f;
-    bool wireframe = false;
+    View view;
   };
   // Draws into the framebuffer and viewport currently bound.
   void draw(const Frame& frame);
+
+  // The mode the last frame was drawn in: tess falls back to grid, with a message, where
+  // tessellation shaders are not available.
+  LodMode last_mode() const { return last_mode_; }
+  // Triangles the last frame's terrain draw produced, when it was asked to count them.
+  std::size_t last_triangle_count() const { return last_triangle_count_; }
+  // The tessellation rule the last tess frame used (for tests and the CPU mirror).
+  int max_tessellation_level() const { return max_tess_level_; }
 
   bool reload_shaders();
   std::string shader_error() const;
 
  private:
   void set_common_uniforms(const gl::Program& program, const Frame& frame) const;
+  void set_ground_uniforms(const gl::Program& program, const Frame& frame) const;
+  bool tessellation_available();
+  void prepare_patches(const Frame& frame);
+  void draw_tessellated(const Frame& frame, const glm::mat4& view_projection);
 
   gl::ReloadableProgram terrain_program_;
   gl::ReloadableProgram water_program_;
@@ -49,6 +78,21 @@ class TerrainRenderer {
   gl::Buffer water_vertices_;
   gl::VertexArray water_array_;
   gl::VertexArray empty_array_;  // the sky triangle needs no attributes, but core profile needs a VAO
+
+  // tess mode, made on first use
+  const gl::ShaderLibrary* library_;
+  std::unique_ptr<gl::ReloadableProgram> tess_program_;
+  std::unique_ptr<gl::ReloadableProgram> ranges_program_;
+  std::optional<bool> tessellation_available_;
+  int max_tess_level_ = 0;
+  int patches_ = 0;
+  std::unique_ptr<gl::Buffer> patch_vertices_;
+  std::unique_ptr<gl::Buffer> patch_ranges_;
+  gl::VertexArray patch_array_;
+  const gl::Texture* ranges_heightmap_ = nullptr;  // what patch_ranges_ was computed from
+  int ranges_generation_ = -1;
+  LodMode last_mode_ = LodMode::grid;
+  std::size_t last_triangle_count_ = 0;
 };
 
 }  // namespace relief::render

@@ -44,16 +44,18 @@ std::string TerrainScene::shader_error() const {
   return error.empty() ? renderer_.shader_error() : error;
 }
 
-void TerrainScene::draw(const Camera& camera, float aspect, bool wireframe) {
+void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRenderer::View& view) {
   const double generation = generation_timer_.last_ms();
   if (generation >= 0.0) last_generation_ms_ = generation;
   TerrainRenderer::Frame frame;
   frame.heightmap = &generator_.texture();
+  frame.heightmap_generation = generation_count_;
+  frame.lod = preset_.lod;
   frame.window = preset_.window;
   frame.shading = preset_.shading;
   frame.camera = camera;
   frame.aspect = aspect;
-  frame.wireframe = wireframe;
+  frame.view = view;
   renderer_.draw(frame);
 }
 

@@ -20,7 +20,7 @@ class TerrainScene {
   void set_preset(const TerrainPreset& preset);
   const TerrainPreset& preset() const { return preset_; }
 
-  void draw(const Camera& camera, float aspect, bool wireframe = false);
+  void draw(const Camera& camera, float aspect, const TerrainRenderer::View& view = {});
   bool reload_shaders();
   // The error of the last shader reload that failed (the previous program stays in use), or empty.
   std::string shader_error() const;

@@ -11,6 +11,11 @@ uniform int u_wireframe;
 
 in vec3 v_world;
 out vec4 out_colour;
+#ifdef RELIEF_TESSELLATED
+in float v_level;            // the patch's largest tessellation level
+uniform bool u_show_levels;  // colour by level: blue (1) through green to red (the maximum)
+uniform float u_max_level;
+#endif
 
 const vec3 sand = vec3(0.76, 0.70, 0.50);
 const vec3 grass = vec3(0.24, 0.42, 0.15);
@@ -62,5 +67,13 @@ void main() {
   float diffuse = max(dot(normal, u_sun_direction), 0.0);
   vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5) * 1.6;
   vec3 lit = albedo * (sun_colour * diffuse * (1.0 - u_ambient) + sky_light * u_ambient);
+#ifdef RELIEF_TESSELLATED
+  if (u_show_levels) {
+    float t = clamp(log2(v_level) / log2(max(u_max_level, 2.0)), 0.0, 1.0);
+    vec3 level_colour = t < 0.5 ? mix(vec3(0.1, 0.2, 1.0), vec3(0.1, 0.9, 0.2), t * 2.0)
+                                : mix(vec3(0.1, 0.9, 0.2), vec3(1.0, 0.15, 0.1), t * 2.0 - 1.0);
+    lit = mix(lit, level_colour * (0.35 + 0.65 * diffuse), 0.6);
+  }
+#endif
   out_colour = vec4(apply_fog(lit, v_world), 1.0);
 }

@@ -1,0 +1,35 @@
+#include "relief/render/tessellation_lod.hpp"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+namespace relief::render {
+
+float tessellation_edge_level(const glm::vec3& a, const glm::vec3& b, const glm::vec3& eye,
+                              const TessellationRule& rule) {
+  const glm::vec3 middle = (a + b) * 0.5f;
+  const float size = glm::length(b - a);
+  const float distance = std::max(glm::length(middle - eye), size * 0.5f);
+  const float pixels = size / distance * rule.pixels_per_radian;
+  return std::clamp(pixels / rule.target_edge_px, 1.0f, rule.max_level);
+}
+
+std::array<glm::vec4, 6> frustum_planes(const glm::mat4& m) {
+  // Gribb and Hartmann: clip-space -w <= x, y, z <= w, as rows of the matrix (glm stores columns).
+  auto row = [&m](int i) { return glm::vec4(m[0][i], m[1][i], m[2][i], m[3][i]); };
+  const glm::vec4 w = row(3);
+  std::array<glm::vec4, 6> planes = {w + row(0), w - row(0), w + row(1), w - row(1), w + row(2), w - row(2)};
+  for (glm::vec4& plane : planes) plane /= glm::length(glm::vec3(plane));
+  return planes;
+}
+
+bool box_visible(const glm::vec3& low, const glm::vec3& high, const std::array<glm::vec4, 6>& planes) {
+  for (const glm::vec4& p : planes) {
+    const glm::vec3 far_corner(p.x >= 0.0f ? high.x : low.x, p.y >= 0.0f ? high.y : low.y,
+                               p.z >= 0.0f ? high.z : low.z);
+    if (glm::dot(glm::vec3(p), far_corner) + p.w < 0.0f) return false;
+  }
+  return true;
+}
+
+}  // namespace relief::render

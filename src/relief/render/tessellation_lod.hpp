@@ -1,0 +1,30 @@
+#pragma once
+
+#include <array>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace relief::render {
+
+// The CPU mirror of src/relief/shaders/tessellation.glsl: the level of a patch edge and the frustum test
+// of a patch's box, operation for operation, so tests can check the rules without reading the GPU.
+struct TessellationRule {
+  float pixels_per_radian = 1.0f;  // viewport height / (2 tan(fov / 2))
+  float target_edge_px = 8.0f;     // wanted on-screen length of a tessellated edge
+  float max_level = 64.0f;
+};
+
+// The edge seen as a sphere of its length around its midpoint: its size in pixels over the target, in
+// [1, max_level]. Symmetric in a and b.
+float tessellation_edge_level(const glm::vec3& a, const glm::vec3& b, const glm::vec3& eye,
+                              const TessellationRule& rule);
+
+// The six planes (left, right, bottom, top, near, far) of the frustum of an OpenGL view-projection
+// matrix, each as (n, d) with n . p + d >= 0 inside.
+std::array<glm::vec4, 6> frustum_planes(const glm::mat4& view_projection);
+
+// False when the axis-aligned box lies wholly outside one plane.
+bool box_visible(const glm::vec3& low, const glm::vec3& high, const std::array<glm::vec4, 6>& planes);
+
+}  // namespace relief::render

@@ -1,0 +1,48 @@
+#version 450 core
+// Sets each patch's tessellation from the projected size of its edges (tessellation.glsl) and drops
+// the patches outside the view frustum, bounded by their height range (patch_ranges.comp.glsl).
+#include "terrain_common.glsl"
+#include "tessellation.glsl"
+
+layout(vertices = 4) out;
+in vec2 vs_grid[];
+out vec2 tc_grid[];
+patch out float tc_level;  // the largest outer level, for the level overlay
+
+layout(std430, binding = 3) readonly buffer PatchRanges { vec2 patch_range[]; };  // min, max metres
+uniform vec4 u_frustum[6];
+uniform bool u_cull;
+
+vec3 corner_world(vec2 grid) {
+  vec2 xz = u_origin + grid * u_extent;
+  return vec3(xz.x, textureLod(u_heightmap, heightmap_uv(xz), 0.0).r * u_height_scale, xz.y);
+}
+
+void main() {
+  tc_grid[gl_InvocationID] = vs_grid[gl_InvocationID];
+  if (gl_InvocationID != 0) return;
+  // Corners 0 (0, 0), 1 (1, 0), 2 (1, 1), 3 (0, 1) in (u, v); outer level k is the edge u = 0, v = 0,
+  // u = 1, v = 1 for k = 0, 1, 2, 3.
+  vec3 c0 = corner_world(vs_grid[0]), c1 = corner_world(vs_grid[1]);
+  vec3 c2 = corner_world(vs_grid[2]), c3 = corner_world(vs_grid[3]);
+  vec2 range = patch_range[gl_PrimitiveID] * u_height_scale;
+  vec3 low = vec3(min(c0.x, c2.x), min(range.x, range.y), min(c0.z, c2.z));
+  vec3 high = vec3(max(c0.x, c2.x), max(range.x, range.y), max(c0.z, c2.z));
+  if (u_cull && !relief_box_visible(low, high, u_frustum)) {
+    gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
+    gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+    tc_level = 0.0;
+    return;
+  }
+  float e0 = relief_edge_level(c0, c3, u_eye);
+  float e1 = relief_edge_level(c0, c1, u_eye);
+  float e2 = relief_edge_level(c1, c2, u_eye);
+  float e3 = relief_edge_level(c3, c2, u_eye);
+  gl_TessLevelOuter[0] = e0;
+  gl_TessLevelOuter[1] = e1;
+  gl_TessLevelOuter[2] = e2;
+  gl_TessLevelOuter[3] = e3;
+  gl_TessLevelInner[0] = max(e1, e3);  // along u
+  gl_TessLevelInner[1] = max(e0, e2);  // along v
+  tc_level = max(max(e0, e1), max(e2, e3));
+}
