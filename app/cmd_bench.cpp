@@ -123,6 +123,18 @@ Timing time_frames(render::TerrainScene& scene, int width, int height, int sampl
   return {median(wall), median(gpu), frames};
 }
 
+// Triangles the terrain draw of one frame of the scene's own camera produces (a query, after timing).
+std::size_t count_triangles(render::TerrainScene& scene, int width, int height) {
+  render::OffscreenTarget target(width, height, 1);
+  const render::Camera camera = render::orbit_camera(scene.preset().camera, scene.preset().window);
+  gl::FramebufferScope restore;
+  target.bind();
+  render::TerrainRenderer::View view;
+  view.count_triangles = true;
+  scene.draw(camera, static_cast<float>(width) / static_cast<float>(height), view);
+  return scene.renderer().last_triangle_count();
+}
+
 int run_bench(const BenchOptions& options) {
   // Checked before any GPU work; a negative size used to be ignored silently like 0.
   if (options.grid_size != 0 && (options.grid_size < min_grid_size || options.grid_size > max_grid_size)) {
@@ -259,18 +271,32 @@ int run_bench(const BenchOptions& options) {
   }
   render::TerrainScene scene(shaders, preset);
   const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
-  for (int samples : {1, 4}) {
-    const Timing t = time_frames(scene, width, height, samples, options.quick ? 3 : 15);
+  // The same camera in both modes: the grid of grid_size² vertices, then tessellated patches.
+  struct FrameCase {
+    LodMode mode;
+    int samples;
+  };
+  for (const FrameCase& c : {FrameCase{LodMode::grid, 1}, FrameCase{LodMode::grid, 4}, FrameCase{LodMode::tess, 1},
+                             FrameCase{LodMode::tess, 4}}) {
+    TerrainPreset mode_preset = preset;
+    mode_preset.lod.mode = c.mode;
+    scene.set_preset(mode_preset);
+    const Timing t = time_frames(scene, width, height, c.samples, options.quick ? 3 : 15);
+    const std::size_t triangles = count_triangles(scene, width, height);
+    const std::string mode(to_string(scene.renderer().last_mode()));
     report["frame"].push_back({{"width", width},
                                {"height", height},
-                               {"msaa", samples},
+                               {"msaa", c.samples},
+                               {"lod", mode},
                                {"grid_size", preset.grid_size},
-                               {"triangles", scene.renderer().triangle_count()},
+                               {"patches", preset.lod.patches},
+                               {"target_edge_px", preset.lod.target_edge_px},
+                               {"triangles", triangles},
                                {"median_ms", t.wall_ms},
                                {"gpu_ms", t.gpu_ms},
                                {"frames", t.runs}});
-    log("%-26s %dx%d grid %d msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width,
-        height, preset.grid_size, samples, t.wall_ms, t.gpu_ms, scene.renderer().triangle_count());
+    log("%-26s %dx%d lod %s msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width, height,
+        mode.c_str(), c.samples, t.wall_ms, t.gpu_ms, triangles);
   }
   if (options.json) std::printf("%s\n", report.dump(2).c_str());
   return 0;

@@ -59,11 +59,12 @@ void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRendere
   renderer_.draw(frame);
 }
 
-ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples) {
+ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples,
+                        const TerrainRenderer::View& view) {
   OffscreenTarget target(width, height, samples);
   gl::FramebufferScope restore;
   target.bind();
-  scene.draw(camera, static_cast<float>(width) / static_cast<float>(height));
+  scene.draw(camera, static_cast<float>(width) / static_cast<float>(height), view);
   return target.read_pixels();
 }
 

@@ -42,6 +42,7 @@ class TerrainScene {
 };
 
 // Renders one frame offscreen and returns it, rows top to bottom.
-ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples = 4);
+ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples = 4,
+                        const TerrainRenderer::View& view = {});
 
 }  // namespace relief::render

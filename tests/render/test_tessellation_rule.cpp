@@ -1,0 +1,61 @@
+// The level-of-detail rule of the tessellated terrain on its CPU mirror (render/tessellation_lod.cpp;
+// tests/render/test_lod.cpp holds the GLSL to it).
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "relief/core/hash.hpp"
+#include "relief/render/camera.hpp"
+#include "relief/render/tessellation_lod.hpp"
+
+using namespace relief::render;
+
+namespace {
+glm::vec3 random_point(std::uint32_t i) {
+  auto unit = [&](std::uint32_t k) { return relief::hash_to_unit_float(relief::hash_u32(i * 7u + k)); };
+  return {unit(1) * 4000.0f - 2000.0f, unit(2) * 600.0f, unit(3) * 4000.0f - 2000.0f};
+}
+}  // namespace
+
+// The two patches on either side of an edge see its endpoints in opposite orders; the level must not
+// care, bit for bit, or the edge gets different vertices on each side and cracks.
+TEST(TessellationRule, EdgeLevelIsSymmetricSoSharedEdgesMatch) {
+  const TessellationRule rule{700.0f, 6.0f, 64.0f};
+  for (std::uint32_t i = 0; i < 5000; ++i) {
+    const glm::vec3 a = random_point(i), b = random_point(i + 100000), eye = random_point(i + 200000);
+    ASSERT_EQ(tessellation_edge_level(a, b, eye, rule), tessellation_edge_level(b, a, eye, rule)) << i;
+  }
+}
+
+TEST(TessellationRule, LevelFollowsProjectedSize) {
+  const TessellationRule rule{700.0f, 8.0f, 64.0f};
+  const glm::vec3 eye(0.0f, 100.0f, 0.0f);
+  // An edge of 64 m at 1 km: 64 / 1000 rad * 700 px/rad = 44.8 px, over 8 px per edge: level 5.6.
+  EXPECT_NEAR(tessellation_edge_level({-32, 100, -1000}, {32, 100, -1000}, eye, rule), 5.6f, 1e-4f);
+  // Twice as far, half the level; far away the minimum 1; up close the maximum.
+  EXPECT_NEAR(tessellation_edge_level({-32, 100, -2000}, {32, 100, -2000}, eye, rule), 2.8f, 1e-4f);
+  EXPECT_EQ(tessellation_edge_level({-32, 100, -100000}, {32, 100, -100000}, eye, rule), 1.0f);
+  EXPECT_EQ(tessellation_edge_level({-32, 100, -10}, {32, 100, -10}, eye, rule), 64.0f);
+  // An edge around the eye does not divide by zero.
+  EXPECT_EQ(tessellation_edge_level({-32, 100, 0}, {32, 100, 0}, eye, rule), 64.0f);
+  // A smaller target means more detail.
+  const TessellationRule fine{700.0f, 2.0f, 64.0f};
+  EXPECT_NEAR(tessellation_edge_level({-32, 100, -1000}, {32, 100, -1000}, eye, fine), 22.4f, 1e-4f);
+}
+
+TEST(TessellationRule, FrustumKeepsWhatIsInFrontAndDropsWhatIsBehind) {
+  Camera camera;
+  camera.position = {0.0f, 100.0f, 0.0f};
+  camera.yaw_deg = 0.0f;  // looking north, -z
+  camera.pitch_deg = 0.0f;
+  const auto planes = frustum_planes(camera.projection(16.0f / 9.0f) * camera.view());
+  EXPECT_TRUE(box_visible({-10, 90, -510}, {10, 110, -490}, planes));      // straight ahead
+  EXPECT_FALSE(box_visible({-10, 90, 490}, {10, 110, 510}, planes));       // behind
+  EXPECT_FALSE(box_visible({5000, 90, -510}, {5020, 110, -490}, planes));  // far to the right
+  EXPECT_FALSE(box_visible({-10, 90, -30000}, {10, 110, -29990}, planes)); // beyond the far plane
+  // A box that straddles the view's edge is kept.
+  EXPECT_TRUE(box_visible({-2000, 90, -600}, {-100, 110, -500}, planes));
+  // A point inside the frustum is on the inner side of every plane.
+  const glm::vec3 inside(0.0f, 100.0f, -300.0f);
+  for (const glm::vec4& p : planes) EXPECT_GT(glm::dot(glm::vec3(p), inside) + p.w, 0.0f);
+}
