@@ -276,8 +276,8 @@ int run_bench(const BenchOptions& options) {
     LodMode mode;
     int samples;
   };
-  for (const FrameCase& c : {FrameCase{LodMode::grid, 1}, FrameCase{LodMode::grid, 4}, FrameCase{LodMode::tess, 1},
-                             FrameCase{LodMode::tess, 4}}) {
+  for (const FrameCase& c : {FrameCase{LodMode::grid, 1}, FrameCase{LodMode::grid, 4},
+                             FrameCase{LodMode::tess, 1}, FrameCase{LodMode::tess, 4}}) {
     TerrainPreset mode_preset = preset;
     mode_preset.lod.mode = c.mode;
     scene.set_preset(mode_preset);
@@ -295,8 +295,8 @@ int run_bench(const BenchOptions& options) {
                                {"median_ms", t.wall_ms},
                                {"gpu_ms", t.gpu_ms},
                                {"frames", t.runs}});
-    log("%-26s %dx%d lod %s msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width, height,
-        mode.c_str(), c.samples, t.wall_ms, t.gpu_ms, triangles);
+    log("%-26s %dx%d lod %s msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width,
+        height, mode.c_str(), c.samples, t.wall_ms, t.gpu_ms, triangles);
   }
   if (options.json) std::printf("%s\n", report.dump(2).c_str());
   return 0;

@@ -28,6 +28,8 @@ struct RenderOptions {
   std::optional<int> grid_size;
   std::optional<float> yaw, pitch, distance, fov;
   bool no_water = false;
+  bool wireframe = false;
+  bool show_levels = false;
 };
 
 int run_render(const RenderOptions& options) {
@@ -61,8 +63,11 @@ int run_render(const RenderOptions& options) {
   gl::ShaderLibrary shaders;
   render::TerrainScene scene(shaders, preset);
   const render::Camera camera = render::orbit_camera(preset.camera, preset.window);
+  render::TerrainRenderer::View view;
+  view.wireframe = options.wireframe;
+  view.show_levels = options.show_levels;
   const ImageRgba8 image =
-      render::render_image(scene, camera, options.width, options.height, options.samples);
+      render::render_image(scene, camera, options.width, options.height, options.samples, view);
   io::write_png_rgba8(out, image);
   std::printf("%s\n", out.string().c_str());
   return 0;
@@ -85,6 +90,8 @@ void add_render_command(CLI::App& app, Runner& run) {
   command->add_option("--distance", options->distance, "Camera distance in units of the window extent");
   command->add_option("--fov", options->fov, "Vertical field of view in degrees [5, 150]");
   command->add_flag("--no-water", options->no_water, "Do not draw the water plane");
+  command->add_flag("--wireframe", options->wireframe, "Draw the terrain's triangles as lines");
+  command->add_flag("--show-levels", options->show_levels, "tess: colour the terrain by tessellation level");
   command->callback([&run, options] { run = [options] { return run_render(*options); }; });
 }
 

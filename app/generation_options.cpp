@@ -51,8 +51,10 @@ TerrainPreset GenerationOptions::resolve() const {
 }
 
 void LodOptions::add_to(CLI::App& command) {
-  command.add_option("--lod", mode, "Level of detail: grid (every vertex, the reference) or tess (tessellated patches)");
-  command.add_option("--target-edge-px", target_edge_px, "tess: on-screen length of a tessellated edge [0.5, 256]");
+  command.add_option("--lod", mode,
+                     "Level of detail: grid (every vertex, the reference) or tess (tessellated patches)");
+  command.add_option("--target-edge-px", target_edge_px,
+                     "tess: on-screen length of a tessellated edge [0.5, 256]");
   command.add_option("--patches", patches, "tess: patches per side of the window [1, 256]");
 }
 

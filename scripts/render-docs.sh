@@ -57,5 +57,9 @@ for snow in 200 400 1000; do render "snow-height-$snow" "{\"shading\": {\"snow_h
 for slope in 30 48 80; do render "rock-slope-$slope" "{\"shading\": {\"rock_slope_deg\": $slope}}"; done
 for scale in 0.5 1 2; do render "height-scale-$scale" "{\"shading\": {\"height_scale\": $scale}}"; done
 for fog in 0 0.35 1.5; do render "fog-$fog" "{\"shading\": {\"fog_density\": $fog}}"; done
+render "lod-grid" '{}' --samples 1
+render "lod-tess" '{"lod": {"mode": "tess"}}' --samples 1
+render "lod-levels" '{"lod": {"mode": "tess"}}' --samples 1 --show-levels
+render "lod-wireframe" '{"lod": {"mode": "tess", "target_edge_px": 12}}' --samples 1 --wireframe
 render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'
 render "window-wide" '{"window": {"origin_x": -8192, "origin_z": -8192, "extent": 16384}}'

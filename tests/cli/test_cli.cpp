@@ -277,6 +277,23 @@ TEST_F(Cli, RenderRefusesBadHeightmapSize) {
   expect_refused(relief(args), {"heightmap_size", "= 1 "});
 }
 
+TEST_F(Cli, RenderRefusesBadLevelOfDetail) {
+  expect_refused(relief({"render", "--out", in_work("t.png"), "--lod", "quadtree"}),
+                 {"--lod", "quadtree", "grid, tess"});
+  expect_refused(relief({"render", "--out", in_work("t.png"), "--lod", "tess", "--target-edge-px", "0"}),
+                 {"target_edge_px", "= 0 "});
+  expect_refused(relief({"render", "--out", in_work("t.png"), "--patches", "1000"}), {"patches", "= 1000 "});
+}
+
+TEST_F(Cli, RenderDrawsTessellatedTerrain) {
+  const std::string out = in_work("tess.png");
+  const Result result = relief({"render", "--out", out, "--lod", "tess", "--width", "160", "--height", "90",
+                                "--heightmap-size", "128", "--show-levels", "--samples", "1"});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(out);
+  EXPECT_EQ(image.width, 160);
+}
+
 // --- heightmap ---------------------------------------------------------------------------------------
 
 TEST_F(Cli, HeightmapWritesEveryFormatWithSidecar) {

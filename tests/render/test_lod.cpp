@@ -12,8 +12,8 @@
 #include "image_compare.hpp"
 #include "relief/core/hash.hpp"
 #include "relief/gl/objects.hpp"
-#include "relief/render/tessellation_lod.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/render/tessellation_lod.hpp"
 
 using namespace relief;
 namespace fs = std::filesystem;
@@ -108,7 +108,7 @@ void main() {
     EXPECT_EQ(gpu[2 * i + 1] == 1.0f, cpu_visible) << i;
     visible += cpu_visible;
   }
-  EXPECT_GT(visible, 100);                    // both outcomes occur
+  EXPECT_GT(visible, 100);  // both outcomes occur
   EXPECT_LT(visible, int(count) - 100);
 }
 
@@ -133,7 +133,8 @@ TEST_F(GlTest, TessellatedTerrainHasNoHoles) {
   }
   // The check can fail: the same camera lifted far enough sees past the window's edge.
   settings.distance = 2.0f;
-  const ImageRgba8 wide = render::render_image(scene, render::orbit_camera(settings, preset.window), 400, 300, 1, view);
+  const ImageRgba8 wide =
+      render::render_image(scene, render::orbit_camera(settings, preset.window), 400, 300, 1, view);
   EXPECT_GT(background_pixels(wide), 1000);
 }
 

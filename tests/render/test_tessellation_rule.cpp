@@ -49,10 +49,10 @@ TEST(TessellationRule, FrustumKeepsWhatIsInFrontAndDropsWhatIsBehind) {
   camera.yaw_deg = 0.0f;  // looking north, -z
   camera.pitch_deg = 0.0f;
   const auto planes = frustum_planes(camera.projection(16.0f / 9.0f) * camera.view());
-  EXPECT_TRUE(box_visible({-10, 90, -510}, {10, 110, -490}, planes));      // straight ahead
-  EXPECT_FALSE(box_visible({-10, 90, 490}, {10, 110, 510}, planes));       // behind
-  EXPECT_FALSE(box_visible({5000, 90, -510}, {5020, 110, -490}, planes));  // far to the right
-  EXPECT_FALSE(box_visible({-10, 90, -30000}, {10, 110, -29990}, planes)); // beyond the far plane
+  EXPECT_TRUE(box_visible({-10, 90, -510}, {10, 110, -490}, planes));       // straight ahead
+  EXPECT_FALSE(box_visible({-10, 90, 490}, {10, 110, 510}, planes));        // behind
+  EXPECT_FALSE(box_visible({5000, 90, -510}, {5020, 110, -490}, planes));   // far to the right
+  EXPECT_FALSE(box_visible({-10, 90, -30000}, {10, 110, -29990}, planes));  // beyond the far plane
   // A box that straddles the view's edge is kept.
   EXPECT_TRUE(box_visible({-2000, 90, -600}, {-100, 110, -500}, planes));
   // A point inside the frustum is on the inner side of every plane.

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <initializer_list>
 #include <cmath>
 #include <glm/trigonometric.hpp>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -116,7 +116,8 @@ bool TerrainRenderer::tessellation_available() {
       available = false;
     }
   }
-  if (!available) log::warning("tessellation is not available here: drawing the terrain as a grid (--lod grid)");
+  if (!available)
+    log::warning("tessellation is not available here: drawing the terrain as a grid (--lod grid)");
   tessellation_available_ = available;
   return available;
 }
@@ -176,7 +177,8 @@ void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view
   terrain.set("u_cull", frame.view.cull ? 1 : 0);
   terrain.set("u_show_levels", frame.view.show_levels ? 1 : 0);
   const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
-  for (std::size_t i = 0; i < planes.size(); ++i) terrain.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    terrain.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, patch_ranges_->id());
   terrain.use();
   patch_array_.bind();

@@ -29,9 +29,9 @@ class TerrainRenderer {
   // What a frame shows besides the terrain itself.
   struct View {
     bool wireframe = false;
-    bool show_levels = false;  // tess: colour by tessellation level
-    bool cull = true;          // tess: frustum culling of patches (off to compare)
-    bool sky = true;           // off: the background stays as cleared (tests look for holes with it)
+    bool show_levels = false;      // tess: colour by tessellation level
+    bool cull = true;              // tess: frustum culling of patches (off to compare)
+    bool sky = true;               // off: the background stays as cleared (tests look for holes with it)
     bool count_triangles = false;  // count what the terrain draw produced (a query that waits)
   };
 
