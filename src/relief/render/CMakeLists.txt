@@ -5,6 +5,7 @@ add_library(relief_render
   camera.cpp
   terrain_renderer.cpp
   tessellation_lod.cpp
+  tile_quadtree.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)
