@@ -27,7 +27,23 @@ inline float sample_coordinate(float origin, float extent, int i, int size) {
   return origin + t * extent;
 }
 
+// A height map given by its first sample and the spacing between samples: sample i lies at
+// origin + i * spacing. With a power-of-two spacing and whole-metre origins every coordinate is exact,
+// so two such grids that overlap share their samples bit for bit (the endless terrain's tiles, which
+// overlap by an apron sample for normals, rely on it; the window form rounds i / (N - 1)).
+struct SampleGrid {
+  float origin_x = 0.0f;
+  float origin_z = 0.0f;
+  float spacing = 1.0f;
+  int size = 2;
+
+  float x(int i) const { return origin_x + static_cast<float>(i) * spacing; }
+  float z(int j) const { return origin_z + static_cast<float>(j) * spacing; }
+};
+void validate(const SampleGrid& grid);
+
 // The CPU reference height map, on all hardware threads. A plain FbmParams is the one-layer terrain.
 HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size);
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const SampleGrid& grid);
 
 }  // namespace relief::noise

@@ -36,9 +36,20 @@ HeightmapGenerator::Target HeightmapGenerator::make_target(int size) {
 
 void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window,
                                   int size) {
-  noise::validate(terrain);
   noise::validate(window);
   noise::validate_heightmap_size(size);
+  generate(terrain, Placement{window.origin_x, window.origin_z, window.extent, 0.0f, size});
+}
+
+void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid) {
+  noise::validate(grid);
+  generate(terrain, Placement{grid.origin_x, grid.origin_z, grid.spacing * static_cast<float>(grid.size - 1),
+                              grid.spacing, grid.size});
+}
+
+void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Placement& placement) {
+  noise::validate(terrain);
+  const int size = placement.size;
   if (!result_.texture || result_.texture->width() != size) {
     result_ = make_target(size);
     scratch_ = {};
@@ -58,22 +69,24 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const no
     const noise::TerrainLayer& layer = terrain.layers[i];
     const bool uses_mask = i > 0 && layer.blend == noise::LayerBlend::mask;
     if (uses_mask)
-      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, window, size, mask_);
+      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, placement, mask_);
     draw_pass(layer.noise, layer.shape, i == 0 ? std::nullopt : std::optional(layer.blend),
               i == 0 ? nullptr : target_of(i - 1).texture.get(), uses_mask ? mask_.texture.get() : nullptr,
-              window, size, target_of(i));
+              placement, target_of(i));
   }
 }
 
 void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
                                    std::optional<noise::LayerBlend> blend, const gl::Texture* below,
-                                   const gl::Texture* mask, const noise::WorldWindow& window, int size,
+                                   const gl::Texture* mask, const Placement& placement,
                                    const Target& target) {
+  const int size = placement.size;
   const gl::Program& program = programs_.get(noise);
   set_fbm_uniforms(program, noise);
   set_layer_uniforms(program, shape, noise.amplitude, blend);
-  program.set("u_origin", glm::vec2(window.origin_x, window.origin_z));
-  program.set("u_extent", window.extent);
+  program.set("u_origin", glm::vec2(placement.origin_x, placement.origin_z));
+  program.set("u_extent", placement.extent);
+  program.set("u_spacing", placement.spacing);
   program.set("u_size", size);
   noise_textures_.get(noise.seed).bind();
   if (below) below->bind(2);

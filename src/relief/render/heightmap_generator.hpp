@@ -26,6 +26,8 @@ class HeightmapGenerator {
   // framebuffers while the size stays the same. Throws relief::Error for out-of-range parameters.
   // A plain FbmParams is the one-layer terrain.
   void generate(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window, int size);
+  // The same on a sample grid (texel i at origin + i * spacing), as generate_heightmap_cpu does.
+  void generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid);
 
   const gl::Texture& texture() const { return *result_.texture; }
   // Copies the last height map back to the CPU (row j = z index).
@@ -42,9 +44,15 @@ class HeightmapGenerator {
   };
   static Target make_target(int size);
   // One full-screen pass of `noise` shaped by `shape` into `target`, blended onto `below` when given.
+  // Where the texels are: a window (spacing 0) or a sample grid (origin and spacing).
+  struct Placement {
+    float origin_x, origin_z, extent, spacing;
+    int size;
+  };
+  void generate(const noise::LayeredTerrain& terrain, const Placement& placement);
   void draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
                  std::optional<noise::LayerBlend> blend, const gl::Texture* below, const gl::Texture* mask,
-                 const noise::WorldWindow& window, int size, const Target& target);
+                 const Placement& placement, const Target& target);
 
   NoiseProgramCache programs_;
   gl::Buffer quad_;

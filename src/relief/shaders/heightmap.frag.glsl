@@ -8,6 +8,7 @@
 uniform vec2 u_origin;   // world x, z of texel (0, 0)
 uniform float u_extent;  // metres from the first to the last texel
 uniform int u_size;
+uniform float u_spacing;  // > 0: texel i is at origin + i * spacing (noise::SampleGrid), exact for tiles
 layout(binding = 2) uniform sampler2D u_below;  // the height of the layers so far (u_blend >= 0)
 layout(binding = 3) uniform sampler2D u_mask;   // this layer's blend factor (u_blend == mask)
 
@@ -18,6 +19,10 @@ void main() {
   float last = float(u_size - 1);
   float x = u_origin.x + (float(texel.x) / last) * u_extent;
   float z = u_origin.y + (float(texel.y) / last) * u_extent;
+  if (u_spacing > 0.0) {
+    x = u_origin.x + float(texel.x) * u_spacing;
+    z = u_origin.y + float(texel.y) * u_spacing;
+  }
   float value = relief_shape(relief_fbm2(vec2(x, z)));
   if (u_blend < 0) {
     out_height = value;

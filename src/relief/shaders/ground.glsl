@@ -1,0 +1,51 @@
+// Ground colours by height and slope, shared by the window terrain and the endless tiles.
+uniform float u_beach_height;
+uniform float u_rock_height;
+uniform float u_snow_height;
+uniform float u_rock_slope_cos;  // cos of the slope angle beyond which the ground is rock
+uniform int u_wireframe;
+
+
+const vec3 sand = vec3(0.76, 0.70, 0.50);
+const vec3 grass = vec3(0.24, 0.42, 0.15);
+const vec3 forest = vec3(0.13, 0.28, 0.10);
+const vec3 rock = vec3(0.42, 0.38, 0.34);
+const vec3 snow = vec3(0.94, 0.95, 0.98);
+const vec3 seabed = vec3(0.50, 0.46, 0.34);
+
+// smoothstep that stays defined when a preset makes the band empty or reversed (GLSL leaves
+// smoothstep(a, b, x) undefined for a >= b).
+float band(float low, float high, float x) {
+  float width = max(high - low, 1e-3);
+  float t = clamp((x - low) / width, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+vec3 ground_colour(float height, float slope_cos) {
+  float h = height - u_sea_level;
+  vec3 colour = mix(seabed, sand, band(-20.0, 0.0, h));
+  colour = mix(colour, grass, band(u_beach_height * 0.6, u_beach_height * 1.4, h));
+  colour = mix(colour, forest, band(u_beach_height * 3.0, u_rock_height * 0.6, h) * 0.6);
+  colour = mix(colour, rock, band(u_rock_height * 0.85, u_rock_height * 1.15, h));
+  float steep = 1.0 - band(u_rock_slope_cos - 0.06, u_rock_slope_cos + 0.06, slope_cos);
+  colour = mix(colour, rock, steep * band(0.0, u_beach_height, h));
+  float snow_cover = band(u_snow_height * 0.92, u_snow_height * 1.08, h) *
+                     band(u_rock_slope_cos - 0.15, u_rock_slope_cos + 0.05, slope_cos);
+  return mix(colour, snow, snow_cover);
+}
+
+
+// Lambert diffuse from the sun plus an ambient share of sky light.
+vec3 lit_ground(vec3 albedo, vec3 normal, out float diffuse) {
+  diffuse = max(dot(normal, u_sun_direction), 0.0);
+  vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5) * 1.6;
+  return albedo * (sun_colour * diffuse * (1.0 - u_ambient) + sky_light * u_ambient);
+}
+
+// Blue (level 1) through green to red (the maximum), lit like the ground.
+vec3 level_colour(float level, float max_level, float diffuse) {
+  float t = clamp(log2(level) / log2(max(max_level, 2.0)), 0.0, 1.0);
+  vec3 colour = t < 0.5 ? mix(vec3(0.1, 0.2, 1.0), vec3(0.1, 0.9, 0.2), t * 2.0)
+                        : mix(vec3(0.1, 0.9, 0.2), vec3(1.0, 0.15, 0.1), t * 2.0 - 1.0);
+  return colour * (0.35 + 0.65 * diffuse);
+}
