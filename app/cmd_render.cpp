@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +12,7 @@
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
 #include "relief/io/png.hpp"
+#include "relief/render/endless_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 
 namespace relief::app {
@@ -30,7 +33,55 @@ struct RenderOptions {
   bool no_water = false;
   bool wireframe = false;
   bool show_levels = false;
+  bool infinite = false;
+  std::string camera_pos, look_at;
 };
+
+// "X,Y,Z" as three finite doubles; throws relief::Error naming the option and the text.
+glm::dvec3 parse_triple(const std::string& option, const std::string& text) {
+  glm::dvec3 value(0.0);
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t end = k < 2 ? text.find(',', start) : text.size();
+    const std::string part = end == std::string::npos ? std::string() : text.substr(start, end - start);
+    char* stop = nullptr;
+    const double number = part.empty() ? 0.0 : std::strtod(part.c_str(), &stop);
+    if (part.empty() || stop != part.c_str() + part.size() || !std::isfinite(number) ||
+        std::abs(number) > 1e7) {
+      throw Error(option + " '" + text + "' is not three numbers X,Y,Z within [-1e7, 1e7]");
+    }
+    value[k] = number;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return value;
+}
+
+int run_infinite_render(const RenderOptions& options, const TerrainPreset& preset) {
+  const glm::dvec3 eye = options.camera_pos.empty() ? glm::dvec3(0.0, 600.0, 0.0)
+                                                    : parse_triple("--camera-pos", options.camera_pos);
+  const glm::dvec3 target = options.look_at.empty() ? eye + glm::dvec3(0.0, -0.35, -1.0)
+                                                    : parse_triple("--look-at", options.look_at);
+  render::EndlessTerrain::Frame frame;
+  frame.eye = eye;
+  frame.camera = render::camera_looking_from(eye, target, preset.camera.fov_deg);
+  frame.shading = preset.shading;
+  frame.fog_distance = preset.window.extent;
+  frame.view.wireframe = options.wireframe;
+  frame.view.show_levels = options.show_levels;
+  gl::HeadlessContext context;
+  gl::ShaderLibrary shaders;
+  render::EndlessSettings settings;
+  settings.target_edge_px = preset.lod.target_edge_px;
+  render::EndlessTerrain terrain(shaders, settings);
+  terrain.update(preset.terrain, eye.x, eye.z, true);
+  const ImageRgba8 image =
+      render::render_endless_image(terrain, frame, options.width, options.height, options.samples);
+  const std::filesystem::path out(options.out);
+  io::write_png_rgba8(out, image);
+  std::printf("%s\n", out.string().c_str());
+  return 0;
+}
 
 int run_render(const RenderOptions& options) {
   const std::filesystem::path out(options.out);
@@ -59,6 +110,10 @@ int run_render(const RenderOptions& options) {
     }
   }
 
+  if (options.infinite) return run_infinite_render(options, preset);
+  if (!options.camera_pos.empty() || !options.look_at.empty()) {
+    throw Error("--camera-pos and --look-at place the camera of --infinite renders; add --infinite");
+  }
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   render::TerrainScene scene(shaders, preset);
@@ -91,6 +146,10 @@ void add_render_command(CLI::App& app, Runner& run) {
   command->add_option("--fov", options->fov, "Vertical field of view in degrees [5, 150]");
   command->add_flag("--no-water", options->no_water, "Do not draw the water plane");
   command->add_flag("--wireframe", options->wireframe, "Draw the terrain's triangles as lines");
+  command->add_flag("--infinite", options->infinite,
+                    "Render the endless terrain (tiles around the camera) instead of the preset's window");
+  command->add_option("--camera-pos", options->camera_pos, "--infinite: eye position X,Y,Z in metres");
+  command->add_option("--look-at", options->look_at, "--infinite: the point X,Y,Z the camera looks at");
   command->add_flag("--show-levels", options->show_levels, "tess: colour the terrain by tessellation level");
   command->callback([&run, options] { run = [options] { return run_render(*options); }; });
 }

@@ -55,8 +55,13 @@ Texture::Texture(const TextureDesc& desc) : desc_(desc) {
     throw Error("texture size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
                 " must be positive");
   }
-  glCreateTextures(GL_TEXTURE_2D, 1, &id_);
-  glTextureStorage2D(id_, 1, desc.internal_format, desc.width, desc.height);
+  if (desc.layers > 0) {
+    glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &id_);
+    glTextureStorage3D(id_, 1, desc.internal_format, desc.width, desc.height, desc.layers);
+  } else {
+    glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+    glTextureStorage2D(id_, 1, desc.internal_format, desc.width, desc.height);
+  }
   glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(desc.min_filter));
   glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(desc.mag_filter));
   glTextureParameteri(id_, GL_TEXTURE_WRAP_S, static_cast<GLint>(desc.wrap));
@@ -79,6 +84,7 @@ Texture& Texture::operator=(Texture&& other) noexcept {
 }
 
 void Texture::upload(GLenum format, GLenum type, const void* pixels) {
+  if (desc_.layers > 0) throw Error("Texture::upload fills 2D textures only");
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(id_, 0, 0, 0, desc_.width, desc_.height, format, type, pixels);
 }

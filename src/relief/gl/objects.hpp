@@ -95,6 +95,7 @@ struct TextureDesc {
   GLenum min_filter = GL_LINEAR;
   GLenum mag_filter = GL_LINEAR;
   GLenum wrap = GL_CLAMP_TO_EDGE;
+  int layers = 0;  // > 0: a 2D array texture of this many layers
 };
 
 class Texture {

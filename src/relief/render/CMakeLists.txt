@@ -6,6 +6,7 @@ add_library(relief_render
   terrain_renderer.cpp
   tessellation_lod.cpp
   tile_quadtree.cpp
+  endless_terrain.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
+
+#include "relief/core/error.hpp"
 
 namespace relief::render {
 
@@ -43,6 +46,20 @@ Camera orbit_camera(const CameraSettings& settings, const noise::WorldWindow& wi
                          window.origin_z + window.extent * 0.5f);
   return camera_looking_at(target, settings.distance * window.extent, settings.yaw_deg, settings.pitch_deg,
                            settings.fov_deg, window.extent);
+}
+
+Camera camera_looking_from(const glm::dvec3& eye, const glm::dvec3& target, float fov_deg) {
+  const glm::dvec3 direction = target - eye;
+  const double length = glm::length(direction);
+  if (!(length > 1e-9)) throw Error("the camera's eye and the point it looks at are the same place");
+  Camera camera;
+  camera.position = glm::vec3(eye);
+  camera.yaw_deg = static_cast<float>(glm::degrees(std::atan2(direction.x, -direction.z)));
+  camera.pitch_deg =
+      static_cast<float>(glm::degrees(-std::asin(std::clamp(direction.y / length, -1.0, 1.0))));
+  camera.pitch_deg = std::clamp(camera.pitch_deg, -89.0f, 89.0f);
+  camera.fov_deg = fov_deg;
+  return camera;
 }
 
 glm::vec3 sun_direction(const ShadingSettings& shading) {

@@ -29,6 +29,10 @@ Camera orbit_camera(const CameraSettings& settings, const noise::WorldWindow& wi
 Camera camera_looking_at(const glm::vec3& target, float distance, float yaw_deg, float pitch_deg,
                          float fov_deg, float world_size);
 
+// The heading and pitch that look from `eye` towards `target` (doubles, for places far from the origin);
+// the position is set to the float nearest the eye. Throws relief::Error when they coincide.
+Camera camera_looking_from(const glm::dvec3& eye, const glm::dvec3& target, float fov_deg);
+
 glm::vec3 sun_direction(const ShadingSettings& shading);
 
 }  // namespace relief::render

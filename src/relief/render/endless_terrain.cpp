@@ -1,0 +1,228 @@
+#include "relief/render/endless_terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <string>
+
+#include "relief/core/error.hpp"
+#include "relief/gl/debug.hpp"
+#include "relief/render/offscreen_target.hpp"
+#include "relief/render/tessellation_lod.hpp"
+
+namespace relief::render {
+
+namespace {
+gl::TextureDesc tile_array_desc(const EndlessSettings& settings) {
+  if (settings.tile_samples < 3 || settings.tile_samples > 1025 ||
+      ((settings.tile_samples - 1) & (settings.tile_samples - 2)) != 0) {
+    throw Error("tile samples " + std::to_string(settings.tile_samples) + " must be 2^k + 1 in [3, 1025]");
+  }
+  if (settings.capacity < 1 || settings.capacity > 2048) {
+    throw Error("tile capacity " + std::to_string(settings.capacity) + " is outside [1, 2048]");
+  }
+  gl::TextureDesc desc;
+  desc.internal_format = GL_R32F;
+  desc.width = desc.height = settings.tile_samples + 2;  // one apron sample beyond each edge
+  desc.layers = static_cast<int>(settings.capacity);
+  desc.min_filter = desc.mag_filter = GL_LINEAR;
+  return desc;
+}
+
+// Patch corners in tile units: P x P patches over [0, 1]^2 and a ring of skirt patches one patch-width
+// outside it (tile.tese.glsl folds them down the edge).
+std::vector<float> patch_corners(int patches) {
+  std::vector<float> corners;
+  const float step = 1.0f / static_cast<float>(patches);
+  for (int j = -1; j <= patches; ++j) {
+    for (int i = -1; i <= patches; ++i) {
+      const bool inside = i >= 0 && j >= 0 && i < patches && j < patches;
+      const bool ring = !inside && i >= -1 && j >= -1 && i <= patches && j <= patches;
+      if (!inside && !ring) continue;
+      const float u0 = static_cast<float>(i) * step, v0 = static_cast<float>(j) * step;
+      const float u1 = i + 1 == patches ? 1.0f : static_cast<float>(i + 1) * step;
+      const float v1 = j + 1 == patches ? 1.0f : static_cast<float>(j + 1) * step;
+      for (float value : {u0, v0, u1, v0, u1, v1, u0, v1}) corners.push_back(value);
+    }
+  }
+  return corners;
+}
+}  // namespace
+
+EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSettings& settings)
+    : settings_(settings),
+      generator_(library),
+      tiles_(tile_array_desc(settings)),
+      cache_(settings.capacity),
+      ranges_(settings.capacity, TileRange{0.0f, 0.0f}),
+      program_(library, {{GL_VERTEX_SHADER, "tile.vert.glsl"},
+                         {GL_TESS_CONTROL_SHADER, "tile.tesc.glsl"},
+                         {GL_TESS_EVALUATION_SHADER, "tile.tese.glsl"},
+                         {GL_FRAGMENT_SHADER, "tile.frag.glsl"}}),
+      sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
+      patch_vertices_(std::span<const float>(patch_corners(settings.patches_per_tile))) {
+  patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
+  patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
+  patch_array_.float_attribute(0, 0, 2, 0);
+  GLint max_level = 64;
+  glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
+  max_level_ = std::min(max_level, 64);
+}
+
+std::size_t EndlessTerrain::memory_bytes() const {
+  const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
+  return settings_.capacity * side * side * sizeof(float);
+}
+
+void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, double eye_z, bool fill) {
+  if (!terrain_ || !(*terrain_ == terrain)) {
+    noise::validate(terrain);
+    terrain_ = terrain;
+    cache_ = TileCache(settings_.capacity);
+    fill = true;
+  }
+  const std::vector<TileKey> leaves = select_tiles(settings_.layout, eye_x, eye_z);
+  const int top = settings_.layout.levels - 1;
+  generated_last_update_ = 0;
+  for (;;) {
+    const TileCache::Update update = cache_.update(leaves, top, fill ? settings_.capacity : settings_.budget);
+    for (const auto& [key, slot] : update.generate) {
+      const double size = settings_.layout.tile_size(key.level);
+      const double spacing = size / (settings_.tile_samples - 1);
+      noise::SampleGrid grid;
+      grid.origin_x = static_cast<float>(static_cast<double>(key.x) * size - spacing);
+      grid.origin_z = static_cast<float>(static_cast<double>(key.z) * size - spacing);
+      grid.spacing = static_cast<float>(spacing);
+      grid.size = settings_.tile_samples + 2;
+      generator_.generate(*terrain_, grid);
+      const int side = grid.size;
+      glCopyImageSubData(generator_.texture().id(), GL_TEXTURE_2D, 0, 0, 0, 0, tiles_.id(),
+                         GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(slot), side, side, 1);
+      // The tile's height range bounds its patches for culling; read back once per generated tile.
+      const HeightField heights = generator_.read_back();
+      const auto [low, high] = std::minmax_element(heights.values().begin(), heights.values().end());
+      ranges_[slot] = {*low, *high};
+      cache_.mark_ready(key);
+      ++generated_last_update_;
+    }
+    drawn_ = update.draw;
+    if (!fill || update.generate.empty()) break;
+  }
+  gl::check_errors("endless terrain update");
+}
+
+void EndlessTerrain::draw(const Frame& frame) {
+  Camera camera = frame.camera;
+  camera.position = glm::vec3(0.0f, 0.0f, 0.0f);  // camera-relative: the eye is the origin
+  const glm::mat4 view_projection = camera.projection(frame.aspect) * camera.view();
+
+  struct TileGpu {
+    float origin_x, origin_z, size, layer;
+    float low, high, skirt, unused;
+  };
+  std::vector<TileGpu> tiles;
+  tiles.reserve(drawn_.size());
+  for (const TileKey& key : drawn_) {
+    const double size = settings_.layout.tile_size(key.level);
+    const std::size_t slot = *cache_.slot(key);
+    const TileRange range = ranges_[slot];
+    tiles.push_back({static_cast<float>(static_cast<double>(key.x) * size - frame.eye.x),
+                     static_cast<float>(static_cast<double>(key.z) * size - frame.eye.z),
+                     static_cast<float>(size), static_cast<float>(slot), range.low, range.high,
+                     // deep enough to cover the largest step to a coarser neighbour
+                     static_cast<float>(std::max(4.0 * size / (settings_.tile_samples - 1),
+                                                 0.05 * double(range.high - range.low))),
+                     0.0f});
+  }
+
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);  // skirts are seen from both sides
+  std::optional<gl::PrimitiveCounter> counter;
+  if (frame.view.count_triangles) counter.emplace();
+  if (!tiles.empty()) {
+    gl::Buffer tile_buffer{std::span<const TileGpu>(tiles)};
+    const gl::Program& program = program_.program();
+    const float eye_height = static_cast<float>(frame.eye.y);
+    program.set("u_view_projection", view_projection);
+    program.set("u_eye_height", eye_height);
+    program.set("u_tile_samples", settings_.tile_samples);
+    program.set("u_sea_level", frame.shading.sea_level);
+    program.set("u_water", frame.shading.water ? 1 : 0);
+    program.set("u_height_scale", 1.0f);
+    program.set("u_sun_direction", sun_direction(frame.shading));
+    program.set("u_eye", glm::vec3(0.0f));
+    program.set("u_fog_density", frame.shading.fog_density);
+    program.set("u_extent", frame.fog_distance);
+    program.set("u_ambient", frame.shading.ambient);
+    program.set("u_beach_height", frame.shading.beach_height);
+    program.set("u_rock_height", frame.shading.rock_height);
+    program.set("u_snow_height", frame.shading.snow_height);
+    program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
+    program.set("u_wireframe", frame.view.wireframe ? 1 : 0);
+    program.set("u_show_levels", frame.view.show_levels ? 1 : 0);
+    program.set("u_max_level", static_cast<float>(max_level_));
+    GLint viewport[4] = {0, 0, 1, 1};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    program.set("u_pixels_per_radian",
+                static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(camera.fov_deg) * 0.5f)));
+    program.set("u_target_edge_px", settings_.target_edge_px);
+    program.set("u_max_level", static_cast<float>(max_level_));
+    program.set("u_cull", frame.view.cull ? 1 : 0);
+    const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
+    for (std::size_t i = 0; i < planes.size(); ++i)
+      program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
+    tiles_.bind(4);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, tile_buffer.id());
+    if (frame.view.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    program.use();
+    patch_array_.bind();
+    glPatchParameteri(GL_PATCH_VERTICES, 4);
+    glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, static_cast<GLsizei>(tiles.size()));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  if (counter) last_triangle_count_ = counter->finish();
+  glEnable(GL_CULL_FACE);
+
+  if (frame.view.sky) {
+    const gl::Program& sky = sky_program_.program();
+    sky.set("u_sun_direction", sun_direction(frame.shading));
+    sky.set("u_eye", glm::vec3(0.0f));
+    sky.set("u_inverse_view_projection", glm::inverse(view_projection));
+    sky.use();
+    glDepthMask(GL_FALSE);
+    empty_array_.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+  }
+  glBindVertexArray(0);
+  gl::check_errors("endless terrain drawing");
+}
+
+bool EndlessTerrain::reload_shaders() {
+  const bool a = program_.reload_if_changed();
+  const bool b = sky_program_.reload_if_changed();
+  return generator_.reload_shaders() || a || b;
+}
+
+std::string EndlessTerrain::shader_error() const {
+  if (!program_.last_error().empty()) return program_.last_error();
+  if (!sky_program_.last_error().empty()) return sky_program_.last_error();
+  return generator_.shader_error();
+}
+
+ImageRgba8 render_endless_image(EndlessTerrain& terrain, const EndlessTerrain::Frame& frame, int width,
+                                int height, int samples) {
+  OffscreenTarget target(width, height, samples);
+  gl::FramebufferScope restore;
+  target.bind();
+  EndlessTerrain::Frame sized = frame;
+  sized.aspect = static_cast<float>(width) / static_cast<float>(height);
+  terrain.draw(sized);
+  return target.read_pixels();
+}
+
+}  // namespace relief::render

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "relief/core/image.hpp"
+#include "relief/gl/objects.hpp"
+#include "relief/gl/shader.hpp"
+#include "relief/io/preset.hpp"
+#include "relief/noise/layered_terrain.hpp"
+#include "relief/render/camera.hpp"
+#include "relief/render/heightmap_generator.hpp"
+#include "relief/render/terrain_renderer.hpp"
+#include "relief/render/tile_quadtree.hpp"
+
+namespace relief::render {
+
+struct EndlessSettings {
+  TileLayout layout;           // 256 m tiles at level 0, 10 levels, 3 x 3 roots of 131 km
+  int tile_samples = 129;      // samples across a tile (2^k + 1: a power-of-two spacing, exact)
+  std::size_t capacity = 640;  // tiles kept on the GPU: the memory budget, see memory_bytes()
+  std::size_t budget = 8;      // tiles generated per frame at most
+  int patches_per_tile = 4;    // per side, plus the ring of skirt patches
+  float target_edge_px = 6.0f;
+};
+
+// An endless terrain around the camera: the tiles of a quadtree (tile_quadtree.hpp), each generated on
+// the GPU on an exact sample grid in world coordinates (so neighbours share their border samples bit for
+// bit) into one layer of an R32F array texture, kept in an LRU cache of fixed size and generated a
+// bounded number per frame; a tile not generated yet is drawn from its nearest ready ancestor. Tiles are
+// drawn as tessellated patches, instanced, camera-relative: the eye is at the origin and the tile origins
+// relative to it are computed in double, so a million metres out nothing jitters. Skirts hang from every
+// tile edge and close the gaps where tiles of different levels meet.
+class EndlessTerrain {
+ public:
+  explicit EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSettings& settings = {});
+
+  // Selects the tiles for an eye at (x, z) metres and generates missing ones: at most the budget, or
+  // every wanted tile when `fill` is set (the first frame, a jump). A different terrain empties the cache.
+  void update(const noise::LayeredTerrain& terrain, double eye_x, double eye_z, bool fill = false);
+
+  struct Frame {
+    glm::dvec3 eye{0.0, 500.0, 0.0};  // metres, double precision
+    Camera camera;                    // orientation and lens; its position is ignored
+    float aspect = 16.0f / 9.0f;
+    ShadingSettings shading;
+    float fog_distance = 4096.0f;  // metres per unit of fog density
+    TerrainRenderer::View view;
+  };
+  // Draws sky and terrain into the framebuffer bound (clearing it); the tiles of the last update.
+  void draw(const Frame& frame);
+
+  std::size_t resident_tiles() const { return cache_.size(); }
+  std::size_t drawn_tiles() const { return drawn_.size(); }
+  std::size_t generated_last_update() const { return generated_last_update_; }
+  std::size_t last_triangle_count() const { return last_triangle_count_; }
+  std::size_t memory_bytes() const;
+  const EndlessSettings& settings() const { return settings_; }
+  bool reload_shaders();
+  std::string shader_error() const;
+
+ private:
+  EndlessSettings settings_;
+  HeightmapGenerator generator_;
+  gl::Texture tiles_;  // one layer per cache slot
+  TileCache cache_;
+  std::optional<noise::LayeredTerrain> terrain_;
+  struct TileRange {
+    float low, high;
+  };
+  std::vector<TileRange> ranges_;  // per slot
+  std::vector<TileKey> drawn_;
+  std::size_t generated_last_update_ = 0;
+  std::size_t last_triangle_count_ = 0;
+  gl::ReloadableProgram program_;
+  gl::ReloadableProgram sky_program_;
+  gl::Buffer patch_vertices_;
+  gl::VertexArray patch_array_;
+  gl::VertexArray empty_array_;
+  int patch_vertex_count_ = 0;
+  int max_level_ = 64;
+};
+
+// Renders one frame of the endless terrain offscreen, rows top to bottom.
+ImageRgba8 render_endless_image(EndlessTerrain& terrain, const EndlessTerrain::Frame& frame, int width,
+                                int height, int samples = 4);
+
+}  // namespace relief::render

@@ -1,0 +1,55 @@
+#version 450 core
+// The level rule of the window terrain (tessellation.glsl) on camera-relative tile patches, and culling
+// against the frustum of the rotation-only view.
+#include "tile_common.glsl"
+#include "tessellation.glsl"
+
+layout(vertices = 4) out;
+in vec2 vs_grid[];
+flat in int vs_tile[];
+out vec2 tc_grid[];
+patch out int tc_tile;
+patch out float tc_level;
+
+uniform vec4 u_frustum[6];
+uniform bool u_cull;
+uniform float u_eye_height;  // metres above zero height: heights are absolute, positions eye-relative
+uniform float u_sea_level;
+uniform bool u_water;        // the sea lifts the surface to sea level (tile.tese.glsl)
+
+vec3 corner(vec2 g, Tile tile) {
+  vec2 inside = clamp(g, 0.0, 1.0);
+  vec2 xz = tile.origin_size_layer.xy + inside * tile.origin_size_layer.z;
+  float height = tile_height(inside, tile.origin_size_layer.w);
+  return vec3(xz.x, (u_water ? max(height, u_sea_level) : height) - u_eye_height, xz.y);
+}
+
+void main() {
+  tc_grid[gl_InvocationID] = vs_grid[gl_InvocationID];
+  if (gl_InvocationID != 0) return;
+  Tile tile = tiles[vs_tile[0]];
+  tc_tile = vs_tile[0];
+  vec3 c0 = corner(vs_grid[0], tile), c1 = corner(vs_grid[1], tile);
+  vec3 c2 = corner(vs_grid[2], tile), c3 = corner(vs_grid[3], tile);
+  vec3 low = vec3(min(c0.x, c2.x), tile.range.x - tile.range.z - u_eye_height, min(c0.z, c2.z));
+  float top = u_water ? max(tile.range.y, u_sea_level) : tile.range.y;
+  vec3 high = vec3(max(c0.x, c2.x), top - u_eye_height, max(c0.z, c2.z));
+  if (u_cull && !relief_box_visible(low, high, u_frustum)) {
+    gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
+    gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+    tc_level = 0.0;
+    return;
+  }
+  vec3 eye = vec3(0.0);
+  float e0 = relief_edge_level(c0, c3, eye);
+  float e1 = relief_edge_level(c0, c1, eye);
+  float e2 = relief_edge_level(c1, c2, eye);
+  float e3 = relief_edge_level(c3, c2, eye);
+  gl_TessLevelOuter[0] = e0;
+  gl_TessLevelOuter[1] = e1;
+  gl_TessLevelOuter[2] = e2;
+  gl_TessLevelOuter[3] = e3;
+  gl_TessLevelInner[0] = max(e1, e3);
+  gl_TessLevelInner[1] = max(e0, e2);
+  tc_level = max(max(e0, e1), max(e2, e3));
+}

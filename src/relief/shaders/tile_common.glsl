@@ -1,0 +1,20 @@
+// The endless terrain's tiles (render/endless_terrain.cpp): each a layer of one R32F texture array
+// holding tile_samples + 2 samples per side (one apron sample beyond each edge, for normals), drawn
+// camera-relative: positions are metres from the eye, tile origins are computed from doubles on the CPU.
+layout(binding = 4) uniform sampler2DArray u_tiles;
+
+struct Tile {
+  vec4 origin_size_layer;  // x, z of the tile's low corner relative to the eye; size in metres; layer
+  vec4 range;              // lowest and highest sample (metres), skirt depth, unused
+};
+layout(std430, binding = 5) readonly buffer Tiles { Tile tiles[]; };
+
+uniform int u_tile_samples;  // samples across a tile, apron excluded (2^k + 1)
+
+// Texture coordinate of tile point g in [0, 1]^2: sample 1 is the tile's low edge.
+vec3 tile_uv(vec2 g, float layer) {
+  float texels = float(u_tile_samples + 2);
+  return vec3((g * float(u_tile_samples - 1) + 1.5) / texels, layer);
+}
+
+float tile_height(vec2 g, float layer) { return textureLod(u_tiles, tile_uv(g, layer), 0.0).r; }
