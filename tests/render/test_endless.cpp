@@ -1,0 +1,118 @@
+// The endless terrain on llvmpipe: tiles that agree on their borders, a cache within its budget on a
+// flight, no holes, and no jitter a million metres from the origin.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../gl/gl_test_environment.hpp"
+#include "image_compare.hpp"
+#include "relief/render/endless_terrain.hpp"
+
+using namespace relief;
+
+namespace {
+noise::SampleGrid tile_grid(const render::TileLayout& layout, const render::TileKey& key, int samples) {
+  const double size = layout.tile_size(key.level), spacing = size / (samples - 1);
+  return {float(double(key.x) * size - spacing), float(double(key.z) * size - spacing), float(spacing),
+          samples + 2};
+}
+
+render::EndlessTerrain::Frame frame_at(const glm::dvec3& eye, const glm::dvec3& target) {
+  render::EndlessTerrain::Frame frame;
+  frame.eye = eye;
+  frame.camera = render::camera_looking_from(eye, target, 50.0f);
+  return frame;
+}
+}  // namespace
+
+// Neighbouring tiles, generated apart, share their border samples and the apron samples on either side
+// of it bit for bit (so heights and central-difference normals agree), at several levels and far out.
+TEST_F(GlTest, NeighbouringTilesShareTheirBordersExactly) {
+  const render::TileLayout layout;
+  const int samples = 129;
+  noise::FbmParams params;
+  params.seed = 3;
+  render::HeightmapGenerator generator(shaders());
+  for (int level : {0, 3, 6}) {
+    for (std::int64_t x :
+         {std::int64_t(-3), std::int64_t(1e6 / layout.tile_size(level))}) {  // near 0 and 1e6 m
+      const render::TileKey a{level, x, 7}, east{level, x + 1, 7}, south{level, x, 8};
+      generator.generate(params, tile_grid(layout, a, samples));
+      const HeightField ha = generator.read_back();
+      generator.generate(params, tile_grid(layout, east, samples));
+      const HeightField he = generator.read_back();
+      generator.generate(params, tile_grid(layout, south, samples));
+      const HeightField hs = generator.read_back();
+      // Texel t of a tile is sample t - 1; its border is texel `samples`, the neighbour's texel 1.
+      for (int j = 0; j < samples + 2; ++j) {
+        for (int k = -1; k <= 1; ++k) {
+          ASSERT_EQ(ha.at(samples + k, j), he.at(1 + k, j))
+              << "level " << level << " x " << x << " row " << j;
+          ASSERT_EQ(ha.at(j, samples + k), hs.at(j, 1 + k))
+              << "level " << level << " x " << x << " column " << j;
+        }
+      }
+    }
+  }
+}
+
+// A scripted flight of 300 frames over 60 km: the cache holds at most its capacity, each frame generates
+// at most the budget, and the terrain is drawn every frame.
+TEST_F(GlTest, EndlessTerrainStaysWithinItsBudgetOnAFlight) {
+  render::EndlessSettings settings;
+  settings.capacity = 600;
+  settings.budget = 4;
+  render::EndlessTerrain terrain(shaders(), settings);
+  noise::FbmParams params;
+  terrain.update(params, 0.0, 0.0, true);
+  const std::size_t filled = terrain.resident_tiles();
+  EXPECT_GT(filled, 100u);
+  std::size_t generated = 0;
+  for (int frame = 0; frame < 300; ++frame) {
+    const double x = frame * 200.0, z = 2000.0 * std::sin(frame * 0.02);
+    terrain.update(params, x, z);
+    ASSERT_LE(terrain.generated_last_update(), settings.budget);
+    ASSERT_LE(terrain.resident_tiles(), settings.capacity);
+    ASSERT_GT(terrain.drawn_tiles(), 0u);
+    generated += terrain.generated_last_update();
+  }
+  EXPECT_GT(generated, 100u);  // it kept generating as the camera moved
+  EXPECT_EQ(terrain.memory_bytes(), settings.capacity * 131u * 131u * 4u);
+  RecordProperty("memory_bytes", std::to_string(terrain.memory_bytes()));
+}
+
+// Looking down across the terrain with the sky off, every pixel is ground or sea: the skirts close the
+// gaps where tiles of different levels meet. The same view with skirts would fail without the terrain.
+TEST_F(GlTest, EndlessTerrainHasNoHoles) {
+  render::EndlessTerrain terrain(shaders());
+  noise::FbmParams params;
+  for (const glm::dvec3& eye : {glm::dvec3(130.0, 700.0, -40.0), glm::dvec3(1e6 + 17.0, 900.0, 1e6 - 5.0)}) {
+    terrain.update(params, eye.x, eye.z, true);
+    render::EndlessTerrain::Frame frame = frame_at(eye, eye + glm::dvec3(300.0, -450.0, -600.0));
+    frame.view.sky = false;
+    const ImageRgba8 image = render::render_endless_image(terrain, frame, 320, 180, 1);
+    int holes = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) holes += image.pixel(x, y)[3] == 0;
+    EXPECT_EQ(holes, 0) << "eye at " << eye.x;
+  }
+}
+
+// A million metres out the picture does not jitter: moving the eye by a centimetre changes it by a
+// fraction of a grey level, as it does at the origin (float world positions would snap by 6 cm there).
+TEST_F(GlTest, EndlessTerrainDoesNotJitterFarFromTheOrigin) {
+  render::EndlessTerrain terrain(shaders());
+  noise::FbmParams params;
+  for (double base : {0.0, 1e6}) {
+    const glm::dvec3 eye(base + 31.0, 120.0, base - 12.0), target = eye + glm::dvec3(200.0, -60.0, -500.0);
+    terrain.update(params, eye.x, eye.z, true);
+    const ImageRgba8 a = render::render_endless_image(terrain, frame_at(eye, target), 320, 180, 1);
+    const glm::dvec3 moved = eye + glm::dvec3(0.01, 0.0, 0.0);
+    const ImageRgba8 b = render::render_endless_image(
+        terrain, frame_at(moved, target + glm::dvec3(0.01, 0.0, 0.0)), 320, 180, 1);
+    const ImageDifference difference = compare_images(a, b);
+    RecordProperty(base == 0.0 ? "mean_difference_origin" : "mean_difference_1e6",
+                   std::to_string(difference.mean));
+    EXPECT_LT(difference.mean, 0.5) << "base " << base << ", max " << difference.max;
+  }
+}
