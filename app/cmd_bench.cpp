@@ -12,6 +12,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/noise/heightmap.hpp"
+#include "relief/render/endless_terrain.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/terrain_scene.hpp"
@@ -259,6 +260,72 @@ int run_bench(const BenchOptions& options) {
         gpu_rate * evaluations, cpu_rate, cpu_rate * evaluations, fnl.c_str(), ratio.c_str());
   }
 
+  if (options.only.empty() || options.only == "flight") {
+    // The endless terrain: tile generation, then a scripted flight where every frame updates the tiles
+    // (at most the budget generated) and draws, timed from the update to glFinish.
+    render::EndlessSettings settings;
+    render::EndlessTerrain endless(shaders, settings);
+    const noise::LayeredTerrain terrain = TerrainPreset{}.terrain;
+    auto start = Clock::now();
+    endless.update(terrain, 0.0, 0.0, true);
+    gl::finish();
+    const double fill_ms = elapsed_ms(start);
+    const std::size_t filled = endless.generated_last_update();
+    const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
+    const int flight_frames = options.quick ? 30 : 300;
+    render::OffscreenTarget target(width, height, 1);
+    gl::FramebufferScope restore;
+    target.bind();
+    std::vector<double> times;
+    std::size_t generated = 0;
+    {  // warm-up: llvmpipe compiles a program's code at its first draw
+      render::EndlessTerrain::Frame frame;
+      frame.camera = render::camera_looking_from({0.0, 650.0, 0.0}, {0.6, 649.7, -1.0}, 50.0f);
+      endless.draw(frame);
+      gl::finish();
+    }
+    for (int f = 0; f < flight_frames; ++f) {
+      const glm::dvec3 eye(f * 40.0, 650.0, -f * 25.0);
+      render::EndlessTerrain::Frame frame;
+      frame.eye = eye;
+      frame.camera = render::camera_looking_from(eye, eye + glm::dvec3(0.6, -0.3, -1.0), 50.0f);
+      frame.aspect = static_cast<float>(width) / static_cast<float>(height);
+      start = Clock::now();
+      endless.update(terrain, eye.x, eye.z);
+      endless.draw(frame);
+      gl::finish();
+      times.push_back(elapsed_ms(start));
+      generated += endless.generated_last_update();
+    }
+    const double worst = *std::max_element(times.begin(), times.end());
+    const double middle = median(times);
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    const double p95 = sorted[sorted.size() * 95 / 100];
+    const auto slow = std::count_if(times.begin(), times.end(), [&](double t) { return t > 2.0 * middle; });
+    report["flight"] = {{"width", width},
+                        {"height", height},
+                        {"frames", flight_frames},
+                        {"fill_tiles", filled},
+                        {"fill_ms", fill_ms},
+                        {"ms_per_tile", fill_ms / static_cast<double>(std::max<std::size_t>(filled, 1))},
+                        {"tiles_generated_in_flight", generated},
+                        {"median_ms", middle},
+                        {"worst_ms", worst},
+                        {"worst_over_median", worst / middle},
+                        {"p95_ms", p95},
+                        {"frames_over_twice_median", slow},
+                        {"tile_memory_bytes", endless.memory_bytes()},
+                        {"budget_tiles_per_frame", settings.budget}};
+    log("\n%-26s %zu tiles in %.1f ms (%.2f ms per %d² tile), memory %.1f MiB\n", "endless: first fill",
+        filled, fill_ms, fill_ms / static_cast<double>(std::max<std::size_t>(filled, 1)),
+        settings.tile_samples + 2, static_cast<double>(endless.memory_bytes()) / (1024.0 * 1024.0));
+    log("%-26s %dx%d, %d frames, %zu tiles generated: median %.2f ms, p95 %.2f ms, worst %.2f ms (%.2fx), %d "
+        "frames over 2x the median\n",
+        "endless: flight", width, height, flight_frames, generated, middle, p95, worst, worst / middle,
+        static_cast<int>(slow));
+  }
+
   TerrainPreset preset;
   if (options.quick) {
     preset.heightmap_size = 256;
@@ -309,8 +376,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
       app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
-  command->add_option("--only", options->only, "Run one part: heightmap, basis or frame")
-      ->check(CLI::IsMember({"heightmap", "basis", "frame"}));
+  command->add_option("--only", options->only, "Run one part: heightmap, basis, frame or flight")
+      ->check(CLI::IsMember({"heightmap", "basis", "frame", "flight"}));
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder instead of the embedded ones");

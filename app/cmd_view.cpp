@@ -21,6 +21,7 @@ struct ViewOptions {
   int samples = 4;
   int frames = 0;
   std::string screenshot;
+  bool infinite = false;
 };
 }  // namespace
 
@@ -37,6 +38,8 @@ void add_view_command(CLI::App& app, Runner& run) {
       ->add_option("--samples", options->samples,
                    "Multisampling [1, 16]; 1 is much faster on software renderers")
       ->check(CLI::Range(1, 16));
+  command->add_flag("--infinite", options->infinite,
+                    "Fly over the endless terrain (tiles around the camera)");
   command->add_option("--frames", options->frames, "Quit after this many frames (0: run until closed)");
   command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");
   command->callback([&run, options] {
@@ -52,6 +55,7 @@ void add_view_command(CLI::App& app, Runner& run) {
       viewer.samples = options->samples;
       viewer.frames = options->frames;
       viewer.screenshot = options->screenshot;
+      viewer.infinite = options->infinite;
       return run_viewer(viewer);
 #else
       throw Error("this relief was built without the viewer (RELIEF_BUILD_VIEWER=OFF)");

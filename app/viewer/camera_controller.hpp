@@ -20,6 +20,9 @@ class CameraController {
   void scroll(double amount);
 
   render::Camera camera() const;
+  // Moves the whole view by -offset: the endless mode keeps the controller's floats near the origin
+  // and carries the rest in a double offset of its own.
+  void shift(const glm::vec3& offset) { target_ -= offset; }
   float fov_deg = 50.0f;
 
  private:

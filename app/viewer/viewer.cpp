@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/io/png.hpp"
+#include "relief/render/endless_terrain.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "viewer/camera_controller.hpp"
@@ -303,6 +305,13 @@ int run_viewer(const ViewerOptions& options) {
   gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
   GLFWwindow* window = context.window();
   render::TerrainScene scene(shaders, options.preset);
+  std::unique_ptr<render::EndlessTerrain> endless;
+  glm::dvec3 origin(0.0);  // endless mode: where the controller's (float) origin is in the world
+  if (options.infinite) {
+    render::EndlessSettings settings;
+    settings.target_edge_px = options.preset.lod.target_edge_px;
+    endless = std::make_unique<render::EndlessTerrain>(shaders, settings);
+  }
 
   ViewerState state;
   state.edited = options.preset;
@@ -369,8 +378,28 @@ int run_viewer(const ViewerOptions& options) {
     if (width > 0 && height > 0) {
       gl::bind_window_framebuffer(width, height);
       frame_timer.begin();
-      scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height),
-                 {state.wireframe, state.show_levels});
+      if (endless) {
+        // Keep the controller's floats within a few km of its origin; the world position is double.
+        const glm::vec3 local = state.camera.camera().position;
+        if (std::abs(local.x) > 2048.0f || std::abs(local.z) > 2048.0f) {
+          const glm::vec3 shift(local.x, 0.0f, local.z);
+          state.camera.shift(shift);
+          origin += glm::dvec3(shift);
+        }
+        render::EndlessTerrain::Frame view_frame;
+        view_frame.camera = state.camera.camera();
+        view_frame.eye = origin + glm::dvec3(view_frame.camera.position);
+        view_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
+        view_frame.shading = state.edited.shading;
+        view_frame.fog_distance = state.edited.window.extent;
+        view_frame.view.wireframe = state.wireframe;
+        view_frame.view.show_levels = state.show_levels;
+        endless->update(state.edited.terrain, view_frame.eye.x, view_frame.eye.z, frame == 0);
+        endless->draw(view_frame);
+      } else {
+        scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height),
+                   {state.wireframe, state.show_levels});
+      }
       frame_timer.end();
       const double gpu = frame_timer.last_ms();
       if (gpu >= 0.0) state.gpu_ms = gpu;

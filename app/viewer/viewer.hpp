@@ -15,6 +15,7 @@ struct ViewerOptions {
   int samples = 4;
   int frames = 0;          // quit after this many frames; 0 runs until the window closes
   std::string screenshot;  // saved from the last frame when quitting after `frames`
+  bool infinite = false;   // fly over the endless terrain instead of the preset's window
 };
 
 int run_viewer(const ViewerOptions& options);

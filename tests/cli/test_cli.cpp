@@ -294,6 +294,27 @@ TEST_F(Cli, RenderDrawsTessellatedTerrain) {
   EXPECT_EQ(image.width, 160);
 }
 
+TEST_F(Cli, RenderDrawsTheEndlessTerrainAnywhere) {
+  const std::string out = in_work("far.png");
+  const Result result =
+      relief({"render", "--infinite", "--camera-pos", "1000000,800,-1000000", "--look-at",
+              "1000400,500,-1000900", "--width", "160", "--height", "90", "--samples", "1", "--out", out});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(out);
+  EXPECT_EQ(image.height, 90);
+}
+
+TEST_F(Cli, RenderRefusesBadEndlessCameras) {
+  expect_refused(relief({"render", "--infinite", "--camera-pos", "1,2", "--out", in_work("t.png")}),
+                 {"--camera-pos", "'1,2'", "X,Y,Z"});
+  expect_refused(relief({"render", "--infinite", "--camera-pos", "0,nan,0", "--out", in_work("t.png")}),
+                 {"--camera-pos", "0,nan,0"});
+  expect_refused(relief({"render", "--infinite", "--camera-pos", "5,5,5", "--look-at", "5,5,5", "--out",
+                         in_work("t.png")}),
+                 {"same place"});
+  expect_refused(relief({"render", "--camera-pos", "5,5,5", "--out", in_work("t.png")}), {"--infinite"});
+}
+
 // --- heightmap ---------------------------------------------------------------------------------------
 
 TEST_F(Cli, HeightmapWritesEveryFormatWithSidecar) {

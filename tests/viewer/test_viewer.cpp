@@ -40,3 +40,28 @@ TEST(Viewer, RendersFramesInAWindowAndSavesAScreenshot) {
     }
   EXPECT_GT(distinct, 100) << "the screenshot is blank";
 }
+
+// The endless mode flies the default camera over the tiles around it: a few frames, a screenshot that is
+// not blank.
+TEST(Viewer, FliesOverTheEndlessTerrain) {
+  const TempFolder temp("relief-viewer-infinite");
+  const fs::path shot = temp.path / "infinite.png";
+  const std::string command =
+      "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
+      " view --infinite --samples 1 --width 320 --height 180 --frames 3 --screenshot " + shot.string() +
+      " > " + (temp.path / "log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream log_file(temp.path / "log");
+  const std::string log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << "viewer failed:\n" << log;
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(shot);
+  EXPECT_EQ(image.width, 320);
+  int distinct = 0;
+  const std::uint8_t* first = image.pixel(image.width - 1, image.height - 1);
+  for (int y = 0; y < image.height; y += 5)
+    for (int x = image.width / 2; x < image.width; x += 5) {  // right half: the panel covers the left
+      const std::uint8_t* p = image.pixel(x, y);
+      distinct += p[0] != first[0] || p[1] != first[1] || p[2] != first[2];
+    }
+  EXPECT_GT(distinct, 50) << "the screenshot is blank";
+}

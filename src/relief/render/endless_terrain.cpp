@@ -55,12 +55,13 @@ EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSe
       generator_(library),
       tiles_(tile_array_desc(settings)),
       cache_(settings.capacity),
-      ranges_(settings.capacity, TileRange{0.0f, 0.0f}),
+      ranges_(settings.capacity * 2 * sizeof(float), nullptr),
       program_(library, {{GL_VERTEX_SHADER, "tile.vert.glsl"},
                          {GL_TESS_CONTROL_SHADER, "tile.tesc.glsl"},
                          {GL_TESS_EVALUATION_SHADER, "tile.tese.glsl"},
                          {GL_FRAGMENT_SHADER, "tile.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
+      range_program_(library, {{GL_COMPUTE_SHADER, "tile_range.comp.glsl"}}),
       patch_vertices_(std::span<const float>(patch_corners(settings.patches_per_tile))) {
   patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
   patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
@@ -99,10 +100,14 @@ void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, 
       const int side = grid.size;
       glCopyImageSubData(generator_.texture().id(), GL_TEXTURE_2D, 0, 0, 0, 0, tiles_.id(),
                          GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(slot), side, side, 1);
-      // The tile's height range bounds its patches for culling; read back once per generated tile.
-      const HeightField heights = generator_.read_back();
-      const auto [low, high] = std::minmax_element(heights.values().begin(), heights.values().end());
-      ranges_[slot] = {*low, *high};
+      // The tile's height range bounds its patches for culling, found on the GPU without a wait.
+      const gl::Program& range = range_program_.program();
+      range.set("u_slot", static_cast<int>(slot));
+      tiles_.bind(4);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ranges_.id());
+      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+      range.use();
+      glDispatchCompute(1, 1, 1);
       cache_.mark_ready(key);
       ++generated_last_update_;
     }
@@ -119,21 +124,18 @@ void EndlessTerrain::draw(const Frame& frame) {
 
   struct TileGpu {
     float origin_x, origin_z, size, layer;
-    float low, high, skirt, unused;
+    float unused0, unused1, skirt, unused2;
   };
   std::vector<TileGpu> tiles;
   tiles.reserve(drawn_.size());
   for (const TileKey& key : drawn_) {
     const double size = settings_.layout.tile_size(key.level);
     const std::size_t slot = *cache_.slot(key);
-    const TileRange range = ranges_[slot];
+    // The skirt is deep enough to cover the largest step to a coarser neighbour: a few of its samples.
     tiles.push_back({static_cast<float>(static_cast<double>(key.x) * size - frame.eye.x),
                      static_cast<float>(static_cast<double>(key.z) * size - frame.eye.z),
-                     static_cast<float>(size), static_cast<float>(slot), range.low, range.high,
-                     // deep enough to cover the largest step to a coarser neighbour
-                     static_cast<float>(std::max(4.0 * size / (settings_.tile_samples - 1),
-                                                 0.05 * double(range.high - range.low))),
-                     0.0f});
+                     static_cast<float>(size), static_cast<float>(slot), 0.0f, 0.0f,
+                     static_cast<float>(8.0 * size / (settings_.tile_samples - 1)), 0.0f});
   }
 
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -177,6 +179,8 @@ void EndlessTerrain::draw(const Frame& frame) {
       program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
     tiles_.bind(4);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, tile_buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ranges_.id());
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     if (frame.view.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     program.use();
     patch_array_.bind();

@@ -67,15 +67,13 @@ class EndlessTerrain {
   gl::Texture tiles_;  // one layer per cache slot
   TileCache cache_;
   std::optional<noise::LayeredTerrain> terrain_;
-  struct TileRange {
-    float low, high;
-  };
-  std::vector<TileRange> ranges_;  // per slot
+  gl::Buffer ranges_;  // per slot: lowest and highest sample, written by tile_range.comp.glsl
   std::vector<TileKey> drawn_;
   std::size_t generated_last_update_ = 0;
   std::size_t last_triangle_count_ = 0;
   gl::ReloadableProgram program_;
   gl::ReloadableProgram sky_program_;
+  gl::ReloadableProgram range_program_;
   gl::Buffer patch_vertices_;
   gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;

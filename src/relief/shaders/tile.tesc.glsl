@@ -31,8 +31,9 @@ void main() {
   tc_tile = vs_tile[0];
   vec3 c0 = corner(vs_grid[0], tile), c1 = corner(vs_grid[1], tile);
   vec3 c2 = corner(vs_grid[2], tile), c3 = corner(vs_grid[3], tile);
-  vec3 low = vec3(min(c0.x, c2.x), tile.range.x - tile.range.z - u_eye_height, min(c0.z, c2.z));
-  float top = u_water ? max(tile.range.y, u_sea_level) : tile.range.y;
+  vec2 range = slot_range[int(tile.origin_size_layer.w)];
+  vec3 low = vec3(min(c0.x, c2.x), range.x - tile.skirt.z - u_eye_height, min(c0.z, c2.z));
+  float top = u_water ? max(range.y, u_sea_level) : range.y;
   vec3 high = vec3(max(c0.x, c2.x), top - u_eye_height, max(c0.z, c2.z));
   if (u_cull && !relief_box_visible(low, high, u_frustum)) {
     gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;

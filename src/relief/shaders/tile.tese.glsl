@@ -24,7 +24,7 @@ void main() {
   vec2 inside = clamp(g, 0.0, 1.0);
   float ground = tile_height(inside, tile.origin_size_layer.w);
   float height = u_water ? max(ground, u_sea_level) : ground;  // the sea is the mesh lifted to sea level
-  if (g != inside) height -= tile.range.z;
+  if (g != inside) height -= tile.skirt.z;
   vec2 xz = tile.origin_size_layer.xy + inside * tile.origin_size_layer.z;
   v_relative = vec3(xz.x, height - u_eye_height, xz.y);
   v_tile = tile_uv(inside, tile.origin_size_layer.w);

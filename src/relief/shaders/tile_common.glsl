@@ -5,9 +5,10 @@ layout(binding = 4) uniform sampler2DArray u_tiles;
 
 struct Tile {
   vec4 origin_size_layer;  // x, z of the tile's low corner relative to the eye; size in metres; layer
-  vec4 range;              // lowest and highest sample (metres), skirt depth, unused
+  vec4 skirt;              // unused, unused, skirt depth (metres), unused
 };
 layout(std430, binding = 5) readonly buffer Tiles { Tile tiles[]; };
+layout(std430, binding = 6) readonly buffer Ranges { vec2 slot_range[]; };  // lowest, highest per layer
 
 uniform int u_tile_samples;  // samples across a tile, apron excluded (2^k + 1)
 
