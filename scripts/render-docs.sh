@@ -61,5 +61,8 @@ render "lod-grid" '{}' --samples 1
 render "lod-tess" '{"lod": {"mode": "tess"}}' --samples 1
 render "lod-levels" '{"lod": {"mode": "tess"}}' --samples 1 --show-levels
 render "lod-wireframe" '{"lod": {"mode": "tess", "target_edge_px": 12}}' --samples 1 --wireframe
+"$relief" render --infinite --camera-pos 0,650,0 --look-at 600,450,-1000 --out "$out/endless-origin.png" --width 400 --height 225 >/dev/null && echo "docs: $out/endless-origin.png"
+"$relief" render --infinite --camera-pos 1000000,900,1000000 --look-at 1000500,600,999000 --out "$out/endless-far.png" --width 400 --height 225 >/dev/null && echo "docs: $out/endless-far.png"
+"$relief" render --infinite --camera-pos 1000000,900,1000000 --look-at 1000500,600,999000 --wireframe --samples 1 --out "$out/endless-wireframe.png" --width 400 --height 225 >/dev/null && echo "docs: $out/endless-wireframe.png"
 render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'
 render "window-wide" '{"window": {"origin_x": -8192, "origin_z": -8192, "extent": 16384}}'
