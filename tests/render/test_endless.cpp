@@ -116,3 +116,53 @@ TEST_F(GlTest, EndlessTerrainDoesNotJitterFarFromTheOrigin) {
     EXPECT_LT(difference.mean, 0.5) << "base " << base << ", max " << difference.max;
   }
 }
+
+// A render a million metres out equals the same terrain rendered with its origin moved there: the
+// eye at 2^20 + (37, -55) over the plain terrain, and the eye at (37, -55) over the terrain whose (0, 0)
+// shows the noise at (2^20, 2^20). Same tiles, same samples; only the rendering's coordinates differ, and
+// camera-relative drawing makes them equal.
+TEST_F(GlTest, FarFromTheOriginLooksLikeTheTerrainMovedToTheOrigin) {
+  const double far = 1048576.0;  // 2^20 m, a whole number of the coarsest tiles
+  noise::FbmParams params;
+  params.seed = 11;
+  const glm::dvec3 offset(37.0, 0.0, -55.0), look(300.0, -200.0, -700.0);
+  render::EndlessTerrain plain(shaders());
+  const glm::dvec3 far_eye = glm::dvec3(far, 280.0, far) + offset;
+  plain.update(params, far_eye.x, far_eye.z, true);
+  const ImageRgba8 a = render::render_endless_image(plain, frame_at(far_eye, far_eye + look), 320, 180, 1);
+  render::EndlessSettings moved_settings;
+  moved_settings.noise_origin_x = far;
+  moved_settings.noise_origin_z = far;
+  render::EndlessTerrain moved(shaders(), moved_settings);
+  const glm::dvec3 near_eye = glm::dvec3(0.0, 280.0, 0.0) + offset;
+  moved.update(params, near_eye.x, near_eye.z, true);
+  const ImageRgba8 b = render::render_endless_image(moved, frame_at(near_eye, near_eye + look), 320, 180, 1);
+  const ImageDifference difference = compare_images(a, b);
+  RecordProperty("max_difference", std::to_string(difference.max));
+  EXPECT_LE(difference.max, 2) << "mean " << difference.mean;
+  EXPECT_LT(difference.mean, 0.05);
+  // ... and it is a picture of terrain, not of nothing: the two halves of the image differ.
+  EXPECT_GT(
+      compare_images(a, render::render_endless_image(moved, frame_at(near_eye, near_eye - look), 320, 180, 1))
+          .mean,
+      5.0);
+}
+
+// `relief heightmap --origin X,Z --extent W --size N` of a tile's square gives the tile's own samples:
+// with N - 1 a power of two the window formula's coordinates are exact too.
+TEST_F(GlTest, HeightmapExportOfATileWindowEqualsTheTile) {
+  const render::TileLayout layout;
+  noise::FbmParams params;
+  params.seed = 5;
+  render::HeightmapGenerator generator(shaders());
+  for (const render::TileKey key : {render::TileKey{0, 3906, -12}, render::TileKey{4, -2, 7}}) {
+    const double size = layout.tile_size(key.level);
+    generator.generate(params, tile_grid(layout, key, 129));
+    const HeightField tile = generator.read_back();
+    generator.generate(params, noise::WorldWindow{float(key.x * size), float(key.z * size), float(size)},
+                       129);
+    const HeightField exported = generator.read_back();
+    for (int j = 0; j < 129; ++j)
+      for (int i = 0; i < 129; ++i) ASSERT_EQ(exported.at(i, j), tile.at(i + 1, j + 1)) << i << "," << j;
+  }
+}

@@ -92,8 +92,10 @@ void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, 
       const double size = settings_.layout.tile_size(key.level);
       const double spacing = size / (settings_.tile_samples - 1);
       noise::SampleGrid grid;
-      grid.origin_x = static_cast<float>(static_cast<double>(key.x) * size - spacing);
-      grid.origin_z = static_cast<float>(static_cast<double>(key.z) * size - spacing);
+      grid.origin_x =
+          static_cast<float>(static_cast<double>(key.x) * size - spacing + settings_.noise_origin_x);
+      grid.origin_z =
+          static_cast<float>(static_cast<double>(key.z) * size - spacing + settings_.noise_origin_z);
       grid.spacing = static_cast<float>(spacing);
       grid.size = settings_.tile_samples + 2;
       generator_.generate(*terrain_, grid);

@@ -24,6 +24,11 @@ struct EndlessSettings {
   std::size_t budget = 8;      // tiles generated per frame at most
   int patches_per_tile = 4;    // per side, plus the ring of skirt patches
   float target_edge_px = 6.0f;
+  // The point of the noise's world that the terrain's (0, 0) shows: tiles sample the noise at their
+  // position plus this. Whole multiples of the coarsest tile size keep the samples exactly those of
+  // the terrain seen from there (the test of far-from-origin rendering relies on it).
+  double noise_origin_x = 0.0;
+  double noise_origin_z = 0.0;
 };
 
 // An endless terrain around the camera: the tiles of a quadtree (tile_quadtree.hpp), each generated on
