@@ -41,7 +41,9 @@ struct ViewerState {
   bool frame_requested = false;
   std::array<char, 512> preset_path{};
   std::size_t selected_layer = 0;  // in the layer list of the panel
-  std::string status;              // last message for the panel (saved file, load error, ...)
+  bool infinite = false;           // the endless terrain: no window; tile figures instead
+  std::string tile_info;
+  std::string status;  // last message for the panel (saved file, load error, ...)
   double frame_ms = 0.0;
   double gpu_ms = 0.0;
 };
@@ -218,7 +220,8 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
 
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state, p.terrain);
-  if (ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (state.infinite) ImGui::TextWrapped("%s", state.tile_info.c_str());
+  if (!state.infinite && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::DragFloat("origin x (m)", &p.window.origin_x, 10.0f);
     ImGui::DragFloat("origin z (m)", &p.window.origin_z, 10.0f);
     ImGui::DragFloat("extent (m)", &p.window.extent, 10.0f, 10.0f, 1e6f);
@@ -315,6 +318,7 @@ int run_viewer(const ViewerOptions& options) {
 
   ViewerState state;
   state.edited = options.preset;
+  state.infinite = options.infinite;
   state.camera.frame(options.preset.camera, options.preset.window);
   const std::string initial_path = options.preset_path.empty() ? "preset.json" : options.preset_path;
   std::snprintf(state.preset_path.data(), state.preset_path.size(), "%s", initial_path.c_str());
@@ -396,6 +400,14 @@ int run_viewer(const ViewerOptions& options) {
         view_frame.view.show_levels = state.show_levels;
         endless->update(state.edited.terrain, view_frame.eye.x, view_frame.eye.z, frame == 0);
         endless->draw(view_frame);
+        char info[256];
+        std::snprintf(
+            info, sizeof info,
+            "endless: at %.0f, %.0f m; %zu tiles drawn, %zu of %zu in memory (%.1f MiB), %zu generated",
+            view_frame.eye.x, view_frame.eye.z, endless->drawn_tiles(), endless->resident_tiles(),
+            endless->settings().capacity, static_cast<double>(endless->memory_bytes()) / 1048576.0,
+            endless->generated_last_update());
+        state.tile_info = info;
       } else {
         scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height),
                    {state.wireframe, state.show_levels});

@@ -294,6 +294,22 @@ TEST_F(Cli, RenderDrawsTessellatedTerrain) {
   EXPECT_EQ(image.width, 160);
 }
 
+// Where tessellation is missing, --lod tess draws the grid and says so (RELIEF_NO_TESSELLATION=1 makes
+// the renderer see no tessellation support).
+TEST_F(Cli, RenderFallsBackToTheGridWithoutTessellation) {
+  const std::string out = in_work("fallback.png");
+  ::setenv("RELIEF_NO_TESSELLATION", "1", 1);
+  const Result result =
+      relief({"render", "--lod", "tess", "--width", "64", "--height", "36", "--heightmap-size", "64",
+              "--grid-size", "64", "--samples", "1", "--out", out});
+  ::unsetenv("RELIEF_NO_TESSELLATION");
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_NE(result.err.find("tessellation is not available here: drawing the terrain as a grid"),
+            std::string::npos)
+      << result;
+  EXPECT_TRUE(fs::is_regular_file(out));
+}
+
 TEST_F(Cli, RenderDrawsTheEndlessTerrainAnywhere) {
   const std::string out = in_work("far.png");
   const Result result =

@@ -156,7 +156,7 @@ void EndlessTerrain::draw(const Frame& frame) {
     program.set("u_tile_samples", settings_.tile_samples);
     program.set("u_sea_level", frame.shading.sea_level);
     program.set("u_water", frame.shading.water ? 1 : 0);
-    program.set("u_height_scale", 1.0f);
+    program.set("u_height_scale", frame.shading.height_scale);
     program.set("u_sun_direction", sun_direction(frame.shading));
     program.set("u_eye", glm::vec3(0.0f));
     program.set("u_fog_density", frame.shading.fog_density);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <glm/trigonometric.hpp>
 #include <initializer_list>
 #include <string>
@@ -99,6 +100,9 @@ bool TerrainRenderer::tessellation_available() {
   glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
   (void)glGetError();  // a context without tessellation reports GL_INVALID_ENUM here
   max_tess_level_ = std::min(max_level, 64);
+  // RELIEF_NO_TESSELLATION=1 pretends the driver has none, so the fallback is tested on any machine.
+  const char* disabled = std::getenv("RELIEF_NO_TESSELLATION");
+  if (disabled && std::string(disabled) == "1") max_tess_level_ = 0;
   bool available = max_tess_level_ > 0;
   if (available) {
     try {

@@ -2,6 +2,7 @@
 // The level rule of the window terrain (tessellation.glsl) on camera-relative tile patches, and culling
 // against the frustum of the rotation-only view.
 #include "tile_common.glsl"
+uniform float u_height_scale;
 #include "tessellation.glsl"
 
 layout(vertices = 4) out;
@@ -21,7 +22,7 @@ vec3 corner(vec2 g, Tile tile) {
   vec2 inside = clamp(g, 0.0, 1.0);
   vec2 xz = tile.origin_size_layer.xy + inside * tile.origin_size_layer.z;
   float height = tile_height(inside, tile.origin_size_layer.w);
-  return vec3(xz.x, (u_water ? max(height, u_sea_level) : height) - u_eye_height, xz.y);
+  return vec3(xz.x, (u_water ? max(height, u_sea_level) : height) * u_height_scale - u_eye_height, xz.y);
 }
 
 void main() {
@@ -32,9 +33,10 @@ void main() {
   vec3 c0 = corner(vs_grid[0], tile), c1 = corner(vs_grid[1], tile);
   vec3 c2 = corner(vs_grid[2], tile), c3 = corner(vs_grid[3], tile);
   vec2 range = slot_range[int(tile.origin_size_layer.w)];
-  vec3 low = vec3(min(c0.x, c2.x), range.x - tile.skirt.z - u_eye_height, min(c0.z, c2.z));
-  float top = u_water ? max(range.y, u_sea_level) : range.y;
-  vec3 high = vec3(max(c0.x, c2.x), top - u_eye_height, max(c0.z, c2.z));
+  float bottom = min(range.x, u_water ? u_sea_level : range.x) * u_height_scale - tile.skirt.z;
+  float top = (u_water ? max(range.y, u_sea_level) : range.y) * u_height_scale;
+  vec3 low = vec3(min(c0.x, c2.x), min(bottom, top) - u_eye_height, min(c0.z, c2.z));
+  vec3 high = vec3(max(c0.x, c2.x), max(bottom, top) - u_eye_height, max(c0.z, c2.z));
   if (u_cull && !relief_box_visible(low, high, u_frustum)) {
     gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
     gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;

@@ -2,6 +2,7 @@
 // Places a tile vertex: inside [0, 1] on the surface; in the skirt ring, on the tile's edge lowered by
 // the skirt depth, a curtain that hides the gaps where a tile meets a coarser neighbour.
 #include "tile_common.glsl"
+uniform float u_height_scale;
 
 layout(quads, fractional_even_spacing, cw) in;
 in vec2 tc_grid[];
@@ -23,7 +24,8 @@ void main() {
   Tile tile = tiles[tc_tile];
   vec2 inside = clamp(g, 0.0, 1.0);
   float ground = tile_height(inside, tile.origin_size_layer.w);
-  float height = u_water ? max(ground, u_sea_level) : ground;  // the sea is the mesh lifted to sea level
+  // The sea is the mesh lifted to sea level; the height scale exaggerates both.
+  float height = (u_water ? max(ground, u_sea_level) : ground) * u_height_scale;
   if (g != inside) height -= tile.skirt.z;
   vec2 xz = tile.origin_size_layer.xy + inside * tile.origin_size_layer.z;
   v_relative = vec3(xz.x, height - u_eye_height, xz.y);
