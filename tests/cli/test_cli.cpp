@@ -387,6 +387,36 @@ TEST_F(Cli, HeightmapWindowGoesToSidecar) {
   EXPECT_NE(heights_of(out), heights_of(default_window));
 }
 
+// The planet export: an equirectangular 2:1 map of the whole sphere (or one cube face), its projection
+// written into the sidecar.
+TEST_F(Cli, HeightmapExportsThePlanet) {
+  const std::string out = in_work("planet.pfm");
+  const Result result = relief({"heightmap", "--planet", "--radius", "100000", "--size", "32", "--noise",
+                                "simplex", "--frequency", "0.00005", "--out", out});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_NE(result.out.find("64x32"), std::string::npos) << result;
+  const nlohmann::json sidecar = nlohmann::json::parse(read_text(out + ".json"));
+  EXPECT_EQ(sidecar.at("width"), 64);
+  EXPECT_EQ(sidecar.at("height"), 32);
+  EXPECT_EQ(sidecar.at("parameters").at("projection").at("kind"), "equirectangular");
+  EXPECT_EQ(sidecar.at("parameters").at("planet").at("radius_m").get<double>(), 100000.0);
+  const std::string face = in_work("face.tif");
+  ASSERT_EQ(relief({"heightmap", "--planet", "--face", "2", "--size", "17", "--out", face}).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(read_text(face + ".json")).at("parameters").at("projection").at("face"), 2);
+}
+
+TEST_F(Cli, HeightmapRefusesBadPlanetOptions) {
+  expect_refused(relief({"heightmap", "--planet", "--face", "6", "--out", in_work("p.pfm")}),
+                 {"--face 6", "[0, 5]"});
+  expect_refused(relief({"heightmap", "--face", "1", "--out", in_work("p.pfm")}), {"--face", "--planet"});
+  expect_refused(relief({"heightmap", "--planet", "--radius", "0", "--out", in_work("p.pfm")}),
+                 {"radius 0", "[1, 1e8]"});
+  expect_refused(relief({"heightmap", "--planet", "--extent", "100", "--out", in_work("p.pfm")}),
+                 {"--extent", "--planet"});
+  expect_refused(relief({"heightmap", "--planet", "--size", "9000", "--out", in_work("p.pfm")}),
+                 {"9000", "16384"});
+}
+
 TEST_F(Cli, HeightmapIsDeterministicPerSeed) {
   fs::create_directories(work() / "a");
   fs::create_directories(work() / "b");

@@ -4,6 +4,7 @@ add_library(relief_noise
   basis.cpp
   fbm.cpp
   layered_terrain.cpp
+  planet.cpp
   heightmap.cpp)
 add_library(relief::noise ALIAS relief_noise)
 target_link_libraries(relief_noise PUBLIC relief::core PRIVATE relief_warnings)

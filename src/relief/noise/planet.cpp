@@ -1,0 +1,106 @@
+#include "relief/noise/planet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "relief/core/error.hpp"
+#include "relief/noise/heightmap.hpp"
+
+namespace relief::noise {
+
+namespace {
+struct FaceAxes {
+  Direction normal, right, up;
+};
+// Right-handed per face (right x up = normal), so every face seen from outside is wound the same way.
+constexpr std::array<FaceAxes, 6> face_axes = {{
+    {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},   // +x
+    {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   // -x
+    {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},   // +y
+    {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},   // -y
+    {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},    // +z
+    {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},  // -z
+}};
+
+template <class Rows>
+HeightField fill_rows(int width, int height, Rows row) {
+  HeightField field(width, height);
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 64);
+  auto work = [&](int first) {
+    for (int j = first; j < height; j += threads) row(j, field);
+  };
+  std::vector<std::jthread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  return field;
+}
+}  // namespace
+
+void validate(const PlanetParams& planet) {
+  if (!std::isfinite(planet.radius) || planet.radius < 1.0 || planet.radius > 1e8) {
+    throw Error("planet radius " + std::to_string(planet.radius) + " m is outside [1, 1e8]");
+  }
+  validate(planet.terrain);
+}
+
+Direction cube_point(CubeFace face, double u, double v) {
+  const FaceAxes& a = face_axes[static_cast<std::size_t>(face)];
+  return {a.normal.x + u * a.right.x + v * a.up.x, a.normal.y + u * a.right.y + v * a.up.y,
+          a.normal.z + u * a.right.z + v * a.up.z};
+}
+
+Direction cube_to_sphere(const Direction& c) {
+  const double x2 = c.x * c.x, y2 = c.y * c.y, z2 = c.z * c.z;
+  return {c.x * std::sqrt(1.0 - y2 / 2.0 - z2 / 2.0 + y2 * z2 / 3.0),
+          c.y * std::sqrt(1.0 - z2 / 2.0 - x2 / 2.0 + z2 * x2 / 3.0),
+          c.z * std::sqrt(1.0 - x2 / 2.0 - y2 / 2.0 + x2 * y2 / 3.0)};
+}
+
+Direction direction_at(double latitude, double longitude) {
+  const double c = std::cos(latitude);
+  return {c * std::sin(longitude), std::sin(latitude), -c * std::cos(longitude)};
+}
+
+PlanetEvaluator::PlanetEvaluator(const PlanetParams& planet) : planet_(planet), terrain_(planet.terrain) {
+  validate(planet);
+}
+
+float PlanetEvaluator::height(const Direction& d) const {
+  return terrain_.at(static_cast<float>(d.x * planet_.radius), static_cast<float>(d.y * planet_.radius),
+                     static_cast<float>(d.z * planet_.radius));
+}
+
+HeightField planet_equirectangular(const PlanetParams& planet, int rows) {
+  validate_heightmap_size(rows);
+  if (2 * rows > max_heightmap_size) {
+    throw Error("rows " + std::to_string(rows) + " make a map " + std::to_string(2 * rows) + " wide, above " +
+                std::to_string(max_heightmap_size));
+  }
+  const PlanetEvaluator evaluator(planet);
+  const int width = 2 * rows;
+  return fill_rows(width, rows, [&](int j, HeightField& field) {
+    const double latitude = std::numbers::pi / 2.0 - std::numbers::pi * (j + 0.5) / rows;
+    for (int i = 0; i < width; ++i) {
+      const double longitude = -std::numbers::pi + 2.0 * std::numbers::pi * (i + 0.5) / width;
+      field.at(i, j) = evaluator.height(direction_at(latitude, longitude));
+    }
+  });
+}
+
+HeightField planet_face(const PlanetParams& planet, CubeFace face, int size) {
+  validate_heightmap_size(size);
+  const PlanetEvaluator evaluator(planet);
+  return fill_rows(size, size, [&](int j, HeightField& field) {
+    const double v = -1.0 + 2.0 * j / (size - 1);
+    for (int i = 0; i < size; ++i) {
+      const double u = -1.0 + 2.0 * i / (size - 1);
+      field.at(i, j) = evaluator.height(cube_to_sphere(cube_point(face, u, v)));
+    }
+  });
+}
+
+}  // namespace relief::noise
