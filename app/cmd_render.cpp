@@ -13,6 +13,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
+#include "relief/render/planet_renderer.hpp"
 #include "relief/render/terrain_scene.hpp"
 
 namespace relief::app {
@@ -34,6 +35,8 @@ struct RenderOptions {
   bool wireframe = false;
   bool show_levels = false;
   bool infinite = false;
+  bool planet = false;
+  double radius = 6371000.0;
   std::string camera_pos, look_at;
 };
 
@@ -55,6 +58,37 @@ glm::dvec3 parse_triple(const std::string& option, const std::string& text) {
     start = end + 1;
   }
   return value;
+}
+
+// The planet from space: without --preset the built-in planet terrain (continents and ranges a few
+// thousand km across); the camera defaults to 2.6 radii from the centre, looking at it.
+int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
+  noise::PlanetParams planet;
+  planet.radius = options.radius;
+  planet.terrain = options.generation.preset_path.empty() ? render::default_planet_terrain() : preset.terrain;
+  noise::validate(planet);
+  const glm::dvec3 eye = options.camera_pos.empty() ? glm::dvec3(0.0, 0.9, 2.4) * planet.radius
+                                                    : parse_triple("--camera-pos", options.camera_pos);
+  const glm::dvec3 target =
+      options.look_at.empty() ? glm::dvec3(0.0) : parse_triple("--look-at", options.look_at);
+  if (glm::length(eye) <= planet.radius) {
+    throw Error("--camera-pos is inside the planet (radius " + std::to_string(planet.radius) + " m)");
+  }
+  render::PlanetRenderer::Frame frame;
+  frame.eye = eye;
+  frame.camera = render::camera_looking_from(eye, target, preset.camera.fov_deg);
+  frame.shading = preset.shading;
+  frame.wireframe = options.wireframe;
+  gl::HeadlessContext context;
+  gl::ShaderLibrary shaders;
+  render::PlanetRenderer renderer(shaders);
+  renderer.generate(planet);
+  const ImageRgba8 image =
+      render::render_planet_image(renderer, frame, options.width, options.height, options.samples);
+  const std::filesystem::path out(options.out);
+  io::write_png_rgba8(out, image);
+  std::printf("%s\n", out.string().c_str());
+  return 0;
 }
 
 int run_infinite_render(const RenderOptions& options, const TerrainPreset& preset) {
@@ -110,9 +144,12 @@ int run_render(const RenderOptions& options) {
     }
   }
 
+  if (options.planet && options.infinite)
+    throw Error("--planet and --infinite are two different worlds: pick one");
+  if (options.planet) return run_planet_render(options, preset);
   if (options.infinite) return run_infinite_render(options, preset);
   if (!options.camera_pos.empty() || !options.look_at.empty()) {
-    throw Error("--camera-pos and --look-at place the camera of --infinite renders; add --infinite");
+    throw Error("--camera-pos and --look-at place the camera of --infinite and --planet renders; add one");
   }
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
@@ -148,7 +185,12 @@ void add_render_command(CLI::App& app, Runner& run) {
   command->add_flag("--wireframe", options->wireframe, "Draw the terrain's triangles as lines");
   command->add_flag("--infinite", options->infinite,
                     "Render the endless terrain (tiles around the camera) instead of the preset's window");
-  command->add_option("--camera-pos", options->camera_pos, "--infinite: eye position X,Y,Z in metres");
+  command->add_flag("--planet", options->planet,
+                    "Render the planet from space (the preset's layers in 3D; without "
+                    "--preset a built-in planet terrain)");
+  command->add_option("--radius", options->radius, "--planet: radius in metres [1, 1e8] (default 6371000)");
+  command->add_option("--camera-pos", options->camera_pos,
+                      "--infinite, --planet: eye position X,Y,Z in metres");
   command->add_option("--look-at", options->look_at, "--infinite: the point X,Y,Z the camera looks at");
   command->add_flag("--show-levels", options->show_levels, "tess: colour the terrain by tessellation level");
   command->callback([&run, options] { run = [options] { return run_render(*options); }; });

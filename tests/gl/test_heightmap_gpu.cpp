@@ -4,6 +4,7 @@
 
 #include "gl_test_environment.hpp"
 #include "relief/noise/heightmap.hpp"
+#include "relief/noise/planet.hpp"
 #include "relief/render/gpu_sampler.hpp"
 #include "relief/render/heightmap_generator.hpp"
 
@@ -345,4 +346,34 @@ TEST_F(GlTest, LayeredTerrainEqualsCpu) {
   const HeightField plain = generator.read_back();
   EXPECT_EQ(plain.values()[77],
             noise::generate_heightmap_cpu(terrain.layers[0].noise, window, 128).values()[77]);
+}
+
+// A planet's cube face on the GPU (cube_sphere.glsl and 3D noise through the layer passes) equals the
+// CPU reference noise::planet_face, and neighbouring faces share their edge samples.
+TEST_F(GlTest, PlanetFaceEqualsCpuReference) {
+  noise::PlanetParams planet;
+  planet.radius = 60000.0;
+  planet.terrain.layers[0].noise.basis = noise::Basis::simplex;
+  planet.terrain.layers[0].noise.frequency = 1.0f / 15000.0f;
+  planet.terrain.layers[0].noise.amplitude = 1500.0f;
+  noise::TerrainLayer ridges;
+  ridges.noise.fractal = noise::Fractal::ridged;
+  ridges.noise.basis = noise::Basis::value;
+  ridges.noise.frequency = 1.0f / 8000.0f;
+  ridges.noise.amplitude = 300.0f;
+  planet.terrain.layers.push_back(ridges);
+  render::HeightmapGenerator generator(shaders());
+  const int size = 65;
+  HeightField faces[6];
+  for (int face = 0; face < 6; ++face) {
+    generator.generate_planet_face(planet.terrain, planet.radius, face, size);
+    faces[face] = generator.read_back();
+    const HeightField cpu = noise::planet_face(planet, static_cast<noise::CubeFace>(face), size);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < cpu.size(); ++k)
+      worst = std::max(worst, std::abs(double(faces[face].values()[k]) - cpu.values()[k]));
+    EXPECT_LE(worst / 1800.0, 1e-4) << "face " << face << ": worst " << worst << " m";
+  }
+  // +x at u = 1 and -z at u = -1 are the same cube edge (see noise/planet.cpp).
+  for (int j = 0; j < size; ++j) EXPECT_EQ(faces[0].at(size - 1, j), faces[5].at(0, j)) << j;
 }

@@ -7,6 +7,7 @@ add_library(relief_render
   tessellation_lod.cpp
   tile_quadtree.cpp
   endless_terrain.cpp
+  planet_renderer.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
 
 namespace relief::render {
@@ -47,6 +48,13 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const no
                               grid.spacing, grid.size});
 }
 
+void HeightmapGenerator::generate_planet_face(const noise::LayeredTerrain& terrain, double radius, int face,
+                                              int size) {
+  if (face < 0 || face > 5) throw Error("cube face " + std::to_string(face) + " is outside [0, 5]");
+  noise::validate_heightmap_size(size);
+  generate(terrain, Placement{0.0f, 0.0f, 1.0f, 0.0f, size, face, static_cast<float>(radius)});
+}
+
 void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Placement& placement) {
   noise::validate(terrain);
   const int size = placement.size;
@@ -87,6 +95,8 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   program.set("u_origin", glm::vec2(placement.origin_x, placement.origin_z));
   program.set("u_extent", placement.extent);
   program.set("u_spacing", placement.spacing);
+  program.set("u_planet_face", placement.planet_face);
+  program.set("u_planet_radius", placement.planet_radius);
   program.set("u_size", size);
   noise_textures_.get(noise.seed).bind();
   if (below) below->bind(2);

@@ -28,6 +28,8 @@ class HeightmapGenerator {
   void generate(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window, int size);
   // The same on a sample grid (texel i at origin + i * spacing), as generate_heightmap_cpu does.
   void generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid);
+  // One cube face of a planet, size x size, as noise::planet_face does (3D noise on the sphere).
+  void generate_planet_face(const noise::LayeredTerrain& terrain, double radius, int face, int size);
 
   const gl::Texture& texture() const { return *result_.texture; }
   // Copies the last height map back to the CPU (row j = z index).
@@ -48,6 +50,8 @@ class HeightmapGenerator {
   struct Placement {
     float origin_x, origin_z, extent, spacing;
     int size;
+    int planet_face = -1;
+    float planet_radius = 0.0f;
   };
   void generate(const noise::LayeredTerrain& terrain, const Placement& placement);
   void draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,

@@ -4,11 +4,14 @@
 // terrain draws one such pass per layer (and per mask), each blending onto the map of the layers before.
 #include "noise.glsl"
 #include "layers.glsl"
+#include "cube_sphere.glsl"
 
 uniform vec2 u_origin;   // world x, z of texel (0, 0)
 uniform float u_extent;  // metres from the first to the last texel
 uniform int u_size;
 uniform float u_spacing;  // > 0: texel i is at origin + i * spacing (noise::SampleGrid), exact for tiles
+uniform int u_planet_face;      // >= 0: a cube face of the planet (noise::planet_face), 3D noise
+uniform float u_planet_radius;  // metres
 layout(binding = 2) uniform sampler2D u_below;  // the height of the layers so far (u_blend >= 0)
 layout(binding = 3) uniform sampler2D u_mask;   // this layer's blend factor (u_blend == mask)
 
@@ -23,7 +26,14 @@ void main() {
     x = u_origin.x + float(texel.x) * u_spacing;
     z = u_origin.y + float(texel.y) * u_spacing;
   }
-  float value = relief_shape(relief_fbm2(vec2(x, z)));
+  float noise_value;
+  if (u_planet_face >= 0) {
+    vec2 uv = vec2(-1.0) + 2.0 * vec2(texel) / last;
+    noise_value = relief_fbm3(relief_cube_to_sphere(relief_cube_point(u_planet_face, uv)) * u_planet_radius);
+  } else {
+    noise_value = relief_fbm2(vec2(x, z));
+  }
+  float value = relief_shape(noise_value);
   if (u_blend < 0) {
     out_height = value;
   } else {
