@@ -22,6 +22,8 @@ struct ViewOptions {
   int frames = 0;
   std::string screenshot;
   bool infinite = false;
+  bool planet = false;
+  double radius = 6371000.0;
 };
 }  // namespace
 
@@ -40,6 +42,9 @@ void add_view_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(1, 16));
   command->add_flag("--infinite", options->infinite,
                     "Fly over the endless terrain (tiles around the camera)");
+  command->add_flag("--planet", options->planet,
+                    "Orbit the planet (without --preset a built-in planet terrain)");
+  command->add_option("--radius", options->radius, "--planet: radius in metres [1, 1e8] (default 6371000)");
   command->add_option("--frames", options->frames, "Quit after this many frames (0: run until closed)");
   command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");
   command->callback([&run, options] {
@@ -56,6 +61,10 @@ void add_view_command(CLI::App& app, Runner& run) {
       viewer.frames = options->frames;
       viewer.screenshot = options->screenshot;
       viewer.infinite = options->infinite;
+      viewer.planet = options->planet;
+      viewer.radius = options->radius;
+      if (viewer.planet && viewer.infinite)
+        throw Error("--planet and --infinite are two different worlds: pick one");
       return run_viewer(viewer);
 #else
       throw Error("this relief was built without the viewer (RELIEF_BUILD_VIEWER=OFF)");

@@ -25,6 +25,7 @@
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/offscreen_target.hpp"
+#include "relief/render/planet_renderer.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "viewer/camera_controller.hpp"
 
@@ -94,7 +95,8 @@ void edit_noise(noise::FbmParams& n) {
     ImGui::SliderFloat("lacunarity", &n.lacunarity, 1.0f, 4.0f);
     ImGui::SliderFloat("gain", &n.gain, 0.0f, 1.0f);
   }
-  ImGui::SliderFloat("frequency", &n.frequency, 1e-5f, 1e-1f, "%.6f", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("frequency", &n.frequency, noise::FbmLimits::min_frequency, 1e-1f, "%.3g",
+                     ImGuiSliderFlags_Logarithmic);
   ImGui::SliderFloat("amplitude (m)", &n.amplitude, 0.0f, 3000.0f);
   ImGui::SliderFloat("offset (m)", &n.offset, -1000.0f, 1000.0f);
   ImGui::SliderInt("period (cells)", &n.period, 0, 64);
@@ -309,6 +311,16 @@ int run_viewer(const ViewerOptions& options) {
   GLFWwindow* window = context.window();
   render::TerrainScene scene(shaders, options.preset);
   std::unique_ptr<render::EndlessTerrain> endless;
+  std::unique_ptr<render::PlanetRenderer> planet;
+  noise::PlanetParams planet_params;
+  if (options.planet) {
+    planet_params.radius = options.radius;
+    planet_params.terrain =
+        options.preset_path.empty() ? render::default_planet_terrain() : options.preset.terrain;
+    noise::validate(planet_params);
+    planet = std::make_unique<render::PlanetRenderer>(shaders);
+    planet->generate(planet_params);
+  }
   glm::dvec3 origin(0.0);  // endless mode: where the controller's (float) origin is in the world
   if (options.infinite) {
     render::EndlessSettings settings;
@@ -318,8 +330,20 @@ int run_viewer(const ViewerOptions& options) {
 
   ViewerState state;
   state.edited = options.preset;
-  state.infinite = options.infinite;
-  state.camera.frame(options.preset.camera, options.preset.window);
+  state.infinite = options.infinite || options.planet;  // no window to edit in either
+  // The orbit controller works in a window's units: for the planet, a window two radii wide around the
+  // centre, so the camera starts 2.4 radii out and zooms out to 40.
+  auto frame_camera = [&](const TerrainPreset& preset) {
+    if (!planet) return state.camera.frame(preset.camera, preset.window);
+    CameraSettings settings = preset.camera;
+    settings.distance = 1.2f;
+    settings.pitch_deg = 20.0f;
+    settings.target_height = 0.0f;
+    const float extent = static_cast<float>(2.0 * planet_params.radius);
+    state.camera.frame(settings, noise::WorldWindow{-extent / 2, -extent / 2, extent});
+  };
+  frame_camera(options.preset);
+  if (planet) state.edited.terrain = planet_params.terrain;
   const std::string initial_path = options.preset_path.empty() ? "preset.json" : options.preset_path;
   std::snprintf(state.preset_path.data(), state.preset_path.size(), "%s", initial_path.c_str());
   glfwSetWindowUserPointer(window, &state);
@@ -367,7 +391,7 @@ int run_viewer(const ViewerOptions& options) {
     draw_panel(state, scene, context.info(), shader_error);
     state.camera.update(window, seconds, ImGui::GetIO().WantCaptureMouse, ImGui::GetIO().WantCaptureKeyboard);
     if (state.frame_requested) {
-      state.camera.frame(state.edited.camera, state.edited.window);
+      frame_camera(state.edited);
       state.frame_requested = false;
     }
     try {
@@ -382,7 +406,23 @@ int run_viewer(const ViewerOptions& options) {
     if (width > 0 && height > 0) {
       gl::bind_window_framebuffer(width, height);
       frame_timer.begin();
-      if (endless) {
+      if (planet) {
+        if (!(state.edited.terrain == planet_params.terrain)) {
+          try {
+            planet_params.terrain = state.edited.terrain;
+            planet->generate(planet_params);
+          } catch (const Error& error) {
+            state.status = error.what();
+          }
+        }
+        render::PlanetRenderer::Frame view_frame;
+        view_frame.camera = state.camera.camera();
+        view_frame.eye = glm::dvec3(view_frame.camera.position);
+        view_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
+        view_frame.shading = state.edited.shading;
+        view_frame.wireframe = state.wireframe;
+        planet->draw(view_frame);
+      } else if (endless) {
         // Keep the controller's floats within a few km of its origin; the world position is double.
         const glm::vec3 local = state.camera.camera().position;
         if (std::abs(local.x) > 2048.0f || std::abs(local.z) > 2048.0f) {

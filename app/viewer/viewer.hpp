@@ -16,6 +16,8 @@ struct ViewerOptions {
   int frames = 0;          // quit after this many frames; 0 runs until the window closes
   std::string screenshot;  // saved from the last frame when quitting after `frames`
   bool infinite = false;   // fly over the endless terrain instead of the preset's window
+  bool planet = false;     // orbit the planet (radius below) instead
+  double radius = 6371000.0;
 };
 
 int run_viewer(const ViewerOptions& options);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -64,4 +65,24 @@ TEST(Viewer, FliesOverTheEndlessTerrain) {
       distinct += p[0] != first[0] || p[1] != first[1] || p[2] != first[2];
     }
   EXPECT_GT(distinct, 50) << "the screenshot is blank";
+}
+
+TEST(Viewer, OrbitsThePlanet) {
+  const TempFolder temp("relief-viewer-planet");
+  const fs::path shot = temp.path / "planet.png";
+  const std::string command =
+      "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
+      " view --planet --radius 200000 --samples 1 --width 320 --height 180 --frames 3 "
+      "--screenshot " +
+      shot.string() + " > " + (temp.path / "log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream log_file(temp.path / "log");
+  const std::string log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << "viewer failed:\n" << log;
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(shot);
+  // The right half shows the planet: lit pixels around its middle, black space in the far corner.
+  const std::uint8_t* middle = image.pixel(image.width * 3 / 4, image.height / 2);
+  const std::uint8_t* corner = image.pixel(image.width - 1, 0);
+  EXPECT_GT(std::max({middle[0], middle[1], middle[2]}), 20);
+  EXPECT_LT(std::max({corner[0], corner[1], corner[2]}), 12);
 }
