@@ -15,6 +15,7 @@
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
+#include "relief/render/planet_renderer.hpp"
 #include "relief/render/terrain_scene.hpp"
 
 namespace relief::app {
@@ -326,6 +327,46 @@ int run_bench(const BenchOptions& options) {
         static_cast<int>(slow));
   }
 
+  if (options.only.empty() || options.only == "planet") {
+    // The planet from orbit: generating its six faces, then frames from 2.56 radii.
+    render::PlanetRenderer planet(shaders);
+    noise::PlanetParams params;
+    params.terrain = render::default_planet_terrain();
+    planet.generate(params);  // warm-up: programs
+    gl::finish();
+    auto start = Clock::now();
+    planet.generate(params);
+    gl::finish();
+    const double generation_ms = elapsed_ms(start);
+    const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
+    render::OffscreenTarget target(width, height, 1);
+    gl::FramebufferScope restore;
+    target.bind();
+    render::PlanetRenderer::Frame frame;
+    frame.eye = glm::dvec3(0.3, 0.9, 2.38) * params.radius;
+    frame.camera = render::camera_looking_from(frame.eye, glm::dvec3(0.0), 50.0f);
+    frame.aspect = static_cast<float>(width) / static_cast<float>(height);
+    planet.draw(frame);
+    gl::finish();
+    std::vector<double> times;
+    for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
+      start = Clock::now();
+      planet.draw(frame);
+      gl::finish();
+      times.push_back(elapsed_ms(start));
+    }
+    frame.count_triangles = true;
+    planet.draw(frame);
+    report["planet"] = {{"faces_generation_ms", generation_ms},
+                        {"face_size", 513},
+                        {"width", width},
+                        {"height", height},
+                        {"orbit_median_ms", median(times)},
+                        {"orbit_triangles", planet.last_triangle_count()}};
+    log("\n%-26s 6 faces of 513² in %.1f ms; from orbit %dx%d: %.2f ms, %zu triangles\n", "planet",
+        generation_ms, width, height, median(times), planet.last_triangle_count());
+  }
+
   TerrainPreset preset;
   if (options.quick) {
     preset.heightmap_size = 256;
@@ -376,8 +417,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
       app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
-  command->add_option("--only", options->only, "Run one part: heightmap, basis, frame or flight")
-      ->check(CLI::IsMember({"heightmap", "basis", "frame", "flight"}));
+  command->add_option("--only", options->only, "Run one part: heightmap, basis, frame, flight or planet")
+      ->check(CLI::IsMember({"heightmap", "basis", "frame", "flight", "planet"}));
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder instead of the embedded ones");

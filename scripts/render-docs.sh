@@ -64,5 +64,9 @@ render "lod-wireframe" '{"lod": {"mode": "tess", "target_edge_px": 12}}' --sampl
 "$relief" render --infinite --camera-pos 0,650,0 --look-at 600,450,-1000 --out "$out/endless-origin.png" --width 400 --height 225 >/dev/null && echo "docs: $out/endless-origin.png"
 "$relief" render --infinite --camera-pos 1000000,900,1000000 --look-at 1000500,600,999000 --out "$out/endless-far.png" --width 400 --height 225 >/dev/null && echo "docs: $out/endless-far.png"
 "$relief" render --infinite --camera-pos 1000000,900,1000000 --look-at 1000500,600,999000 --wireframe --samples 1 --out "$out/endless-wireframe.png" --width 400 --height 225 >/dev/null && echo "docs: $out/endless-wireframe.png"
+"$relief" render --planet --out "$out/planet-orbit.png" --width 400 --height 225 >/dev/null && echo "docs: $out/planet-orbit.png"
+"$relief" render --planet --wireframe --samples 1 --out "$out/planet-wireframe.png" --width 400 --height 225 >/dev/null && echo "docs: $out/planet-wireframe.png"
+"$relief" heightmap --planet --size 256 --out "$out/planet-equirectangular.png" --noise simplex --frequency 0.00000025 \
+  --amplitude 3000 --octaves 6 >/dev/null && rm -f "$out/planet-equirectangular.png.json" && echo "docs: $out/planet-equirectangular.png"
 render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'
 render "window-wide" '{"window": {"origin_x": -8192, "origin_z": -8192, "extent": 16384}}'

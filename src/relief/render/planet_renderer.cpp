@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/trigonometric.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -131,7 +132,12 @@ void PlanetRenderer::draw(const Frame& frame) {
   program.use();
   patch_array_.bind();
   glPatchParameteri(GL_PATCH_VERTICES, 4);
-  glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, 6);
+  {
+    std::optional<gl::PrimitiveCounter> counter;
+    if (frame.count_triangles) counter.emplace();
+    glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, 6);
+    if (counter) last_triangle_count_ = counter->finish();
+  }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
   const gl::Program& space = space_program_.program();

@@ -30,8 +30,10 @@ class PlanetRenderer {
     float aspect = 16.0f / 9.0f;
     ShadingSettings shading;
     bool wireframe = false;
+    bool count_triangles = false;  // a query that waits for the GPU
   };
   void draw(const Frame& frame);
+  std::size_t last_triangle_count() const { return last_triangle_count_; }
   double radius() const { return radius_; }
 
  private:
@@ -45,6 +47,7 @@ class PlanetRenderer {
   gl::VertexArray empty_array_;
   int patch_vertex_count_ = 0;
   double radius_ = 0.0;
+  std::size_t last_triangle_count_ = 0;
 };
 
 ImageRgba8 render_planet_image(PlanetRenderer& planet, const PlanetRenderer::Frame& frame, int width,
