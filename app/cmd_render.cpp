@@ -14,6 +14,7 @@
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/planet_renderer.hpp"
+#include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 
 namespace relief::app {
@@ -74,17 +75,17 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
   if (glm::length(eye) <= planet.radius) {
     throw Error("--camera-pos is inside the planet (radius " + std::to_string(planet.radius) + " m)");
   }
-  render::PlanetRenderer::Frame frame;
+  render::PlanetTerrain::Frame frame;
   frame.eye = eye;
   frame.camera = render::camera_looking_from(eye, target, preset.camera.fov_deg);
   frame.shading = preset.shading;
   frame.wireframe = options.wireframe;
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
-  render::PlanetRenderer renderer(shaders);
-  renderer.generate(planet);
+  render::PlanetTerrain terrain(shaders, planet, {});
+  terrain.update(eye, true);
   const ImageRgba8 image =
-      render::render_planet_image(renderer, frame, options.width, options.height, options.samples);
+      render::render_planet_terrain_image(terrain, frame, options.width, options.height, options.samples);
   const std::filesystem::path out(options.out);
   io::write_png_rgba8(out, image);
   std::printf("%s\n", out.string().c_str());

@@ -8,6 +8,7 @@ add_library(relief_render
   tile_quadtree.cpp
   endless_terrain.cpp
   planet_renderer.cpp
+  planet_terrain.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)

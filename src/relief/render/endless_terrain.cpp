@@ -30,24 +30,6 @@ gl::TextureDesc tile_array_desc(const EndlessSettings& settings) {
   return desc;
 }
 
-// Patch corners in tile units: P x P patches over [0, 1]^2 and a ring of skirt patches one patch-width
-// outside it (tile.tese.glsl folds them down the edge).
-std::vector<float> patch_corners(int patches) {
-  std::vector<float> corners;
-  const float step = 1.0f / static_cast<float>(patches);
-  for (int j = -1; j <= patches; ++j) {
-    for (int i = -1; i <= patches; ++i) {
-      const bool inside = i >= 0 && j >= 0 && i < patches && j < patches;
-      const bool ring = !inside && i >= -1 && j >= -1 && i <= patches && j <= patches;
-      if (!inside && !ring) continue;
-      const float u0 = static_cast<float>(i) * step, v0 = static_cast<float>(j) * step;
-      const float u1 = i + 1 == patches ? 1.0f : static_cast<float>(i + 1) * step;
-      const float v1 = j + 1 == patches ? 1.0f : static_cast<float>(j + 1) * step;
-      for (float value : {u0, v0, u1, v0, u1, v1, u0, v1}) corners.push_back(value);
-    }
-  }
-  return corners;
-}
 }  // namespace
 
 EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSettings& settings)
@@ -62,7 +44,7 @@ EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSe
                          {GL_FRAGMENT_SHADER, "tile.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
       range_program_(library, {{GL_COMPUTE_SHADER, "tile_range.comp.glsl"}}),
-      patch_vertices_(std::span<const float>(patch_corners(settings.patches_per_tile))) {
+      patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
   patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
   patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
   patch_array_.float_attribute(0, 0, 2, 0);

@@ -52,7 +52,18 @@ void HeightmapGenerator::generate_planet_face(const noise::LayeredTerrain& terra
                                               int size) {
   if (face < 0 || face > 5) throw Error("cube face " + std::to_string(face) + " is outside [0, 5]");
   noise::validate_heightmap_size(size);
-  generate(terrain, Placement{0.0f, 0.0f, 1.0f, 0.0f, size, face, static_cast<float>(radius)});
+  // The CPU's -1 + 2 i / (size - 1), as origin plus i times spacing: equal at the first and last texel,
+  // within a rounding between.
+  generate(terrain, Placement{0.0f, 0.0f, 1.0f, 0.0f, size, face, static_cast<float>(radius), -1.0f, -1.0f,
+                              2.0f / static_cast<float>(size - 1)});
+}
+
+void HeightmapGenerator::generate_planet_tile(const noise::LayeredTerrain& terrain, double radius, int face,
+                                              double u0, double v0, double spacing, int size) {
+  if (face < 0 || face > 5) throw Error("cube face " + std::to_string(face) + " is outside [0, 5]");
+  noise::validate_heightmap_size(size);
+  generate(terrain, Placement{0.0f, 0.0f, 1.0f, 0.0f, size, face, static_cast<float>(radius),
+                              static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(spacing)});
 }
 
 void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Placement& placement) {
@@ -97,6 +108,8 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   program.set("u_spacing", placement.spacing);
   program.set("u_planet_face", placement.planet_face);
   program.set("u_planet_radius", placement.planet_radius);
+  program.set("u_planet_uv_origin", glm::vec2(placement.planet_u0, placement.planet_v0));
+  program.set("u_planet_uv_spacing", placement.planet_spacing);
   program.set("u_size", size);
   noise_textures_.get(noise.seed).bind();
   if (below) below->bind(2);

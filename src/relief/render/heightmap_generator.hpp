@@ -30,6 +30,9 @@ class HeightmapGenerator {
   void generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid);
   // One cube face of a planet, size x size, as noise::planet_face does (3D noise on the sphere).
   void generate_planet_face(const noise::LayeredTerrain& terrain, double radius, int face, int size);
+  // Part of a face: texel (i, j) at face coordinates (u0 + i * spacing, v0 + j * spacing).
+  void generate_planet_tile(const noise::LayeredTerrain& terrain, double radius, int face, double u0,
+                            double v0, double spacing, int size);
 
   const gl::Texture& texture() const { return *result_.texture; }
   // Copies the last height map back to the CPU (row j = z index).
@@ -52,6 +55,7 @@ class HeightmapGenerator {
     int size;
     int planet_face = -1;
     float planet_radius = 0.0f;
+    float planet_u0 = -1.0f, planet_v0 = -1.0f, planet_spacing = 0.0f;
   };
   void generate(const noise::LayeredTerrain& terrain, const Placement& placement);
   void draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,

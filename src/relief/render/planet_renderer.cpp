@@ -59,9 +59,17 @@ noise::LayeredTerrain default_planet_terrain() {
   mountains.mask_noise.amplitude = 1.0f;
   mountains.mask_noise.offset = 0.0f;
   mountains.mask_shape.scale = 3.0f;
-  // The mask blends from the continents to continents + mountains.
-  mountains.shape.offset = 0.0f;
   terrain.layers.push_back(mountains);
+  // Hills and valleys a walker sees: kilometres across, a few hundred metres high.
+  noise::TerrainLayer hills;
+  hills.noise.basis = noise::Basis::simplex;
+  hills.noise.fractal = noise::Fractal::derivative;
+  hills.noise.frequency = 1.0f / 12000.0f;
+  hills.noise.octaves = 9.0f;
+  hills.noise.amplitude = 220.0f;
+  hills.noise.seed = 9;
+  hills.blend = noise::LayerBlend::add;
+  terrain.layers.push_back(hills);
   return terrain;
 }
 
@@ -114,6 +122,7 @@ void PlanetRenderer::draw(const Frame& frame) {
   program.set("u_planet_height_scale", frame.shading.height_scale);
   program.set("u_planet_sea_level", frame.shading.sea_level);
   program.set("u_planet_water", frame.shading.water ? 1 : 0);
+  program.set("u_planet_rim", 1.0f);
   program.set("u_sun_direction", sun_direction(frame.shading));
   program.set("u_ambient", frame.shading.ambient);
   program.set("u_sea_level", frame.shading.sea_level);

@@ -26,11 +26,12 @@ double distance_to_tile(const TileLayout& layout, const TileKey& key, double x, 
 }  // namespace
 
 TileKey TileKey::parent() const {
-  return {level + 1, floor_div(x, 2), floor_div(z, 2)};
+  return {level + 1, floor_div(x, 2), floor_div(z, 2), face};
 }
 
 std::size_t TileKeyHash::operator()(const TileKey& key) const {
-  std::uint32_t h = hash_u32(static_cast<std::uint32_t>(key.level));
+  std::uint32_t h =
+      hash_u32(static_cast<std::uint32_t>(key.level) | (static_cast<std::uint32_t>(key.face) << 8));
   for (std::int64_t v : {key.x, key.z}) {
     const auto u = static_cast<std::uint64_t>(v);
     h = hash_combine(hash_combine(h, static_cast<std::uint32_t>(u)), static_cast<std::uint32_t>(u >> 32));
@@ -122,10 +123,25 @@ TileCache::Update TileCache::update(const std::vector<TileKey>& wanted, int top_
     entries_.emplace(key, entry);
     update.generate.emplace_back(key, slot);
   }
+  // Each leaf drawn as itself when ready, else as its nearest ready ancestor; an ancestor drawn in place
+  // of a leaf replaces its whole subtree (no ready descendant of it is drawn too, or the two would
+  // overlap and fight in depth).
+  std::unordered_map<TileKey, bool, TileKeyHash> chosen;
   for (const TileKey& leaf : wanted) {
     TileKey key = leaf;
     while (!ready(key) && key.level < top_level) key = key.parent();
-    if (ready(key) && std::find(update.draw.begin(), update.draw.end(), key) == update.draw.end())
+    if (ready(key)) chosen.emplace(key, true);
+  }
+  for (const TileKey& leaf : wanted) {
+    TileKey key = leaf;
+    while (!ready(key) && key.level < top_level) key = key.parent();
+    if (!ready(key)) continue;
+    bool covered = false;
+    for (TileKey above = key; above.level < top_level && !covered;) {
+      above = above.parent();
+      covered = chosen.count(above) > 0;
+    }
+    if (!covered && std::find(update.draw.begin(), update.draw.end(), key) == update.draw.end())
       update.draw.push_back(key);
   }
   return update;
@@ -148,4 +164,22 @@ bool TileCache::ready(const TileKey& key) const {
   return found != entries_.end() && found->second.ready;
 }
 
+// Patch corners in tile units: P x P patches over [0, 1]^2 and a ring of skirt patches one patch-width
+// outside it (tile.tese.glsl folds them down the edge).
+std::vector<float> tile_patch_corners(int patches) {
+  std::vector<float> corners;
+  const float step = 1.0f / static_cast<float>(patches);
+  for (int j = -1; j <= patches; ++j) {
+    for (int i = -1; i <= patches; ++i) {
+      const bool inside = i >= 0 && j >= 0 && i < patches && j < patches;
+      const bool ring = !inside && i >= -1 && j >= -1 && i <= patches && j <= patches;
+      if (!inside && !ring) continue;
+      const float u0 = static_cast<float>(i) * step, v0 = static_cast<float>(j) * step;
+      const float u1 = i + 1 == patches ? 1.0f : static_cast<float>(i + 1) * step;
+      const float v1 = j + 1 == patches ? 1.0f : static_cast<float>(j + 1) * step;
+      for (float value : {u0, v0, u1, v0, u1, v1, u0, v1}) corners.push_back(value);
+    }
+  }
+  return corners;
+}
 }  // namespace relief::render

@@ -17,6 +17,7 @@ namespace relief::render {
 struct TileKey {
   int level = 0;
   std::int64_t x = 0, z = 0;
+  int face = 0;  // the planet's cube face (0 for the flat terrain); parents keep it
 
   bool operator==(const TileKey&) const = default;
   TileKey parent() const;
@@ -79,5 +80,10 @@ class TileCache {
   std::list<TileKey> use_order_;  // least recently used first
   std::vector<std::size_t> free_slots_;
 };
+
+// Patch corners (4 per patch, GL_PATCHES order) of a tile in tile units: patches x patches over
+// [0, 1]^2 and a ring of skirt patches one patch-width outside, which the evaluation shaders fold down
+// the tile's edge.
+std::vector<float> tile_patch_corners(int patches);
 
 }  // namespace relief::render

@@ -12,6 +12,8 @@ uniform int u_size;
 uniform float u_spacing;  // > 0: texel i is at origin + i * spacing (noise::SampleGrid), exact for tiles
 uniform int u_planet_face;      // >= 0: a cube face of the planet (noise::planet_face), 3D noise
 uniform float u_planet_radius;  // metres
+uniform vec2 u_planet_uv_origin;   // face coordinates of texel (0, 0)
+uniform float u_planet_uv_spacing; // between texels (a whole face: 2 / (size - 1))
 layout(binding = 2) uniform sampler2D u_below;  // the height of the layers so far (u_blend >= 0)
 layout(binding = 3) uniform sampler2D u_mask;   // this layer's blend factor (u_blend == mask)
 
@@ -28,7 +30,7 @@ void main() {
   }
   float noise_value;
   if (u_planet_face >= 0) {
-    vec2 uv = vec2(-1.0) + 2.0 * vec2(texel) / last;
+    vec2 uv = u_planet_uv_origin + vec2(texel) * u_planet_uv_spacing;
     noise_value = relief_fbm3(relief_cube_to_sphere(relief_cube_point(u_planet_face, uv)) * u_planet_radius);
   } else {
     noise_value = relief_fbm2(vec2(x, z));

@@ -4,6 +4,7 @@
 #include "terrain_common.glsl"
 #include "ground.glsl"
 #include "planet_common.glsl"
+#include "planet_shading.glsl"
 in vec3 v_relative;
 in vec2 v_uv;
 flat in int v_face;
@@ -21,26 +22,5 @@ void main() {
   vec3 normal = normalize(cross(surface(v_face, v_uv + du) - surface(v_face, v_uv - du),
                                 surface(v_face, v_uv + dv) - surface(v_face, v_uv - dv)));
   if (dot(normal, up) < 0.0) normal = -normal;
-  float ground = face_height(v_face, v_uv);
-  vec3 view = normalize(-v_relative);
-  vec3 colour;
-  float diffuse;
-  if (u_planet_water && ground < u_planet_sea_level) {
-    float depth = u_planet_sea_level - ground;
-    vec3 body = mix(vec3(0.10, 0.42, 0.46), vec3(0.02, 0.10, 0.22), 1.0 - exp(-depth / 300.0));
-    diffuse = max(dot(up, u_sun_direction), 0.0);
-    float fresnel = 0.02 + 0.98 * pow(1.0 - max(dot(view, up), 0.0), 5.0);
-    colour = mix(body * (0.05 + 0.95 * diffuse), sky_horizon * diffuse, fresnel * 0.5);
-  } else {
-    vec3 albedo = ground_colour(ground, dot(normal, up));
-    float latitude = abs(asin(clamp(up.y, -1.0, 1.0)));
-    albedo = mix(albedo, snow, band(1.15, 1.25, latitude + ground / 20000.0));  // polar ice, lower on high ground
-    // Night side: little ambient light from a sky that is not lit.
-    colour = lit_ground(albedo, normal, diffuse) * (0.15 + 0.85 * smoothstep(-0.1, 0.2, dot(up, u_sun_direction)));
-  }
-  // The atmosphere: its scattering blue, thicker towards the limb and on the sunlit side.
-  float rim = pow(1.0 - max(dot(view, up), 0.0), 3.0);
-  float lit_air = smoothstep(-0.2, 0.3, dot(up, u_sun_direction));
-  colour = mix(colour, vec3(0.35, 0.55, 1.0) * lit_air, clamp(rim * 0.8 + 0.08, 0.0, 1.0) * lit_air);
-  out_colour = vec4(colour, 1.0);
+  out_colour = vec4(planet_colour(normal, up, face_height(v_face, v_uv), normalize(-v_relative)), 1.0);
 }

@@ -17,5 +17,13 @@ void main() {
   float altitude = length(closest) - u_radius;
   float glow = along > 0.0 ? exp(-max(altitude, 0.0) / u_atmosphere) : 0.0;
   float lit = smoothstep(-0.3, 0.4, dot(normalize(closest), u_sun_direction));
-  out_colour = vec4(vec3(0.30, 0.50, 1.0) * glow * lit, 1.0);
+  vec3 space = vec3(0.30, 0.50, 1.0) * glow * lit;
+  // Inside the atmosphere the sky is the flat terrain's gradient about the local vertical, fading into
+  // space with height.
+  vec3 up = normalize(-u_centre);
+  float eye_altitude = length(u_centre) - u_radius;
+  float inside = clamp(1.0 - eye_altitude / (8.0 * u_atmosphere), 0.0, 1.0);
+  float elevation = clamp(dot(ray, up), 0.0, 1.0);
+  vec3 sky = mix(sky_horizon, sky_zenith, pow(elevation, 0.6)) * smoothstep(-0.3, 0.3, dot(up, u_sun_direction));
+  out_colour = vec4(mix(space, sky, inside), 1.0);
 }

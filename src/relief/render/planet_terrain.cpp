@@ -1,0 +1,218 @@
+#include "relief/render/planet_terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <numbers>
+#include <string>
+
+#include "relief/core/error.hpp"
+#include "relief/gl/debug.hpp"
+#include "relief/render/offscreen_target.hpp"
+#include "relief/render/tessellation_lod.hpp"
+
+namespace relief::render {
+
+double PlanetLayout::uv_size(int level) const {
+  return std::ldexp(2.0, level - (levels - 1));
+}
+
+double PlanetLayout::metres(int level) const {
+  return uv_size(level) * std::numbers::pi / 4.0 * radius;  // a face spans 90 degrees for 2 units of u
+}
+
+namespace {
+glm::dvec3 tile_centre(const PlanetLayout& layout, const TileKey& key) {
+  const double s = layout.uv_size(key.level);
+  const noise::Direction d = noise::cube_to_sphere(
+      noise::cube_point(static_cast<noise::CubeFace>(key.face), -1.0 + (static_cast<double>(key.x) + 0.5) * s,
+                        -1.0 + (static_cast<double>(key.z) + 0.5) * s));
+  return glm::dvec3(d.x, d.y, d.z) * layout.radius;
+}
+}  // namespace
+
+std::vector<TileKey> select_planet_tiles(const PlanetLayout& layout, const glm::dvec3& eye) {
+  std::vector<TileKey> leaves;
+  std::function<void(const TileKey&)> visit = [&](const TileKey& key) {
+    const double size = layout.metres(key.level);
+    const double distance = std::max(glm::length(eye - tile_centre(layout, key)) - 0.75 * size, 1e-3);
+    const double texel_px = size / (layout.tile_samples - 1) / distance * layout.pixels_per_radian;
+    if (key.level == 0 || texel_px <= layout.texel_px) {
+      leaves.push_back(key);
+      return;
+    }
+    for (int k = 0; k < 4; ++k) visit({key.level - 1, key.x * 2 + (k & 1), key.z * 2 + (k >> 1), key.face});
+  };
+  for (int face = 0; face < 6; ++face) visit({layout.levels - 1, 0, 0, face});
+  std::stable_sort(leaves.begin(), leaves.end(), [&](const TileKey& a, const TileKey& b) {
+    return glm::length(eye - tile_centre(layout, a)) < glm::length(eye - tile_centre(layout, b));
+  });
+  return leaves;
+}
+
+namespace {
+gl::TextureDesc tiles_desc(const PlanetTerrain::Settings& settings) {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_R32F;
+  desc.width = desc.height = settings.tile_samples + 2;
+  desc.layers = static_cast<int>(settings.capacity);
+  return desc;
+}
+}  // namespace
+
+PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
+                             const Settings& settings)
+    : planet_(planet),
+      settings_(settings),
+      generator_(library),
+      tiles_(tiles_desc(settings)),
+      cache_(settings.capacity),
+      program_(library, {{GL_VERTEX_SHADER, "planet_tile.vert.glsl"},
+                         {GL_TESS_CONTROL_SHADER, "planet_tile.tesc.glsl"},
+                         {GL_TESS_EVALUATION_SHADER, "planet_tile.tese.glsl"},
+                         {GL_FRAGMENT_SHADER, "planet_tile.frag.glsl"}}),
+      space_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}),
+      patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
+  noise::validate(planet);
+  layout_.radius = planet.radius;
+  layout_.tile_samples = settings.tile_samples;
+  // The finest tiles about 240 m across whatever the radius (at least one level).
+  layout_.levels = std::clamp(
+      static_cast<int>(std::ceil(std::log2(planet.radius * std::numbers::pi / 2.0 / 240.0))) + 1, 1, 24);
+  patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
+  patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
+  patch_array_.float_attribute(0, 0, 2, 0);
+}
+
+std::size_t PlanetTerrain::memory_bytes() const {
+  const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
+  return settings_.capacity * side * side * sizeof(float);
+}
+
+void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
+  const std::vector<TileKey> leaves = select_planet_tiles(layout_, eye);
+  generated_ = 0;
+  for (;;) {
+    const TileCache::Update update =
+        cache_.update(leaves, layout_.levels - 1, fill ? settings_.capacity : settings_.budget);
+    for (const auto& [key, slot] : update.generate) {
+      const double s = layout_.uv_size(key.level), spacing = s / (settings_.tile_samples - 1);
+      generator_.generate_planet_tile(
+          planet_.terrain, planet_.radius, key.face, -1.0 + static_cast<double>(key.x) * s - spacing,
+          -1.0 + static_cast<double>(key.z) * s - spacing, spacing, settings_.tile_samples + 2);
+      const int side = settings_.tile_samples + 2;
+      glCopyImageSubData(generator_.texture().id(), GL_TEXTURE_2D, 0, 0, 0, 0, tiles_.id(),
+                         GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(slot), side, side, 1);
+      cache_.mark_ready(key);
+      ++generated_;
+    }
+    drawn_ = update.draw;
+    if (!fill || update.generate.empty()) break;
+  }
+  gl::check_errors("planet tiles update");
+}
+
+void PlanetTerrain::draw(const Frame& frame) {
+  Camera camera = frame.camera;
+  camera.position = glm::vec3(0.0f);
+  const double distance = glm::length(frame.eye);
+  const double altitude = std::max(distance - planet_.radius, 0.5);
+  camera.near_plane = static_cast<float>(std::clamp(altitude * 0.05, 0.1, 1e6));
+  camera.far_plane =
+      static_cast<float>(std::sqrt(std::max(distance * distance - planet_.radius * planet_.radius, 0.0)) +
+                         planet_.radius * 0.2 + altitude);
+  // Near the ground "up" is the local vertical, not the world's +y (that would roll the horizon).
+  const glm::vec3 local_up = glm::vec3(glm::normalize(frame.eye));
+  const glm::vec3 forward = camera.forward();
+  const bool near_ground = altitude < 0.5 * planet_.radius && std::abs(glm::dot(forward, local_up)) < 0.99f;
+  const glm::mat4 view =
+      glm::lookAt(glm::vec3(0.0f), forward, near_ground ? local_up : glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::mat4 view_projection = camera.projection(frame.aspect) * view;
+
+  struct TileGpu {
+    double u0, v0, size, layer;
+    int face;
+    float skirt, pad0, pad1;
+  };
+  std::vector<TileGpu> tiles;
+  for (const TileKey& key : drawn_) {
+    const double s = layout_.uv_size(key.level);
+    tiles.push_back({-1.0 + static_cast<double>(key.x) * s, -1.0 + static_cast<double>(key.z) * s, s,
+                     static_cast<double>(*cache_.slot(key)), key.face,
+                     static_cast<float>(8.0 * layout_.metres(key.level) / (settings_.tile_samples - 1)), 0.0f,
+                     0.0f});
+  }
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  if (!tiles.empty()) {
+    gl::Buffer tile_buffer{std::span<const TileGpu>(tiles)};
+    const gl::Program& program = program_.program();
+    program.set("u_view_projection", view_projection);
+    const GLint eye_location = glGetUniformLocation(program.id(), "u_eye_d");
+    glProgramUniform3d(program.id(), eye_location, frame.eye.x, frame.eye.y, frame.eye.z);
+    glProgramUniform1d(program.id(), glGetUniformLocation(program.id(), "u_radius_d"), planet_.radius);
+    program.set("u_tile_samples", settings_.tile_samples);
+    program.set("u_planet_height_scale", frame.shading.height_scale);
+    program.set("u_planet_sea_level", frame.shading.sea_level);
+    program.set("u_planet_water", frame.shading.water ? 1 : 0);
+    program.set("u_planet_rim", static_cast<float>(std::clamp(altitude / (0.05 * planet_.radius), 0.0, 1.0)));
+    program.set("u_sun_direction", sun_direction(frame.shading));
+    program.set("u_ambient", frame.shading.ambient);
+    program.set("u_eye", glm::vec3(0.0f));
+    program.set("u_fog_density", frame.shading.fog_density);
+    program.set("u_extent", static_cast<float>(std::max(altitude * 20.0, 4096.0)));
+    program.set("u_sea_level", frame.shading.sea_level);
+    program.set("u_beach_height", frame.shading.beach_height * 10.0f);
+    program.set("u_rock_height", frame.shading.rock_height * 8.0f);
+    program.set("u_snow_height", frame.shading.snow_height * 15.0f);
+    program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
+    program.set("u_wireframe", frame.wireframe ? 1 : 0);
+    GLint viewport[4] = {0, 0, 1, 1};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    program.set("u_pixels_per_radian",
+                static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(camera.fov_deg) * 0.5f)));
+    program.set("u_target_edge_px", settings_.target_edge_px);
+    program.set("u_max_level", 64.0f);
+    tiles_.bind(4);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tile_buffer.id());
+    if (frame.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    program.use();
+    patch_array_.bind();
+    glPatchParameteri(GL_PATCH_VERTICES, 4);
+    glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, static_cast<GLsizei>(tiles.size()));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  const gl::Program& space = space_program_.program();
+  space.set("u_inverse_view_projection", glm::inverse(view_projection));
+  space.set("u_centre", glm::vec3(-frame.eye));
+  space.set("u_radius", static_cast<float>(planet_.radius));
+  space.set("u_atmosphere", static_cast<float>(planet_.radius * 0.012));
+  space.set("u_sun_direction", sun_direction(frame.shading));
+  space.use();
+  glDepthMask(GL_FALSE);
+  empty_array_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
+  glBindVertexArray(0);
+  gl::check_errors("planet tiles drawing");
+}
+
+ImageRgba8 render_planet_terrain_image(PlanetTerrain& planet, const PlanetTerrain::Frame& frame, int width,
+                                       int height, int samples) {
+  OffscreenTarget target(width, height, samples);
+  gl::FramebufferScope restore;
+  target.bind();
+  PlanetTerrain::Frame sized = frame;
+  sized.aspect = static_cast<float>(width) / static_cast<float>(height);
+  planet.draw(sized);
+  return target.read_pixels();
+}
+
+}  // namespace relief::render

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <optional>
+#include <vector>
+
+#include "relief/core/image.hpp"
+#include "relief/gl/objects.hpp"
+#include "relief/gl/shader.hpp"
+#include "relief/io/preset.hpp"
+#include "relief/noise/planet.hpp"
+#include "relief/render/camera.hpp"
+#include "relief/render/heightmap_generator.hpp"
+#include "relief/render/tile_quadtree.hpp"
+
+namespace relief::render {
+
+// The planet's tiles: each cube face a quadtree whose root (level levels - 1) is the whole face;
+// tile (face, level, x, y) covers face coordinates [-1 + x s, -1 + (x + 1) s] x [-1 + y s, ...] with
+// s = 2 / 2^(levels - 1 - level). A tile splits while its samples would look larger than
+// `texel_px` pixels from the eye (screen-space error), down to level 0.
+struct PlanetLayout {
+  double radius = 6371000.0;
+  int levels = 17;  // the finest tiles of an Earth are about 240 m across
+  int tile_samples = 129;
+  double texel_px = 8.0;
+  double pixels_per_radian = 772.0;  // a 720-pixel-high view of 50 degrees
+
+  double uv_size(int level) const;
+  double metres(int level) const;  // about the size of a tile on the ground
+};
+std::vector<TileKey> select_planet_tiles(const PlanetLayout& layout, const glm::dvec3& eye);
+
+// The planet near the ground: the tiles of select_planet_tiles generated on the GPU (3D noise on the
+// sphere, a one-sample apron), cached LRU, a bounded number per frame, drawn as tessellated patches
+// with skirts. Positions are computed in double in the evaluation shader and handed on relative to the
+// eye, so the camera can stand 2 m above the ground at Earth radius without jitter.
+class PlanetTerrain {
+ public:
+  struct Settings {
+    int tile_samples = 129;      // 2^k + 1 across a tile
+    std::size_t capacity = 640;  // tiles on the GPU: 41.9 MiB at 131² samples
+    std::size_t budget = 8;      // generated per frame
+    int patches_per_tile = 4;
+    float target_edge_px = 6.0f;
+  };
+  PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
+                const Settings& settings);
+
+  void update(const glm::dvec3& eye, bool fill = false);
+
+  struct Frame {
+    glm::dvec3 eye;
+    Camera camera;  // orientation and lens
+    float aspect = 16.0f / 9.0f;
+    ShadingSettings shading;
+    bool wireframe = false;
+  };
+  void draw(const Frame& frame);
+  std::size_t drawn_tiles() const { return drawn_.size(); }
+  std::size_t resident_tiles() const { return cache_.size(); }
+  std::size_t generated_last_update() const { return generated_; }
+  std::size_t memory_bytes() const;
+
+ private:
+  noise::PlanetParams planet_;
+  Settings settings_;
+  PlanetLayout layout_;
+  HeightmapGenerator generator_;
+  gl::Texture tiles_;
+  TileCache cache_;
+  std::vector<TileKey> drawn_;
+  std::size_t generated_ = 0;
+  gl::ReloadableProgram program_;
+  gl::ReloadableProgram space_program_;
+  gl::Buffer patch_vertices_;
+  gl::VertexArray patch_array_;
+  gl::VertexArray empty_array_;
+  int patch_vertex_count_ = 0;
+};
+
+ImageRgba8 render_planet_terrain_image(PlanetTerrain& planet, const PlanetTerrain::Frame& frame, int width,
+                                       int height, int samples = 1);
+
+}  // namespace relief::render
