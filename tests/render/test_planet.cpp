@@ -81,3 +81,70 @@ TEST_F(GlTest, TiledPlanetFromOrbitIsRoundAndCentredInSpace) {
   EXPECT_EQ(inside_lit, inside);
   EXPECT_EQ(outside_dark, outside);
 }
+
+namespace {
+// The eye `altitude` metres above the ground of the default planet at a land point (latitude -30.5°,
+// longitude 98.5°, about 420 m high), looking east and a little down.
+struct GroundView {
+  glm::dvec3 eye, target;
+};
+GroundView ground_view(const noise::PlanetParams& params, double altitude) {
+  const noise::PlanetEvaluator evaluator(params);
+  const noise::Direction d = noise::direction_at(glm::radians(-30.5), glm::radians(98.5));
+  const glm::dvec3 up(d.x, d.y, d.z);
+  const glm::dvec3 east = glm::normalize(glm::dvec3(-up.z, 0.0, up.x));
+  GroundView view;
+  view.eye = up * (params.radius + double(evaluator.height(d)) + altitude);
+  view.target = view.eye + east * 1000.0 - up * 80.0;
+  return view;
+}
+
+double luminance_spread(const ImageRgba8& image, int first_row, int last_row) {
+  double sum = 0.0, squares = 0.0;
+  int n = 0;
+  for (int y = first_row; y < last_row; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      sum += l;
+      squares += l * l;
+      ++n;
+    }
+  const double mean = sum / n;
+  return std::sqrt(std::max(squares / n - mean * mean, 0.0));
+}
+}  // namespace
+
+// Two metres above the ground of an Earth-sized planet the picture shows ground below the horizon and
+// sky above it, and moving the eye by a centimetre changes it by a fraction of a grey level: positions
+// are computed in double and handed on relative to the eye.
+TEST_F(GlTest, PlanetTwoMetresAboveTheGroundShowsStillTerrain) {
+  noise::PlanetParams params;
+  params.terrain = render::default_planet_terrain();
+  render::PlanetTerrain terrain(shaders(), params, {});
+  const GroundView view = ground_view(params, 2.0);
+  terrain.update(view.eye, true);
+  render::PlanetTerrain::Frame frame;
+  frame.eye = view.eye;
+  frame.camera = render::camera_looking_from(view.eye, view.target, 50.0f);
+  const ImageRgba8 a = render::render_planet_terrain_image(terrain, frame, 320, 180, 1);
+  int ground_rows = 0;  // rows of the lower half that are ground, not sky
+  for (int y = 100; y < 180; ++y) {
+    const std::uint8_t* p = a.pixel(160, y);
+    ground_rows += int(p[2]) < int(p[1]) + 10;  // sky is blue over green; the ground here is not
+  }
+  const std::uint8_t* sky = a.pixel(160, 5);
+  EXPECT_GT(int(sky[2]), int(sky[1]) + 10) << "no blue sky above the horizon";
+  EXPECT_EQ(ground_rows, 80) << "sky shows through the ground below the horizon";
+  RecordProperty("ground_luminance_spread", std::to_string(luminance_spread(a, 100, 180)));
+
+  const glm::dvec3 east = glm::normalize(view.target - view.eye);
+  frame.eye = view.eye + east * 0.01;
+  frame.camera = render::camera_looking_from(frame.eye, view.target + east * 0.01, 50.0f);
+  const ImageRgba8 b = render::render_planet_terrain_image(terrain, frame, 320, 180, 1);
+  long long total = 0;
+  for (std::size_t k = 0; k < a.pixels.size(); ++k) total += std::abs(int(a.pixels[k]) - int(b.pixels[k]));
+  const double mean = double(total) / double(a.pixels.size());
+  RecordProperty("mean_difference_1cm", std::to_string(mean));
+  EXPECT_LT(mean, 0.5);
+}

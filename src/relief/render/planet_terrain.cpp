@@ -66,6 +66,7 @@ gl::TextureDesc tiles_desc(const PlanetTerrain::Settings& settings) {
 PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
                              const Settings& settings)
     : planet_(planet),
+      ground_(planet),
       settings_(settings),
       generator_(library),
       tiles_(tiles_desc(settings)),
@@ -120,7 +121,14 @@ void PlanetTerrain::draw(const Frame& frame) {
   camera.position = glm::vec3(0.0f);
   const double distance = glm::length(frame.eye);
   const double altitude = std::max(distance - planet_.radius, 0.5);
-  camera.near_plane = static_cast<float>(std::clamp(altitude * 0.05, 0.1, 1e6));
+  // The near plane follows the height above the ground, not above the sphere: 2 m over a 400 m hill
+  // must not clip the ground in front of the eye.
+  const glm::dvec3 up = frame.eye / distance;
+  const double ground = std::max(static_cast<double>(ground_.height({up.x, up.y, up.z})) *
+                                     static_cast<double>(frame.shading.height_scale),
+                                 frame.shading.water ? static_cast<double>(frame.shading.sea_level) : -1e9);
+  const double above_ground = std::max(distance - planet_.radius - ground, 0.5);
+  camera.near_plane = static_cast<float>(std::clamp(above_ground * 0.05, 0.05, 1e6));
   camera.far_plane =
       static_cast<float>(std::sqrt(std::max(distance * distance - planet_.radius * planet_.radius, 0.0)) +
                          planet_.radius * 0.2 + altitude);

@@ -64,6 +64,7 @@ class PlanetTerrain {
 
  private:
   noise::PlanetParams planet_;
+  noise::PlanetEvaluator ground_;  // the height under the eye, for the near plane
   Settings settings_;
   PlanetLayout layout_;
   HeightmapGenerator generator_;
