@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,10 +14,12 @@
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/noise/heightmap.hpp"
+#include "relief/noise/planet.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/planet_renderer.hpp"
+#include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 
 namespace relief::app {
@@ -365,6 +369,35 @@ int run_bench(const BenchOptions& options) {
                         {"orbit_triangles", planet.last_triangle_count()}};
     log("\n%-26s 6 faces of 513² in %.1f ms; from orbit %dx%d: %.2f ms, %zu triangles\n", "planet",
         generation_ms, width, height, median(times), planet.last_triangle_count());
+
+    // The tiled planet 2 m above the ground of a land point (what `relief render --planet` draws there).
+    render::PlanetTerrain tiles(shaders, params, {});
+    const noise::PlanetEvaluator ground(params);
+    const noise::Direction d = noise::direction_at(glm::radians(-30.5), glm::radians(98.5));
+    const glm::dvec3 up(d.x, d.y, d.z), east = glm::normalize(glm::dvec3(-up.z, 0.0, up.x));
+    render::PlanetTerrain::Frame near_frame;
+    near_frame.eye = up * (params.radius + double(ground.height(d)) + 2.0);
+    near_frame.camera =
+        render::camera_looking_from(near_frame.eye, near_frame.eye + east * 1000.0 - up * 80.0, 50.0f);
+    near_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
+    start = Clock::now();
+    tiles.update(near_frame.eye, true);
+    gl::finish();
+    const double fill_ms = elapsed_ms(start);
+    tiles.draw(near_frame);
+    gl::finish();
+    std::vector<double> near_times;
+    for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
+      start = Clock::now();
+      tiles.draw(near_frame);
+      gl::finish();
+      near_times.push_back(elapsed_ms(start));
+    }
+    report["planet"]["ground_fill_ms"] = fill_ms;
+    report["planet"]["ground_tiles"] = tiles.drawn_tiles();
+    report["planet"]["ground_median_ms"] = median(near_times);
+    log("%-26s 2 m above the ground: %zu tiles filled in %.0f ms, frame %.2f ms\n", "planet",
+        tiles.drawn_tiles(), fill_ms, median(near_times));
   }
 
   TerrainPreset preset;
