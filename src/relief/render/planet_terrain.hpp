@@ -41,7 +41,7 @@ class PlanetTerrain {
     int tile_samples = 129;      // 2^k + 1 across a tile
     std::size_t capacity = 640;  // tiles on the GPU: 41.9 MiB at 131² samples
     std::size_t budget = 8;      // generated per frame
-    int patches_per_tile = 2;  // 2 x 2 patches of up to level 64: a vertex per sample at 129 samples
+    int patches_per_tile = 2;    // 2 x 2 patches of up to level 64: a vertex per sample at 129 samples
     float target_edge_px = 6.0f;
   };
   PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
