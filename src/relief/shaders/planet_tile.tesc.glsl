@@ -2,6 +2,7 @@
 #include "cube_sphere.glsl"
 #include "planet_tile_common.glsl"
 #include "tessellation.glsl"
+#include "patch_levels.glsl"
 layout(vertices = 4) out;
 in vec2 vs_grid[];
 flat in int vs_tile[];
@@ -17,13 +18,5 @@ void main() {
   float ground;
   vec3 c0 = planet_tile_point(tile, vs_grid[0], 0.0, up, ground), c1 = planet_tile_point(tile, vs_grid[1], 0.0, up, ground);
   vec3 c2 = planet_tile_point(tile, vs_grid[2], 0.0, up, ground), c3 = planet_tile_point(tile, vs_grid[3], 0.0, up, ground);
-  vec3 eye = vec3(0.0);
-  float e0 = relief_edge_level(c0, c3, eye), e1 = relief_edge_level(c0, c1, eye);
-  float e2 = relief_edge_level(c1, c2, eye), e3 = relief_edge_level(c3, c2, eye);
-  gl_TessLevelOuter[0] = e0;
-  gl_TessLevelOuter[1] = e1;
-  gl_TessLevelOuter[2] = e2;
-  gl_TessLevelOuter[3] = e3;
-  gl_TessLevelInner[0] = max(e1, e3);
-  gl_TessLevelInner[1] = max(e0, e2);
+  relief_set_patch_levels(c0, c1, c2, c3, vec3(0.0));  // positions are eye-relative
 }

@@ -3,6 +3,7 @@
 // the patches outside the view frustum, bounded by their height range (patch_ranges.comp.glsl).
 #include "terrain_common.glsl"
 #include "tessellation.glsl"
+#include "patch_levels.glsl"
 
 layout(vertices = 4) out;
 in vec2 vs_grid[];
@@ -29,20 +30,9 @@ void main() {
   vec3 low = vec3(min(c0.x, c2.x), min(range.x, range.y), min(c0.z, c2.z));
   vec3 high = vec3(max(c0.x, c2.x), max(range.x, range.y), max(c0.z, c2.z));
   if (u_cull && !relief_box_visible(low, high, u_frustum)) {
-    gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
-    gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+    relief_drop_patch();
     tc_level = 0.0;
     return;
   }
-  float e0 = relief_edge_level(c0, c3, u_eye);
-  float e1 = relief_edge_level(c0, c1, u_eye);
-  float e2 = relief_edge_level(c1, c2, u_eye);
-  float e3 = relief_edge_level(c3, c2, u_eye);
-  gl_TessLevelOuter[0] = e0;
-  gl_TessLevelOuter[1] = e1;
-  gl_TessLevelOuter[2] = e2;
-  gl_TessLevelOuter[3] = e3;
-  gl_TessLevelInner[0] = max(e1, e3);  // along u
-  gl_TessLevelInner[1] = max(e0, e2);  // along v
-  tc_level = max(max(e0, e1), max(e2, e3));
+  tc_level = relief_set_patch_levels(c0, c1, c2, c3, u_eye);
 }

@@ -4,6 +4,7 @@
 #include "tile_common.glsl"
 uniform float u_height_scale;
 #include "tessellation.glsl"
+#include "patch_levels.glsl"
 
 layout(vertices = 4) out;
 in vec2 vs_grid[];
@@ -38,21 +39,9 @@ void main() {
   vec3 low = vec3(min(c0.x, c2.x), min(bottom, top) - u_eye_height, min(c0.z, c2.z));
   vec3 high = vec3(max(c0.x, c2.x), max(bottom, top) - u_eye_height, max(c0.z, c2.z));
   if (u_cull && !relief_box_visible(low, high, u_frustum)) {
-    gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
-    gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+    relief_drop_patch();
     tc_level = 0.0;
     return;
   }
-  vec3 eye = vec3(0.0);
-  float e0 = relief_edge_level(c0, c3, eye);
-  float e1 = relief_edge_level(c0, c1, eye);
-  float e2 = relief_edge_level(c1, c2, eye);
-  float e3 = relief_edge_level(c3, c2, eye);
-  gl_TessLevelOuter[0] = e0;
-  gl_TessLevelOuter[1] = e1;
-  gl_TessLevelOuter[2] = e2;
-  gl_TessLevelOuter[3] = e3;
-  gl_TessLevelInner[0] = max(e1, e3);
-  gl_TessLevelInner[1] = max(e0, e2);
-  tc_level = max(max(e0, e1), max(e2, e3));
+  tc_level = relief_set_patch_levels(c0, c1, c2, c3, vec3(0.0));  // positions are eye-relative
 }
