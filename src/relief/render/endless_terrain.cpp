@@ -144,11 +144,7 @@ void EndlessTerrain::draw(const Frame& frame) {
     program.set("u_fog_density", frame.shading.fog_density);
     program.set("u_extent", frame.fog_distance);
     program.set("u_ambient", frame.shading.ambient);
-    program.set("u_beach_height", frame.shading.beach_height);
-    program.set("u_rock_height", frame.shading.rock_height);
-    program.set("u_snow_height", frame.shading.snow_height);
-    program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
-    program.set("u_wireframe", frame.view.wireframe ? 1 : 0);
+    set_ground_uniforms(program, frame.shading, frame.view.wireframe);
     program.set("u_show_levels", frame.view.show_levels ? 1 : 0);
     program.set("u_max_level", static_cast<float>(max_level_));
     GLint viewport[4] = {0, 0, 1, 1};

@@ -10,6 +10,7 @@
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/render/offscreen_target.hpp"
+#include "relief/render/terrain_renderer.hpp"
 
 namespace relief::render {
 
@@ -126,10 +127,7 @@ void PlanetRenderer::draw(const Frame& frame) {
   program.set("u_sun_direction", sun_direction(frame.shading));
   program.set("u_ambient", frame.shading.ambient);
   program.set("u_sea_level", frame.shading.sea_level);
-  program.set("u_beach_height", frame.shading.beach_height * 10.0f);  // bands scaled to a planet's relief
-  program.set("u_rock_height", frame.shading.rock_height * 8.0f);
-  program.set("u_snow_height", frame.shading.snow_height * 15.0f);
-  program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
+  set_ground_uniforms(program, planet_bands(frame.shading), frame.wireframe);
   GLint viewport[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, viewport);
   program.set("u_pixels_per_radian",
@@ -149,20 +147,26 @@ void PlanetRenderer::draw(const Frame& frame) {
   }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
-  const gl::Program& space = space_program_.program();
-  space.set("u_inverse_view_projection", glm::inverse(view_projection));
-  space.set("u_centre", centre);
-  space.set("u_radius", static_cast<float>(radius_));
-  space.set("u_atmosphere", static_cast<float>(radius_ * 0.012));
-  space.set("u_sun_direction", sun_direction(frame.shading));
-  space.use();
-  glDepthMask(GL_FALSE);
-  empty_array_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
+  draw_planet_background(space_program_.program(), empty_array_, view_projection, centre, radius_,
+                         frame.shading);
   glEnable(GL_CULL_FACE);
   glBindVertexArray(0);
   gl::check_errors("planet drawing");
+}
+
+void draw_planet_background(const gl::Program& program, const gl::VertexArray& empty_array,
+                            const glm::mat4& view_projection, const glm::vec3& centre, double radius,
+                            const ShadingSettings& shading) {
+  program.set("u_inverse_view_projection", glm::inverse(view_projection));
+  program.set("u_centre", centre);
+  program.set("u_radius", static_cast<float>(radius));
+  program.set("u_atmosphere", static_cast<float>(radius * 0.012));  // the glow's scale height
+  program.set("u_sun_direction", sun_direction(shading));
+  program.use();
+  glDepthMask(GL_FALSE);
+  empty_array.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
 }
 
 ImageRgba8 render_planet_image(PlanetRenderer& planet, const PlanetRenderer::Frame& frame, int width,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "relief/core/image.hpp"
@@ -49,6 +50,12 @@ class PlanetRenderer {
   double radius_ = 0.0;
   std::size_t last_triangle_count_ = 0;
 };
+
+// The background of a planet view with `program` = sky.vert + space.frag: black space, the limb's glow,
+// the sky inside the atmosphere; drawn at the far plane behind what was drawn before.
+void draw_planet_background(const gl::Program& program, const gl::VertexArray& empty_array,
+                            const glm::mat4& view_projection, const glm::vec3& centre, double radius,
+                            const ShadingSettings& shading);
 
 ImageRgba8 render_planet_image(PlanetRenderer& planet, const PlanetRenderer::Frame& frame, int width,
                                int height, int samples = 4);

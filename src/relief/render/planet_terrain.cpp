@@ -12,6 +12,8 @@
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/render/offscreen_target.hpp"
+#include "relief/render/planet_renderer.hpp"
+#include "relief/render/terrain_renderer.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
@@ -176,11 +178,7 @@ void PlanetTerrain::draw(const Frame& frame) {
     program.set("u_fog_density", frame.shading.fog_density);
     program.set("u_extent", static_cast<float>(std::max(altitude * 20.0, 4096.0)));
     program.set("u_sea_level", frame.shading.sea_level);
-    program.set("u_beach_height", frame.shading.beach_height * 10.0f);
-    program.set("u_rock_height", frame.shading.rock_height * 8.0f);
-    program.set("u_snow_height", frame.shading.snow_height * 15.0f);
-    program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
-    program.set("u_wireframe", frame.wireframe ? 1 : 0);
+    set_ground_uniforms(program, planet_bands(frame.shading), frame.wireframe);
     GLint viewport[4] = {0, 0, 1, 1};
     glGetIntegerv(GL_VIEWPORT, viewport);
     program.set("u_pixels_per_radian",
@@ -196,17 +194,8 @@ void PlanetTerrain::draw(const Frame& frame) {
     glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, static_cast<GLsizei>(tiles.size()));
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
-  const gl::Program& space = space_program_.program();
-  space.set("u_inverse_view_projection", glm::inverse(view_projection));
-  space.set("u_centre", glm::vec3(-frame.eye));
-  space.set("u_radius", static_cast<float>(planet_.radius));
-  space.set("u_atmosphere", static_cast<float>(planet_.radius * 0.012));
-  space.set("u_sun_direction", sun_direction(frame.shading));
-  space.use();
-  glDepthMask(GL_FALSE);
-  empty_array_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
+  draw_planet_background(space_program_.program(), empty_array_, view_projection, glm::vec3(-frame.eye),
+                         planet_.radius, frame.shading);
   glEnable(GL_CULL_FACE);
   glBindVertexArray(0);
   gl::check_errors("planet tiles drawing");

@@ -167,7 +167,7 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
 void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view_projection) {
   const gl::Program& terrain = tess_program_->program();
   set_common_uniforms(terrain, frame);
-  set_ground_uniforms(terrain, frame);
+  set_ground_uniforms(terrain, frame.shading, frame.view.wireframe);
   terrain.set("u_view_projection", view_projection);
   const float viewport_height = [] {
     GLint viewport[4] = {0, 0, 1, 1};
@@ -201,12 +201,19 @@ void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Fram
   program.set("u_ambient", frame.shading.ambient);
 }
 
-void TerrainRenderer::set_ground_uniforms(const gl::Program& program, const Frame& frame) const {
-  program.set("u_beach_height", frame.shading.beach_height);
-  program.set("u_rock_height", frame.shading.rock_height);
-  program.set("u_snow_height", frame.shading.snow_height);
-  program.set("u_rock_slope_cos", std::cos(glm::radians(frame.shading.rock_slope_deg)));
-  program.set("u_wireframe", frame.view.wireframe ? 1 : 0);
+void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading, bool wireframe) {
+  program.set("u_beach_height", shading.beach_height);
+  program.set("u_rock_height", shading.rock_height);
+  program.set("u_snow_height", shading.snow_height);
+  program.set("u_rock_slope_cos", std::cos(glm::radians(shading.rock_slope_deg)));
+  program.set("u_wireframe", wireframe ? 1 : 0);
+}
+
+ShadingSettings planet_bands(ShadingSettings shading) {
+  shading.beach_height *= 10.0f;
+  shading.rock_height *= 8.0f;
+  shading.snow_height *= 15.0f;
+  return shading;
 }
 
 void TerrainRenderer::draw(const Frame& frame) {
@@ -234,7 +241,7 @@ void TerrainRenderer::draw(const Frame& frame) {
   } else {
     const gl::Program& terrain = terrain_program_.program();
     set_common_uniforms(terrain, frame);
-    set_ground_uniforms(terrain, frame);
+    set_ground_uniforms(terrain, frame.shading, frame.view.wireframe);
     terrain.set("u_view_projection", view_projection);
     terrain.use();
     grid_array_.bind();

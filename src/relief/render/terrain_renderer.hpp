@@ -61,7 +61,6 @@ class TerrainRenderer {
 
  private:
   void set_common_uniforms(const gl::Program& program, const Frame& frame) const;
-  void set_ground_uniforms(const gl::Program& program, const Frame& frame) const;
   bool tessellation_available();
   void prepare_patches(const Frame& frame);
   void draw_tessellated(const Frame& frame, const glm::mat4& view_projection);
@@ -94,5 +93,13 @@ class TerrainRenderer {
   LodMode last_mode_ = LodMode::grid;
   std::size_t last_triangle_count_ = 0;
 };
+
+// Sets the uniforms of ground.glsl (colour bands by height and slope, wireframe) on a program that
+// includes it: the window terrain, the endless tiles and the planet all colour ground this way.
+void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading, bool wireframe);
+
+// The bands of `shading` stretched to a planet's relief (kilometres, where a window's are hundreds of
+// metres), for the planet renderers.
+ShadingSettings planet_bands(ShadingSettings shading);
 
 }  // namespace relief::render
