@@ -12,6 +12,31 @@
 
 using namespace relief;
 
+namespace {
+// Pixels inside 90 % of the disk's radius (around the image centre) and beyond 115 % of it, and how
+// many of them are lit (some channel above 20) and dark (every channel below 12).
+struct DiskCount {
+  int inside = 0, inside_lit = 0, outside = 0, outside_dark = 0;
+};
+DiskCount count_disk(const ImageRgba8& image, double disk) {
+  DiskCount c;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double r = std::hypot(x + 0.5 - image.width / 2.0, y + 0.5 - image.height / 2.0);
+      const std::uint8_t* p = image.pixel(x, y);
+      const int brightest = std::max({int(p[0]), int(p[1]), int(p[2])});
+      if (r < 0.9 * disk) {
+        ++c.inside;
+        c.inside_lit += brightest > 20;
+      } else if (r > 1.15 * disk) {
+        ++c.outside;
+        c.outside_dark += brightest < 12;
+      }
+    }
+  return c;
+}
+}  // namespace
+
 // Rendered from 2.56 radii with a 50° vertical field of view the planet covers a disk of radius
 // tan(asin(R / d)) / tan(25°) * (height / 2) pixels around the image centre. Inside 90 % of that radius
 // every pixel shows ground or sea (not black); beyond 115 % (past the atmosphere's glow) every pixel is
@@ -29,20 +54,7 @@ TEST_F(GlTest, PlanetFromOrbitIsRoundAndCentredInSpace) {
   const double distance = glm::length(frame.eye);
   const double disk =
       std::tan(std::asin(params.radius / distance)) / std::tan(glm::radians(25.0)) * (height / 2.0);
-  int inside = 0, inside_lit = 0, outside = 0, outside_dark = 0;
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const double r = std::hypot(x + 0.5 - width / 2.0, y + 0.5 - height / 2.0);
-      const std::uint8_t* p = image.pixel(x, y);
-      const int brightest = std::max({int(p[0]), int(p[1]), int(p[2])});
-      if (r < 0.9 * disk) {
-        ++inside;
-        inside_lit += brightest > 20;
-      } else if (r > 1.15 * disk) {
-        ++outside;
-        outside_dark += brightest < 12;
-      }
-    }
+  const auto [inside, inside_lit, outside, outside_dark] = count_disk(image, disk);
   RecordProperty("disk_radius_px", std::to_string(disk));
   EXPECT_GT(inside, 10000);
   EXPECT_GT(outside, 20000);
@@ -64,20 +76,7 @@ TEST_F(GlTest, TiledPlanetFromOrbitIsRoundAndCentredInSpace) {
   const ImageRgba8 image = render::render_planet_terrain_image(planet, frame, width, height, 1);
   const double disk = std::tan(std::asin(params.radius / glm::length(frame.eye))) /
                       std::tan(glm::radians(25.0)) * (height / 2.0);
-  int inside = 0, inside_lit = 0, outside = 0, outside_dark = 0;
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const double r = std::hypot(x + 0.5 - width / 2.0, y + 0.5 - height / 2.0);
-      const std::uint8_t* p = image.pixel(x, y);
-      const int brightest = std::max({int(p[0]), int(p[1]), int(p[2])});
-      if (r < 0.9 * disk) {
-        ++inside;
-        inside_lit += brightest > 20;
-      } else if (r > 1.15 * disk) {
-        ++outside;
-        outside_dark += brightest < 12;
-      }
-    }
+  const auto [inside, inside_lit, outside, outside_dark] = count_disk(image, disk);
   EXPECT_EQ(inside_lit, inside);
   EXPECT_EQ(outside_dark, outside);
 }
