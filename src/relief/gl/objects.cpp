@@ -28,8 +28,22 @@ GLuint RenderbufferKind::create() {
   return id;
 }
 
-Buffer::Buffer(std::size_t bytes, const void* data) : bytes_(bytes) {
-  glNamedBufferStorage(object_.id(), static_cast<GLsizeiptr>(bytes), data, 0);
+Buffer::Buffer(std::size_t bytes, const void* data) : Buffer(bytes, data, 0) {}
+
+Buffer::Buffer(std::size_t bytes, const void* data, GLbitfield flags) : bytes_(bytes) {
+  glNamedBufferStorage(object_.id(), static_cast<GLsizeiptr>(bytes), data, flags);
+}
+
+Buffer Buffer::dynamic(std::size_t bytes) {
+  return Buffer(bytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+}
+
+void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) {
+  if (offset + bytes > bytes_) {
+    throw Error("buffer update of " + std::to_string(bytes) + " bytes at " + std::to_string(offset) +
+                " overruns its " + std::to_string(bytes_));
+  }
+  glNamedBufferSubData(object_.id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
 void Buffer::read_bytes(std::size_t offset, std::size_t bytes, void* out) const {

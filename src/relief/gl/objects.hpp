@@ -55,6 +55,9 @@ struct RenderbufferKind {
 class Buffer {
  public:
   Buffer(std::size_t bytes, const void* data);
+  // A buffer whose contents update() may rewrite (GL_DYNAMIC_STORAGE_BIT), e.g. per-frame draw lists.
+  static Buffer dynamic(std::size_t bytes);
+  void update(std::size_t offset, std::size_t bytes, const void* data);
   template <class T>
   explicit Buffer(std::span<const T> items) : Buffer(items.size_bytes(), items.data()) {}
 
@@ -70,6 +73,7 @@ class Buffer {
   std::size_t size() const { return bytes_; }
 
  private:
+  Buffer(std::size_t bytes, const void* data, GLbitfield flags);
   Object<BufferKind> object_;
   std::size_t bytes_ = 0;
 };

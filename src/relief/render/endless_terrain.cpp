@@ -44,6 +44,7 @@ EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSe
                          {GL_FRAGMENT_SHADER, "tile.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
       range_program_(library, {{GL_COMPUTE_SHADER, "tile_range.comp.glsl"}}),
+      tile_buffer_(gl::Buffer::dynamic(settings.capacity * sizeof(TileGpu))),
       patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
   patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
   patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
@@ -106,10 +107,6 @@ void EndlessTerrain::draw(const Frame& frame) {
   camera.position = glm::vec3(0.0f, 0.0f, 0.0f);  // camera-relative: the eye is the origin
   const glm::mat4 view_projection = camera.projection(frame.aspect) * camera.view();
 
-  struct TileGpu {
-    float origin_x, origin_z, size, layer;
-    float unused0, unused1, skirt, unused2;
-  };
   std::vector<TileGpu> tiles;
   tiles.reserve(drawn_.size());
   for (const TileKey& key : drawn_) {
@@ -130,7 +127,7 @@ void EndlessTerrain::draw(const Frame& frame) {
   std::optional<gl::PrimitiveCounter> counter;
   if (frame.view.count_triangles) counter.emplace();
   if (!tiles.empty()) {
-    gl::Buffer tile_buffer{std::span<const TileGpu>(tiles)};
+    tile_buffer_.update(0, tiles.size() * sizeof(TileGpu), tiles.data());
     const gl::Program& program = program_.program();
     const float eye_height = static_cast<float>(frame.eye.y);
     program.set("u_view_projection", view_projection);
@@ -158,7 +155,7 @@ void EndlessTerrain::draw(const Frame& frame) {
     for (std::size_t i = 0; i < planes.size(); ++i)
       program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
     tiles_.bind(4);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, tile_buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, tile_buffer_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ranges_.id());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     if (frame.view.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);

@@ -79,6 +79,12 @@ class EndlessTerrain {
   gl::ReloadableProgram program_;
   gl::ReloadableProgram sky_program_;
   gl::ReloadableProgram range_program_;
+  // One drawn tile as the shaders read it (std430).
+  struct TileGpu {
+    float origin_x, origin_z, size, layer;
+    float unused0, unused1, skirt, unused2;
+  };
+  gl::Buffer tile_buffer_;  // the drawn tiles, rewritten each frame; capacity entries
   gl::Buffer patch_vertices_;
   gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;

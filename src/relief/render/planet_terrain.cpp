@@ -78,6 +78,7 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
                          {GL_TESS_EVALUATION_SHADER, "planet_tile.tese.glsl"},
                          {GL_FRAGMENT_SHADER, "planet_tile.frag.glsl"}}),
       space_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}),
+      tile_buffer_(gl::Buffer::dynamic(settings.capacity * sizeof(TileGpu))),
       patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
   noise::validate(planet);
   layout_.radius = planet.radius;
@@ -142,11 +143,6 @@ void PlanetTerrain::draw(const Frame& frame) {
       glm::lookAt(glm::vec3(0.0f), forward, near_ground ? local_up : glm::vec3(0.0f, 1.0f, 0.0f));
   const glm::mat4 view_projection = camera.projection(frame.aspect) * view;
 
-  struct TileGpu {
-    double u0, v0, size, layer;
-    int face;
-    float skirt, pad0, pad1;
-  };
   std::vector<TileGpu> tiles;
   for (const TileKey& key : drawn_) {
     const double s = layout_.uv_size(key.level);
@@ -161,7 +157,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   if (!tiles.empty()) {
-    gl::Buffer tile_buffer{std::span<const TileGpu>(tiles)};
+    tile_buffer_.update(0, tiles.size() * sizeof(TileGpu), tiles.data());
     const gl::Program& program = program_.program();
     program.set("u_view_projection", view_projection);
     const GLint eye_location = glGetUniformLocation(program.id(), "u_eye_d");
@@ -186,7 +182,7 @@ void PlanetTerrain::draw(const Frame& frame) {
     program.set("u_target_edge_px", settings_.target_edge_px);
     program.set("u_max_level", 64.0f);
     tiles_.bind(4);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tile_buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tile_buffer_.id());
     if (frame.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     program.use();
     patch_array_.bind();

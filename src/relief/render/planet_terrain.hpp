@@ -74,6 +74,13 @@ class PlanetTerrain {
   std::size_t generated_ = 0;
   gl::ReloadableProgram program_;
   gl::ReloadableProgram space_program_;
+  // One drawn tile as the shaders read it (std430).
+  struct TileGpu {
+    double u0, v0, size, layer;
+    int face;
+    float skirt, pad0, pad1;
+  };
+  gl::Buffer tile_buffer_;  // the drawn tiles, rewritten each frame; capacity entries
   gl::Buffer patch_vertices_;
   gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;
