@@ -393,11 +393,53 @@ int run_bench(const BenchOptions& options) {
       gl::finish();
       near_times.push_back(elapsed_ms(start));
     }
+    near_frame.count_triangles = true;
+    tiles.draw(near_frame);
+    report["planet"]["ground_triangles"] = tiles.last_triangle_count();
+    near_frame.cull = false;
+    tiles.draw(near_frame);
+    report["planet"]["ground_triangles_unculled"] = tiles.last_triangle_count();
+    // The same view over the flat endless terrain: 2 m above its ground, looking 1 km ahead and 80 m down.
+    double flat_ms = 0.0;
+    {
+      render::EndlessTerrain endless(shaders, {});
+      const noise::LayeredTerrain flat_terrain = TerrainPreset{}.terrain;
+      const noise::TerrainEvaluator flat_ground(flat_terrain);
+      const double x = 1500.0, z = -700.0;
+      const glm::dvec3 eye(x, std::max(double(flat_ground.at(float(x), float(z))), 0.0) + 2.0, z);
+      endless.update(flat_terrain, eye.x, eye.z, true);
+      render::EndlessTerrain::Frame flat_frame;
+      flat_frame.eye = eye;
+      flat_frame.camera = render::camera_looking_from(eye, eye + glm::dvec3(1000.0, -80.0, 0.0), 50.0f);
+      flat_frame.aspect = near_frame.aspect;
+      endless.draw(flat_frame);
+      gl::finish();
+      std::vector<double> flat_times;
+      for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
+        start = Clock::now();
+        endless.draw(flat_frame);
+        gl::finish();
+        flat_times.push_back(elapsed_ms(start));
+      }
+      flat_ms = median(flat_times);
+      flat_frame.view.count_triangles = true;
+      endless.draw(flat_frame);
+      report["planet"]["flat_ground_median_ms"] = flat_ms;
+      report["planet"]["flat_ground_triangles"] = endless.last_triangle_count();
+    }
+    report["planet"]["ground_over_flat"] = median(near_times) / flat_ms;
     report["planet"]["ground_fill_ms"] = fill_ms;
     report["planet"]["ground_tiles"] = tiles.drawn_tiles();
     report["planet"]["ground_median_ms"] = median(near_times);
-    log("%-26s 2 m above the ground: %zu tiles filled in %.0f ms, frame %.2f ms\n", "planet",
-        tiles.drawn_tiles(), fill_ms, median(near_times));
+    log("%-26s 2 m above the ground: %zu tiles filled in %.0f ms, frame %.2f ms, %zu triangles (%zu "
+        "unculled)\n",
+        "planet", tiles.drawn_tiles(), fill_ms, median(near_times),
+        static_cast<std::size_t>(report["planet"]["ground_triangles"]),
+        static_cast<std::size_t>(report["planet"]["ground_triangles_unculled"]));
+    log("%-26s the flat endless terrain, same view 2 m above its ground: frame %.2f ms, %zu triangles: "
+        "planet/flat %.2fx\n",
+        "planet", flat_ms, static_cast<std::size_t>(report["planet"]["flat_ground_triangles"]),
+        median(near_times) / flat_ms);
   }
 
   TerrainPreset preset;

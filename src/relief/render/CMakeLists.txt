@@ -6,6 +6,7 @@ add_library(relief_render
   terrain_renderer.cpp
   tessellation_lod.cpp
   tile_quadtree.cpp
+  tile_array.cpp
   endless_terrain.cpp
   planet_renderer.cpp
   planet_terrain.cpp

@@ -13,37 +13,16 @@
 
 namespace relief::render {
 
-namespace {
-gl::TextureDesc tile_array_desc(const EndlessSettings& settings) {
-  if (settings.tile_samples < 3 || settings.tile_samples > 1025 ||
-      ((settings.tile_samples - 1) & (settings.tile_samples - 2)) != 0) {
-    throw Error("tile samples " + std::to_string(settings.tile_samples) + " must be 2^k + 1 in [3, 1025]");
-  }
-  if (settings.capacity < 1 || settings.capacity > 2048) {
-    throw Error("tile capacity " + std::to_string(settings.capacity) + " is outside [1, 2048]");
-  }
-  gl::TextureDesc desc;
-  desc.internal_format = GL_R32F;
-  desc.width = desc.height = settings.tile_samples + 2;  // one apron sample beyond each edge
-  desc.layers = static_cast<int>(settings.capacity);
-  desc.min_filter = desc.mag_filter = GL_LINEAR;
-  return desc;
-}
-
-}  // namespace
-
 EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSettings& settings)
     : settings_(settings),
       generator_(library),
-      tiles_(tile_array_desc(settings)),
+      tiles_(library, settings.tile_samples, settings.capacity),
       cache_(settings.capacity),
-      ranges_(settings.capacity * 2 * sizeof(float), nullptr),
       program_(library, {{GL_VERTEX_SHADER, "tile.vert.glsl"},
                          {GL_TESS_CONTROL_SHADER, "tile.tesc.glsl"},
                          {GL_TESS_EVALUATION_SHADER, "tile.tese.glsl"},
                          {GL_FRAGMENT_SHADER, "tile.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
-      range_program_(library, {{GL_COMPUTE_SHADER, "tile_range.comp.glsl"}}),
       tile_buffer_(gl::Buffer::dynamic(settings.capacity * sizeof(TileGpu))),
       patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
   patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
@@ -55,8 +34,7 @@ EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSe
 }
 
 std::size_t EndlessTerrain::memory_bytes() const {
-  const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
-  return settings_.capacity * side * side * sizeof(float);
+  return tiles_.memory_bytes();
 }
 
 void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, double eye_z, bool fill) {
@@ -82,17 +60,7 @@ void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, 
       grid.spacing = static_cast<float>(spacing);
       grid.size = settings_.tile_samples + 2;
       generator_.generate(*terrain_, grid);
-      const int side = grid.size;
-      glCopyImageSubData(generator_.texture().id(), GL_TEXTURE_2D, 0, 0, 0, 0, tiles_.id(),
-                         GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(slot), side, side, 1);
-      // The tile's height range bounds its patches for culling, found on the GPU without a wait.
-      const gl::Program& range = range_program_.program();
-      range.set("u_slot", static_cast<int>(slot));
-      tiles_.bind(4);
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ranges_.id());
-      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-      range.use();
-      glDispatchCompute(1, 1, 1);
+      tiles_.store(generator_.texture(), slot);
       cache_.mark_ready(key);
       ++generated_last_update_;
     }
@@ -154,9 +122,8 @@ void EndlessTerrain::draw(const Frame& frame) {
     const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
     for (std::size_t i = 0; i < planes.size(); ++i)
       program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
-    tiles_.bind(4);
+    tiles_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, tile_buffer_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ranges_.id());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     if (frame.view.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     program.use();

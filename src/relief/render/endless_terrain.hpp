@@ -13,6 +13,7 @@
 #include "relief/render/camera.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/terrain_renderer.hpp"
+#include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
 
 namespace relief::render {
@@ -69,16 +70,14 @@ class EndlessTerrain {
  private:
   EndlessSettings settings_;
   HeightmapGenerator generator_;
-  gl::Texture tiles_;  // one layer per cache slot
+  TileArray tiles_;
   TileCache cache_;
   std::optional<noise::LayeredTerrain> terrain_;
-  gl::Buffer ranges_;  // per slot: lowest and highest sample, written by tile_range.comp.glsl
   std::vector<TileKey> drawn_;
   std::size_t generated_last_update_ = 0;
   std::size_t last_triangle_count_ = 0;
   gl::ReloadableProgram program_;
   gl::ReloadableProgram sky_program_;
-  gl::ReloadableProgram range_program_;
   // One drawn tile as the shaders read it (std430).
   struct TileGpu {
     float origin_x, origin_z, size, layer;

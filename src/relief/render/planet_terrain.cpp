@@ -1,6 +1,7 @@
 #include "relief/render/planet_terrain.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <glm/geometric.hpp>
@@ -55,23 +56,13 @@ std::vector<TileKey> select_planet_tiles(const PlanetLayout& layout, const glm::
   return leaves;
 }
 
-namespace {
-gl::TextureDesc tiles_desc(const PlanetTerrain::Settings& settings) {
-  gl::TextureDesc desc;
-  desc.internal_format = GL_R32F;
-  desc.width = desc.height = settings.tile_samples + 2;
-  desc.layers = static_cast<int>(settings.capacity);
-  return desc;
-}
-}  // namespace
-
 PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
                              const Settings& settings)
     : planet_(planet),
       ground_(planet),
       settings_(settings),
       generator_(library),
-      tiles_(tiles_desc(settings)),
+      tiles_(library, settings.tile_samples, settings.capacity),
       cache_(settings.capacity),
       program_(library, {{GL_VERTEX_SHADER, "planet_tile.vert.glsl"},
                          {GL_TESS_CONTROL_SHADER, "planet_tile.tesc.glsl"},
@@ -92,8 +83,7 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
 }
 
 std::size_t PlanetTerrain::memory_bytes() const {
-  const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
-  return settings_.capacity * side * side * sizeof(float);
+  return tiles_.memory_bytes();
 }
 
 void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
@@ -107,16 +97,34 @@ void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
       generator_.generate_planet_tile(
           planet_.terrain, planet_.radius, key.face, -1.0 + static_cast<double>(key.x) * s - spacing,
           -1.0 + static_cast<double>(key.z) * s - spacing, spacing, settings_.tile_samples + 2);
-      const int side = settings_.tile_samples + 2;
-      glCopyImageSubData(generator_.texture().id(), GL_TEXTURE_2D, 0, 0, 0, 0, tiles_.id(),
-                         GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(slot), side, side, 1);
+      tiles_.store(generator_.texture(), slot);
       cache_.mark_ready(key);
       ++generated_;
     }
     drawn_ = update.draw;
+    if (!lowest_ground_) find_lowest_ground();
     if (!fill || update.generate.empty()) break;
   }
   gl::check_errors("planet tiles update");
+}
+
+void PlanetTerrain::find_lowest_ground() {
+  float lowest = 3.4e38f, highest = -3.4e38f;
+  for (int face = 0; face < 6; ++face) {
+    const std::optional<std::size_t> slot = cache_.slot({layout_.levels - 1, 0, 0, face});
+    if (!slot || !cache_.ready({layout_.levels - 1, 0, 0, face})) return;
+    const glm::vec2 range = tiles_.range(*slot);
+    lowest = std::min(lowest, range.x);
+    highest = std::max(highest, range.y);
+  }
+  lowest_ground_ = static_cast<double>(lowest) - static_cast<double>(highest - lowest);
+}
+
+double PlanetTerrain::occluder_radius(const ShadingSettings& shading) const {
+  const auto scale = static_cast<double>(shading.height_scale);
+  if (shading.water) return planet_.radius + static_cast<double>(shading.sea_level) * scale;
+  if (!lowest_ground_) return 0.0;
+  return std::max(planet_.radius + std::min(*lowest_ground_ * scale, 0.0) - 1.0, 0.0);
 }
 
 void PlanetTerrain::draw(const Frame& frame) {
@@ -146,10 +154,15 @@ void PlanetTerrain::draw(const Frame& frame) {
   std::vector<TileGpu> tiles;
   for (const TileKey& key : drawn_) {
     const double s = layout_.uv_size(key.level);
-    tiles.push_back({-1.0 + static_cast<double>(key.x) * s, -1.0 + static_cast<double>(key.z) * s, s,
-                     static_cast<double>(*cache_.slot(key)), key.face,
-                     static_cast<float>(8.0 * layout_.metres(key.level) / (settings_.tile_samples - 1)), 0.0f,
-                     0.0f});
+    const double u0 = -1.0 + static_cast<double>(key.x) * s, v0 = -1.0 + static_cast<double>(key.z) * s;
+    const noise::Direction corner =
+        noise::cube_to_sphere(noise::cube_point(static_cast<noise::CubeFace>(key.face), u0, v0));
+    const glm::vec3 anchor(glm::dvec3(corner.x, corner.y, corner.z) * planet_.radius - frame.eye);
+    const auto skirt = static_cast<float>(8.0 * layout_.metres(key.level) / (settings_.tile_samples - 1));
+    tiles.push_back({glm::vec4(anchor, skirt),
+                     glm::vec4(static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(s),
+                               static_cast<float>(*cache_.slot(key))),
+                     glm::ivec4(key.face, 0, 0, 0)});
   }
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -160,9 +173,13 @@ void PlanetTerrain::draw(const Frame& frame) {
     tile_buffer_.update(0, tiles.size() * sizeof(TileGpu), tiles.data());
     const gl::Program& program = program_.program();
     program.set("u_view_projection", view_projection);
-    const GLint eye_location = glGetUniformLocation(program.id(), "u_eye_d");
-    glProgramUniform3d(program.id(), eye_location, frame.eye.x, frame.eye.y, frame.eye.z);
-    glProgramUniform1d(program.id(), glGetUniformLocation(program.id(), "u_radius_d"), planet_.radius);
+    program.set("u_radius", static_cast<float>(planet_.radius));
+    program.set("u_centre", glm::vec3(-frame.eye));
+    program.set("u_occluder_radius", static_cast<float>(occluder_radius(frame.shading)));
+    program.set("u_cull", frame.cull ? 1 : 0);
+    const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
+    for (std::size_t i = 0; i < planes.size(); ++i)
+      program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
     program.set("u_tile_samples", settings_.tile_samples);
     program.set("u_planet_height_scale", frame.shading.height_scale);
     program.set("u_planet_sea_level", frame.shading.sea_level);
@@ -181,13 +198,17 @@ void PlanetTerrain::draw(const Frame& frame) {
                 static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(camera.fov_deg) * 0.5f)));
     program.set("u_target_edge_px", settings_.target_edge_px);
     program.set("u_max_level", 64.0f);
-    tiles_.bind(4);
+    tiles_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tile_buffer_.id());
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     if (frame.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     program.use();
     patch_array_.bind();
     glPatchParameteri(GL_PATCH_VERTICES, 4);
+    std::optional<gl::PrimitiveCounter> counter;
+    if (frame.count_triangles) counter.emplace();
     glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, static_cast<GLsizei>(tiles.size()));
+    if (counter) last_triangle_count_ = counter->finish();
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
   draw_planet_background(space_program_.program(), empty_array_, view_projection, glm::vec3(-frame.eye),

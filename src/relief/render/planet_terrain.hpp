@@ -1,6 +1,7 @@
 #pragma once
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "relief/noise/planet.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/heightmap_generator.hpp"
+#include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
 
 namespace relief::render {
@@ -55,30 +57,40 @@ class PlanetTerrain {
     float aspect = 16.0f / 9.0f;
     ShadingSettings shading;
     bool wireframe = false;
+    bool cull = true;
+    bool count_triangles = false;  // last_triangle_count() then holds this frame's triangles  // frustum and
+                                   // horizon culling of patches (off only to test that it keeps what is seen)
   };
   void draw(const Frame& frame);
   std::size_t drawn_tiles() const { return drawn_.size(); }
   std::size_t resident_tiles() const { return cache_.size(); }
   std::size_t generated_last_update() const { return generated_; }
   std::size_t memory_bytes() const;
+  std::size_t last_triangle_count() const { return last_triangle_count_; }
+  // The radius of a sphere that all the drawn surface lies outside: the sea's with water, otherwise
+  // below the lowest ground the six face tiles found (less their height spread); 0 while not known.
+  double occluder_radius(const ShadingSettings& shading) const;
 
  private:
+  void find_lowest_ground();
   noise::PlanetParams planet_;
   noise::PlanetEvaluator ground_;  // the height under the eye, for the near plane
   Settings settings_;
   PlanetLayout layout_;
   HeightmapGenerator generator_;
-  gl::Texture tiles_;
+  TileArray tiles_;
   TileCache cache_;
   std::vector<TileKey> drawn_;
+  std::optional<double> lowest_ground_;  // metres, from the face tiles: see occluder_radius
   std::size_t generated_ = 0;
+  std::size_t last_triangle_count_ = 0;
   gl::ReloadableProgram program_;
   gl::ReloadableProgram space_program_;
   // One drawn tile as the shaders read it (std430).
   struct TileGpu {
-    double u0, v0, size, layer;
-    int face;
-    float skirt, pad0, pad1;
+    glm::vec4 anchor_skirt;  // the low corner on the sphere minus the eye (computed in double); skirt depth
+    glm::vec4 origin_size_layer;
+    glm::ivec4 face;
   };
   gl::Buffer tile_buffer_;  // the drawn tiles, rewritten each frame; capacity entries
   gl::Buffer patch_vertices_;

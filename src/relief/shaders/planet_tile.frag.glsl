@@ -1,12 +1,16 @@
 #version 450 core
 #include "terrain_common.glsl"
 #include "ground.glsl"
+#include "tile_common.glsl"
 uniform float u_planet_sea_level;
+uniform float u_planet_height_scale;
 uniform bool u_planet_water;
 #include "planet_shading.glsl"
 in vec3 v_relative;
 in vec3 v_up;
-in vec3 v_normal;
+in vec3 v_tangent_u;
+in vec3 v_tangent_v;
+in vec3 v_tile;
 in float v_ground;
 out vec4 out_colour;
 
@@ -15,6 +19,14 @@ void main() {
     out_colour = vec4(0.05, 0.05, 0.05, 1.0);
     return;
   }
-  vec3 colour = planet_colour(normalize(v_normal), normalize(v_up), v_ground, normalize(-v_relative));
+  // The normal per pixel from the tile's neighbouring samples (the apron covers the edges) and the
+  // sphere's tangents: the surface is up * height over the tangent plane.
+  vec3 up = normalize(v_up);
+  float texel = 1.0 / float(u_tile_samples + 2);
+  float dhdu = (texture(u_tiles, v_tile + vec3(texel, 0.0, 0.0)).r - texture(u_tiles, v_tile - vec3(texel, 0.0, 0.0)).r) * 0.5;
+  float dhdv = (texture(u_tiles, v_tile + vec3(0.0, texel, 0.0)).r - texture(u_tiles, v_tile - vec3(0.0, texel, 0.0)).r) * 0.5;
+  vec3 normal = normalize(cross(v_tangent_u + up * (dhdu * u_planet_height_scale), v_tangent_v + up * (dhdv * u_planet_height_scale)));
+  if (dot(normal, up) < 0.0) normal = -normal;
+  vec3 colour = planet_colour(normal, up, v_ground, normalize(-v_relative));
   out_colour = vec4(apply_fog(colour, v_relative), 1.0);
 }

@@ -1,43 +1,68 @@
 // The planet's level-of-detail tiles (render/planet_terrain.cpp): each a layer of an R32F array with
-// tile_samples + 2 samples per side (a one-sample apron), placed in face coordinates. Positions are
-// computed in double and only their offsets from the eye are handed on in float, so the surface holds
-// still to a fraction of a millimetre at Earth radius.
+// tile_samples + 2 samples per side (a one-sample apron), placed in face coordinates.
+//
+// Precision without doubles: the CPU computes, in double, each tile's anchor (its low corner on the
+// sphere) relative to the eye. A vertex adds to it its offset from the anchor, R (d - d0) + h d, where
+// d - d0 comes from relief_sphere_step: the spherified cube's difference written so that it never
+// subtracts two nearly equal numbers. The offset's error is then relative to the offset, not to the
+// radius: a millimetre at most on the tiles near the eye, and the surface holds still at Earth radius.
 #include "tile_common.glsl"
 
 struct PlanetTile {
-  dvec2 uv_origin;  // face coordinates of the tile's low corner
-  double uv_size;
-  double layer;
-  int face;
-  float skirt;  // metres
-  float pad0, pad1;
+  vec4 anchor_skirt;       // xyz: the tile's low corner on the sphere (radius R) minus the eye; w: skirt (m)
+  vec4 origin_size_layer;  // face coordinates of the low corner, size in face coordinates, array layer
+  ivec4 face;              // x: the cube face
 };
 layout(std430, binding = 7) readonly buffer PlanetTiles { PlanetTile planet_tiles[]; };
 
-uniform dvec3 u_eye_d;    // metres from the planet's centre
-uniform double u_radius_d;
+uniform float u_radius;  // metres
 uniform float u_planet_height_scale;
 uniform float u_planet_sea_level;
 uniform bool u_planet_water;
 
-dvec3 cube_point_d(int face, dvec2 uv) {
-  dvec3 n = dvec3(relief_face_normal[face]), r = dvec3(relief_face_right[face]), t = dvec3(relief_face_up[face]);
-  return n + uv.x * r + uv.y * t;
+// relief_cube_to_sphere(c + step) - relief_cube_to_sphere(c) without cancellation. Per axis,
+// s_x = x f with f^2 = 1 - y^2/2 - z^2/2 + y^2 z^2/3, so s_x' - s_x = dx f' + x (f'^2 - f^2) / (f' + f),
+// and f'^2 - f^2 expands into products of the steps (y'^2 - y^2 = dy (2y + dy)).
+vec3 relief_sphere_step(vec3 c, vec3 step) {
+  vec3 next = c + step;
+  vec3 square = c * c, next_square = next * next;
+  vec3 square_step = step * (2.0 * c + step);  // next_square - square
+  vec3 f = sqrt(vec3(1.0) - square.yzx / 2.0 - square.zxy / 2.0 + square.yzx * square.zxy / 3.0);
+  vec3 f_next = sqrt(vec3(1.0) - next_square.yzx / 2.0 - next_square.zxy / 2.0 + next_square.yzx * next_square.zxy / 3.0);
+  vec3 f_square_step = -square_step.yzx / 2.0 - square_step.zxy / 2.0 +
+                       (square_step.yzx * next_square.zxy + square.yzx * square_step.zxy) / 3.0;
+  return step * f_next + c * f_square_step / (f_next + f);
 }
 
-dvec3 cube_to_sphere_d(dvec3 c) {
-  double x2 = c.x * c.x, y2 = c.y * c.y, z2 = c.z * c.z;
-  return dvec3(c.x * sqrt(1.0 - y2 / 2.0 - z2 / 2.0 + y2 * z2 / 3.0), c.y * sqrt(1.0 - z2 / 2.0 - x2 / 2.0 + z2 * x2 / 3.0),
-               c.z * sqrt(1.0 - x2 / 2.0 - y2 / 2.0 + x2 * y2 / 3.0));
-}
+struct PlanetPoint {
+  vec3 relative;   // from the eye, metres
+  vec3 up;         // the sphere's outward direction
+  vec3 tangent_u;  // metres on the sphere per sample along the tile's u (and v): for normals
+  vec3 tangent_v;
+  float ground;    // height of the terrain (metres, before the height scale)
+};
 
-// Tile point g in [0, 1]^2 (clamped: the skirt ring lies outside): its position relative to the eye,
-// its outward direction and its ground height; `lift` lowers skirts.
-vec3 planet_tile_point(PlanetTile tile, vec2 g, float lift, out vec3 up, out float ground) {
+// Tile point g in [0, 1]^2 (clamped: the skirt ring lies outside): `lift` lowers skirts; `with_tangents`
+// false skips the two extra steps where only the position is wanted.
+PlanetPoint planet_tile_point(PlanetTile tile, vec2 g, float lift, bool with_tangents) {
+  PlanetPoint point;
   vec2 inside = clamp(g, 0.0, 1.0);
-  dvec3 direction = cube_to_sphere_d(cube_point_d(tile.face, tile.uv_origin + dvec2(inside) * tile.uv_size));
-  ground = tile_height(inside, float(tile.layer));
-  float h = (u_planet_water ? max(ground, u_planet_sea_level) : ground) * u_planet_height_scale + lift;
-  up = vec3(direction);
-  return vec3(direction * (u_radius_d + double(h)) - u_eye_d);
+  int face = tile.face.x;
+  vec3 right = relief_face_right[face], up_axis = relief_face_up[face];
+  vec3 corner = relief_cube_point(face, tile.origin_size_layer.xy);
+  vec2 offset = inside * tile.origin_size_layer.z;
+  vec3 step = offset.x * right + offset.y * up_axis;
+  vec3 change = relief_sphere_step(corner, step);
+  point.up = relief_cube_to_sphere(corner) + change;
+  point.ground = tile_height(inside, tile.origin_size_layer.w);
+  float h = (u_planet_water ? max(point.ground, u_planet_sea_level) : point.ground) * u_planet_height_scale + lift;
+  point.relative = tile.anchor_skirt.xyz + u_radius * change + h * point.up;
+  point.up = normalize(point.up);
+  if (with_tangents) {
+    float sample_step = tile.origin_size_layer.z / float(u_tile_samples - 1);
+    vec3 here = corner + step;
+    point.tangent_u = u_radius * relief_sphere_step(here, sample_step * right);
+    point.tangent_v = u_radius * relief_sphere_step(here, sample_step * up_axis);
+  }
+  return point;
 }
