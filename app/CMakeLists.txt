@@ -20,7 +20,7 @@ if(RELIEF_BUILD_VIEWER)
   # ImGui 1.86's GL loader indexes past a function-pointer array by design; UBSan stops on it. Not our
   # code, so the sanitizer is off for these two files only.
   target_compile_options(relief_imgui_backends PRIVATE -fno-sanitize=undefined)
-  target_sources(relief PRIVATE viewer/viewer.cpp viewer/camera_controller.cpp)
+  target_sources(relief PRIVATE viewer/viewer.cpp viewer/camera_controller.cpp viewer/planet_controller.cpp)
   target_link_libraries(relief PRIVATE relief_imgui_backends glfw)
   target_compile_definitions(relief PRIVATE RELIEF_HAS_VIEWER=1)
 endif()

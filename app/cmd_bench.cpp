@@ -18,7 +18,6 @@
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
-#include "relief/render/planet_renderer.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 
@@ -332,46 +331,53 @@ int run_bench(const BenchOptions& options) {
   }
 
   if (options.only.empty() || options.only == "planet") {
-    // The planet from orbit: generating its six faces, then frames from 2.56 radii.
-    render::PlanetRenderer planet(shaders);
+    // The planet from orbit (2.56 radii): filling its tiles, then frames.
     noise::PlanetParams params;
     params.terrain = render::default_planet_terrain();
-    planet.generate(params);  // warm-up: programs
-    gl::finish();
-    auto start = Clock::now();
-    planet.generate(params);
-    gl::finish();
-    const double generation_ms = elapsed_ms(start);
     const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
     render::OffscreenTarget target(width, height, 1);
     gl::FramebufferScope restore;
     target.bind();
-    render::PlanetRenderer::Frame frame;
-    frame.eye = glm::dvec3(0.3, 0.9, 2.38) * params.radius;
-    frame.camera = render::camera_looking_from(frame.eye, glm::dvec3(0.0), 50.0f);
-    frame.aspect = static_cast<float>(width) / static_cast<float>(height);
-    planet.draw(frame);
+    render::PlanetTerrain tiles(shaders, params, {});
+    render::PlanetTerrain::Frame orbit_frame;
+    orbit_frame.eye = glm::dvec3(0.3, 0.9, 2.38) * params.radius;
+    orbit_frame.camera = render::camera_looking_from(orbit_frame.eye, glm::dvec3(0.0), 50.0f);
+    orbit_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
+    {  // warm-up: programs compile at their first use
+      render::PlanetTerrain warm(shaders, params, {});
+      warm.update(glm::dvec3(0.0, 0.0, 40.0 * params.radius), true);
+      warm.draw(orbit_frame);
+      gl::finish();
+    }
+    auto start = Clock::now();
+    tiles.update(orbit_frame.eye, true);
     gl::finish();
+    const double orbit_fill_ms = elapsed_ms(start);
+    const std::size_t orbit_tiles = tiles.drawn_tiles();
     std::vector<double> times;
     for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
       start = Clock::now();
-      planet.draw(frame);
+      tiles.draw(orbit_frame);
       gl::finish();
       times.push_back(elapsed_ms(start));
     }
-    frame.count_triangles = true;
-    planet.draw(frame);
-    report["planet"] = {{"faces_generation_ms", generation_ms},
-                        {"face_size", 513},
-                        {"width", width},
-                        {"height", height},
-                        {"orbit_median_ms", median(times)},
-                        {"orbit_triangles", planet.last_triangle_count()}};
-    log("\n%-26s 6 faces of 513² in %.1f ms; from orbit %dx%d: %.2f ms, %zu triangles\n", "planet",
-        generation_ms, width, height, median(times), planet.last_triangle_count());
+    orbit_frame.count_triangles = true;
+    tiles.draw(orbit_frame);
+    report["planet"] = {
+        {"width", width},
+        {"height", height},
+        {"orbit_tiles", orbit_tiles},
+        {"orbit_fill_ms", orbit_fill_ms},
+        {"ms_per_tile", orbit_fill_ms / static_cast<double>(std::max<std::size_t>(orbit_tiles, 1))},
+        {"orbit_median_ms", median(times)},
+        {"orbit_triangles", tiles.last_triangle_count()}};
+    log("\n%-26s from orbit %dx%d: %zu tiles filled in %.0f ms (%.2f ms a tile); frame %.2f ms, %zu "
+        "triangles\n",
+        "planet", width, height, orbit_tiles, orbit_fill_ms,
+        orbit_fill_ms / static_cast<double>(std::max<std::size_t>(orbit_tiles, 1)), median(times),
+        tiles.last_triangle_count());
 
     // The tiled planet 2 m above the ground of a land point (what `relief render --planet` draws there).
-    render::PlanetTerrain tiles(shaders, params, {});
     const noise::PlanetEvaluator ground(params);
     const noise::Direction d = noise::direction_at(glm::radians(-30.5), glm::radians(98.5));
     const glm::dvec3 up(d.x, d.y, d.z), east = glm::normalize(glm::dvec3(-up.z, 0.0, up.x));

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <glm/trigonometric.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,7 +14,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
-#include "relief/render/planet_renderer.hpp"
+#include "relief/render/planet_camera.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 
@@ -39,6 +40,7 @@ struct RenderOptions {
   bool planet = false;
   double radius = 6371000.0;
   std::string camera_pos, look_at;
+  std::string geo;  // --planet: LAT,LON,ALTITUDE
 };
 
 // "X,Y,Z" as three finite doubles; throws relief::Error naming the option and the text.
@@ -68,22 +70,45 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
   planet.radius = options.radius;
   planet.terrain = options.generation.preset_path.empty() ? render::default_planet_terrain() : preset.terrain;
   noise::validate(planet);
-  const glm::dvec3 eye = options.camera_pos.empty() ? glm::dvec3(0.0, 0.9, 2.4) * planet.radius
-                                                    : parse_triple("--camera-pos", options.camera_pos);
-  const glm::dvec3 target =
-      options.look_at.empty() ? glm::dvec3(0.0) : parse_triple("--look-at", options.look_at);
-  if (glm::length(eye) <= planet.radius) {
-    throw Error("--camera-pos is inside the planet (radius " + std::to_string(planet.radius) + " m)");
-  }
-  render::PlanetTerrain::Frame frame;
-  frame.eye = eye;
-  frame.camera = render::camera_looking_from(eye, target, preset.camera.fov_deg);
-  frame.shading = preset.shading;
-  frame.wireframe = options.wireframe;
+  if (!options.geo.empty() && (!options.camera_pos.empty() || !options.look_at.empty()))
+    throw Error(
+        "--geo places the camera by latitude, longitude and altitude: leave out --camera-pos and --look-at");
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   render::PlanetTerrain terrain(shaders, planet, {});
-  terrain.update(eye, true);
+  render::PlanetTerrain::Frame frame;
+  frame.shading = preset.shading;
+  frame.wireframe = options.wireframe;
+  if (!options.geo.empty()) {
+    const glm::dvec3 geo = parse_triple("--geo", options.geo);
+    if (std::abs(geo.x) > 90.0)
+      throw Error("--geo latitude " + std::to_string(geo.x) + " is outside [-90, 90]");
+    if (std::abs(geo.y) > 180.0)
+      throw Error("--geo longitude " + std::to_string(geo.y) + " is outside [-180, 180]");
+    if (!(geo.z >= 0.5)) throw Error("--geo altitude " + std::to_string(geo.z) + " m is below 0.5 m");
+    const float pitch = options.pitch.value_or(10.0f);
+    if (pitch < -20.0f || pitch > 90.0f)
+      throw Error("--pitch " + std::to_string(pitch) + " is outside [-20, 90] with --geo");
+    render::PlanetCamera camera(planet.radius, [&](const glm::dvec3& direction) {
+      return terrain.surface_height(direction, preset.shading);
+    });
+    camera.place(glm::radians(geo.x), glm::radians(geo.y), geo.z, glm::radians(90.0 - double(pitch)));
+    camera.turn(glm::radians(double(options.yaw.value_or(0.0f))), 0.0);
+    frame.eye = camera.eye();
+    frame.camera =
+        render::camera_looking_from(frame.eye, frame.eye + camera.forward() * 1000.0, preset.camera.fov_deg);
+    frame.view_up = glm::vec3(camera.view_up());
+  } else {
+    frame.eye = options.camera_pos.empty() ? glm::dvec3(0.0, 0.9, 2.4) * planet.radius
+                                           : parse_triple("--camera-pos", options.camera_pos);
+    const glm::dvec3 target =
+        options.look_at.empty() ? glm::dvec3(0.0) : parse_triple("--look-at", options.look_at);
+    if (glm::length(frame.eye) <= planet.radius) {
+      throw Error("--camera-pos is inside the planet (radius " + std::to_string(planet.radius) + " m)");
+    }
+    frame.camera = render::camera_looking_from(frame.eye, target, preset.camera.fov_deg);
+  }
+  terrain.update(frame.eye, true);
   const ImageRgba8 image =
       render::render_planet_terrain_image(terrain, frame, options.width, options.height, options.samples);
   const std::filesystem::path out(options.out);
@@ -192,7 +217,12 @@ void add_render_command(CLI::App& app, Runner& run) {
   command->add_option("--radius", options->radius, "--planet: radius in metres [1, 1e8] (default 6371000)");
   command->add_option("--camera-pos", options->camera_pos,
                       "--infinite, --planet: eye position X,Y,Z in metres");
-  command->add_option("--look-at", options->look_at, "--infinite: the point X,Y,Z the camera looks at");
+  command->add_option("--look-at", options->look_at,
+                      "--infinite, --planet: the point X,Y,Z the camera looks at");
+  command->add_option("--geo", options->geo,
+                      "--planet: the camera over LAT,LON (degrees) at ALTITUDE metres above the ground; "
+                      "--yaw is then the heading (0 north) and --pitch the angle below the horizon "
+                      "[-20, 90], default 10");
   command->add_flag("--show-levels", options->show_levels, "tess: colour the terrain by tessellation level");
   command->callback([&run, options] { run = [options] { return run_render(*options); }; });
 }

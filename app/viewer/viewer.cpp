@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <glm/trigonometric.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,9 +26,10 @@
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/offscreen_target.hpp"
-#include "relief/render/planet_renderer.hpp"
+#include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "viewer/camera_controller.hpp"
+#include "viewer/planet_controller.hpp"
 
 namespace relief::app {
 
@@ -36,6 +38,7 @@ namespace {
 struct ViewerState {
   TerrainPreset edited;  // what the panel shows; handed to the scene when it validates
   CameraController camera;
+  PlanetController* planet_camera = nullptr;  // set in planet mode, which drives it instead
   bool wireframe = false;
   bool show_levels = false;  // tess: colour by tessellation level
   bool screenshot_requested = false;
@@ -311,15 +314,19 @@ int run_viewer(const ViewerOptions& options) {
   GLFWwindow* window = context.window();
   render::TerrainScene scene(shaders, options.preset);
   std::unique_ptr<render::EndlessTerrain> endless;
-  std::unique_ptr<render::PlanetRenderer> planet;
-  noise::PlanetParams planet_params;
+  // The planet: its tiles made a few per frame (coarse first, so the whole planet shows at once and
+  // detail arrives), and a camera in double that is an orbit camera far out and a fly camera near the
+  // ground.
+  std::unique_ptr<render::PlanetTerrain> planet;
+  std::unique_ptr<PlanetController> planet_camera;
   if (options.planet) {
+    noise::PlanetParams planet_params;
     planet_params.radius = options.radius;
     planet_params.terrain =
         options.preset_path.empty() ? render::default_planet_terrain() : options.preset.terrain;
     noise::validate(planet_params);
-    planet = std::make_unique<render::PlanetRenderer>(shaders);
-    planet->generate(planet_params);
+    planet =
+        std::make_unique<render::PlanetTerrain>(shaders, planet_params, render::PlanetTerrain::Settings{});
   }
   glm::dvec3 origin(0.0);  // endless mode: where the controller's (float) origin is in the world
   if (options.infinite) {
@@ -330,20 +337,20 @@ int run_viewer(const ViewerOptions& options) {
 
   ViewerState state;
   state.edited = options.preset;
+  if (planet) {
+    planet_camera = std::make_unique<PlanetController>(options.radius, [&](const glm::dvec3& direction) {
+      return planet->surface_height(direction, state.edited.shading);
+    });
+  }
   state.infinite = options.infinite || options.planet;  // no window to edit in either
   // The orbit controller works in a window's units: for the planet, a window two radii wide around the
   // centre, so the camera starts 2.4 radii out and zooms out to 40.
   auto frame_camera = [&](const TerrainPreset& preset) {
-    if (!planet) return state.camera.frame(preset.camera, preset.window);
-    CameraSettings settings = preset.camera;
-    settings.distance = 1.2f;
-    settings.pitch_deg = 20.0f;
-    settings.target_height = 0.0f;
-    const float extent = static_cast<float>(2.0 * planet_params.radius);
-    state.camera.frame(settings, noise::WorldWindow{-extent / 2, -extent / 2, extent});
+    if (planet_camera) return planet_camera->home();
+    state.camera.frame(preset.camera, preset.window);
   };
   frame_camera(options.preset);
-  if (planet) state.edited.terrain = planet_params.terrain;
+  if (planet) state.edited.terrain = planet->planet().terrain;
   const std::string initial_path = options.preset_path.empty() ? "preset.json" : options.preset_path;
   std::snprintf(state.preset_path.data(), state.preset_path.size(), "%s", initial_path.c_str());
   glfwSetWindowUserPointer(window, &state);
@@ -355,9 +362,16 @@ int run_viewer(const ViewerOptions& options) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 450 core");
   // Installed after ImGui so its callbacks chain to ours through the ones it saved.
+  state.planet_camera = planet_camera.get();
   glfwSetScrollCallback(window, [](GLFWwindow* w, double x, double y) {
     ImGui_ImplGlfw_ScrollCallback(w, x, y);
-    if (!ImGui::GetIO().WantCaptureMouse) state_of(w)->camera.scroll(y);
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    ViewerState* s = state_of(w);
+    if (s->planet_camera) {
+      s->planet_camera->scroll(y);
+    } else {
+      s->camera.scroll(y);
+    }
   });
   glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
     ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
@@ -389,7 +403,13 @@ int run_viewer(const ViewerOptions& options) {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     draw_panel(state, scene, context.info(), shader_error);
-    state.camera.update(window, seconds, ImGui::GetIO().WantCaptureMouse, ImGui::GetIO().WantCaptureKeyboard);
+    if (planet_camera) {
+      planet_camera->update(window, seconds, ImGui::GetIO().WantCaptureMouse,
+                            ImGui::GetIO().WantCaptureKeyboard);
+    } else {
+      state.camera.update(window, seconds, ImGui::GetIO().WantCaptureMouse,
+                          ImGui::GetIO().WantCaptureKeyboard);
+    }
     if (state.frame_requested) {
       frame_camera(state.edited);
       state.frame_requested = false;
@@ -407,21 +427,35 @@ int run_viewer(const ViewerOptions& options) {
       gl::bind_window_framebuffer(width, height);
       frame_timer.begin();
       if (planet) {
-        if (!(state.edited.terrain == planet_params.terrain)) {
+        if (!(state.edited.terrain == planet->planet().terrain)) {
           try {
-            planet_params.terrain = state.edited.terrain;
-            planet->generate(planet_params);
+            noise::PlanetParams changed = planet->planet();
+            changed.terrain = state.edited.terrain;
+            planet->set_planet(changed);
           } catch (const Error& error) {
             state.status = error.what();
           }
         }
-        render::PlanetRenderer::Frame view_frame;
-        view_frame.camera = state.camera.camera();
-        view_frame.eye = glm::dvec3(view_frame.camera.position);
+        const render::PlanetCamera& view = planet_camera->camera();
+        render::PlanetTerrain::Frame view_frame;
+        view_frame.eye = view.eye();
+        view_frame.camera = render::camera_looking_from(
+            view_frame.eye, view_frame.eye + view.forward() * 1000.0, state.edited.camera.fov_deg);
+        view_frame.view_up = glm::vec3(view.view_up());
         view_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
         view_frame.shading = state.edited.shading;
         view_frame.wireframe = state.wireframe;
+        planet->update(view_frame.eye);
         planet->draw(view_frame);
+        char info[256];
+        std::snprintf(info, sizeof info,
+                      "planet: %.3f, %.3f degrees, %.1f m above the ground; %zu tiles drawn, %zu in memory "
+                      "(%.1f MiB), %zu generated",
+                      glm::degrees(view.latitude()), glm::degrees(view.longitude()), view.altitude(),
+                      planet->drawn_tiles(), planet->resident_tiles(),
+                      static_cast<double>(planet->memory_bytes()) / 1048576.0,
+                      planet->generated_last_update());
+        state.tile_info = info;
       } else if (endless) {
         // Keep the controller's floats within a few km of its origin; the world position is double.
         const glm::vec3 local = state.camera.camera().position;

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "relief/core/error.hpp"
+#include "relief/core/hash.hpp"
 #include "relief/noise/planet.hpp"
 
 using namespace relief::noise;
@@ -137,6 +139,40 @@ TEST(Planet, EquirectangularMapHoldsTheHeightAtEachTexelCentre) {
     high = std::max(high, map.at(i, rows / 2));
   }
   EXPECT_LT(pole_high - pole_low, 0.2f * (high - low));
+}
+
+// The export round-trips: a bilinear lookup at any latitude/longitude (seeded, spread over the sphere,
+// poles and the date line included) gives the planet's height there, to within what a map of that
+// resolution can hold. A lookup half a texel off, the usual mistake of a reader, misses by far more.
+TEST(Planet, EquirectangularMapSampledAnywhereGivesThePlanetsHeight) {
+  const PlanetParams params = small_planet();
+  const relief::HeightField map = planet_equirectangular(params, 1024);
+  const PlanetEvaluator planet(params);
+  const double half_texel = std::numbers::pi / 2048.0;
+  double largest = 0.0, sum = 0.0, shifted_sum = 0.0, low = 1e9, high = -1e9;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    const double a = relief::hash_to_unit_float(relief::hash_u32(static_cast<std::uint32_t>(2 * k)));
+    const double b = relief::hash_to_unit_float(relief::hash_u32(static_cast<std::uint32_t>(2 * k + 1)));
+    const double latitude = std::asin(2.0 * a - 1.0), longitude = std::numbers::pi * (2.0 * b - 1.0);
+    const double truth = planet.height(direction_at(latitude, longitude));
+    const double error = std::abs(sample_equirectangular(map, latitude, longitude) - truth);
+    largest = std::max(largest, error);
+    sum += error;
+    shifted_sum += std::abs(sample_equirectangular(map, latitude, longitude + half_texel) - truth);
+    low = std::min(low, truth);
+    high = std::max(high, truth);
+  }
+  const double range = high - low;
+  RecordProperty("max_error_m", std::to_string(largest));
+  RecordProperty("mean_error_m", std::to_string(sum / n));
+  EXPECT_LT(largest, 0.01 * range);
+  EXPECT_LT(sum / n, 0.001 * range);
+  EXPECT_GT(shifted_sum, 3.0 * sum) << "the test cannot tell a half-texel offset";
+  // Both sides of the date line and the poles: the lookup wraps and holds.
+  EXPECT_NEAR(sample_equirectangular(map, 0.1, std::numbers::pi - 1e-9),
+              sample_equirectangular(map, 0.1, -std::numbers::pi + 1e-9), 1e-3);
+  EXPECT_EQ(sample_equirectangular(map, std::numbers::pi / 2, 0.3), sample_equirectangular(map, std::numbers::pi / 2 - 1e-4, 0.3));
 }
 
 // A cube face map's edge column equals the neighbouring face's edge samples.

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <set>
+#include <utility>
 
 #include "../gl/gl_test_environment.hpp"
-#include "relief/render/planet_renderer.hpp"
+#include "image_compare.hpp"
+#include "relief/render/planet_camera.hpp"
 #include "relief/render/planet_terrain.hpp"
 
 using namespace relief;
@@ -42,28 +45,6 @@ DiskCount count_disk(const ImageRgba8& image, double disk) {
 // every pixel shows ground or sea (not black); beyond 115 % (past the atmosphere's glow) every pixel is
 // black space. A planet off centre, flattened or missing fails one of the two.
 TEST_F(GlTest, PlanetFromOrbitIsRoundAndCentredInSpace) {
-  render::PlanetRenderer planet(shaders(), 129, 8);
-  noise::PlanetParams params;
-  params.terrain = render::default_planet_terrain();
-  planet.generate(params);
-  render::PlanetRenderer::Frame frame;
-  frame.eye = glm::dvec3(0.3, 0.9, 2.38) * params.radius;
-  frame.camera = render::camera_looking_from(frame.eye, glm::dvec3(0.0), 50.0f);
-  const int width = 320, height = 180;
-  const ImageRgba8 image = render::render_planet_image(planet, frame, width, height, 1);
-  const double distance = glm::length(frame.eye);
-  const double disk =
-      std::tan(std::asin(params.radius / distance)) / std::tan(glm::radians(25.0)) * (height / 2.0);
-  const auto [inside, inside_lit, outside, outside_dark] = count_disk(image, disk);
-  RecordProperty("disk_radius_px", std::to_string(disk));
-  EXPECT_GT(inside, 10000);
-  EXPECT_GT(outside, 20000);
-  EXPECT_EQ(inside_lit, inside) << "dark pixels on the planet's disk";
-  EXPECT_EQ(outside_dark, outside) << "lit pixels in space";
-}
-
-// The tiled planet (what `relief render --planet` draws) from orbit: the same round, centred disk.
-TEST_F(GlTest, TiledPlanetFromOrbitIsRoundAndCentredInSpace) {
   noise::PlanetParams params;
   params.terrain = render::default_planet_terrain();
   render::PlanetTerrain planet(shaders(), params, {});
@@ -146,4 +127,82 @@ TEST_F(GlTest, PlanetTwoMetresAboveTheGroundShowsStillTerrain) {
   const double mean = double(total) / double(a.pixels.size());
   RecordProperty("mean_difference_1cm", std::to_string(mean));
   EXPECT_LT(mean, 0.5);
+}
+
+namespace {
+// Frames over the land point of ground_view from a PlanetCamera.
+render::PlanetTerrain::Frame camera_frame(const render::PlanetTerrain& terrain, double altitude,
+                                          double pitch_deg, double heading_deg) {
+  render::PlanetCamera camera(terrain.planet().radius, [&](const glm::dvec3& direction) {
+    return terrain.surface_height(direction, ShadingSettings{});
+  });
+  camera.place(glm::radians(-30.5), glm::radians(98.5), altitude, glm::radians(90.0 - pitch_deg));
+  camera.turn(glm::radians(heading_deg), 0.0);
+  render::PlanetTerrain::Frame frame;
+  frame.eye = camera.eye();
+  frame.camera = render::camera_looking_from(frame.eye, frame.eye + camera.forward() * 1000.0, 50.0f);
+  frame.view_up = glm::vec3(camera.view_up());
+  return frame;
+}
+
+int undrawn_pixels(const ImageRgba8& image) {
+  int holes = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) holes += image.pixel(x, y)[3] == 0;
+  return holes;
+}
+}  // namespace
+
+// Looking down across tiles of several levels with the background off, every pixel is ground or sea:
+// the skirts close the steps where tiles of different levels meet. Without skirts the same views show
+// holes, so the check can fail.
+TEST_F(GlTest, PlanetTilesOfDifferentLevelsLeaveNoHoles) {
+  noise::PlanetParams params;
+  params.terrain = render::default_planet_terrain();
+  render::PlanetTerrain terrain(shaders(), params, {});
+  int holes_without_skirts = 0;
+  for (const auto& [altitude, pitch] :
+       {std::pair{10.0, 30.0}, std::pair{200.0, 30.0}, std::pair{3000.0, 60.0}, std::pair{20000.0, 60.0}}) {
+    render::PlanetTerrain::Frame frame = camera_frame(terrain, altitude, pitch, 70.0);
+    frame.background = false;
+    terrain.update(frame.eye, true);
+    std::set<int> levels;
+    for (const render::TileKey& key : terrain.drawn()) levels.insert(key.level);
+    EXPECT_GE(levels.size(), 3u);
+    EXPECT_EQ(undrawn_pixels(render::render_planet_terrain_image(terrain, frame, 640, 360, 1)), 0)
+        << "altitude " << altitude;
+    frame.skirts = false;
+    holes_without_skirts += undrawn_pixels(render::render_planet_terrain_image(terrain, frame, 640, 360, 1));
+  }
+  RecordProperty("holes_without_skirts", std::to_string(holes_without_skirts));
+  EXPECT_GT(holes_without_skirts, 0);
+}
+
+// Frustum and horizon culling drop patches, never pixels: culled and unculled renders are identical,
+// near the ground (where the planet's far side is behind the horizon) and from orbit.
+TEST_F(GlTest, PlanetCullingKeepsEverythingInView) {
+  noise::PlanetParams params;
+  params.terrain = render::default_planet_terrain();
+  render::PlanetTerrain terrain(shaders(), params, {});
+  for (const auto& [altitude, pitch] :
+       {std::pair{2.0, 5.0}, std::pair{3000.0, -10.0}, std::pair{1.4 * params.radius, 90.0}}) {
+    render::PlanetTerrain::Frame frame = camera_frame(terrain, altitude, pitch, 200.0);
+    terrain.update(frame.eye, true);
+    frame.count_triangles = true;
+    const ImageRgba8 culled = render::render_planet_terrain_image(terrain, frame, 240, 135, 1);
+    const std::size_t culled_triangles = terrain.last_triangle_count();
+    frame.cull = false;
+    const ImageRgba8 all = render::render_planet_terrain_image(terrain, frame, 240, 135, 1);
+    const std::size_t all_triangles = terrain.last_triangle_count();
+    const ImageDifference difference = compare_images(culled, all);
+    EXPECT_EQ(difference.max, 0) << "altitude " << altitude;
+    // Near the ground most of the planet is out of view or behind the horizon; from orbit little is.
+    if (altitude < 1e4) {
+      EXPECT_LT(culled_triangles * 2, all_triangles) << "altitude " << altitude;
+    } else {
+      EXPECT_LE(culled_triangles, all_triangles);
+    }
+    RecordProperty("culled_fraction_" + std::to_string(int(altitude)),
+                   std::to_string(1.0 - double(culled_triangles) / double(all_triangles)));
+  }
 }

@@ -91,6 +91,26 @@ HeightField planet_equirectangular(const PlanetParams& planet, int rows) {
   });
 }
 
+float sample_equirectangular(const HeightField& map, double latitude, double longitude) {
+  const int width = map.width(), rows = map.height();
+  // Continuous texel coordinates: texel centres at whole numbers.
+  const double x = (longitude + std::numbers::pi) / (2.0 * std::numbers::pi) * width - 0.5;
+  const double y = std::clamp((std::numbers::pi / 2.0 - latitude) / std::numbers::pi * rows - 0.5, 0.0,
+                              static_cast<double>(rows - 1));
+  const double x0 = std::floor(x), y0 = std::floor(y);
+  const double fx = x - x0, fy = y - y0;
+  auto column = [&](double i) {
+    const auto wrapped = static_cast<int>(i - std::floor(i / width) * width);
+    return std::min(wrapped, width - 1);
+  };
+  const int i0 = column(x0), i1 = column(x0 + 1.0);
+  const int j0 = static_cast<int>(y0), j1 = std::min(j0 + 1, rows - 1);
+  auto at = [&](int i, int j) { return static_cast<double>(map.at(i, j)); };
+  const double top = at(i0, j0) * (1.0 - fx) + at(i1, j0) * fx;
+  const double bottom = at(i0, j1) * (1.0 - fx) + at(i1, j1) * fx;
+  return static_cast<float>(top * (1.0 - fy) + bottom * fy);
+}
+
 HeightField planet_face(const PlanetParams& planet, CubeFace face, int size) {
   validate_heightmap_size(size);
   const PlanetEvaluator evaluator(planet);

@@ -53,6 +53,9 @@ class PlanetEvaluator {
 // The whole planet as an equirectangular (2:1) map: width = 2 * rows, texel (i, j) at longitude
 // -pi + 2 pi (i + 0.5) / width and latitude pi / 2 - pi (j + 0.5) / rows (row 0 the northernmost).
 HeightField planet_equirectangular(const PlanetParams& planet, int rows);
+// Bilinear lookup in such a map at any latitude/longitude (radians): wraps around in longitude, holds
+// the first and last rows' values towards the poles. How a reader of an exported map should sample it.
+float sample_equirectangular(const HeightField& map, double latitude, double longitude);
 // One cube face as size x size samples, sample (i, j) at u = -1 + 2 i / (size - 1), v likewise: the
 // faces' edge samples coincide with their neighbours'.
 HeightField planet_face(const PlanetParams& planet, CubeFace face, int size);

@@ -8,8 +8,8 @@ add_library(relief_render
   tile_quadtree.cpp
   tile_array.cpp
   endless_terrain.cpp
-  planet_renderer.cpp
   planet_terrain.cpp
+  planet_camera.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)

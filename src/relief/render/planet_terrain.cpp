@@ -13,11 +13,63 @@
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/render/offscreen_target.hpp"
-#include "relief/render/planet_renderer.hpp"
 #include "relief/render/terrain_renderer.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
+
+noise::LayeredTerrain default_planet_terrain() {
+  noise::LayeredTerrain terrain;
+  noise::FbmParams& continents = terrain.layers[0].noise;
+  continents.basis = noise::Basis::simplex;  // no 256-cell period over a whole planet
+  continents.frequency = 1.0f / 4.0e6f;
+  continents.octaves = 9.0f;
+  continents.gain = 0.55f;
+  continents.amplitude = 3000.0f;
+  continents.offset = -200.0f;
+  continents.seed = 7;
+  noise::TerrainLayer mountains;
+  mountains.noise.basis = noise::Basis::simplex;
+  mountains.noise.fractal = noise::Fractal::ridged;
+  mountains.noise.frequency = 1.0f / 1.2e6f;
+  mountains.noise.octaves = 8.0f;
+  mountains.noise.amplitude = 1400.0f;
+  mountains.noise.seed = 8;
+  mountains.shape.power = 2.5f;
+  // Ranges only on the continents: the mask is the continents' own noise, above the coast.
+  mountains.blend = noise::LayerBlend::mask;
+  mountains.mask_noise = continents;
+  mountains.mask_noise.amplitude = 1.0f;
+  mountains.mask_noise.offset = 0.0f;
+  mountains.mask_shape.scale = 3.0f;
+  terrain.layers.push_back(mountains);
+  // Hills and valleys a walker sees: kilometres across, a few hundred metres high.
+  noise::TerrainLayer hills;
+  hills.noise.basis = noise::Basis::simplex;
+  hills.noise.fractal = noise::Fractal::derivative;
+  hills.noise.frequency = 1.0f / 12000.0f;
+  hills.noise.octaves = 9.0f;
+  hills.noise.amplitude = 220.0f;
+  hills.noise.seed = 9;
+  hills.blend = noise::LayerBlend::add;
+  terrain.layers.push_back(hills);
+  return terrain;
+}
+
+void draw_planet_background(const gl::Program& program, const gl::VertexArray& empty_array,
+                            const glm::mat4& view_projection, const glm::vec3& centre, double radius,
+                            const ShadingSettings& shading) {
+  program.set("u_inverse_view_projection", glm::inverse(view_projection));
+  program.set("u_centre", centre);
+  program.set("u_radius", static_cast<float>(radius));
+  program.set("u_atmosphere", static_cast<float>(radius * 0.012));  // the glow's scale height
+  program.set("u_sun_direction", sun_direction(shading));
+  program.use();
+  glDepthMask(GL_FALSE);
+  empty_array.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+}
 
 double PlanetLayout::uv_size(int level) const {
   return std::ldexp(2.0, level - (levels - 1));
@@ -86,6 +138,18 @@ std::size_t PlanetTerrain::memory_bytes() const {
   return tiles_.memory_bytes();
 }
 
+void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
+  if (planet == planet_) return;
+  noise::validate(planet);
+  if (planet.radius != planet_.radius)
+    throw Error("PlanetTerrain::set_planet: the radius is fixed when it is made");
+  planet_ = planet;
+  ground_ = noise::PlanetEvaluator(planet);
+  cache_ = TileCache(settings_.capacity);
+  drawn_.clear();
+  lowest_ground_.reset();
+}
+
 void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
   const std::vector<TileKey> leaves = select_planet_tiles(layout_, eye);
   generated_ = 0;
@@ -127,6 +191,12 @@ double PlanetTerrain::occluder_radius(const ShadingSettings& shading) const {
   return std::max(planet_.radius + std::min(*lowest_ground_ * scale, 0.0) - 1.0, 0.0);
 }
 
+double PlanetTerrain::surface_height(const glm::dvec3& direction, const ShadingSettings& shading) const {
+  const auto scale = static_cast<double>(shading.height_scale);
+  const double ground = static_cast<double>(ground_.height({direction.x, direction.y, direction.z})) * scale;
+  return shading.water ? std::max(ground, static_cast<double>(shading.sea_level) * scale) : ground;
+}
+
 void PlanetTerrain::draw(const Frame& frame) {
   Camera camera = frame.camera;
   camera.position = glm::vec3(0.0f);
@@ -134,11 +204,8 @@ void PlanetTerrain::draw(const Frame& frame) {
   const double altitude = std::max(distance - planet_.radius, 0.5);
   // The near plane follows the height above the ground, not above the sphere: 2 m over a 400 m hill
   // must not clip the ground in front of the eye.
-  const glm::dvec3 up = frame.eye / distance;
-  const double ground = std::max(static_cast<double>(ground_.height({up.x, up.y, up.z})) *
-                                     static_cast<double>(frame.shading.height_scale),
-                                 frame.shading.water ? static_cast<double>(frame.shading.sea_level) : -1e9);
-  const double above_ground = std::max(distance - planet_.radius - ground, 0.5);
+  const double above_ground =
+      std::max(distance - planet_.radius - surface_height(frame.eye / distance, frame.shading), 0.5);
   camera.near_plane = static_cast<float>(std::clamp(above_ground * 0.05, 0.05, 1e6));
   camera.far_plane =
       static_cast<float>(std::sqrt(std::max(distance * distance - planet_.radius * planet_.radius, 0.0)) +
@@ -147,8 +214,10 @@ void PlanetTerrain::draw(const Frame& frame) {
   const glm::vec3 local_up = glm::vec3(glm::normalize(frame.eye));
   const glm::vec3 forward = camera.forward();
   const bool near_ground = altitude < 0.5 * planet_.radius && std::abs(glm::dot(forward, local_up)) < 0.99f;
-  const glm::mat4 view =
-      glm::lookAt(glm::vec3(0.0f), forward, near_ground ? local_up : glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::vec3 view_up = frame.view_up ? *frame.view_up
+                            : near_ground ? local_up
+                                          : glm::vec3(0.0f, 1.0f, 0.0f);
+  const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), forward, view_up);
   const glm::mat4 view_projection = camera.projection(frame.aspect) * view;
 
   std::vector<TileGpu> tiles;
@@ -158,12 +227,15 @@ void PlanetTerrain::draw(const Frame& frame) {
     const noise::Direction corner =
         noise::cube_to_sphere(noise::cube_point(static_cast<noise::CubeFace>(key.face), u0, v0));
     const glm::vec3 anchor(glm::dvec3(corner.x, corner.y, corner.z) * planet_.radius - frame.eye);
-    const auto skirt = static_cast<float>(8.0 * layout_.metres(key.level) / (settings_.tile_samples - 1));
+    const auto skirt =
+        frame.skirts ? static_cast<float>(8.0 * layout_.metres(key.level) / (settings_.tile_samples - 1))
+                     : 0.0f;
     tiles.push_back({glm::vec4(anchor, skirt),
                      glm::vec4(static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(s),
                                static_cast<float>(*cache_.slot(key))),
                      glm::ivec4(key.face, 0, 0, 0)});
   }
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -211,8 +283,10 @@ void PlanetTerrain::draw(const Frame& frame) {
     if (counter) last_triangle_count_ = counter->finish();
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
-  draw_planet_background(space_program_.program(), empty_array_, view_projection, glm::vec3(-frame.eye),
-                         planet_.radius, frame.shading);
+  if (frame.background) {
+    draw_planet_background(space_program_.program(), empty_array_, view_projection, glm::vec3(-frame.eye),
+                           planet_.radius, frame.shading);
+  }
   glEnable(GL_CULL_FACE);
   glBindVertexArray(0);
   gl::check_errors("planet tiles drawing");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <optional>
@@ -49,23 +50,36 @@ class PlanetTerrain {
   PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
                 const Settings& settings);
 
+  // Changes the terrain (not the radius): the tiles are made again, coarse first, from the next update.
+  void set_planet(const noise::PlanetParams& planet);
+  const noise::PlanetParams& planet() const { return planet_; }
   void update(const glm::dvec3& eye, bool fill = false);
 
   struct Frame {
     glm::dvec3 eye;
     Camera camera;  // orientation and lens
+    // The view's up vector (PlanetCamera::view_up); without it the local vertical near the ground and
+    // the world's +y from afar.
+    std::optional<glm::vec3> view_up;
     float aspect = 16.0f / 9.0f;
     ShadingSettings shading;
     bool wireframe = false;
     bool cull = true;
-    bool count_triangles = false;  // last_triangle_count() then holds this frame's triangles  // frustum and
-                                   // horizon culling of patches (off only to test that it keeps what is seen)
+    bool count_triangles = false;
+    bool background = true;  // space and sky; without, undrawn pixels keep alpha 0 (tests look for holes)
+    bool skirts = true;  // off only to show that the hole test can fail  // last_triangle_count() then holds
+                         // this frame's triangles  // frustum and horizon culling of patches (off only to
+                         // test that it keeps what is seen)
   };
   void draw(const Frame& frame);
   std::size_t drawn_tiles() const { return drawn_.size(); }
+  const std::vector<TileKey>& drawn() const { return drawn_; }
   std::size_t resident_tiles() const { return cache_.size(); }
   std::size_t generated_last_update() const { return generated_; }
   std::size_t memory_bytes() const;
+  // Metres above the radius of the drawn surface under a unit direction: the terrain times the height
+  // scale, or the sea where that is higher (CPU reference; for cameras and near planes).
+  double surface_height(const glm::dvec3& direction, const ShadingSettings& shading) const;
   std::size_t last_triangle_count() const { return last_triangle_count_; }
   // The radius of a sphere that all the drawn surface lies outside: the sea's with water, otherwise
   // below the lowest ground the six face tiles found (less their height spread); 0 while not known.
@@ -98,6 +112,16 @@ class PlanetTerrain {
   gl::VertexArray empty_array_;
   int patch_vertex_count_ = 0;
 };
+
+// The background of a planet view with `program` = sky.vert + space.frag: black space, the limb's glow,
+// the sky inside the atmosphere; drawn at the far plane behind what was drawn before.
+void draw_planet_background(const gl::Program& program, const gl::VertexArray& empty_array,
+                            const glm::mat4& view_projection, const glm::vec3& centre, double radius,
+                            const ShadingSettings& shading);
+
+// The default terrain of a planet: continents of simplex fBm a few thousand km across, ridged mountain
+// ranges masked onto them, below and above a sea level of 0.
+noise::LayeredTerrain default_planet_terrain();
 
 ImageRgba8 render_planet_terrain_image(PlanetTerrain& planet, const PlanetTerrain::Frame& frame, int width,
                                        int height, int samples = 1);

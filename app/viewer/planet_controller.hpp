@@ -1,0 +1,31 @@
+#pragma once
+
+#include <functional>
+#include <glm/vec3.hpp>
+
+#include "relief/render/planet_camera.hpp"
+
+struct GLFWwindow;
+
+namespace relief::app {
+
+// Mouse and keyboard over a render::PlanetCamera. Left drag grabs the ground and moves over it (from
+// orbit: turns the planet); right drag turns the heading and tilts; the wheel changes the altitude by
+// a factor, so orbit and ground are a few turns apart; WASD flies along the ground, Q/E down and up,
+// at a speed that follows the altitude (Shift faster).
+class PlanetController {
+ public:
+  PlanetController(double radius, std::function<double(const glm::dvec3&)> surface);
+  void home();  // over 20 N, 10 E, 1.4 radii out
+  void update(GLFWwindow* window, float seconds, bool ui_wants_mouse, bool ui_wants_keyboard);
+  void scroll(double amount);
+  const render::PlanetCamera& camera() const { return camera_; }
+
+ private:
+  double radius_;
+  render::PlanetCamera camera_;
+  double last_x_ = 0.0, last_y_ = 0.0;
+  bool dragging_ = false;
+};
+
+}  // namespace relief::app
