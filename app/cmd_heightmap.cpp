@@ -104,7 +104,7 @@ void add_heightmap_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<HeightmapOptions>();
   CLI::App* command = app.add_subcommand("heightmap",
                                          "Generate the height map of a world window on the GPU and export it "
-                                         "(.png 16-bit, .r16/.raw, .pfm, .tif)");
+                                         "(.png 16-bit, .r16/.raw, .pfm, .tif, .exr)");
   options->generation.add_to(*command);
   command->add_option("--out", options->out, "Output file; the format follows the extension")->required();
   command->add_option("--size", options->size, "Samples per side [2, 16384]");

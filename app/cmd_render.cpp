@@ -82,13 +82,13 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
   if (!options.geo.empty()) {
     const glm::dvec3 geo = parse_triple("--geo", options.geo);
     if (std::abs(geo.x) > 90.0)
-      throw Error("--geo latitude " + std::to_string(geo.x) + " is outside [-90, 90]");
+      throw Error("--geo latitude " + format_number(geo.x) + " is outside [-90, 90]");
     if (std::abs(geo.y) > 180.0)
-      throw Error("--geo longitude " + std::to_string(geo.y) + " is outside [-180, 180]");
-    if (!(geo.z >= 0.5)) throw Error("--geo altitude " + std::to_string(geo.z) + " m is below 0.5 m");
+      throw Error("--geo longitude " + format_number(geo.y) + " is outside [-180, 180]");
+    if (!(geo.z >= 0.5)) throw Error("--geo altitude " + format_number(geo.z) + " m is below 0.5 m");
     const float pitch = options.pitch.value_or(10.0f);
     if (pitch < -20.0f || pitch > 90.0f)
-      throw Error("--pitch " + std::to_string(pitch) + " is outside [-20, 90] with --geo");
+      throw Error("--pitch " + format_number(pitch) + " is outside [-20, 90] with --geo");
     render::PlanetCamera camera(planet.radius, [&](const glm::dvec3& direction) {
       return terrain.surface_height(direction, preset.shading);
     });

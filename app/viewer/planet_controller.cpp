@@ -3,6 +3,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -13,12 +14,13 @@ constexpr double degree = 3.14159265358979323846 / 180.0;
 }
 
 PlanetController::PlanetController(double radius, std::function<double(const glm::dvec3&)> surface)
-    : radius_(radius), camera_(radius, std::move(surface)) {
-  home();
-}
+    : radius_(radius), camera_(radius, std::move(surface)) {}
 
-void PlanetController::home() {
-  camera_.place(20.0 * degree, 10.0 * degree, 1.4 * radius_, 75.0 * degree);
+void PlanetController::home(const glm::vec3& sun) {
+  const double latitude = std::asin(std::clamp(static_cast<double>(sun.y), -1.0, 1.0));
+  const double longitude =
+      std::atan2(static_cast<double>(sun.x), -static_cast<double>(sun.z)) - 25.0 * degree;
+  camera_.place(latitude, longitude, 1.4 * radius_, 75.0 * degree);
 }
 
 void PlanetController::scroll(double amount) {

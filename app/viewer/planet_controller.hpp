@@ -16,7 +16,9 @@ namespace relief::app {
 class PlanetController {
  public:
   PlanetController(double radius, std::function<double(const glm::dvec3&)> surface);
-  void home();  // over 20 N, 10 E, 1.4 radii out
+  // 1.4 radii out over the sunlit side: west of the point under the sun (towards `sun`), so the day and
+  // the evening both show.
+  void home(const glm::vec3& sun);
   void update(GLFWwindow* window, float seconds, bool ui_wants_mouse, bool ui_wants_keyboard);
   void scroll(double amount);
   const render::PlanetCamera& camera() const { return camera_; }

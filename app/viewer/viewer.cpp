@@ -346,7 +346,7 @@ int run_viewer(const ViewerOptions& options) {
   // The orbit controller works in a window's units: for the planet, a window two radii wide around the
   // centre, so the camera starts 2.4 radii out and zooms out to 40.
   auto frame_camera = [&](const TerrainPreset& preset) {
-    if (planet_camera) return planet_camera->home();
+    if (planet_camera) return planet_camera->home(render::sun_direction(preset.shading));
     state.camera.frame(preset.camera, preset.window);
   };
   frame_camera(options.preset);

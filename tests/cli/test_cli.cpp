@@ -31,6 +31,7 @@
 #include "relief/io/png.hpp"
 #include "relief/noise/fbm.hpp"
 #include "relief/noise/permutation.hpp"
+#include "relief/noise/planet.hpp"
 
 extern char** environ;
 
@@ -390,7 +391,7 @@ TEST_F(Cli, HeightmapWindowGoesToSidecar) {
 // The planet export: an equirectangular 2:1 map of the whole sphere (or one cube face), its projection
 // written into the sidecar.
 TEST_F(Cli, HeightmapExportsThePlanet) {
-  const std::string out = in_work("planet.pfm");
+  const std::string out = in_work("planet.exr");
   const Result result = relief({"heightmap", "--planet", "--radius", "100000", "--size", "32", "--noise",
                                 "simplex", "--frequency", "0.00005", "--out", out});
   ASSERT_EQ(result.exit_code, 0) << result;
@@ -400,9 +401,47 @@ TEST_F(Cli, HeightmapExportsThePlanet) {
   EXPECT_EQ(sidecar.at("height"), 32);
   EXPECT_EQ(sidecar.at("parameters").at("projection").at("kind"), "equirectangular");
   EXPECT_EQ(sidecar.at("parameters").at("planet").at("radius_m").get<double>(), 100000.0);
+  // The file holds the CPU reference's map exactly.
+  relief::noise::PlanetParams planet;
+  planet.radius = 100000.0;
+  planet.terrain.layers[0].noise.basis = relief::noise::Basis::simplex;
+  planet.terrain.layers[0].noise.frequency = 0.00005f;
+  const relief::HeightField expected = relief::noise::planet_equirectangular(planet, 32);
+  const relief::HeightField written = relief::io::read_heightmap(out);
+  ASSERT_EQ(written.width(), 64);
+  EXPECT_TRUE(std::equal(written.values().begin(), written.values().end(), expected.values().begin()));
   const std::string face = in_work("face.tif");
   ASSERT_EQ(relief({"heightmap", "--planet", "--face", "2", "--size", "17", "--out", face}).exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(read_text(face + ".json")).at("parameters").at("projection").at("face"), 2);
+}
+
+// --geo stands the camera over a latitude/longitude at an altitude above the ground: looking at the
+// horizon from 50 m, the top row is sky and the bottom row ground.
+TEST_F(Cli, RenderPlacesThePlanetCameraByLatitudeLongitudeAndAltitude) {
+  const std::string out = in_work("geo.png");
+  const Result result =
+      relief({"render", "--planet", "--radius", "200000", "--geo", "10,40,50", "--yaw", "90", "--pitch", "5",
+              "--samples", "1", "--width", "96", "--height", "54", "--out", out});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(out);
+  const std::uint8_t* sky = image.pixel(48, 1);
+  const std::uint8_t* ground = image.pixel(48, 52);
+  EXPECT_GT(int(sky[2]), int(sky[0]) + 20) << "the top row is not sky";
+  EXPECT_LT(int(ground[2]), int(sky[2]) - 20) << "the bottom row is not ground";
+  expect_refused(relief({"render", "--planet", "--geo", "91,0,10", "--out", in_work("x.png")}),
+                 {"latitude 91", "[-90, 90]"}, {"geo.png"});
+  expect_refused(relief({"render", "--planet", "--geo", "0,190,10", "--out", in_work("x.png")}),
+                 {"longitude 190", "[-180, 180]"}, {"geo.png"});
+  expect_refused(relief({"render", "--planet", "--geo", "0,0,0.1", "--out", in_work("x.png")}),
+                 {"altitude 0.1", "0.5 m"}, {"geo.png"});
+  expect_refused(
+      relief({"render", "--planet", "--geo", "0,0,10", "--pitch", "-30", "--out", in_work("x.png")}),
+      {"--pitch -30", "[-20, 90]"}, {"geo.png"});
+  expect_refused(relief({"render", "--planet", "--geo", "0,0", "--out", in_work("x.png")}), {"--geo '0,0'"},
+                 {"geo.png"});
+  expect_refused(
+      relief({"render", "--planet", "--geo", "0,0,10", "--camera-pos", "0,0,1e7", "--out", in_work("x.png")}),
+      {"--geo", "--camera-pos"}, {"geo.png"});
 }
 
 TEST_F(Cli, HeightmapRefusesBadPlanetOptions) {

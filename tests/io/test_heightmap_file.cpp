@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -226,7 +227,8 @@ INSTANTIATE_TEST_SUITE_P(Io, HeightmapFormatTest,
                                            FormatCase{".raw", HeightmapFormat::r16, false},
                                            FormatCase{".pfm", HeightmapFormat::pfm, true},
                                            FormatCase{".tif", HeightmapFormat::tiff_float32, true},
-                                           FormatCase{".TIFF", HeightmapFormat::tiff_float32, true}),
+                                           FormatCase{".TIFF", HeightmapFormat::tiff_float32, true},
+                                           FormatCase{".exr", HeightmapFormat::exr_float32, true}),
                          [](const ::testing::TestParamInfo<FormatCase>& case_info) {
                            std::string name = case_info.param.extension + 1;
                            return name;
@@ -387,6 +389,83 @@ TEST_F(HeightmapFileTest, TiffReaderRefusesSizesTheFileCannotHold) {
   write_bytes(path, bytes);
   const std::string message = error_message([&] { relief::io::read_heightmap(path); });
   EXPECT_NE(message.find("beyond the end"), std::string::npos) << message;
+}
+
+// ---- OpenEXR: the layout checked byte by byte, independently of the library's reader -----------------
+
+// Where `text` (with its terminating zero) first appears in the bytes.
+std::size_t find_bytes(const std::vector<std::uint8_t>& bytes, const std::string& text) {
+  const std::string needle(text.c_str(), text.size() + 1);
+  const auto at = std::search(bytes.begin(), bytes.end(), needle.begin(), needle.end());
+  return at == bytes.end() ? std::string::npos : static_cast<std::size_t>(at - bytes.begin());
+}
+
+TEST_F(HeightmapFileTest, ExrIsSingleFloatChannelScanLinesWithRowZeroFirst) {
+  const fs::path path = folder.path / "t.exr";
+  relief::io::export_heightmap(path, north_high_field(4, 3), kParameters);
+  const std::vector<std::uint8_t> bytes = read_bytes(path);
+  ASSERT_GE(bytes.size(), 8u);
+  EXPECT_EQ(u32le(bytes, 0), 20000630u);  // the OpenEXR magic number
+  EXPECT_EQ(u32le(bytes, 4), 2u);         // version 2, single-part scan lines
+  const std::size_t channels = find_bytes(bytes, "chlist");
+  ASSERT_NE(channels, std::string::npos);
+  // chlist value: "Y\0", pixel type 2 (FLOAT), pLinear + reserved, sampling 1 1, closing zero.
+  EXPECT_EQ(u32le(bytes, channels + 7), 19u);
+  EXPECT_EQ(bytes[channels + 11], 'Y');
+  EXPECT_EQ(u32le(bytes, channels + 13), 2u);
+  const std::size_t compression = find_bytes(bytes, "compression") + 28;  // name, type, size 1
+  EXPECT_EQ(u32le(bytes, compression - 4), 1u);
+  EXPECT_EQ(bytes[compression], 0u);  // NO_COMPRESSION
+  const std::size_t window = find_bytes(bytes, "dataWindow") + 11 + 6 + 4;
+  EXPECT_EQ(u32le(bytes, window + 8), 3u);   // x max
+  EXPECT_EQ(u32le(bytes, window + 12), 2u);  // y max
+  // The header ends with a zero byte, the offset table follows: 3 offsets of 8 bytes.
+  const std::size_t end_of_header = find_bytes(bytes, "screenWindowWidth") + 18 + 6 + 4 + 4;
+  ASSERT_EQ(bytes[end_of_header], 0u);
+  const std::size_t first_block = u32le(bytes, end_of_header + 1);
+  EXPECT_EQ(first_block, end_of_header + 1 + 3 * 8);
+  EXPECT_EQ(u32le(bytes, first_block), 0u);          // y of the first scan line
+  EXPECT_EQ(u32le(bytes, first_block + 4), 16u);     // 4 floats
+  EXPECT_EQ(f32le(bytes, first_block + 8), 100.0f);  // row 0 (north) first
+  EXPECT_EQ(bytes.size(), first_block + 3 * (8 + 16));
+}
+
+TEST_F(HeightmapFileTest, ExrReaderReadsHalfChannels) {
+  const fs::path path = folder.path / "h.exr";
+  relief::io::export_heightmap(path, known_field(2, 2), kParameters);
+  std::vector<std::uint8_t> bytes = read_bytes(path);
+  bytes[find_bytes(bytes, "chlist") + 13] = 1;  // HALF
+  // Each block now holds two halves: 1.5 (0x3e00) and -2 (0xc000); the rest of the block is ignored.
+  const std::size_t end_of_header = find_bytes(bytes, "screenWindowWidth") + 18 + 6 + 4 + 4;
+  for (int row = 0; row < 2; ++row) {
+    const std::size_t block = u32le(bytes, end_of_header + 1 + 8 * static_cast<std::size_t>(row));
+    bytes[block + 4] = 4;
+    const std::uint8_t halves[] = {0x00, 0x3e, 0x00, 0xc0};
+    std::copy(std::begin(halves), std::end(halves), bytes.begin() + static_cast<std::ptrdiff_t>(block + 8));
+  }
+  write_bytes(path, bytes);
+  const HeightField back = relief::io::read_heightmap(path);
+  EXPECT_EQ(back.at(0, 0), 1.5f);
+  EXPECT_EQ(back.at(1, 1), -2.0f);
+}
+
+TEST_F(HeightmapFileTest, ExrReaderRefusesCompressedAndTruncatedFiles) {
+  const fs::path path = folder.path / "t.exr";
+  relief::io::export_heightmap(path, known_field(40, 40), kParameters);
+  std::vector<std::uint8_t> bytes = read_bytes(path);
+  const std::vector<std::uint8_t> original = bytes;
+  bytes[find_bytes(bytes, "compression") + 28] = 3;  // ZIP
+  write_bytes(path, bytes);
+  std::string message = error_message([&] { relief::io::read_heightmap(path); });
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("compressed (method 3)"), std::string::npos) << message;
+  write_bytes(path, original);
+  fs::resize_file(path, fs::file_size(path) - 10);
+  message = error_message([&] { relief::io::read_heightmap(path); });
+  EXPECT_NE(message.find("ends early"), std::string::npos) << message;
+  write_bytes(path, {'P', 'f', '\n'});
+  message = error_message([&] { relief::io::read_heightmap(path); });
+  EXPECT_NE(message.find("not an OpenEXR file"), std::string::npos) << message;
 }
 
 TEST_F(HeightmapFileTest, ReadsBigEndianPfm) {

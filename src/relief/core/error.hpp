@@ -1,5 +1,7 @@
 #pragma once
 
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -11,5 +13,13 @@ class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
+
+// A number as messages show it: the shortest readable form (1e-07 and 91, not 0.000000 and 91.000000).
+template <class T>
+std::string format_number(T value) {
+  std::ostringstream out;
+  out << std::setprecision(7) << value;
+  return out.str();
+}
 
 }  // namespace relief

@@ -15,6 +15,7 @@
 #include "relief/core/error.hpp"
 #include "relief/io/binary_file.hpp"
 #include "relief/io/png.hpp"
+#include "relief/io/exr.hpp"
 #include "relief/io/tiff.hpp"
 
 namespace relief::io {
@@ -83,6 +84,8 @@ std::string encoding_for(HeightmapFormat format) {
       return "float32 metres, little-endian (PFM scale -1)";
     case HeightmapFormat::tiff_float32:
       return "float32 metres, little-endian (TIFF SampleFormat 3, uncompressed strips)";
+    case HeightmapFormat::exr_float32:
+      return "float32 metres (OpenEXR channel Y, FLOAT, no compression, increasing y)";
   }
   return {};
 }
@@ -291,7 +294,8 @@ HeightmapFormat heightmap_format_for(const fs::path& path) {
   if (extension == ".r16" || extension == ".raw") return HeightmapFormat::r16;
   if (extension == ".pfm") return HeightmapFormat::pfm;
   if (extension == ".tif" || extension == ".tiff") return HeightmapFormat::tiff_float32;
-  const std::string supported = "(supported: .png .r16 .raw .pfm .tif .tiff)";
+  if (extension == ".exr") return HeightmapFormat::exr_float32;
+  const std::string supported = "(supported: .png .r16 .raw .pfm .tif .tiff .exr)";
   if (extension.empty()) throw Error("height map path " + quoted(path) + " has no extension " + supported);
   throw Error("unsupported height map extension '" + path.extension().string() + "' " + supported);
 }
@@ -306,6 +310,8 @@ std::string_view to_string(HeightmapFormat format) {
       return "pfm";
     case HeightmapFormat::tiff_float32:
       return "tiff_float32";
+    case HeightmapFormat::exr_float32:
+      return "exr_float32";
   }
   return "unknown";
 }
@@ -345,6 +351,9 @@ void export_heightmap(const fs::path& path, const HeightField& heights, const nl
     case HeightmapFormat::tiff_float32:
       files.add(path, [&](std::ostream& out) { detail::write_tiff_float32(out, heights, path); });
       break;
+    case HeightmapFormat::exr_float32:
+      files.add(path, [&](std::ostream& out) { detail::write_exr_float32(out, heights); });
+      break;
   }
   files.add(sidecar_path(path), [&](std::ostream& out) { out << sidecar.dump(2) << '\n'; });
   files.commit();
@@ -360,6 +369,8 @@ HeightField read_heightmap(const fs::path& path) {
       return read_pfm(path);
     case HeightmapFormat::tiff_float32:
       return detail::read_tiff_float32(detail::read_whole_file(path, "height map"), path);
+    case HeightmapFormat::exr_float32:
+      return detail::read_exr(detail::read_whole_file(path, "height map"), path);
   }
   throw Error("unknown height map format");
 }

@@ -9,12 +9,13 @@
 namespace relief::io {
 
 // Height-map file formats. In every one the top row of the picture is HeightField row 0 (the first z
-// sample, north), so all four look the same in an image viewer.
+// sample, north), so all five look the same in an image viewer.
 enum class HeightmapFormat {
   png16,         // .png: 16-bit grayscale, heights quantised linearly between min and max (in the sidecar)
   r16,           // .r16 / .raw: headerless little-endian uint16, same quantisation; size in the sidecar
   pfm,           // .pfm: "Pf" float32 little-endian (scale -1), metres exactly, rows stored bottom to top
   tiff_float32,  // .tif / .tiff: baseline uncompressed little-endian TIFF, one float32 sample, metres exactly
+  exr_float32,   // .exr: OpenEXR scan lines, uncompressed, one FLOAT channel "Y", metres exactly
 };
 
 // Picks the format from the extension, case-insensitively; throws relief::Error naming the extension and

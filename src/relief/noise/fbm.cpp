@@ -64,19 +64,11 @@ Basis parse_basis(std::string_view name) {
 }
 
 namespace {
-// Shortest readable form: 1e-07 rather than 0.000000, which would hide the real limit.
-template <class T>
-std::string format_value(T value) {
-  std::ostringstream out;
-  out << std::setprecision(7) << value;
-  return out.str();
-}
-
 template <class T>
 void check_range(const char* name, T value, T low, T high) {
   if (!std::isfinite(static_cast<double>(value)) || value < low || value > high) {
-    throw Error(std::string(name) + " = " + format_value(value) + " is outside [" + format_value(low) + ", " +
-                format_value(high) + "]");
+    throw Error(std::string(name) + " = " + format_number(value) + " is outside [" + format_number(low) +
+                ", " + format_number(high) + "]");
   }
 }
 }  // namespace
@@ -108,13 +100,13 @@ void validate(const FbmParams& params) {
     }
     if (params.lacunarity != std::floor(params.lacunarity)) {
       throw Error("period = " + std::to_string(params.period) + " needs a whole lacunarity, not " +
-                  format_value(params.lacunarity) + ", so that every octave repeats with the first");
+                  format_number(params.lacunarity) + ", so that every octave repeats with the first");
     }
     const double last_period =
         params.period * std::pow(static_cast<double>(params.lacunarity), octave_count(params) - 1);
     if (last_period > L::max_octave_period) {
       throw Error("period = " + std::to_string(params.period) + " makes the last octave's period " +
-                  format_value(last_period) + " cells, above " + std::to_string(L::max_octave_period) +
+                  format_number(last_period) + " cells, above " + std::to_string(L::max_octave_period) +
                   " (fewer octaves or a smaller period)");
     }
   }
