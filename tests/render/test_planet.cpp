@@ -132,11 +132,13 @@ TEST_F(GlTest, PlanetTwoMetresAboveTheGroundShowsStillTerrain) {
 namespace {
 // Frames over the land point of ground_view from a PlanetCamera.
 render::PlanetTerrain::Frame camera_frame(const render::PlanetTerrain& terrain, double altitude,
-                                          double pitch_deg, double heading_deg) {
+                                          double pitch_deg, double heading_deg, double latitude_deg = -30.5,
+                                          double longitude_deg = 98.5) {
   render::PlanetCamera camera(terrain.planet().radius, [&](const glm::dvec3& direction) {
     return terrain.surface_height(direction, ShadingSettings{});
   });
-  camera.place(glm::radians(-30.5), glm::radians(98.5), altitude, glm::radians(90.0 - pitch_deg));
+  camera.place(glm::radians(latitude_deg), glm::radians(longitude_deg), altitude,
+               glm::radians(90.0 - pitch_deg));
   camera.turn(glm::radians(heading_deg), 0.0);
   render::PlanetTerrain::Frame frame;
   frame.eye = camera.eye();
@@ -205,4 +207,43 @@ TEST_F(GlTest, PlanetCullingKeepsEverythingInView) {
     RecordProperty("culled_fraction_" + std::to_string(int(altitude)),
                    std::to_string(1.0 - double(culled_triangles) / double(all_triangles)));
   }
+}
+
+// Over hills in the evening light, 1.5 km up: the ground below the horizon is shaded relief, neither a
+// flat colour (along a row its luminance strays by over 4 % of the mean) nor noise (neighbouring pixels
+// differ by far less than the spread across the picture, as for a smooth surface; white noise would differ by
+// about 1.4 times it).
+TEST_F(GlTest, PlanetNearTheGroundShowsShadedReliefNotNoise) {
+  noise::PlanetParams params;
+  params.terrain = render::default_planet_terrain();
+  render::PlanetTerrain terrain(shaders(), params, {});
+  const render::PlanetTerrain::Frame frame = camera_frame(terrain, 1500.0, 12.0, 70.0, 40.0, 65.0);
+  terrain.update(frame.eye, true);
+  const ImageRgba8 image = render::render_planet_terrain_image(terrain, frame, 320, 180, 1);
+  const int first_row = 62, last_row = 180;  // below the horizon (at about row 55)
+  auto luminance = [&](int x, int y) {
+    const std::uint8_t* p = image.pixel(x, y);
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+  };
+  // Along each row (one distance, so fog and the horizon's gradient do not count): how far the
+  // luminance strays from the row's mean, and how far it moves from one pixel to the next.
+  double deviation_sum = 0.0, neighbour_sum = 0.0;
+  for (int y = first_row; y < last_row; ++y) {
+    double sum = 0.0, squares = 0.0, neighbours = 0.0;
+    for (int x = 0; x < image.width; ++x) {
+      const double l = luminance(x, y);
+      sum += l;
+      squares += l * l;
+      if (x > 0) neighbours += std::abs(l - luminance(x - 1, y));
+    }
+    const double mean = sum / image.width;
+    deviation_sum += std::sqrt(std::max(squares / image.width - mean * mean, 0.0)) / mean;
+    neighbour_sum += neighbours / (image.width - 1) / mean;
+  }
+  const double deviation = deviation_sum / (last_row - first_row);
+  const double neighbour = neighbour_sum / (last_row - first_row);
+  RecordProperty("relative_deviation_along_rows", std::to_string(deviation));
+  RecordProperty("neighbour_over_deviation", std::to_string(neighbour / deviation));
+  EXPECT_GT(deviation, 0.04) << "a flat colour";  // 0.052 measured; 0.025 with the smoother hills of before
+  EXPECT_LT(neighbour, 0.2 * deviation) << "noise, not a surface";
 }

@@ -43,13 +43,15 @@ noise::LayeredTerrain default_planet_terrain() {
   mountains.mask_noise.offset = 0.0f;
   mountains.mask_shape.scale = 3.0f;
   terrain.layers.push_back(mountains);
-  // Hills and valleys a walker sees: kilometres across, a few hundred metres high.
+  // Hills and valleys a walker sees: kilometres across, a few hundred metres high, with detail down to
+  // about 6 m (12 octaves; float noise inputs near 1e6 cells still resolve an eighth of a cell, far
+  // below the finest tiles' 1.9 m samples).
   noise::TerrainLayer hills;
   hills.noise.basis = noise::Basis::simplex;
-  hills.noise.fractal = noise::Fractal::derivative;
-  hills.noise.frequency = 1.0f / 12000.0f;
-  hills.noise.octaves = 9.0f;
-  hills.noise.amplitude = 220.0f;
+  hills.noise.fractal = noise::Fractal::hybrid;
+  hills.noise.frequency = 1.0f / 16000.0f;
+  hills.noise.octaves = 13.0f;
+  hills.noise.amplitude = 500.0f;
   hills.noise.seed = 9;
   hills.blend = noise::LayerBlend::add;
   terrain.layers.push_back(hills);
