@@ -43,7 +43,7 @@ class PlanetTerrain {
   struct Settings {
     int tile_samples = 129;      // 2^k + 1 across a tile
     std::size_t capacity = 640;  // tiles on the GPU: 41.9 MiB at 131² samples
-    std::size_t budget = 8;      // generated per frame
+    std::size_t budget = 2;      // generated per frame: ~20 ms each on llvmpipe (three 3D layers)
     int patches_per_tile = 2;    // 2 x 2 patches of up to level 64: a vertex per sample at 129 samples
     float target_edge_px = 6.0f;
   };
