@@ -44,6 +44,19 @@ double elapsed_ms(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// The median time of `frames` calls of draw, each waited for on the GPU.
+template <class Draw>
+double median_frame_ms(int frames, Draw&& draw) {
+  std::vector<double> times;
+  for (int f = 0; f < frames; ++f) {
+    const auto start = Clock::now();
+    draw();
+    gl::finish();
+    times.push_back(elapsed_ms(start));
+  }
+  return median(times);
+}
+
 struct Timing {
   double wall_ms;  // submit to glFinish, as an application waiting for the result sees it
   double gpu_ms;   // GL_TIME_ELAPSED of the pass alone
@@ -354,13 +367,8 @@ int run_bench(const BenchOptions& options) {
     gl::finish();
     const double orbit_fill_ms = elapsed_ms(start);
     const std::size_t orbit_tiles = tiles.drawn_tiles();
-    std::vector<double> times;
-    for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
-      start = Clock::now();
-      tiles.draw(orbit_frame);
-      gl::finish();
-      times.push_back(elapsed_ms(start));
-    }
+    const int timed_frames = options.quick ? 3 : 15;
+    const double orbit_ms = median_frame_ms(timed_frames, [&] { tiles.draw(orbit_frame); });
     orbit_frame.count_triangles = true;
     tiles.draw(orbit_frame);
     report["planet"] = {
@@ -369,12 +377,12 @@ int run_bench(const BenchOptions& options) {
         {"orbit_tiles", orbit_tiles},
         {"orbit_fill_ms", orbit_fill_ms},
         {"ms_per_tile", orbit_fill_ms / static_cast<double>(std::max<std::size_t>(orbit_tiles, 1))},
-        {"orbit_median_ms", median(times)},
+        {"orbit_median_ms", orbit_ms},
         {"orbit_triangles", tiles.last_triangle_count()}};
     log("\n%-26s from orbit %dx%d: %zu tiles filled in %.0f ms (%.2f ms a tile); frame %.2f ms, %zu "
         "triangles\n",
         "planet", width, height, orbit_tiles, orbit_fill_ms,
-        orbit_fill_ms / static_cast<double>(std::max<std::size_t>(orbit_tiles, 1)), median(times),
+        orbit_fill_ms / static_cast<double>(std::max<std::size_t>(orbit_tiles, 1)), orbit_ms,
         tiles.last_triangle_count());
 
     // The tiled planet 2 m above the ground of a land point (what `relief render --planet` draws there).
@@ -392,13 +400,7 @@ int run_bench(const BenchOptions& options) {
     const double fill_ms = elapsed_ms(start);
     tiles.draw(near_frame);
     gl::finish();
-    std::vector<double> near_times;
-    for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
-      start = Clock::now();
-      tiles.draw(near_frame);
-      gl::finish();
-      near_times.push_back(elapsed_ms(start));
-    }
+    const double near_ms = median_frame_ms(timed_frames, [&] { tiles.draw(near_frame); });
     near_frame.count_triangles = true;
     tiles.draw(near_frame);
     report["planet"]["ground_triangles"] = tiles.last_triangle_count();
@@ -420,32 +422,25 @@ int run_bench(const BenchOptions& options) {
       flat_frame.aspect = near_frame.aspect;
       endless.draw(flat_frame);
       gl::finish();
-      std::vector<double> flat_times;
-      for (int f = 0; f < (options.quick ? 3 : 15); ++f) {
-        start = Clock::now();
-        endless.draw(flat_frame);
-        gl::finish();
-        flat_times.push_back(elapsed_ms(start));
-      }
-      flat_ms = median(flat_times);
+      flat_ms = median_frame_ms(timed_frames, [&] { endless.draw(flat_frame); });
       flat_frame.view.count_triangles = true;
       endless.draw(flat_frame);
       report["planet"]["flat_ground_median_ms"] = flat_ms;
       report["planet"]["flat_ground_triangles"] = endless.last_triangle_count();
     }
-    report["planet"]["ground_over_flat"] = median(near_times) / flat_ms;
+    report["planet"]["ground_over_flat"] = near_ms / flat_ms;
     report["planet"]["ground_fill_ms"] = fill_ms;
     report["planet"]["ground_tiles"] = tiles.drawn_tiles();
-    report["planet"]["ground_median_ms"] = median(near_times);
+    report["planet"]["ground_median_ms"] = near_ms;
     log("%-26s 2 m above the ground: %zu tiles filled in %.0f ms, frame %.2f ms, %zu triangles (%zu "
         "unculled)\n",
-        "planet", tiles.drawn_tiles(), fill_ms, median(near_times),
+        "planet", tiles.drawn_tiles(), fill_ms, near_ms,
         static_cast<std::size_t>(report["planet"]["ground_triangles"]),
         static_cast<std::size_t>(report["planet"]["ground_triangles_unculled"]));
     log("%-26s the flat endless terrain, same view 2 m above its ground: frame %.2f ms, %zu triangles: "
         "planet/flat %.2fx\n",
         "planet", flat_ms, static_cast<std::size_t>(report["planet"]["flat_ground_triangles"]),
-        median(near_times) / flat_ms);
+        near_ms / flat_ms);
   }
 
   TerrainPreset preset;

@@ -77,8 +77,6 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
   gl::ShaderLibrary shaders;
   render::PlanetTerrain terrain(shaders, planet, {});
   render::PlanetTerrain::Frame frame;
-  frame.shading = preset.shading;
-  frame.wireframe = options.wireframe;
   if (!options.geo.empty()) {
     const glm::dvec3 geo = parse_triple("--geo", options.geo);
     if (std::abs(geo.x) > 90.0)
@@ -94,10 +92,7 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
     });
     camera.place(glm::radians(geo.x), glm::radians(geo.y), geo.z, glm::radians(90.0 - double(pitch)));
     camera.turn(glm::radians(double(options.yaw.value_or(0.0f))), 0.0);
-    frame.eye = camera.eye();
-    frame.camera =
-        render::camera_looking_from(frame.eye, frame.eye + camera.forward() * 1000.0, preset.camera.fov_deg);
-    frame.view_up = glm::vec3(camera.view_up());
+    frame = render::planet_frame(camera, preset.camera.fov_deg);
   } else {
     frame.eye = options.camera_pos.empty() ? glm::dvec3(0.0, 0.9, 2.4) * planet.radius
                                            : parse_triple("--camera-pos", options.camera_pos);
@@ -108,6 +103,8 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
     }
     frame.camera = render::camera_looking_from(frame.eye, target, preset.camera.fov_deg);
   }
+  frame.shading = preset.shading;
+  frame.wireframe = options.wireframe;
   terrain.update(frame.eye, true);
   const ImageRgba8 image =
       render::render_planet_terrain_image(terrain, frame, options.width, options.height, options.samples);

@@ -437,11 +437,7 @@ int run_viewer(const ViewerOptions& options) {
           }
         }
         const render::PlanetCamera& view = planet_camera->camera();
-        render::PlanetTerrain::Frame view_frame;
-        view_frame.eye = view.eye();
-        view_frame.camera = render::camera_looking_from(
-            view_frame.eye, view_frame.eye + view.forward() * 1000.0, state.edited.camera.fov_deg);
-        view_frame.view_up = glm::vec3(view.view_up());
+        render::PlanetTerrain::Frame view_frame = render::planet_frame(view, state.edited.camera.fov_deg);
         view_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
         view_frame.shading = state.edited.shading;
         view_frame.wireframe = state.wireframe;

@@ -11,6 +11,14 @@ struct ImageDifference {
   double mean = 0.0;  // mean |a - b| over all colour channels
 };
 
+// Pixels nothing was drawn into (alpha still 0 from the clear), for hole checks with the background off.
+inline int count_undrawn(const relief::ImageRgba8& image) {
+  int holes = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) holes += image.pixel(x, y)[3] == 0;
+  return holes;
+}
+
 inline ImageDifference compare_images(const relief::ImageRgba8& a, const relief::ImageRgba8& b) {
   ImageDifference difference;
   long long total = 0;

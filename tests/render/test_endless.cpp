@@ -91,10 +91,7 @@ TEST_F(GlTest, EndlessTerrainHasNoHoles) {
     render::EndlessTerrain::Frame frame = frame_at(eye, eye + glm::dvec3(300.0, -450.0, -600.0));
     frame.view.sky = false;
     const ImageRgba8 image = render::render_endless_image(terrain, frame, 320, 180, 1);
-    int holes = 0;
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x) holes += image.pixel(x, y)[3] == 0;
-    EXPECT_EQ(holes, 0) << "eye at " << eye.x;
+    EXPECT_EQ(count_undrawn(image), 0) << "eye at " << eye.x;
   }
 }
 

@@ -140,19 +140,9 @@ render::PlanetTerrain::Frame camera_frame(const render::PlanetTerrain& terrain, 
   camera.place(glm::radians(latitude_deg), glm::radians(longitude_deg), altitude,
                glm::radians(90.0 - pitch_deg));
   camera.turn(glm::radians(heading_deg), 0.0);
-  render::PlanetTerrain::Frame frame;
-  frame.eye = camera.eye();
-  frame.camera = render::camera_looking_from(frame.eye, frame.eye + camera.forward() * 1000.0, 50.0f);
-  frame.view_up = glm::vec3(camera.view_up());
-  return frame;
+  return render::planet_frame(camera, 50.0f);
 }
 
-int undrawn_pixels(const ImageRgba8& image) {
-  int holes = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) holes += image.pixel(x, y)[3] == 0;
-  return holes;
-}
 }  // namespace
 
 // Looking down across tiles of several levels with the background off, every pixel is ground or sea:
@@ -171,10 +161,10 @@ TEST_F(GlTest, PlanetTilesOfDifferentLevelsLeaveNoHoles) {
     std::set<int> levels;
     for (const render::TileKey& key : terrain.drawn()) levels.insert(key.level);
     EXPECT_GE(levels.size(), 3u);
-    EXPECT_EQ(undrawn_pixels(render::render_planet_terrain_image(terrain, frame, 640, 360, 1)), 0)
+    EXPECT_EQ(count_undrawn(render::render_planet_terrain_image(terrain, frame, 640, 360, 1)), 0)
         << "altitude " << altitude;
     frame.skirts = false;
-    holes_without_skirts += undrawn_pixels(render::render_planet_terrain_image(terrain, frame, 640, 360, 1));
+    holes_without_skirts += count_undrawn(render::render_planet_terrain_image(terrain, frame, 640, 360, 1));
   }
   RecordProperty("holes_without_skirts", std::to_string(holes_without_skirts));
   EXPECT_GT(holes_without_skirts, 0);

@@ -294,6 +294,14 @@ void PlanetTerrain::draw(const Frame& frame) {
   gl::check_errors("planet tiles drawing");
 }
 
+PlanetTerrain::Frame planet_frame(const PlanetCamera& camera, float fov_deg) {
+  PlanetTerrain::Frame frame;
+  frame.eye = camera.eye();
+  frame.camera = camera_looking_from(frame.eye, frame.eye + camera.forward() * 1000.0, fov_deg);
+  frame.view_up = glm::vec3(camera.view_up());
+  return frame;
+}
+
 ImageRgba8 render_planet_terrain_image(PlanetTerrain& planet, const PlanetTerrain::Frame& frame, int width,
                                        int height, int samples) {
   OffscreenTarget target(width, height, samples);

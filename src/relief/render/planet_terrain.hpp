@@ -13,6 +13,7 @@
 #include "relief/noise/planet.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/heightmap_generator.hpp"
+#include "relief/render/planet_camera.hpp"
 #include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
 
@@ -122,6 +123,9 @@ void draw_planet_background(const gl::Program& program, const gl::VertexArray& e
 // The default terrain of a planet: continents of simplex fBm a few thousand km across, ridged mountain
 // ranges masked onto them, below and above a sea level of 0.
 noise::LayeredTerrain default_planet_terrain();
+
+// The frame a PlanetCamera sees (eye, view direction and up), with a lens of `fov_deg`.
+PlanetTerrain::Frame planet_frame(const PlanetCamera& camera, float fov_deg);
 
 ImageRgba8 render_planet_terrain_image(PlanetTerrain& planet, const PlanetTerrain::Frame& frame, int width,
                                        int height, int samples = 1);
