@@ -41,8 +41,7 @@ TEST(LSystem, AlgaeLengthsAreFibonacciNumbers) {
 TEST(LSystem, BracketedSystemGivesTheKnownStrings) {
   const std::string grammar = "angle: 25.7\naxiom: F\nrule: F -> F[+F]F[-F]F\n";
   EXPECT_EQ(derived(grammar, 1), "F[+F]F[-F]F");
-  EXPECT_EQ(derived(grammar, 2),
-            "F[+F]F[-F]F[+F[+F]F[-F]F]F[+F]F[-F]F[-F[+F]F[-F]F]F[+F]F[-F]F");
+  EXPECT_EQ(derived(grammar, 2), "F[+F]F[-F]F[+F[+F]F[-F]F]F[+F]F[-F]F[-F[+F]F[-F]F]F[+F]F[-F]F");
 }
 
 // Parametric: the derivation of ABOP fig. 1.31 (conditions on the parameters), step by step.
@@ -75,10 +74,11 @@ TEST(LSystem, LeftContextPropagatesASignal) {
 }
 
 TEST(LSystem, StochasticChoicesAreReproducibleAndFollowTheirWeights) {
-  const std::string grammar = "axiom: " + std::string(20000, 'A') +
-                              "\nrule: A -> B with 1\nrule: A -> C with 3\nrule: C -> D\n";
+  const std::string grammar =
+      "axiom: " + std::string(20000, 'A') + "\nrule: A -> B with 1\nrule: A -> C with 3\nrule: C -> D\n";
   const LSystem system = parse_lsystem(grammar, "test");
-  const std::vector<Module> one = derive(system, 1, 7), again = derive(system, 1, 7), other = derive(system, 1, 8);
+  const std::vector<Module> one = derive(system, 1, 7), again = derive(system, 1, 7),
+                            other = derive(system, 1, 8);
   EXPECT_EQ(one, again) << "the same seed must give the same string";
   EXPECT_NE(one, other) << "another seed should give another string";
   int b = 0;
@@ -102,8 +102,9 @@ TEST(LSystem, DefinesAndExpressions) {
   EXPECT_EQ(Expression::parse("sqrt(x*x + y*y)", names).evaluate(values), 5.0);
   EXPECT_EQ(Expression::parse("x < y && !(x >= y) || 0", names).evaluate(values), 1.0);
   EXPECT_EQ(Expression::parse("x != 3", names).evaluate(values), 0.0);
-  EXPECT_NEAR(Expression::parse("sin(30) + cos(60) + max(x, y) - min(x, y) + abs(-2)", names).evaluate(values),
-              4.0, 1e-12);
+  EXPECT_NEAR(
+      Expression::parse("sin(30) + cos(60) + max(x, y) - min(x, y) + abs(-2)", names).evaluate(values), 4.0,
+      1e-12);
 }
 
 TEST(LSystem, BadGrammarsAreRefusedWithTheLine) {
@@ -126,7 +127,8 @@ TEST(LSystem, DerivationStopsBeforeMemoryRunsOut) {
     derive(doubling, 30, 1, 1000);
     FAIL() << "no error";
   } catch (const Error& error) {
-    EXPECT_NE(std::string(error.what()).find("passes 1000 modules at iteration 10"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("passes 1000 modules at iteration 10"), std::string::npos)
+        << error.what();
   }
   EXPECT_THROW(derive(doubling, 65, 1), Error);
 }

@@ -1,1 +1,154 @@
+// The turtle's geometry and the tree meshes made from it.
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <map>
+#include <tuple>
+
+#include "relief/vegetation/lsystem.hpp"
+#include "relief/vegetation/tree_mesh.hpp"
+#include "relief/vegetation/turtle.hpp"
+
+namespace relief::vegetation {
+namespace {
+
+Skeleton draw(const std::string& grammar, int iterations = -1) {
+  const LSystem system = parse_lsystem(grammar, "test");
+  return interpret(derive(system, iterations < 0 ? system.iterations : iterations, system.seed),
+                   system.turtle);
+}
+
+void expect_near(const glm::dvec3& a, const glm::dvec3& b, double tolerance = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, tolerance);
+  EXPECT_NEAR(a.y, b.y, tolerance);
+  EXPECT_NEAR(a.z, b.z, tolerance);
+}
+
+TEST(Turtle, KnownCommandsGiveKnownEndPoints) {
+  // Heading starts up (+y), left is -x, up is +z. A square turning left ends where it started.
+  const Skeleton square = draw("angle: 90\naxiom: F+F+F+F\n");
+  ASSERT_EQ(square.nodes.size(), 5u);
+  expect_near(square.nodes[1].position, {0, 1, 0});
+  expect_near(square.nodes[2].position, {-1, 1, 0});
+  expect_near(square.nodes[3].position, {-1, 0, 0});
+  expect_near(square.nodes[4].position, {0, 0, 0});
+  // Pitch down tips the heading towards -U (-z), roll then turns the left vector: a turn after a roll
+  // goes another way.
+  expect_near(draw("angle: 90\naxiom: &F\n").nodes[1].position, {0, 0, -1});
+  expect_near(draw("angle: 90\naxiom: ^F(2)\n").nodes[1].position, {0, 0, 2});
+  expect_near(draw("angle: 90\naxiom: \\(90)+F\n").nodes[1].position, {0, 0, 1});
+  expect_near(draw("angle: 90\naxiom: |F\n").nodes[1].position, {0, -1, 0});
+  // Brackets: the branch returns; f moves without drawing and starts a new root.
+  const Skeleton branched = draw("angle: 90\naxiom: F[+F]F f F\n");
+  expect_near(branched.nodes[2].position, {-1, 1, 0});
+  EXPECT_EQ(branched.nodes[2].parent, 1);
+  EXPECT_EQ(branched.nodes[2].order, 1);
+  EXPECT_EQ(branched.nodes[3].parent, 1);
+  EXPECT_EQ(branched.nodes[3].order, 0);
+  expect_near(branched.nodes[3].position, {0, 2, 0});
+  EXPECT_EQ(branched.nodes[4].parent, -1);
+  expect_near(branched.nodes[5].position, {0, 4, 0});
+  EXPECT_EQ(branched.segments(), 4u);
+}
+
+TEST(Turtle, TropismBendsTowardsGravity) {
+  // A horizontal branch (pitched down 90 from vertical, heading -z) bends down: each F turns the heading
+  // by elasticity * |H x T| towards T = -y.
+  const Skeleton bent = draw("angle: 90\ntropism: 0 -1 0 0.1\naxiom: &FFFFF\n");
+  double previous_y = 0.0, previous_drop = 0.0;
+  for (std::size_t i = 1; i < bent.nodes.size(); ++i) {
+    const double drop = previous_y - bent.nodes[i].position.y;
+    EXPECT_GE(drop, previous_drop - 1e-12) << "the branch must bend further down at each step";
+    previous_drop = drop;
+    previous_y = bent.nodes[i].position.y;
+  }
+  EXPECT_NEAR(bent.nodes[2].position.y - bent.nodes[1].position.y, -std::sin(0.1), 1e-12);
+  // A vertical stem pointing along T does not bend (H x T = 0).
+  expect_near(draw("tropism: 0 1 0 0.5\naxiom: FFF\n").nodes[3].position, {0, 3, 0});
+}
+
+TEST(Turtle, RadiiFollowThePipeModel) {
+  const Skeleton tree = draw("angle: 30\ntip_radius: 0.01\npipe_exponent: 2\naxiom: F[+F][-F]F\n");
+  // Three tips of 0.01; the fork point carries all three: sqrt(3) * 0.01.
+  EXPECT_DOUBLE_EQ(tree.nodes[2].radius, 0.01);
+  EXPECT_NEAR(tree.nodes[1].radius, std::sqrt(3.0) * 0.01, 1e-15);
+  EXPECT_NEAR(tree.nodes[0].radius, tree.nodes[1].radius, 1e-15);
+  // Thinner with each branch order along any path from the root.
+  const Skeleton bushy = draw("angle: 30\naxiom: A\nrule: A -> F[+A][-A]FA\niterations: 4\n");
+  for (const SkeletonNode& node : bushy.nodes) {
+    if (node.parent >= 0) {
+      EXPECT_LE(node.radius, bushy.nodes[static_cast<std::size_t>(node.parent)].radius + 1e-15);
+    }
+  }
+}
+
+// Edges of a mesh with its vertices welded by position: each closed surface uses every edge twice.
+std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> edge_uses(const Mesh& mesh) {
+  std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> uses;
+  auto key = [&](std::uint32_t i) {
+    const glm::vec3 p = mesh.vertices[i].position;
+    return std::array<float, 3>{p.x, p.y, p.z};
+  };
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      auto a = key(mesh.indices[t + static_cast<std::size_t>(k)]),
+           b = key(mesh.indices[t + static_cast<std::size_t>((k + 1) % 3)]);
+      if (b < a) std::swap(a, b);
+      ++uses[{a, b}];
+    }
+  return uses;
+}
+
+TEST(TreeMesh, BranchesAreWatertightWithUnitOutwardNormals) {
+  const Skeleton tree = draw(
+      "angle: 28\ntropism: 0 -1 0 0.05\nleaf: 0.2 0.1\naxiom: A\nrule: A -> F[&+A L][&-A "
+      "L]/(90)FA\niterations: 4\n");
+  const TreeMesh mesh = build_tree_mesh(tree, {});
+  ASSERT_GT(mesh.bark.triangles(), 100u);
+  // Each branch on its own (two branches may touch where they leave the same point).
+  std::size_t begin = 0;
+  for (std::size_t end : mesh.branch_ends) {
+    Mesh branch;
+    branch.vertices = mesh.bark.vertices;
+    branch.indices.assign(mesh.bark.indices.begin() + static_cast<std::ptrdiff_t>(begin),
+                          mesh.bark.indices.begin() + static_cast<std::ptrdiff_t>(end));
+    for (const auto& [edge, uses] : edge_uses(branch)) ASSERT_EQ(uses, 2) << "an open or non-manifold edge";
+    begin = end;
+  }
+  EXPECT_EQ(begin, mesh.bark.indices.size());
+  EXPECT_GT(mesh.branch_ends.size(), 10u);
+  for (const Mesh* m : {&mesh.bark, &mesh.leaves}) {
+    for (const MeshVertex& v : m->vertices) ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-5f);
+    // Counter-clockwise seen from outside: each face's winding agrees with its vertices' normals.
+    for (std::size_t t = 0; t < m->indices.size(); t += 3) {
+      const MeshVertex &a = m->vertices[m->indices[t]], &b = m->vertices[m->indices[t + 1]],
+                       &c = m->vertices[m->indices[t + 2]];
+      const glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
+      if (glm::length(face) < 1e-12f) continue;
+      ASSERT_GT(glm::dot(face, a.normal + b.normal + c.normal), 0.0f);
+    }
+  }
+  // Leaves: one two-sided card (4 triangles) per L.
+  EXPECT_EQ(mesh.leaves.triangles(), 4 * tree.leaves.size());
+}
+
+TEST(TreeMesh, LevelsOfDetailGetCheaper) {
+  const LSystem system =
+      parse_lsystem("angle: 28\ntip_radius: 0.01\naxiom: A\nrule: A -> F[&+A L][&-A L]/(90)FA\n", "test");
+  const Skeleton tree = interpret(derive(system, 5, 1), system.turtle);
+  const TreeLods lods = build_tree_lods(tree, system.turtle);
+  EXPECT_LT(lods.simplified.bark.triangles() * 2, lods.full.bark.triangles());
+  EXPECT_LT(lods.simplified.leaves.triangles() * 2, lods.full.leaves.triangles());
+  EXPECT_EQ(lods.billboard.triangles(), 8u);
+  EXPECT_LT(lods.low.y, 0.01f);
+  EXPECT_GT(lods.high.y, 1.0f);
+  for (const MeshVertex& v : lods.billboard.vertices) {
+    EXPECT_GE(v.position.y, lods.low.y);
+    EXPECT_LE(v.position.y, lods.high.y);
+  }
+}
+
+}  // namespace
+}  // namespace relief::vegetation

@@ -30,7 +30,8 @@ class ExpressionParser {
  private:
   using Op = Expression::Op;
   [[noreturn]] void fail(const std::string& why) const {
-    throw Error("expression '" + std::string(text_) + "': " + why + " at character " + std::to_string(at_ + 1));
+    throw Error("expression '" + std::string(text_) + "': " + why + " at character " +
+                std::to_string(at_ + 1));
   }
   void skip_space() {
     while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
@@ -64,8 +65,8 @@ class ExpressionParser {
   void parse_compare() {
     parse_sum();
     static constexpr std::pair<std::string_view, Op> comparisons[] = {
-        {"<=", Op::less_equal}, {">=", Op::greater_equal}, {"==", Op::equal}, {"!=", Op::not_equal},
-        {"<", Op::less},        {">", Op::greater}};
+        {"<=", Op::less_equal}, {">=", Op::greater_equal}, {"==", Op::equal},
+        {"!=", Op::not_equal},  {"<", Op::less},           {">", Op::greater}};
     for (const auto& [token, op] : comparisons) {
       if (accept(token)) {
         parse_sum();
@@ -140,7 +141,9 @@ class ExpressionParser {
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       const std::size_t start = at_;
-      while (at_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[at_])) || text_[at_] == '_')) ++at_;
+      while (at_ < text_.size() &&
+             (std::isalnum(static_cast<unsigned char>(text_[at_])) || text_[at_] == '_'))
+        ++at_;
       const std::string name(text_.substr(start, at_ - start));
       static constexpr std::pair<std::string_view, std::pair<Op, int>> functions[] = {
           {"sqrt", {Op::sqrt, 1}}, {"sin", {Op::sin, 1}}, {"cos", {Op::cos, 1}},
@@ -181,7 +184,9 @@ Expression Expression::parse(std::string_view text, std::span<const std::string>
   int depth = 0, deepest = 0;
   for (const Node& node : expression.program_) {
     const bool binary = node.op >= Op::add && node.op <= Op::logical_or;
-    depth += node.op == Op::number || node.op == Op::name ? 1 : binary || node.op == Op::min || node.op == Op::max ? -1 : 0;
+    depth += node.op == Op::number || node.op == Op::name         ? 1
+             : binary || node.op == Op::min || node.op == Op::max ? -1
+                                                                  : 0;
     deepest = std::max(deepest, depth);
   }
   if (deepest > max_depth) throw Error("expression '" + std::string(text) + "' is nested too deeply");
@@ -214,34 +219,77 @@ double Expression::evaluate(std::span<const double> values) const {
     if (unary) {
       double& a = stack[top - 1];
       switch (node.op) {
-        case Op::negate: a = -a; break;
-        case Op::logical_not: a = a == 0.0 ? 1.0 : 0.0; break;
-        case Op::sqrt: a = std::sqrt(a); break;
-        case Op::sin: a = std::sin(a * degree); break;
-        case Op::cos: a = std::cos(a * degree); break;
-        default: a = std::abs(a); break;
+        case Op::negate:
+          a = -a;
+          break;
+        case Op::logical_not:
+          a = a == 0.0 ? 1.0 : 0.0;
+          break;
+        case Op::sqrt:
+          a = std::sqrt(a);
+          break;
+        case Op::sin:
+          a = std::sin(a * degree);
+          break;
+        case Op::cos:
+          a = std::cos(a * degree);
+          break;
+        default:
+          a = std::abs(a);
+          break;
       }
       continue;
     }
     const double b = stack[--top];
     double& a = stack[top - 1];
     switch (node.op) {
-      case Op::add: a += b; break;
-      case Op::subtract: a -= b; break;
-      case Op::multiply: a *= b; break;
-      case Op::divide: a /= b; break;
-      case Op::power: a = std::pow(a, b); break;
-      case Op::less: a = a < b; break;
-      case Op::less_equal: a = a <= b; break;
-      case Op::greater: a = a > b; break;
-      case Op::greater_equal: a = a >= b; break;
-      case Op::equal: a = a == b; break;
-      case Op::not_equal: a = a != b; break;
-      case Op::logical_and: a = (a != 0.0 && b != 0.0); break;
-      case Op::logical_or: a = (a != 0.0 || b != 0.0); break;
-      case Op::min: a = std::min(a, b); break;
-      case Op::max: a = std::max(a, b); break;
-      default: break;
+      case Op::add:
+        a += b;
+        break;
+      case Op::subtract:
+        a -= b;
+        break;
+      case Op::multiply:
+        a *= b;
+        break;
+      case Op::divide:
+        a /= b;
+        break;
+      case Op::power:
+        a = std::pow(a, b);
+        break;
+      case Op::less:
+        a = a < b;
+        break;
+      case Op::less_equal:
+        a = a <= b;
+        break;
+      case Op::greater:
+        a = a > b;
+        break;
+      case Op::greater_equal:
+        a = a >= b;
+        break;
+      case Op::equal:
+        a = a == b;
+        break;
+      case Op::not_equal:
+        a = a != b;
+        break;
+      case Op::logical_and:
+        a = (a != 0.0 && b != 0.0);
+        break;
+      case Op::logical_or:
+        a = (a != 0.0 || b != 0.0);
+        break;
+      case Op::min:
+        a = std::min(a, b);
+        break;
+      case Op::max:
+        a = std::max(a, b);
+        break;
+      default:
+        break;
     }
   }
   return stack[0];

@@ -24,9 +24,31 @@ class Expression {
   const std::string& text() const { return text_; }
 
  private:
-  enum class Op { number, name, negate, logical_not, add, subtract, multiply, divide, power, less,
-                  less_equal, greater, greater_equal, equal, not_equal, logical_and, logical_or, sqrt,
-                  sin, cos, abs, min, max };
+  enum class Op {
+    number,
+    name,
+    negate,
+    logical_not,
+    add,
+    subtract,
+    multiply,
+    divide,
+    power,
+    less,
+    less_equal,
+    greater,
+    greater_equal,
+    equal,
+    not_equal,
+    logical_and,
+    logical_or,
+    sqrt,
+    sin,
+    cos,
+    abs,
+    min,
+    max
+  };
   struct Node {
     Op op = Op::number;
     double value = 0.0;  // number

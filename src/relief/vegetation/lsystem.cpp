@@ -64,7 +64,8 @@ class Parser {
         system.turtle.tropism_x = v[0];
         system.turtle.tropism_y = v[1];
         system.turtle.tropism_z = v[2];
-        if (v[3] < 0.0 || v[3] > 10.0) fail("tropism elasticity " + format_number(v[3]) + " is outside [0, 10]");
+        if (v[3] < 0.0 || v[3] > 10.0)
+          fail("tropism elasticity " + format_number(v[3]) + " is outside [0, 10]");
         system.turtle.elasticity = v[3];
       } else if (key == "tip_radius") {
         system.turtle.tip_radius = number(value, key, 1e-5, 10.0);
@@ -99,14 +100,17 @@ class Parser {
   }
 
  private:
-  double number(const std::string& text, const std::string& key, double low, double high, bool whole = false) {
+  double number(const std::string& text, const std::string& key, double low, double high,
+                bool whole = false) {
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
       fail(key + " '" + text + "' is not a number");
     if (value < low || value > high)
-      fail(key + " " + format_number(value) + " is outside [" + format_number(low) + ", " + format_number(high) + "]");
-    if (whole && value != std::floor(value)) fail(key + " " + format_number(value) + " is not a whole number");
+      fail(key + " " + format_number(value) + " is outside [" + format_number(low) + ", " +
+           format_number(high) + "]");
+    if (whole && value != std::floor(value))
+      fail(key + " " + format_number(value) + " is not a whole number");
     return value;
   }
 
@@ -163,7 +167,8 @@ class Parser {
         ++i;
         continue;
       }
-      if (c == '(' || c == ')' || c == ',') fail("'" + std::string(1, c) + "' without a module in '" + text + "'");
+      if (c == '(' || c == ')' || c == ',')
+        fail("'" + std::string(1, c) + "' without a module in '" + text + "'");
       ModuleTemplate module;
       module.symbol = c;
       ++i;
@@ -183,7 +188,8 @@ class Parser {
             module.parameters.push_back(compile(text.substr(start, k - start), parameters));
             start = k + 1;
           }
-          if (k + 1 == text.size()) fail("unbalanced '(' after '" + std::string(1, c) + "' in '" + text + "'");
+          if (k + 1 == text.size())
+            fail("unbalanced '(' after '" + std::string(1, c) + "' in '" + text + "'");
         }
       }
       result.push_back(std::move(module));
@@ -263,7 +269,8 @@ class Parser {
 
 // The module a context pattern compares with: before `at`, skipping ignored letters and whole
 // branches that end before it, and stepping out of the branch `at` starts in (ABOP, section 1.8).
-std::optional<std::size_t> left_neighbour(const std::vector<Module>& s, std::size_t at, const std::string& ignore) {
+std::optional<std::size_t> left_neighbour(const std::vector<Module>& s, std::size_t at,
+                                          const std::string& ignore) {
   std::size_t i = at;
   while (i > 0) {
     --i;
@@ -282,7 +289,8 @@ std::optional<std::size_t> left_neighbour(const std::vector<Module>& s, std::siz
 }
 
 // After `at`: skipping ignored letters and the branches that start there; nothing at the branch's end.
-std::optional<std::size_t> right_neighbour(const std::vector<Module>& s, std::size_t at, const std::string& ignore) {
+std::optional<std::size_t> right_neighbour(const std::vector<Module>& s, std::size_t at,
+                                           const std::string& ignore) {
   for (std::size_t i = at + 1; i < s.size(); ++i) {
     const char c = s[i].symbol;
     if (c == '[') {
@@ -319,7 +327,8 @@ LSystem load_lsystem(const std::filesystem::path& path) {
   return parse_lsystem(text.str(), "'" + path.string() + "'");
 }
 
-std::vector<Module> derive(const LSystem& system, int iterations, std::uint32_t seed, std::size_t max_modules) {
+std::vector<Module> derive(const LSystem& system, int iterations, std::uint32_t seed,
+                           std::size_t max_modules) {
   if (iterations < 0 || iterations > 64)
     throw Error("iterations " + std::to_string(iterations) + " is outside [0, 64]");
   // Every expression reads its rule's parameters followed by the constants.
@@ -371,8 +380,9 @@ std::vector<Module> derive(const LSystem& system, int iterations, std::uint32_t 
       if (!chosen && !candidates.empty()) {
         double total = 0.0;
         for (const Rule* r : candidates) total += *r->weight;
-        const std::uint32_t h = hash_combine(hash_combine(hash_u32(seed), static_cast<std::uint32_t>(iteration)),
-                                             static_cast<std::uint32_t>(i));
+        const std::uint32_t h =
+            hash_combine(hash_combine(hash_u32(seed), static_cast<std::uint32_t>(iteration)),
+                         static_cast<std::uint32_t>(i));
         double pick = static_cast<double>(h) / 4294967296.0 * total;
         std::size_t k = 0;
         while (k + 1 < candidates.size() && pick >= *candidates[k]->weight) {
@@ -392,8 +402,8 @@ std::vector<Module> derive(const LSystem& system, int iterations, std::uint32_t 
         }
       }
       if (next.size() > max_modules) {
-        throw Error("L-system '" + system.name + "' passes " + std::to_string(max_modules) + " modules at iteration " +
-                    std::to_string(iteration + 1) + ": fewer iterations");
+        throw Error("L-system '" + system.name + "' passes " + std::to_string(max_modules) +
+                    " modules at iteration " + std::to_string(iteration + 1) + ": fewer iterations");
       }
     }
     current.swap(next);

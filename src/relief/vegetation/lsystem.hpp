@@ -46,10 +46,10 @@ struct TurtleSettings {
   double angle_deg = 25.0;  // + - & ^ \ / without a parameter
   double step = 1.0;        // F and f without a parameter (metres)
   double tropism_x = 0.0, tropism_y = -1.0, tropism_z = 0.0;
-  double elasticity = 0.0;      // 0: no bending towards the tropism vector
-  double tip_radius = 0.01;     // metres at the branch tips (pipe model)
-  double pipe_exponent = 2.2;   // radius^e of a branch = sum of its children's radius^e
-  double leaf_length = 0.2;     // L without a parameter (metres)
+  double elasticity = 0.0;     // 0: no bending towards the tropism vector
+  double tip_radius = 0.01;    // metres at the branch tips (pipe model)
+  double pipe_exponent = 2.2;  // radius^e of a branch = sum of its children's radius^e
+  double leaf_length = 0.2;    // L without a parameter (metres)
   double leaf_width = 0.1;
 };
 

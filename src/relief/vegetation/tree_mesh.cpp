@@ -19,7 +19,8 @@ glm::dvec3 any_perpendicular(const glm::dvec3& t) {
 }
 
 std::uint32_t add(Mesh& mesh, const glm::dvec3& position, const glm::dvec3& normal, double u, double v) {
-  mesh.vertices.push_back({glm::vec3(position), glm::vec3(normal), glm::vec2(static_cast<float>(u), static_cast<float>(v))});
+  mesh.vertices.push_back(
+      {glm::vec3(position), glm::vec3(normal), glm::vec2(static_cast<float>(u), static_cast<float>(v))});
   return static_cast<std::uint32_t>(mesh.vertices.size() - 1);
 }
 
@@ -69,11 +70,13 @@ void add_tube(Mesh& mesh, const std::vector<Ring>& rings, int sides) {
     std::vector<std::uint32_t> edge;
     for (int k = 0; k < sides; ++k) {
       const MeshVertex& v = mesh.vertices[indices[static_cast<std::size_t>(k)]];
-      edge.push_back(add(mesh, glm::dvec3(v.position), out, 0.5 + 0.5 * std::cos(2.0 * std::numbers::pi * k / sides),
+      edge.push_back(add(mesh, glm::dvec3(v.position), out,
+                         0.5 + 0.5 * std::cos(2.0 * std::numbers::pi * k / sides),
                          0.5 + 0.5 * std::sin(2.0 * std::numbers::pi * k / sides)));
     }
     for (int k = 0; k < sides; ++k) {
-      const std::uint32_t a = edge[static_cast<std::size_t>(k)], b = edge[static_cast<std::size_t>((k + 1) % sides)];
+      const std::uint32_t a = edge[static_cast<std::size_t>(k)],
+                          b = edge[static_cast<std::size_t>((k + 1) % sides)];
       if (top) {
         triangle(mesh, centre, a, b);
       } else {
@@ -138,7 +141,8 @@ TreeMesh build_tree_mesh(const Skeleton& skeleton, const TreeMeshSettings& setti
     for (std::size_t k = 0; k < chain.size(); ++k) {
       const SkeletonNode& node = nodes[static_cast<std::size_t>(chain[k])];
       if (!rings.empty() && glm::length(node.position - rings.back().centre) < 1e-9) continue;
-      glm::dvec3 incoming = k > 0 ? node.position - nodes[static_cast<std::size_t>(chain[k - 1])].position : glm::dvec3(0.0);
+      glm::dvec3 incoming =
+          k > 0 ? node.position - nodes[static_cast<std::size_t>(chain[k - 1])].position : glm::dvec3(0.0);
       glm::dvec3 outgoing = k + 1 < chain.size()
                                 ? nodes[static_cast<std::size_t>(chain[k + 1])].position - node.position
                                 : glm::dvec3(0.0);
@@ -151,12 +155,16 @@ TreeMesh build_tree_mesh(const Skeleton& skeleton, const TreeMeshSettings& setti
       const double radius = k == 0 ? nodes[static_cast<std::size_t>(first)].radius : node.radius;
       rings.push_back({node.position, glm::normalize(tangent), radius});
     }
-    if (rings.size() >= 2) add_tube(mesh.bark, rings, settings.sides);
+    if (rings.size() >= 2) {
+      add_tube(mesh.bark, rings, settings.sides);
+      mesh.branch_ends.push_back(mesh.bark.indices.size());
+    }
   };
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (nodes[i].parent < 0 && continuation[i] >= 0) build_branch(static_cast<int>(i), continuation[i]);
     for (int start : starts[i]) {
-      if (nodes[static_cast<std::size_t>(start)].radius >= settings.min_radius) build_branch(static_cast<int>(i), start);
+      if (nodes[static_cast<std::size_t>(start)].radius >= settings.min_radius)
+        build_branch(static_cast<int>(i), start);
     }
   }
   if (settings.leaves) {
@@ -195,8 +203,10 @@ TreeLods build_tree_lods(const Skeleton& skeleton, const TurtleSettings& turtle)
       const glm::dvec3 normal = side == 0 ? facing : -facing;
       const glm::dvec3 bottom(0.0, low.y, 0.0), top(0.0, high.y, 0.0);
       const glm::dvec3 w = across * static_cast<double>(half);
-      std::uint32_t v[4] = {add(lods.billboard, bottom - w, normal, 0.0, 0.0), add(lods.billboard, bottom + w, normal, 1.0, 0.0),
-                            add(lods.billboard, top + w, normal, 1.0, 1.0), add(lods.billboard, top - w, normal, 0.0, 1.0)};
+      std::uint32_t v[4] = {add(lods.billboard, bottom - w, normal, 0.0, 0.0),
+                            add(lods.billboard, bottom + w, normal, 1.0, 0.0),
+                            add(lods.billboard, top + w, normal, 1.0, 1.0),
+                            add(lods.billboard, top - w, normal, 0.0, 1.0)};
       const bool flip = glm::dot(glm::cross(w, top - bottom), normal) < 0.0;
       if (flip) {
         triangle(lods.billboard, v[0], v[2], v[1]);

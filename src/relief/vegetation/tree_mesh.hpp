@@ -6,15 +6,16 @@
 namespace relief::vegetation {
 
 struct TreeMeshSettings {
-  int sides = 8;              // around each branch, 3 to 64
-  double min_radius = 0.0;    // branches thinner than this at their base are left out (metres)
-  double leaf_fraction = 1.0; // share of the leaves kept; the kept ones grow so the leaf area stays
+  int sides = 8;               // around each branch, 3 to 64
+  double min_radius = 0.0;     // branches thinner than this at their base are left out (metres)
+  double leaf_fraction = 1.0;  // share of the leaves kept; the kept ones grow so the leaf area stays
   bool leaves = true;
 };
 
 struct TreeMesh {
   Mesh bark;    // branches: u around (0-1), v along the branch in units of its base circumference
   Mesh leaves;  // two-sided cards, uv 0-1 across each
+  std::vector<std::size_t> branch_ends;  // bark.indices of branch k end at branch_ends[k]
 };
 
 // Each branch of the skeleton (a chain of points that continue one another, side branches starting at

@@ -67,13 +67,27 @@ Skeleton interpret(const std::vector<Module>& modules, const TurtleSettings& set
         skeleton.nodes.push_back({state.position, -1, state.order, 0.0, state.heading});
         state.node = static_cast<int>(skeleton.nodes.size()) - 1;
         break;
-      case '+': turn(state.heading, state.left, angle); break;
-      case '-': turn(state.heading, state.left, -angle); break;
-      case '&': turn(state.heading, state.up, -angle); break;
-      case '^': turn(state.heading, state.up, angle); break;
-      case '\\': turn(state.left, state.up, angle); break;
-      case '/': turn(state.left, state.up, -angle); break;
-      case '|': turn(state.heading, state.left, std::numbers::pi); break;
+      case '+':
+        turn(state.heading, state.left, angle);
+        break;
+      case '-':
+        turn(state.heading, state.left, -angle);
+        break;
+      case '&':
+        turn(state.heading, state.up, -angle);
+        break;
+      case '^':
+        turn(state.heading, state.up, angle);
+        break;
+      case '\\':
+        turn(state.left, state.up, angle);
+        break;
+      case '/':
+        turn(state.left, state.up, -angle);
+        break;
+      case '|':
+        turn(state.heading, state.left, std::numbers::pi);
+        break;
       case '$': {
         const glm::dvec3 side = glm::cross(glm::dvec3(0.0, 1.0, 0.0), state.heading);
         if (glm::length(side) > 1e-9) {
@@ -98,7 +112,8 @@ Skeleton interpret(const std::vector<Module>& modules, const TurtleSettings& set
                                    settings.leaf_width * scale});
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
   // Pipe model, children before parents (they come after them in the list).

@@ -10,14 +10,14 @@ namespace relief::vegetation {
 // What the 3D turtle drew: branch points joined to their parents, and leaves.
 struct SkeletonNode {
   glm::dvec3 position{0.0};
-  int parent = -1;       // -1: a root (the first point, or where 'f' moved without drawing)
-  int order = 0;         // branch order: 0 the trunk, one more inside each '['
-  double radius = 0.0;   // pipe model: the tip radius at tips, (sum of children's r^e)^(1/e) elsewhere
+  int parent = -1;      // -1: a root (the first point, or where 'f' moved without drawing)
+  int order = 0;        // branch order: 0 the trunk, one more inside each '['
+  double radius = 0.0;  // pipe model: the tip radius at tips, (sum of children's r^e)^(1/e) elsewhere
   glm::dvec3 heading{0.0, 1.0, 0.0};  // the turtle's heading when it reached this point
 };
 
 struct SkeletonLeaf {
-  glm::dvec3 position{0.0};  // where the leaf's stalk end is
+  glm::dvec3 position{0.0};           // where the leaf's stalk end is
   glm::dvec3 heading{0.0, 1.0, 0.0};  // along the leaf, tip direction
   glm::dvec3 up{0.0, 0.0, 1.0};       // the leaf's normal
   double length = 0.0, width = 0.0;
@@ -26,7 +26,7 @@ struct SkeletonLeaf {
 struct Skeleton {
   std::vector<SkeletonNode> nodes;  // parents come before their children
   std::vector<SkeletonLeaf> leaves;
-  std::size_t segments() const;     // nodes with a parent
+  std::size_t segments() const;  // nodes with a parent
 };
 
 // The turtle of "The Algorithmic Beauty of Plants" (ch. 1.5) in a right-handed frame: heading H (starts
