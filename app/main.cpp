@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   relief::app::add_heightmap_command(app, run);
   relief::app::add_sample_command(app, run);
   relief::app::add_bench_command(app, run);
+  relief::app::add_lsystem_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -444,6 +444,47 @@ TEST_F(Cli, RenderPlacesThePlanetCameraByLatitudeLongitudeAndAltitude) {
       {"--geo", "--camera-pos"}, {"geo.png"});
 }
 
+// relief lsystem: the derived string, an OBJ with its materials, a picture; bad input refused by name.
+TEST_F(Cli, LsystemPrintsExportsAndRendersAPlant) {
+  const std::string algae = in_work("algae.lsys");
+  {
+    std::ofstream out(algae);
+    out << "axiom: A\nrule: A -> AB\nrule: B -> A\n";
+  }
+  Result result = relief({"lsystem", "--grammar", algae, "--iterations", "5", "--print"});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_EQ(result.out, "ABAABABAABAAB\n");
+  const std::string species = std::string(RELIEF_SOURCE_DIR) + "/species/hazel.lsys";
+  const std::string obj = in_work("hazel.obj"), png = in_work("hazel.png");
+  result = relief({"lsystem", "--grammar", species, "--iterations", "3", "--out", obj, "--render", png,
+                   "--width", "64", "--height", "80"});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_EQ(files_in(work()), (std::set<std::string>{"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"}));
+  const std::string text = read_text(obj);
+  EXPECT_NE(text.find("mtllib hazel.mtl"), std::string::npos);
+  EXPECT_NE(text.find("o bark"), std::string::npos);
+  EXPECT_NE(text.find("o leaves"), std::string::npos);
+  EXPECT_NE(text.find("\nf 1/1/1 "), std::string::npos);
+  EXPECT_NE(read_text(in_work("hazel.mtl")).find("newmtl leaves"), std::string::npos);
+  const relief::ImageRgba8 image = relief::io::read_png_rgba8(png);
+  EXPECT_EQ(image.width, 64);
+  int plant = 0;  // pixels that are not the plain sky
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) plant += image.pixel(x, y)[2] < 200;
+  EXPECT_GT(plant, 200);
+
+  expect_refused(relief({"lsystem", "--grammar", in_work("missing.lsys"), "--print"}), {"missing.lsys"},
+                 {"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"});
+  expect_refused(relief({"lsystem", "--grammar", algae, "--iterations", "70", "--print"}),
+                 {"iterations 70", "[0, 64]"}, {"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"});
+  expect_refused(relief({"lsystem", "--grammar", algae, "--out", in_work("tree.stl")}), {"tree.stl", ".obj"},
+                 {"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"});
+  expect_refused(relief({"lsystem", "--grammar", algae}), {"--print", "--out", "--render"},
+                 {"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"});
+  expect_refused(relief({"lsystem", "--grammar", algae, "--out", (work() / "no/such/tree.obj").string()}),
+                 {"no/such"}, {"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"});
+}
+
 TEST_F(Cli, HeightmapRefusesBadPlanetOptions) {
   expect_refused(relief({"heightmap", "--planet", "--face", "6", "--out", in_work("p.pfm")}),
                  {"--face 6", "[0, 5]"});

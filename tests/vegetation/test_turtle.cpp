@@ -152,3 +152,41 @@ TEST(TreeMesh, LevelsOfDetailGetCheaper) {
 
 }  // namespace
 }  // namespace relief::vegetation
+
+namespace relief::vegetation {
+namespace {
+
+// Every shipped species parses, grows within bounds that fit its kind, and makes a mesh.
+TEST(Species, ShippedSpeciesGrowIntoPlausibleTrees) {
+  struct Expectation {
+    const char* file;
+    double min_height, max_height;
+    bool leaves;
+    bool taller_than_wide;
+  };
+  const Expectation species[] = {{"balsam-fir", 4.0, 12.0, true, true},  {"scots-pine", 6.0, 20.0, true, true},
+                                 {"oak", 4.0, 20.0, true, false},        {"hazel", 1.0, 6.0, true, false},
+                                 {"dead-tree", 3.0, 15.0, false, false}};
+  for (const Expectation& e : species) {
+    SCOPED_TRACE(e.file);
+    const LSystem system = load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/" + e.file + ".lsys");
+    EXPECT_FALSE(system.name.empty());
+    EXPECT_FALSE(system.description.empty());
+    const Skeleton tree = interpret(derive(system, system.iterations, system.seed), system.turtle);
+    const TreeLods lods = build_tree_lods(tree, system.turtle);
+    const double height = lods.high.y - lods.low.y;
+    const double width = std::max(lods.high.x - lods.low.x, lods.high.z - lods.low.z);
+    EXPECT_GE(height, e.min_height);
+    EXPECT_LE(height, e.max_height);
+    EXPECT_GT(lods.low.y, -0.5) << "the tree must not hang below its base";
+    EXPECT_EQ(tree.leaves.empty(), !e.leaves);
+    if (e.taller_than_wide) {
+      EXPECT_GT(height, width);
+    }
+    EXPECT_LT(lods.full.bark.triangles() + lods.full.leaves.triangles(), 400'000u);
+    EXPECT_GT(lods.full.bark.triangles(), 100u);
+  }
+}
+
+}  // namespace
+}  // namespace relief::vegetation

@@ -10,7 +10,8 @@ add_library(relief_render
   endless_terrain.cpp
   planet_terrain.cpp
   planet_camera.cpp
+  mesh_renderer.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)
-target_link_libraries(relief_render PUBLIC relief::gl relief::io relief::noise relief::terrain PRIVATE relief_warnings)
+target_link_libraries(relief_render PUBLIC relief::gl relief::io relief::noise relief::terrain relief::vegetation PRIVATE relief_warnings)

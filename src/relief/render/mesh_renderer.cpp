@@ -1,0 +1,112 @@
+#include "relief/render/mesh_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <span>
+
+#include "relief/gl/debug.hpp"
+#include "relief/render/offscreen_target.hpp"
+#include "relief/render/terrain_renderer.hpp"
+
+namespace relief::render {
+
+namespace {
+// GL refuses empty buffer storage: an empty mesh (a leafless tree's leaves) gets one unused element.
+template <class T>
+gl::Buffer mesh_buffer(const std::vector<T>& items) {
+  const T none{};
+  return items.empty() ? gl::Buffer(sizeof(T), &none) : gl::Buffer(std::span<const T>(items));
+}
+}  // namespace
+
+GpuMesh::GpuMesh(const Mesh& mesh)
+    : vertices_(mesh_buffer(mesh.vertices)),
+      indices_(mesh_buffer(mesh.indices)),
+      index_count_(static_cast<GLsizei>(mesh.indices.size())) {
+  array_.attach_vertices(0, vertices_, sizeof(MeshVertex));
+  array_.float_attribute(0, 0, 3, offsetof(MeshVertex, position));
+  array_.float_attribute(1, 0, 3, offsetof(MeshVertex, normal));
+  array_.float_attribute(2, 0, 2, offsetof(MeshVertex, uv));
+  array_.attach_indices(indices_);
+}
+
+void GpuMesh::draw_instanced(GLsizei instances) const {
+  if (index_count_ == 0 || instances == 0) return;
+  array_.bind();
+  glDrawElementsInstanced(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr, instances);
+}
+
+MeshRenderer::MeshRenderer(const gl::ShaderLibrary& library)
+    : program_(library, {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "mesh.frag.glsl"}}) {}
+
+void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
+                        const std::vector<MeshInstance>& instances, const Frame& frame) {
+  if (instances.empty()) return;
+  const std::size_t bytes = instances.size() * sizeof(MeshInstance);
+  if (!instances_ || instances_->size() < bytes) {
+    instances_ = std::make_unique<gl::Buffer>(
+        gl::Buffer::dynamic(std::max<std::size_t>(bytes, 64 * sizeof(MeshInstance))));
+  }
+  instances_->update(0, bytes, instances.data());
+  const gl::Program& program = program_.program();
+  program.set("u_view_projection", frame.view_projection);
+  program.set("u_sun_direction", sun_direction(frame.shading));
+  program.set("u_ambient", frame.shading.ambient);
+  program.set("u_eye", glm::vec3(0.0f));
+  program.set("u_fog_density", frame.shading.fog_density);
+  program.set("u_extent", frame.fog_distance);
+  program.set("u_base_colour", surface.base_colour);
+  program.set("u_two_sided", surface.two_sided ? 1 : 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, instances_->id());
+  glEnable(GL_DEPTH_TEST);
+  if (surface.two_sided) {
+    glDisable(GL_CULL_FACE);
+  } else {
+    glEnable(GL_CULL_FACE);
+  }
+  program.use();
+  mesh.draw_instanced(static_cast<GLsizei>(instances.size()));
+  glEnable(GL_CULL_FACE);
+  gl::check_errors("mesh drawing");
+}
+
+ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,
+                               int width, int height, float yaw_deg, int samples) {
+  glm::vec3 low(1e30f), high(-1e30f);
+  for (const MeshPart& part : parts)
+    for (const MeshVertex& v : part.mesh->vertices) {
+      low = glm::min(low, v.position);
+      high = glm::max(high, v.position);
+    }
+  if (low.x > high.x) low = high = glm::vec3(0.0f);
+  const glm::vec3 centre = (low + high) * 0.5f;
+  const float radius = std::max(glm::length(high - low) * 0.5f, 1e-3f);
+  // Far enough that the bounding sphere fits the 40-degree view, looking slightly down.
+  const float distance = radius / std::sin(glm::radians(20.0f)) * 1.05f;
+  const float yaw = glm::radians(yaw_deg), pitch = glm::radians(12.0f);
+  const glm::vec3 eye = centre + distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                                                      std::cos(yaw) * std::cos(pitch));
+  const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), centre - eye, glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::mat4 projection =
+      glm::perspective(glm::radians(40.0f), static_cast<float>(width) / static_cast<float>(height),
+                       distance * 0.05f, distance * 4.0f);
+  OffscreenTarget target(width, height, samples);
+  gl::FramebufferScope restore;
+  target.bind();
+  glClearColor(0.70f, 0.80f, 0.92f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  MeshRenderer renderer(library);
+  MeshRenderer::Frame frame;
+  frame.view_projection = projection * view;
+  frame.shading.fog_density = 0.0f;
+  const std::vector<MeshInstance> one = {{glm::vec4(-eye, 1.0f), glm::vec4(0.0f)}};
+  for (const MeshPart& part : parts) {
+    const GpuMesh mesh(*part.mesh);
+    renderer.draw(mesh, part.surface, one, frame);
+  }
+  return target.read_pixels();
+}
+
+}  // namespace relief::render

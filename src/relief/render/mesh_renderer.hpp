@@ -1,0 +1,69 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <vector>
+
+#include "relief/core/image.hpp"
+#include "relief/core/mesh.hpp"
+#include "relief/gl/objects.hpp"
+#include "relief/gl/shader.hpp"
+#include "relief/io/preset.hpp"
+#include "relief/render/camera.hpp"
+
+namespace relief::render {
+
+// A mesh on the GPU: interleaved position, normal, uv and 32-bit indices.
+class GpuMesh {
+ public:
+  explicit GpuMesh(const Mesh& mesh);
+  void draw_instanced(GLsizei instances) const;
+  std::size_t triangles() const { return static_cast<std::size_t>(index_count_) / 3; }
+
+ private:
+  gl::Buffer vertices_;
+  gl::Buffer indices_;
+  gl::VertexArray array_;
+  GLsizei index_count_ = 0;
+};
+
+// One placed copy of a mesh as mesh.vert.glsl reads it.
+struct MeshInstance {
+  glm::vec4 position_scale{0.0f, 0.0f, 0.0f, 1.0f};  // relative to the eye; uniform scale
+  glm::vec4 turn{0.0f};                              // x: radians about +y
+};
+
+struct MeshSurface {
+  glm::vec3 base_colour{0.6f};
+  bool two_sided = false;
+};
+
+// Draws instanced meshes with the sun and sky of the shading settings; camera-relative (instance
+// positions are from the eye).
+class MeshRenderer {
+ public:
+  explicit MeshRenderer(const gl::ShaderLibrary& library);
+  struct Frame {
+    glm::mat4 view_projection{1.0f};  // of the rotation-only view
+    ShadingSettings shading;
+    float fog_distance = 1e9f;
+  };
+  void draw(const GpuMesh& mesh, const MeshSurface& surface, const std::vector<MeshInstance>& instances,
+            const Frame& frame);
+
+ private:
+  gl::ReloadableProgram program_;
+  std::unique_ptr<gl::Buffer> instances_;  // grown to the largest draw so far
+};
+
+// A picture of meshes standing at the origin (a tree, say) over a plain sky, the camera framing their
+// bounds from `yaw_deg`, slightly above. For `relief lsystem --render` and the manual.
+struct MeshPart {
+  const Mesh* mesh = nullptr;
+  MeshSurface surface;
+};
+ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,
+                               int width, int height, float yaw_deg = 30.0f, int samples = 4);
+
+}  // namespace relief::render
