@@ -67,6 +67,10 @@ render "lod-wireframe" '{"lod": {"mode": "tess", "target_edge_px": 12}}' --sampl
 "$relief" render --planet --out "$out/planet-orbit.png" --width 400 --height 225 >/dev/null && echo "docs: $out/planet-orbit.png"
 "$relief" render --planet --geo 40,65,1500 --yaw 70 --pitch 12 --out "$out/planet-hills.png" --width 400 --height 225 >/dev/null && echo "docs: $out/planet-hills.png"
 "$relief" render --planet --geo 40,65,2 --yaw 70 --pitch 2 --out "$out/planet-ground.png" --width 400 --height 225 >/dev/null && echo "docs: $out/planet-ground.png"
+for species in balsam-fir scots-pine oak hazel dead-tree; do
+  "$relief" lsystem --grammar species/$species.lsys --render "$out/species-$species.png" --width 240 --height 320 >/dev/null &&
+    echo "docs: $out/species-$species.png"
+done
 "$relief" heightmap --planet --size 256 --out "$out/planet-equirectangular.png" --noise simplex --frequency 0.00000025 \
   --amplitude 3000 --octaves 6 >/dev/null && rm -f "$out/planet-equirectangular.png.json" && echo "docs: $out/planet-equirectangular.png"
 render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'
