@@ -1,11 +1,14 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <glm/trigonometric.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "generation_options.hpp"
@@ -14,6 +17,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
+#include "relief/render/forest.hpp"
 #include "relief/render/planet_camera.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
@@ -37,6 +41,9 @@ struct RenderOptions {
   bool wireframe = false;
   bool show_levels = false;
   bool infinite = false;
+  bool trees = false;
+  double tree_density = 1.0;
+  std::string species_dir = "species";
   bool planet = false;
   double radius = 6371000.0;
   std::string camera_pos, look_at;
@@ -114,6 +121,20 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
   return 0;
 }
 
+// Every .lsys grammar of a folder, in name order.
+std::vector<vegetation::LSystem> load_species(const std::filesystem::path& folder) {
+  if (!std::filesystem::is_directory(folder))
+    throw Error("--species '" + folder.string() + "' is not a folder of .lsys grammars");
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".lsys") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error("--species '" + folder.string() + "' holds no .lsys grammar");
+  std::vector<vegetation::LSystem> species;
+  for (const auto& file : files) species.push_back(vegetation::load_lsystem(file));
+  return species;
+}
+
 int run_infinite_render(const RenderOptions& options, const TerrainPreset& preset) {
   const glm::dvec3 eye = options.camera_pos.empty() ? glm::dvec3(0.0, 600.0, 0.0)
                                                     : parse_triple("--camera-pos", options.camera_pos);
@@ -169,20 +190,42 @@ int run_render(const RenderOptions& options) {
 
   if (options.planet && options.infinite)
     throw Error("--planet and --infinite are two different worlds: pick one");
+  if (options.trees && (options.planet || options.infinite))
+    throw Error("--trees grow on the preset's window; not yet with --planet or --infinite");
   if (options.planet) return run_planet_render(options, preset);
   if (options.infinite) return run_infinite_render(options, preset);
-  if (!options.camera_pos.empty() || !options.look_at.empty()) {
-    throw Error("--camera-pos and --look-at place the camera of --infinite and --planet renders; add one");
-  }
+  if (options.camera_pos.empty() != options.look_at.empty())
+    throw Error("--camera-pos and --look-at go together over the preset's window: give both");
+  if (!(options.tree_density >= 0.0 && options.tree_density <= 20.0))
+    throw Error("--tree-density " + format_number(options.tree_density) + " is outside [0, 20]");
+  const std::vector<vegetation::LSystem> species =
+      options.trees ? load_species(options.species_dir) : std::vector<vegetation::LSystem>{};
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   render::TerrainScene scene(shaders, preset);
-  const render::Camera camera = render::orbit_camera(preset.camera, preset.window);
+  const render::Camera camera =
+      options.camera_pos.empty()
+          ? render::orbit_camera(preset.camera, preset.window)
+          : render::camera_looking_from(parse_triple("--camera-pos", options.camera_pos),
+                                        parse_triple("--look-at", options.look_at), preset.camera.fov_deg);
   render::TerrainRenderer::View view;
   view.wireframe = options.wireframe;
   view.show_levels = options.show_levels;
+  std::unique_ptr<render::Forest> forest;
+  if (options.trees) {
+    forest = std::make_unique<render::Forest>(shaders, species);
+    std::vector<std::string> names;
+    for (const vegetation::LSystem& s : species) names.push_back(s.name);
+    vegetation::PlacementSettings rules = render::default_forest_rules(preset.shading, names);
+    for (vegetation::SpeciesRule& rule : rules.species) rule.density *= options.tree_density;
+    const HeightField heights = scene.generator().read_back();
+    const vegetation::Ground ground(heights, preset.window);
+    forest->set_trees(vegetation::place_trees(ground, rules, preset.window.origin_x, preset.window.origin_z,
+                                              preset.window.extent));
+    std::fprintf(stderr, "%zu trees of %zu species\n", forest->trees().size(), species.size());
+  }
   const ImageRgba8 image =
-      render::render_image(scene, camera, options.width, options.height, options.samples, view);
+      render::render_image(scene, camera, options.width, options.height, options.samples, view, forest.get());
   io::write_png_rgba8(out, image);
   std::printf("%s\n", out.string().c_str());
   return 0;
@@ -213,7 +256,7 @@ void add_render_command(CLI::App& app, Runner& run) {
                     "--preset a built-in planet terrain)");
   command->add_option("--radius", options->radius, "--planet: radius in metres [1, 1e8] (default 6371000)");
   command->add_option("--camera-pos", options->camera_pos,
-                      "--infinite, --planet: eye position X,Y,Z in metres");
+                      "Eye position X,Y,Z in metres (with --look-at; --infinite, --planet or the window)");
   command->add_option("--look-at", options->look_at,
                       "--infinite, --planet: the point X,Y,Z the camera looks at");
   command->add_option("--geo", options->geo,
@@ -221,6 +264,11 @@ void add_render_command(CLI::App& app, Runner& run) {
                       "--yaw is then the heading (0 north) and --pitch the angle below the horizon "
                       "[-20, 90], default 10");
   command->add_flag("--show-levels", options->show_levels, "tess: colour the terrain by tessellation level");
+  command->add_flag("--trees", options->trees,
+                    "Grow the species of --species on the terrain (altitude, slope and moisture rules)");
+  command->add_option("--tree-density", options->tree_density, "--trees: density factor [0, 20] (default 1)");
+  command->add_option("--species", options->species_dir,
+                      "--trees: folder of .lsys grammars (default species)");
   command->callback([&run, options] { run = [options] { return run_render(*options); }; });
 }
 

@@ -329,7 +329,7 @@ TEST_F(Cli, RenderRefusesBadEndlessCameras) {
   expect_refused(relief({"render", "--infinite", "--camera-pos", "5,5,5", "--look-at", "5,5,5", "--out",
                          in_work("t.png")}),
                  {"same place"});
-  expect_refused(relief({"render", "--camera-pos", "5,5,5", "--out", in_work("t.png")}), {"--infinite"});
+  expect_refused(relief({"render", "--camera-pos", "5,5,5", "--out", in_work("t.png")}), {"--look-at"});
 }
 
 // --- heightmap ---------------------------------------------------------------------------------------

@@ -11,6 +11,7 @@ add_library(relief_render
   planet_terrain.cpp
   planet_camera.cpp
   mesh_renderer.cpp
+  forest.cpp
   offscreen_target.cpp
   terrain_scene.cpp)
 add_library(relief::render ALIAS relief_render)

@@ -59,6 +59,8 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
   program.set("u_extent", frame.fog_distance);
   program.set("u_base_colour", surface.base_colour);
   program.set("u_two_sided", surface.two_sided ? 1 : 0);
+  program.set("u_textured", surface.picture ? 1 : 0);
+  if (surface.picture) surface.picture->bind(3);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, instances_->id());
   glEnable(GL_DEPTH_TEST);
   if (surface.two_sided) {
@@ -70,6 +72,39 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
   mesh.draw_instanced(static_cast<GLsizei>(instances.size()));
   glEnable(GL_CULL_FACE);
   gl::check_errors("mesh drawing");
+}
+
+std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
+                                             const std::vector<MeshPart>& parts, const glm::vec3& low,
+                                             const glm::vec3& high, int size,
+                                             const ShadingSettings& shading) {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_RGBA8;
+  desc.width = desc.height = size;
+  desc.min_filter = desc.mag_filter = GL_LINEAR;
+  auto picture = std::make_unique<gl::Texture>(desc);
+  gl::Framebuffer framebuffer;
+  framebuffer.attach_color(*picture);
+  framebuffer.attach_depth_renderbuffer(size, size);
+  framebuffer.check_complete();
+  gl::FramebufferScope restore;
+  framebuffer.bind();
+  glViewport(0, 0, size, size);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // The eye in front of the box (+z), looking along -z: positions relative to it.
+  const float half = std::max({std::abs(low.x), std::abs(high.x), std::abs(low.z), std::abs(high.z), 1e-3f});
+  const glm::vec3 eye(0.0f, 0.0f, high.z + half + 1.0f);
+  const glm::mat4 projection =
+      glm::ortho(-half, half, low.y - eye.y, high.y - eye.y, 0.01f, 2.0f * (half + 1.0f) + (high.z - low.z));
+  MeshRenderer renderer(library);
+  MeshRenderer::Frame frame;
+  frame.view_projection = projection;  // looking along -z already
+  frame.shading = shading;
+  frame.shading.fog_density = 0.0f;
+  const std::vector<MeshInstance> one = {{glm::vec4(-eye, 1.0f), glm::vec4(0.0f)}};
+  for (const MeshPart& part : parts) renderer.draw(GpuMesh(*part.mesh), part.surface, one, frame);
+  return picture;
 }
 
 ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,

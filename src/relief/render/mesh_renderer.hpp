@@ -37,6 +37,7 @@ struct MeshInstance {
 struct MeshSurface {
   glm::vec3 base_colour{0.6f};
   bool two_sided = false;
+  const gl::Texture* picture = nullptr;  // set: drawn unlit from the picture, cut out by its alpha
 };
 
 // Draws instanced meshes with the sun and sky of the shading settings; camera-relative (instance
@@ -63,6 +64,12 @@ struct MeshPart {
   const Mesh* mesh = nullptr;
   MeshSurface surface;
 };
+// A side view of meshes (looking along -z, orthographic, exactly the box low-high in x and y) into an
+// RGBA texture with a transparent background: the picture on a tree's billboard cards.
+std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
+                                             const std::vector<MeshPart>& parts, const glm::vec3& low,
+                                             const glm::vec3& high, int size, const ShadingSettings& shading);
+
 ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,
                                int width, int height, float yaw_deg = 30.0f, int samples = 4);
 

@@ -1,5 +1,8 @@
 #include "relief/render/terrain_scene.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
 
 namespace relief::render {
@@ -60,11 +63,24 @@ void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRendere
 }
 
 ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples,
-                        const TerrainRenderer::View& view) {
+                        const TerrainRenderer::View& view, Forest* forest) {
   OffscreenTarget target(width, height, samples);
   gl::FramebufferScope restore;
   target.bind();
-  scene.draw(camera, static_cast<float>(width) / static_cast<float>(height), view);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  scene.draw(camera, aspect, view);
+  if (forest) {
+    // The terrain's projection with the view's rotation only: trees are drawn relative to the eye.
+    Forest::Frame frame;
+    frame.eye = glm::dvec3(camera.position);
+    frame.rotation_view_projection =
+        camera.projection(aspect) *
+        glm::lookAt(glm::vec3(0.0f), camera.forward(), glm::vec3(0.0f, 1.0f, 0.0f));
+    frame.shading = scene.preset().shading;
+    frame.fog_distance = scene.preset().window.extent;
+    frame.height_scale = scene.preset().shading.height_scale;
+    forest->draw(frame);
+  }
   return target.read_pixels();
 }
 

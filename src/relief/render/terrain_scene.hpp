@@ -41,8 +41,9 @@ class TerrainScene {
   double last_generation_ms_ = -1.0;
 };
 
-// Renders one frame offscreen and returns it, rows top to bottom.
+class Forest;
+// Renders one frame offscreen and returns it, rows top to bottom; with a forest, its trees too.
 ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples = 4,
-                        const TerrainRenderer::View& view = {});
+                        const TerrainRenderer::View& view = {}, Forest* forest = nullptr);
 
 }  // namespace relief::render

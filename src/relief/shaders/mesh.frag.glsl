@@ -8,8 +8,16 @@ in vec2 v_uv;
 out vec4 out_colour;
 uniform vec3 u_base_colour;
 uniform bool u_two_sided;
+uniform bool u_textured;  // billboards: the picture holds the lit colour; alpha cuts the outline
+layout(binding = 3) uniform sampler2D u_picture;
 
 void main() {
+  if (u_textured) {
+    vec4 picture = texture(u_picture, v_uv);
+    if (picture.a < 0.5) discard;
+    out_colour = vec4(apply_fog(picture.rgb, v_relative), 1.0);
+    return;
+  }
   vec3 normal = normalize(v_normal);
   if (u_two_sided && !gl_FrontFacing) normal = -normal;
   float diffuse = max(dot(normal, u_sun_direction), 0.0);

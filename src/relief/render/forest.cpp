@@ -1,0 +1,119 @@
+#include "relief/render/forest.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "relief/core/error.hpp"
+#include "relief/render/tessellation_lod.hpp"
+#include "relief/vegetation/turtle.hpp"
+
+namespace relief::render {
+
+namespace {
+const glm::vec3 bark_colour(0.36f, 0.27f, 0.20f), leaf_colour(0.22f, 0.42f, 0.16f);
+}
+
+Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species)
+    : renderer_(library) {
+  if (species.empty()) throw Error("a forest needs at least one species");
+  for (const vegetation::LSystem& system : species) {
+    Species s;
+    s.name = system.name;
+    const vegetation::Skeleton skeleton =
+        vegetation::interpret(vegetation::derive(system, system.iterations, system.seed), system.turtle);
+    s.lods = vegetation::build_tree_lods(skeleton, system.turtle);
+    // Drawn in their hundreds, trees take fewer sides than an export: 6 near, 3 further out.
+    vegetation::TreeMeshSettings near;
+    near.sides = 6;
+    s.lods.full = vegetation::build_tree_mesh(skeleton, near);
+    vegetation::TreeMeshSettings far;
+    far.sides = 3;
+    far.min_radius = 4.0 * system.turtle.tip_radius;
+    far.leaf_fraction = 0.25;
+    s.lods.simplified = vegetation::build_tree_mesh(skeleton, far);
+    const vegetation::TreeMesh* meshes[2] = {&s.lods.full, &s.lods.simplified};
+    for (int level = 0; level < 2; ++level) {
+      s.bark[level] = std::make_unique<GpuMesh>(meshes[level]->bark);
+      s.leaves[level] = std::make_unique<GpuMesh>(meshes[level]->leaves);
+    }
+    s.card = std::make_unique<GpuMesh>(s.lods.billboard);
+    ShadingSettings light;
+    s.impostor = render_impostor(library,
+                                 {{&s.lods.full.bark, {bark_colour, false, nullptr}},
+                                  {&s.lods.full.leaves, {leaf_colour, true, nullptr}}},
+                                 s.lods.low, s.lods.high, 256, light);
+    species_.push_back(std::move(s));
+  }
+}
+
+void Forest::draw(const Frame& frame) {
+  const std::array<glm::vec4, 6> planes = frustum_planes(frame.rotation_view_projection);
+  std::vector<std::vector<MeshInstance>> levels[3];
+  for (auto& level : levels) level.assign(species_.size(), {});
+  for (const vegetation::TreeInstance& tree : trees_) {
+    if (tree.species < 0 || static_cast<std::size_t>(tree.species) >= species_.size()) continue;
+    const Species& s = species_[static_cast<std::size_t>(tree.species)];
+    const glm::dvec3 base(tree.x, tree.y * static_cast<double>(frame.height_scale), tree.z);
+    const glm::vec3 relative(base - frame.eye);
+    const double distance = static_cast<double>(glm::length(relative) / tree.scale);
+    if (distance > distances.billboard) continue;
+    // Culled by its bounding sphere.
+    const glm::vec3 middle = relative + 0.5f * tree.scale * (s.lods.low + s.lods.high);
+    const float radius = 0.5f * tree.scale * glm::length(s.lods.high - s.lods.low);
+    bool outside = false;
+    for (const glm::vec4& plane : planes)
+      outside = outside || glm::dot(glm::vec3(plane), middle) + plane.w < -radius;
+    if (outside) continue;
+    const int level = distance < distances.full ? 0 : distance < distances.simplified ? 1 : 2;
+    levels[level][static_cast<std::size_t>(tree.species)].push_back(
+        {glm::vec4(relative, tree.scale), glm::vec4(tree.turn, 0.0f, 0.0f, 0.0f)});
+  }
+  MeshRenderer::Frame mesh_frame{frame.rotation_view_projection, frame.shading, frame.fog_distance};
+  last_triangles_ = 0;
+  for (int level = 0; level < 3; ++level) {
+    drawn_[level] = 0;
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      const std::vector<MeshInstance>& instances = levels[level][k];
+      if (instances.empty()) continue;
+      drawn_[level] += instances.size();
+      const Species& s = species_[k];
+      if (level < 2) {
+        renderer_.draw(*s.bark[level], {bark_colour, false, nullptr}, instances, mesh_frame);
+        renderer_.draw(*s.leaves[level], {leaf_colour, true, nullptr}, instances, mesh_frame);
+        last_triangles_ += (s.bark[level]->triangles() + s.leaves[level]->triangles()) * instances.size();
+      } else {
+        renderer_.draw(*s.card, {glm::vec3(1.0f), true, s.impostor.get()}, instances, mesh_frame);
+        last_triangles_ += s.card->triangles() * instances.size();
+      }
+    }
+  }
+}
+
+vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,
+                                                   const std::vector<std::string>& names) {
+  const double beach = static_cast<double>(shading.sea_level + shading.beach_height);
+  const double rock = static_cast<double>(shading.sea_level + shading.rock_height);
+  vegetation::PlacementSettings settings;
+  settings.sea_level = static_cast<double>(shading.sea_level);
+  settings.water = shading.water;
+  settings.spacing = 3.0;
+  settings.moisture.frequency = 1.0f / 600.0f;
+  settings.moisture.amplitude = 0.9f;
+  settings.moisture.octaves = 4.0f;
+  settings.moisture.seed = 31;
+  auto rule = [&](const std::string& name, double low, double high, double slope, double density) {
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      settings.species.push_back({name, low, high, slope, density, 1.0});
+  };
+  rule("Oak", beach + 2.0, beach + 0.55 * (rock - beach), 28.0, 30.0);
+  rule("Hazel", beach + 1.0, beach + 0.6 * (rock - beach), 32.0, 15.0);
+  rule("Scots pine", beach + 0.35 * (rock - beach), beach + 0.9 * (rock - beach), 30.0, 20.0);
+  rule("Balsam fir", beach + 0.5 * (rock - beach), rock, 35.0, 45.0);
+  rule("Dead tree", beach + 2.0, rock, 35.0, 1.5);
+  if (settings.species.empty()) throw Error("none of the forest's species has a default rule");
+  return settings;
+}
+
+}  // namespace relief::render

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "relief/gl/objects.hpp"
+#include "relief/gl/shader.hpp"
+#include "relief/io/preset.hpp"
+#include "relief/render/camera.hpp"
+#include "relief/render/mesh_renderer.hpp"
+#include "relief/vegetation/lsystem.hpp"
+#include "relief/vegetation/placement.hpp"
+#include "relief/vegetation/tree_mesh.hpp"
+
+namespace relief::render {
+
+// Trees of several species drawn instanced at three distances: the full mesh near the eye, a simplified
+// one further out, a billboard (two crossed cards with a picture of the tree rendered once) beyond,
+// nothing past the far distance or outside the view. Instance positions are kept in double and drawn
+// relative to the eye.
+class Forest {
+ public:
+  struct Species {
+    std::string name;
+    vegetation::TreeLods lods;
+    std::unique_ptr<GpuMesh> bark[2], leaves[2], card;  // [0] full, [1] simplified
+    std::unique_ptr<gl::Texture> impostor;              // RGBA, the tree seen from the side
+  };
+  struct Distances {
+    double full = 40.0;  // metres, times the tree's scale
+    double simplified = 160.0;
+    double billboard = 2500.0;
+  };
+
+  // Grows each grammar (its own iterations and seed) and makes its meshes and its billboard picture.
+  Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species);
+
+  void set_trees(std::vector<vegetation::TreeInstance> trees) { trees_ = std::move(trees); }
+  const std::vector<vegetation::TreeInstance>& trees() const { return trees_; }
+  std::size_t species_count() const { return species_.size(); }
+  const Species& species(std::size_t k) const { return species_[k]; }
+
+  struct Frame {
+    glm::dvec3 eye{0.0};
+    glm::mat4 rotation_view_projection{1.0f};  // projection times the view's rotation only
+    ShadingSettings shading;
+    float fog_distance = 1e9f;
+    float height_scale = 1.0f;  // the terrain's display exaggeration: bases move with it
+  };
+  void draw(const Frame& frame);
+
+  // What the last draw drew, per level (full, simplified, billboard), summed over species.
+  std::size_t drawn(int level) const { return drawn_[level]; }
+  std::size_t last_triangles() const { return last_triangles_; }
+  Distances distances;
+
+ private:
+  MeshRenderer renderer_;
+  std::vector<Species> species_;
+  std::vector<vegetation::TreeInstance> trees_;
+  std::size_t drawn_[3] = {0, 0, 0};
+  std::size_t last_triangles_ = 0;
+};
+
+// The species rules a terrain preset suggests: broadleaves and shrubs low, firs and pines higher, a few
+// dead trees everywhere, none on rock, snow or steep ground (the preset's colour bands).
+vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,
+                                                   const std::vector<std::string>& species_names);
+
+}  // namespace relief::render
