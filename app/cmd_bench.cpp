@@ -16,10 +16,15 @@
 #include "relief/noise/heightmap.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/endless_terrain.hpp"
+#include "relief/render/forest.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/vegetation/lsystem.hpp"
+#include "relief/vegetation/placement.hpp"
+#include "relief/vegetation/tree_mesh.hpp"
+#include "relief/vegetation/turtle.hpp"
 
 namespace relief::app {
 
@@ -30,6 +35,7 @@ struct BenchOptions {
   std::string only;   // "", "heightmap" or "frame"
   int grid_size = 0;  // 0: the preset's
   std::string shader_dir;
+  std::string species_dir = "species";
 };
 
 using Clock = std::chrono::steady_clock;
@@ -443,6 +449,85 @@ int run_bench(const BenchOptions& options) {
         near_ms / flat_ms);
   }
 
+  if (options.only.empty() || options.only == "trees") {
+    // L-systems: derivation and meshing per species; then frames of the default scene with 10,000 and
+    // 100,000 trees, from the preset's camera (most trees far off: billboards) and from inside the forest.
+    const std::vector<vegetation::LSystem> species = vegetation::load_species(options.species_dir);
+    for (const vegetation::LSystem& system : species) {
+      const auto start = Clock::now();
+      const std::vector<vegetation::Module> modules =
+          vegetation::derive(system, system.iterations, system.seed);
+      const double derive_ms = elapsed_ms(start);
+      const auto mesh_start = Clock::now();
+      const vegetation::TreeLods lods =
+          vegetation::build_tree_lods(vegetation::interpret(modules, system.turtle), system.turtle);
+      const double mesh_ms = elapsed_ms(mesh_start);
+      report["trees"]["species"].push_back(
+          {{"name", system.name},
+           {"modules", modules.size()},
+           {"derive_ms", derive_ms},
+           {"mesh_ms", mesh_ms},
+           {"triangles", lods.full.bark.triangles() + lods.full.leaves.triangles()},
+           {"simplified_triangles", lods.simplified.bark.triangles() + lods.simplified.leaves.triangles()}});
+      log("%-26s %-12s %7zu modules: derived in %.1f ms, meshes (3 LODs) in %.1f ms, %zu / %zu triangles\n",
+          "tree", system.name.c_str(), modules.size(), derive_ms, mesh_ms,
+          lods.full.bark.triangles() + lods.full.leaves.triangles(),
+          lods.simplified.bark.triangles() + lods.simplified.leaves.triangles());
+    }
+    TerrainPreset forest_preset;
+    render::TerrainScene scene(shaders, forest_preset);
+    render::Forest forest(shaders, species);
+    const HeightField heights = scene.generator().read_back();
+    const vegetation::Ground ground(heights, forest_preset.window);
+    const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
+    const render::Camera far_camera = render::orbit_camera(forest_preset.camera, forest_preset.window);
+    // Inside the forest: 40 m above the ground at the window's centre, looking across it.
+    const double ground_height =
+        std::max(ground.height(0.0, 0.0), static_cast<double>(forest_preset.shading.sea_level));
+    const render::Camera near_camera = render::camera_looking_from(
+        {0.0, ground_height + 40.0, 0.0}, {600.0, ground_height - 20.0, -800.0}, 50.0f);
+    for (std::size_t count : {std::size_t{10000}, std::size_t{100000}}) {
+      vegetation::PlacementSettings rules;
+      rules.sea_level = static_cast<double>(forest_preset.shading.sea_level);
+      rules.spacing = 2.0;
+      rules.moisture.amplitude = 0.0f;
+      const double hectares =
+          static_cast<double>(forest_preset.window.extent * forest_preset.window.extent) / 1e4;
+      for (std::size_t k = 0; k < species.size(); ++k)
+        rules.species.push_back(
+            {species[k].name, -1e9, 1e9, 90.0, 2.5 * static_cast<double>(count) / hectares, 1.0});
+      std::vector<vegetation::TreeInstance> trees =
+          vegetation::place_trees(ground, rules, forest_preset.window.origin_x, forest_preset.window.origin_z,
+                                  forest_preset.window.extent);
+      if (trees.size() > count) trees.resize(count);
+      forest.set_trees(trees);
+      for (const auto& [view, camera] :
+           {std::pair{"preset camera", far_camera}, std::pair{"in the forest", near_camera}}) {
+        render::render_image(scene, camera, width, height, 1, {}, &forest);  // warm-up
+        const double with_trees = median_frame_ms(options.quick ? 3 : 7, [&] {
+          render::render_image(scene, camera, width, height, 1, {}, &forest);
+        });
+        const double without = median_frame_ms(
+            options.quick ? 3 : 7, [&] { render::render_image(scene, camera, width, height, 1); });
+        report["trees"]["frames"].push_back({{"trees", trees.size()},
+                                             {"view", view},
+                                             {"width", width},
+                                             {"height", height},
+                                             {"frame_ms", with_trees},
+                                             {"terrain_only_ms", without},
+                                             {"full", forest.drawn(0)},
+                                             {"simplified", forest.drawn(1)},
+                                             {"billboards", forest.drawn(2)},
+                                             {"tree_triangles", forest.last_triangles()}});
+        log("%-26s %6zu trees, %-13s %dx%d: %.1f ms (terrain alone %.1f ms); drawn %zu full, %zu simplified, "
+            "%zu "
+            "billboards, %zu tree triangles\n",
+            "forest", trees.size(), view, width, height, with_trees, without, forest.drawn(0),
+            forest.drawn(1), forest.drawn(2), forest.last_triangles());
+      }
+    }
+  }
+
   TerrainPreset preset;
   if (options.quick) {
     preset.heightmap_size = 256;
@@ -493,8 +578,10 @@ void add_bench_command(CLI::App& app, Runner& run) {
       app.add_subcommand("bench", "Measure height-map generation (GPU and CPU) and frame time");
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
-  command->add_option("--only", options->only, "Run one part: heightmap, basis, frame, flight or planet")
-      ->check(CLI::IsMember({"heightmap", "basis", "frame", "flight", "planet"}));
+  command
+      ->add_option("--only", options->only, "Run one part: heightmap, basis, frame, flight, planet or trees")
+      ->check(CLI::IsMember({"heightmap", "basis", "frame", "flight", "planet", "trees"}));
+  command->add_option("--species", options->species_dir, "trees: folder of .lsys grammars (default species)");
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder instead of the embedded ones");

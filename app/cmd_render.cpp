@@ -121,20 +121,6 @@ int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
   return 0;
 }
 
-// Every .lsys grammar of a folder, in name order.
-std::vector<vegetation::LSystem> load_species(const std::filesystem::path& folder) {
-  if (!std::filesystem::is_directory(folder))
-    throw Error("--species '" + folder.string() + "' is not a folder of .lsys grammars");
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".lsys") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw Error("--species '" + folder.string() + "' holds no .lsys grammar");
-  std::vector<vegetation::LSystem> species;
-  for (const auto& file : files) species.push_back(vegetation::load_lsystem(file));
-  return species;
-}
-
 int run_infinite_render(const RenderOptions& options, const TerrainPreset& preset) {
   const glm::dvec3 eye = options.camera_pos.empty() ? glm::dvec3(0.0, 600.0, 0.0)
                                                     : parse_triple("--camera-pos", options.camera_pos);
@@ -199,7 +185,7 @@ int run_render(const RenderOptions& options) {
   if (!(options.tree_density >= 0.0 && options.tree_density <= 20.0))
     throw Error("--tree-density " + format_number(options.tree_density) + " is outside [0, 20]");
   const std::vector<vegetation::LSystem> species =
-      options.trees ? load_species(options.species_dir) : std::vector<vegetation::LSystem>{};
+      options.trees ? vegetation::load_species(options.species_dir) : std::vector<vegetation::LSystem>{};
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   render::TerrainScene scene(shaders, preset);

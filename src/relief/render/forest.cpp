@@ -30,8 +30,8 @@ Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::L
     s.lods.full = vegetation::build_tree_mesh(skeleton, near);
     vegetation::TreeMeshSettings far;
     far.sides = 3;
-    far.min_radius = 4.0 * system.turtle.tip_radius;
-    far.leaf_fraction = 0.25;
+    far.min_radius = 6.0 * system.turtle.tip_radius;
+    far.leaf_fraction = 0.15;
     s.lods.simplified = vegetation::build_tree_mesh(skeleton, far);
     const vegetation::TreeMesh* meshes[2] = {&s.lods.full, &s.lods.simplified};
     for (int level = 0; level < 2; ++level) {

@@ -30,8 +30,8 @@ class Forest {
     std::unique_ptr<gl::Texture> impostor;              // RGBA, the tree seen from the side
   };
   struct Distances {
-    double full = 40.0;  // metres, times the tree's scale
-    double simplified = 160.0;
+    double full = 30.0;  // metres, times the tree's scale
+    double simplified = 90.0;
     double billboard = 2500.0;
   };
 

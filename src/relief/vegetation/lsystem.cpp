@@ -1,5 +1,6 @@
 #include "relief/vegetation/lsystem.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -325,6 +326,19 @@ LSystem load_lsystem(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_lsystem(text.str(), "'" + path.string() + "'");
+}
+
+std::vector<LSystem> load_species(const std::filesystem::path& folder) {
+  if (!std::filesystem::is_directory(folder))
+    throw Error("species folder '" + folder.string() + "' is not a folder of .lsys grammars");
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".lsys") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error("species folder '" + folder.string() + "' holds no .lsys grammar");
+  std::vector<LSystem> species;
+  for (const auto& file : files) species.push_back(load_lsystem(file));
+  return species;
 }
 
 std::vector<Module> derive(const LSystem& system, int iterations, std::uint32_t seed,

@@ -75,6 +75,9 @@ struct LSystem {
 // Throws relief::Error naming `source` (a path or a name), the line and what is wrong.
 LSystem parse_lsystem(std::string_view text, const std::string& source);
 LSystem load_lsystem(const std::filesystem::path& path);
+// Every .lsys grammar of a folder, in file-name order; throws relief::Error naming the folder when it is
+// missing or holds none.
+std::vector<LSystem> load_species(const std::filesystem::path& folder);
 
 // Rewrites the axiom `iterations` times. Rules are tried in file order and the first that matches a
 // module (letter, contexts, condition) rewrites it; rules with a weight for the same letter form one

@@ -1,0 +1,79 @@
+// Trees on the terrain: placed on the drawn ground, drawn at three levels of detail, deterministic.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "../gl/gl_test_environment.hpp"
+#include "image_compare.hpp"
+#include "relief/render/forest.hpp"
+#include "relief/render/terrain_scene.hpp"
+
+namespace relief {
+namespace {
+
+std::vector<vegetation::LSystem> two_species() {
+  return {vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/scots-pine.lsys"),
+          vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/dead-tree.lsys")};
+}
+
+TEST_F(GlTest, TreesStandOnTheDrawnGroundAtThreeLevelsOfDetail) {
+  TerrainPreset preset;
+  preset.heightmap_size = 513;
+  preset.grid_size = 513;
+  render::TerrainScene scene(shaders(), preset);
+  render::Forest forest(shaders(), two_species());
+  const HeightField heights = scene.generator().read_back();
+  const vegetation::Ground ground(heights, preset.window);
+  vegetation::PlacementSettings rules;
+  rules.spacing = 4.0;
+  rules.moisture.amplitude = 0.0f;
+  rules.species = {{"Scots pine", 1.0, 1e9, 40.0, 60.0, 2.0}, {"Dead tree", 1.0, 1e9, 40.0, 60.0, 1.0}};
+  const std::vector<vegetation::TreeInstance> trees = vegetation::place_trees(
+      ground, rules, preset.window.origin_x, preset.window.origin_z, preset.window.extent);
+  ASSERT_GT(trees.size(), 1000u);
+  // Every base on the height map the terrain is drawn from (bilinear between its samples).
+  for (const vegetation::TreeInstance& tree : trees) ASSERT_EQ(tree.y, ground.height(tree.x, tree.z));
+  forest.set_trees(trees);
+
+  // Among them: 8 m above and 21 m from the tree nearest the window's centre, looking over it and on.
+  const vegetation::TreeInstance& near = *std::min_element(
+      trees.begin(), trees.end(),
+      [](const auto& a, const auto& b) { return std::hypot(a.x, a.z) < std::hypot(b.x, b.z); });
+  const glm::dvec3 eye(near.x + 15.0, near.y + 8.0, near.z + 15.0);
+  const render::Camera camera =
+      render::camera_looking_from(eye, {near.x - 300.0, near.y - 20.0, near.z - 300.0}, 50.0f);
+  const ImageRgba8 bare = render::render_image(scene, camera, 320, 180, 1);
+  const ImageRgba8 wooded = render::render_image(scene, camera, 320, 180, 1, {}, &forest);
+  const ImageRgba8 again = render::render_image(scene, camera, 320, 180, 1, {}, &forest);
+  EXPECT_GT(forest.drawn(0), 0u) << "no tree near enough for the full mesh";
+  EXPECT_GT(forest.drawn(2), 10u) << "no billboards far off";
+  int changed = 0;
+  for (std::size_t k = 0; k < bare.pixels.size(); k += 4) changed += bare.pixels[k] != wooded.pixels[k];
+  RecordProperty("pixels_with_trees", std::to_string(changed));
+  EXPECT_GT(changed, 500) << "the trees do not show";
+  EXPECT_EQ(compare_images(wooded, again).max, 0) << "two renders of the same forest differ";
+}
+
+TEST_F(GlTest, BillboardPicturesAreTheTreeOnATransparentGround) {
+  render::Forest forest(shaders(), two_species());
+  for (std::size_t k = 0; k < forest.species_count(); ++k) {
+    const render::Forest::Species& s = forest.species(k);
+    const std::vector<std::uint8_t> rgba = [&] {
+      std::vector<std::uint8_t> pixels(256 * 256 * 4);
+      glGetTextureImage(s.impostor->id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()),
+                        pixels.data());
+      return pixels;
+    }();
+    auto alpha = [&](int x, int y) { return rgba[static_cast<std::size_t>((y * 256 + x) * 4 + 3)]; };
+    EXPECT_EQ(alpha(2, 250), 0) << s.name << ": a top corner is not transparent";
+    EXPECT_EQ(alpha(253, 250), 0) << s.name;
+    // The trunk: opaque along the middle column near the bottom (row 0 is the bottom of the texture).
+    int trunk = 0;
+    for (int x = 120; x < 136; ++x) trunk += alpha(x, 3) > 0;
+    EXPECT_GT(trunk, 0) << s.name << ": no trunk at the bottom centre";
+  }
+}
+
+}  // namespace
+}  // namespace relief
