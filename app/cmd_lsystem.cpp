@@ -9,6 +9,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/io/obj.hpp"
 #include "relief/io/png.hpp"
+#include "relief/render/forest.hpp"
 #include "relief/render/mesh_renderer.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/tree_mesh.hpp"
@@ -29,9 +30,14 @@ struct LsystemOptions {
   std::string lod = "full";
 };
 
-// Bark and leaf colours of the OBJ materials and the preview.
-constexpr float bark_colour[3] = {0.36f, 0.27f, 0.20f};
-constexpr float leaf_colour[3] = {0.22f, 0.42f, 0.16f};
+// The OBJ's material colour for a surface: its plain colour, or the middle of its solid texture's.
+void set_diffuse(io::ObjMaterial& material, const render::MeshSurface& surface) {
+  for (int k = 0; k < 3; ++k) {
+    const auto c = static_cast<std::size_t>(k);
+    material.diffuse[k] = surface.material ? 0.5f * (surface.material->light[c] + surface.material->dark[c])
+                                           : surface.base_colour[k];
+  }
+}
 
 int run_lsystem(const LsystemOptions& options) {
   if (!options.print && options.out.empty() && options.render.empty())
@@ -52,8 +58,8 @@ int run_lsystem(const LsystemOptions& options) {
   const vegetation::TreeMesh& tree = options.lod == "simplified" ? lods.simplified : lods.full;
   if (!options.out.empty()) {
     io::ObjPart bark{"bark", &tree.bark, {}}, leaves{"leaves", &tree.leaves, {}};
-    std::copy(std::begin(bark_colour), std::end(bark_colour), bark.material.diffuse);
-    std::copy(std::begin(leaf_colour), std::end(leaf_colour), leaves.material.diffuse);
+    set_diffuse(bark.material, render::bark_surface());
+    set_diffuse(leaves.material, render::leaf_surface());
     io::write_obj(options.out, {bark, leaves});
     std::printf("%s: %zu modules, %zu segments, %zu leaves, %zu + %zu triangles\n", options.out.c_str(),
                 modules.size(), skeleton.segments(), skeleton.leaves.size(), tree.bark.triangles(),
@@ -63,10 +69,9 @@ int run_lsystem(const LsystemOptions& options) {
     require_output_folder(options.render);
     gl::HeadlessContext context;
     gl::ShaderLibrary shaders;
-    render::MeshSurface bark{glm::vec3(bark_colour[0], bark_colour[1], bark_colour[2]), false};
-    render::MeshSurface leaves{glm::vec3(leaf_colour[0], leaf_colour[1], leaf_colour[2]), true};
     const ImageRgba8 image = render::render_mesh_preview(
-        shaders, {{&tree.bark, bark}, {&tree.leaves, leaves}}, options.width, options.height);
+        shaders, {{&tree.bark, render::bark_surface()}, {&tree.leaves, render::leaf_surface()}}, options.width,
+        options.height);
     io::write_png_rgba8(options.render, image);
     std::printf("%s\n", options.render.c_str());
   }

@@ -42,6 +42,7 @@ struct RenderOptions {
   bool show_levels = false;
   bool infinite = false;
   bool trees = false;
+  std::string scene;  // "materials": the solid-texture showcase instead of a terrain
   double tree_density = 1.0;
   std::string species_dir = "species";
   bool planet = false;
@@ -176,6 +177,17 @@ int run_render(const RenderOptions& options) {
 
   if (options.planet && options.infinite)
     throw Error("--planet and --infinite are two different worlds: pick one");
+  if (!options.scene.empty()) {
+    if (options.planet || options.infinite || options.trees)
+      throw Error(
+          "--scene materials renders the materials alone: leave out --planet, --infinite and --trees");
+    gl::HeadlessContext context;
+    gl::ShaderLibrary shaders;
+    io::write_png_rgba8(
+        out, render::render_material_showcase(shaders, options.width, options.height, options.samples));
+    std::printf("%s\n", out.string().c_str());
+    return 0;
+  }
   if (options.trees && (options.planet || options.infinite))
     throw Error("--trees grow on the preset's window; not yet with --planet or --infinite");
   if (options.planet) return run_planet_render(options, preset);
@@ -250,6 +262,11 @@ void add_render_command(CLI::App& app, Runner& run) {
                       "--yaw is then the heading (0 north) and --pitch the angle below the horizon "
                       "[-20, 90], default 10");
   command->add_flag("--show-levels", options->show_levels, "tess: colour the terrain by tessellation level");
+  command
+      ->add_option(
+          "--scene", options->scene,
+          "Render a showcase instead of a terrain: materials (wood, marble, granite on simple meshes)")
+      ->check(CLI::IsMember({"materials"}));
   command->add_flag("--trees", options->trees,
                     "Grow the species of --species on the terrain (altitude, slope and moisture rules)");
   command->add_option("--tree-density", options->tree_density, "--trees: density factor [0, 20] (default 1)");

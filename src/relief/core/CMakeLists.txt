@@ -1,5 +1,6 @@
 add_library(relief_core
   atomic_file.cpp
+  mesh.cpp
   log.cpp)
 add_library(relief::core ALIAS relief_core)
 target_include_directories(relief_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -27,3 +27,16 @@ struct Mesh {
 };
 
 }  // namespace relief
+
+namespace relief {
+
+// A closed cylinder on the y axis from y = 0 to `height`: `sides` quads around (u around, v up) and
+// two caps, normals outward.
+Mesh make_cylinder(float radius, float height, int sides);
+// A unit-radius sphere from an icosahedron split `subdivisions` times (20 * 4^n triangles), centred at
+// the origin, vertices shared (the mesh is closed), normals outward.
+Mesh make_icosphere(int subdivisions);
+// A box centred at the origin, each face with its own four vertices.
+Mesh make_box(float width, float height, float depth);
+
+}  // namespace relief

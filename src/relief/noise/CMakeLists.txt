@@ -5,6 +5,7 @@ add_library(relief_noise
   fbm.cpp
   layered_terrain.cpp
   planet.cpp
+  solid_texture.cpp
   heightmap.cpp)
 add_library(relief::noise ALIAS relief_noise)
 target_link_libraries(relief_noise PUBLIC relief::core PRIVATE relief_warnings)

@@ -11,9 +11,30 @@
 
 namespace relief::render {
 
-namespace {
-const glm::vec3 bark_colour(0.36f, 0.27f, 0.20f), leaf_colour(0.22f, 0.42f, 0.16f);
+MeshSurface bark_surface() {
+  MeshSurface surface;
+  surface.material = noise::default_solid_texture(noise::SolidTexture::wood);
+  surface.material->light = {0.50f, 0.38f, 0.27f};
+  surface.material->dark = {0.24f, 0.17f, 0.11f};
+  surface.material->ring_spacing = 0.008f;
+  return surface;
 }
+
+MeshSurface leaf_surface() {
+  MeshSurface surface;
+  surface.base_colour = glm::vec3(0.22f, 0.42f, 0.16f);
+  surface.two_sided = true;
+  return surface;
+}
+
+namespace {
+MeshSurface billboard_surface(const gl::Texture& picture) {
+  MeshSurface surface;
+  surface.two_sided = true;
+  surface.picture = &picture;
+  return surface;
+}
+}  // namespace
 
 Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species)
     : renderer_(library) {
@@ -40,10 +61,9 @@ Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::L
     }
     s.card = std::make_unique<GpuMesh>(s.lods.billboard);
     ShadingSettings light;
-    s.impostor = render_impostor(library,
-                                 {{&s.lods.full.bark, {bark_colour, false, nullptr}},
-                                  {&s.lods.full.leaves, {leaf_colour, true, nullptr}}},
-                                 s.lods.low, s.lods.high, 256, light);
+    s.impostor =
+        render_impostor(library, {{&s.lods.full.bark, bark_surface()}, {&s.lods.full.leaves, leaf_surface()}},
+                        s.lods.low, s.lods.high, 256, light);
     species_.push_back(std::move(s));
   }
 }
@@ -80,11 +100,11 @@ void Forest::draw(const Frame& frame) {
       drawn_[level] += instances.size();
       const Species& s = species_[k];
       if (level < 2) {
-        renderer_.draw(*s.bark[level], {bark_colour, false, nullptr}, instances, mesh_frame);
-        renderer_.draw(*s.leaves[level], {leaf_colour, true, nullptr}, instances, mesh_frame);
+        renderer_.draw(*s.bark[level], bark_surface(), instances, mesh_frame);
+        renderer_.draw(*s.leaves[level], leaf_surface(), instances, mesh_frame);
         last_triangles_ += (s.bark[level]->triangles() + s.leaves[level]->triangles()) * instances.size();
       } else {
-        renderer_.draw(*s.card, {glm::vec3(1.0f), true, s.impostor.get()}, instances, mesh_frame);
+        renderer_.draw(*s.card, billboard_surface(*s.impostor), instances, mesh_frame);
         last_triangles_ += s.card->triangles() * instances.size();
       }
     }

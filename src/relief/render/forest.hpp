@@ -65,6 +65,11 @@ class Forest {
   std::size_t last_triangles_ = 0;
 };
 
+// How trees look: trunks and branches in the wood solid texture (rings around each tree's vertical
+// axis), leaves plain green and two-sided.
+MeshSurface bark_surface();
+MeshSurface leaf_surface();
+
 // The species rules a terrain preset suggests: broadleaves and shrubs low, firs and pines higher, a few
 // dead trees everywhere, none on rock, snow or steep ground (the preset's colour bands).
 vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,

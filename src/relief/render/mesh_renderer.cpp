@@ -7,8 +7,10 @@
 #include <span>
 
 #include "relief/gl/debug.hpp"
+#include "relief/noise/basis.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/terrain_renderer.hpp"
+#include "relief/terrain/boulder.hpp"
 
 namespace relief::render {
 
@@ -41,6 +43,25 @@ void GpuMesh::draw_instanced(GLsizei instances) const {
 MeshRenderer::MeshRenderer(const gl::ShaderLibrary& library)
     : program_(library, {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "mesh.frag.glsl"}}) {}
 
+void set_material_uniforms(const gl::Program& program,
+                           const std::optional<noise::SolidTextureParams>& material) {
+  program.set("u_material", material ? static_cast<int>(material->kind) : -1);
+  if (!material) return;
+  program.set("u_seed_key", noise::seed_key(material->seed));
+  program.set("u_jitter", 1.0f);
+  program.set("u_cellular_distance", 0);
+  program.set("u_cellular_return", 0);
+  program.set("u_material_light", glm::vec3(material->light[0], material->light[1], material->light[2]));
+  program.set("u_material_dark", glm::vec3(material->dark[0], material->dark[1], material->dark[2]));
+  program.set("u_material_scale", material->scale);
+  program.set("u_ring_spacing", material->ring_spacing);
+  program.set("u_ring_wobble", material->ring_wobble);
+  program.set("u_grain", material->grain);
+  program.set("u_vein_frequency", material->vein_frequency);
+  program.set("u_turbulence", material->turbulence);
+  program.set("u_crystal_size", material->crystal_size);
+}
+
 void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
                         const std::vector<MeshInstance>& instances, const Frame& frame) {
   if (instances.empty()) return;
@@ -60,6 +81,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
   program.set("u_base_colour", surface.base_colour);
   program.set("u_two_sided", surface.two_sided ? 1 : 0);
   program.set("u_textured", surface.picture ? 1 : 0);
+  set_material_uniforms(program, surface.material);
   if (surface.picture) surface.picture->bind(3);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, instances_->id());
   glEnable(GL_DEPTH_TEST);
@@ -105,6 +127,44 @@ std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
   const std::vector<MeshInstance> one = {{glm::vec4(-eye, 1.0f), glm::vec4(0.0f)}};
   for (const MeshPart& part : parts) renderer.draw(GpuMesh(*part.mesh), part.surface, one, frame);
   return picture;
+}
+
+ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, int width, int height, int samples) {
+  const glm::vec3 eye(0.0f, 2.0f, 4.6f);
+  const glm::mat4 view =
+      glm::lookAt(glm::vec3(0.0f), glm::vec3(0.0f, 0.35f, 0.0f) - eye, glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::mat4 projection = glm::perspective(
+      glm::radians(40.0f), static_cast<float>(width) / static_cast<float>(height), 0.05f, 50.0f);
+  OffscreenTarget target(width, height, samples);
+  gl::FramebufferScope restore;
+  target.bind();
+  glClearColor(0.70f, 0.80f, 0.92f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  MeshRenderer renderer(library);
+  MeshRenderer::Frame frame;
+  frame.view_projection = projection * view;
+  frame.shading.fog_density = 0.0f;
+  frame.shading.sun_azimuth_deg = 150.0f;
+  frame.shading.sun_elevation_deg = 40.0f;
+  auto at = [&](float x, float y, float z, float turn = 0.0f) {
+    return std::vector<MeshInstance>{
+        {glm::vec4(glm::vec3(x, y, z) - eye, 1.0f), glm::vec4(turn, 0.0f, 0.0f, 0.0f)}};
+  };
+  MeshSurface floor;
+  floor.base_colour = glm::vec3(0.45f, 0.47f, 0.42f);
+  renderer.draw(GpuMesh(make_box(6.0f, 0.1f, 4.0f)), floor, at(0.0f, -0.05f, 0.0f), frame);
+  const GpuMesh log(make_cylinder(0.32f, 0.9f, 48));
+  const GpuMesh rock(terrain::make_boulder(4, 0.42f, 4));
+  const noise::SolidTexture kinds[3] = {noise::SolidTexture::wood, noise::SolidTexture::marble,
+                                        noise::SolidTexture::granite};
+  for (int k = 0; k < 3; ++k) {
+    MeshSurface surface;
+    surface.material = noise::default_solid_texture(kinds[k]);
+    const float x = -1.5f + 1.5f * static_cast<float>(k);
+    renderer.draw(log, surface, at(x, 0.0f, -0.55f), frame);
+    renderer.draw(rock, surface, at(x, 0.0f, 0.65f, 0.7f * static_cast<float>(k)), frame);
+  }
+  return target.read_pixels();
 }
 
 ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,

@@ -3,6 +3,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "relief/core/image.hpp"
@@ -10,6 +11,7 @@
 #include "relief/gl/objects.hpp"
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
+#include "relief/noise/solid_texture.hpp"
 #include "relief/render/camera.hpp"
 
 namespace relief::render {
@@ -38,7 +40,12 @@ struct MeshSurface {
   glm::vec3 base_colour{0.6f};
   bool two_sided = false;
   const gl::Texture* picture = nullptr;  // set: drawn unlit from the picture, cut out by its alpha
+  std::optional<noise::SolidTextureParams> material;  // set: a solid texture in object space instead
 };
+
+// Sets the uniforms of materials.glsl (and the noise it reads) on a program; none: u_material = -1.
+void set_material_uniforms(const gl::Program& program,
+                           const std::optional<noise::SolidTextureParams>& material);
 
 // Draws instanced meshes with the sun and sky of the shading settings; camera-relative (instance
 // positions are from the eye).
@@ -69,6 +76,10 @@ struct MeshPart {
 std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
                                              const std::vector<MeshPart>& parts, const glm::vec3& low,
                                              const glm::vec3& high, int size, const ShadingSettings& shading);
+
+// The solid textures side by side: for wood, marble and granite (left to right) a log standing on end
+// (the top shows the rings) and a boulder, on a plain floor.
+ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, int width, int height, int samples = 4);
 
 ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,
                                int width, int height, float yaw_deg = 30.0f, int samples = 4);

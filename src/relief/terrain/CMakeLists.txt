@@ -1,4 +1,5 @@
 add_library(relief_terrain
-  heightfield_ops.cpp)
+  heightfield_ops.cpp
+  boulder.cpp)
 add_library(relief::terrain ALIAS relief_terrain)
-target_link_libraries(relief_terrain PUBLIC relief::core PRIVATE relief_warnings)
+target_link_libraries(relief_terrain PUBLIC relief::core relief::noise PRIVATE relief_warnings)
