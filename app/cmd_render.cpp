@@ -220,7 +220,11 @@ int run_render(const RenderOptions& options) {
     const vegetation::Ground ground(heights, preset.window);
     forest->set_trees(vegetation::place_trees(ground, rules, preset.window.origin_x, preset.window.origin_z,
                                               preset.window.extent));
-    std::fprintf(stderr, "%zu trees of %zu species\n", forest->trees().size(), species.size());
+    forest->set_boulders(vegetation::place_trees(
+        ground, render::default_boulder_rules(preset.shading, 6.0 * options.tree_density),
+        preset.window.origin_x, preset.window.origin_z, preset.window.extent));
+    std::fprintf(stderr, "%zu trees of %zu species, %zu boulders\n", forest->trees().size(), species.size(),
+                 forest->boulders().size());
   }
   const ImageRgba8 image =
       render::render_image(scene, camera, options.width, options.height, options.samples, view, forest.get());

@@ -7,6 +7,7 @@
 
 #include "relief/core/error.hpp"
 #include "relief/render/tessellation_lod.hpp"
+#include "relief/terrain/boulder.hpp"
 #include "relief/vegetation/turtle.hpp"
 
 namespace relief::render {
@@ -39,6 +40,8 @@ MeshSurface billboard_surface(const gl::Texture& picture) {
 Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species)
     : renderer_(library) {
   if (species.empty()) throw Error("a forest needs at least one species");
+  boulder_[0] = std::make_unique<GpuMesh>(terrain::make_boulder(9, 1.0f, 3));
+  boulder_[1] = std::make_unique<GpuMesh>(terrain::make_boulder(9, 1.0f, 1));
   for (const vegetation::LSystem& system : species) {
     Species s;
     s.name = system.name;
@@ -90,7 +93,26 @@ void Forest::draw(const Frame& frame) {
     levels[level][static_cast<std::size_t>(tree.species)].push_back(
         {glm::vec4(relative, tree.scale), glm::vec4(tree.turn, 0.0f, 0.0f, 0.0f)});
   }
+  // Boulders: near ones finer; each a metre across times its scale.
+  std::vector<MeshInstance> rocks[2];
+  for (const vegetation::TreeInstance& rock : boulders_) {
+    const glm::vec3 relative(glm::dvec3(rock.x, rock.y * static_cast<double>(frame.height_scale), rock.z) -
+                             frame.eye);
+    const double distance = static_cast<double>(glm::length(relative) / rock.scale);
+    if (distance > distances.boulders) continue;
+    bool outside = false;
+    for (const glm::vec4& plane : planes)
+      outside = outside || glm::dot(glm::vec3(plane), relative) + plane.w < -1.2f * rock.scale;
+    if (outside) continue;
+    rocks[distance < 60.0 ? 0 : 1].push_back(
+        {glm::vec4(relative, rock.scale), glm::vec4(rock.turn, 0.0f, 0.0f, 0.0f)});
+  }
   MeshRenderer::Frame mesh_frame{frame.rotation_view_projection, frame.shading, frame.fog_distance};
+  MeshSurface granite;
+  granite.material = noise::default_solid_texture(noise::SolidTexture::granite);
+  granite.material->crystal_size = 0.02f;
+  drawn_boulders_ = rocks[0].size() + rocks[1].size();
+  for (int level = 0; level < 2; ++level) renderer_.draw(*boulder_[level], granite, rocks[level], mesh_frame);
   last_triangles_ = 0;
   for (int level = 0; level < 3; ++level) {
     drawn_[level] = 0;
@@ -109,6 +131,19 @@ void Forest::draw(const Frame& frame) {
       }
     }
   }
+}
+
+vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shading, double density) {
+  vegetation::PlacementSettings settings;
+  settings.sea_level = static_cast<double>(shading.sea_level);
+  settings.water = shading.water;
+  settings.spacing = 5.0;
+  settings.seed = 77;
+  settings.min_scale = 0.6;
+  settings.max_scale = 2.2;
+  settings.moisture.amplitude = 0.0f;
+  settings.species.push_back({"Boulder", -1e9, 1e9, 50.0, density, 1.0});
+  return settings;
 }
 
 vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,

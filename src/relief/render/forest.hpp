@@ -33,12 +33,16 @@ class Forest {
     double full = 30.0;  // metres, times the tree's scale
     double simplified = 90.0;
     double billboard = 2500.0;
+    double boulders = 400.0;  // metres, times the boulder's scale
   };
 
   // Grows each grammar (its own iterations and seed) and makes its meshes and its billboard picture.
   Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species);
 
   void set_trees(std::vector<vegetation::TreeInstance> trees) { trees_ = std::move(trees); }
+  // Boulders in granite, drawn out to distances.boulders (their species index is ignored).
+  void set_boulders(std::vector<vegetation::TreeInstance> boulders) { boulders_ = std::move(boulders); }
+  const std::vector<vegetation::TreeInstance>& boulders() const { return boulders_; }
   const std::vector<vegetation::TreeInstance>& trees() const { return trees_; }
   std::size_t species_count() const { return species_.size(); }
   const Species& species(std::size_t k) const { return species_[k]; }
@@ -54,6 +58,7 @@ class Forest {
 
   // What the last draw drew, per level (full, simplified, billboard), summed over species.
   std::size_t drawn(int level) const { return drawn_[level]; }
+  std::size_t drawn_boulders() const { return drawn_boulders_; }
   std::size_t last_triangles() const { return last_triangles_; }
   Distances distances;
 
@@ -61,9 +66,15 @@ class Forest {
   MeshRenderer renderer_;
   std::vector<Species> species_;
   std::vector<vegetation::TreeInstance> trees_;
+  std::vector<vegetation::TreeInstance> boulders_;
+  std::unique_ptr<GpuMesh> boulder_[2];  // near, far
   std::size_t drawn_[3] = {0, 0, 0};
+  std::size_t drawn_boulders_ = 0;
   std::size_t last_triangles_ = 0;
 };
+
+// Boulders: density per hectare on ground up to 50 degrees steep, above water (metres of the preset).
+vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shading, double density = 6.0);
 
 // How trees look: trunks and branches in the wood solid texture (rings around each tree's vertical
 // axis), leaves plain green and two-sided.
