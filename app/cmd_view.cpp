@@ -24,6 +24,8 @@ struct ViewOptions {
   bool infinite = false;
   bool planet = false;
   double radius = 6371000.0;
+  bool trees = false;
+  std::string species_dir = "species";
 };
 }  // namespace
 
@@ -45,6 +47,9 @@ void add_view_command(CLI::App& app, Runner& run) {
   command->add_flag("--planet", options->planet,
                     "Orbit the planet (without --preset a built-in planet terrain)");
   command->add_option("--radius", options->radius, "--planet: radius in metres [1, 1e8] (default 6371000)");
+  command->add_flag("--trees", options->trees, "Grow trees and boulders on the terrain (the Trees section)");
+  command->add_option("--species", options->species_dir,
+                      "Folder of .lsys grammars for the trees (default species)");
   command->add_option("--frames", options->frames, "Quit after this many frames (0: run until closed)");
   command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");
   command->callback([&run, options] {
@@ -63,6 +68,8 @@ void add_view_command(CLI::App& app, Runner& run) {
       viewer.infinite = options->infinite;
       viewer.planet = options->planet;
       viewer.radius = options->radius;
+      viewer.trees = options->trees;
+      viewer.species_dir = options->species_dir;
       if (viewer.planet && viewer.infinite)
         throw Error("--planet and --infinite are two different worlds: pick one");
       return run_viewer(viewer);

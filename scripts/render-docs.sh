@@ -71,6 +71,9 @@ for species in balsam-fir scots-pine oak hazel dead-tree; do
   "$relief" lsystem --grammar species/$species.lsys --render "$out/species-$species.png" --width 240 --height 320 >/dev/null &&
     echo "docs: $out/species-$species.png"
 done
+"$relief" render --preset presets/rolling-hills.json --trees --camera-pos 200,262,200 --look-at 0,170,-200 \
+  --tree-density 2 --out "$out/trees.png" --width 640 --height 360 >/dev/null 2>&1 && echo "docs: $out/trees.png"
+"$relief" render --scene materials --out "$out/materials.png" --width 640 --height 360 >/dev/null && echo "docs: $out/materials.png"
 "$relief" heightmap --planet --size 256 --out "$out/planet-equirectangular.png" --noise simplex --frequency 0.00000025 \
   --amplitude 3000 --octaves 6 >/dev/null && rm -f "$out/planet-equirectangular.png.json" && echo "docs: $out/planet-equirectangular.png"
 render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'

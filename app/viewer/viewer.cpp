@@ -25,9 +25,12 @@
 #include "relief/gl/debug.hpp"
 #include "relief/io/png.hpp"
 #include "relief/render/endless_terrain.hpp"
+#include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/vegetation/lsystem.hpp"
+#include "relief/vegetation/placement.hpp"
 #include "viewer/camera_controller.hpp"
 #include "viewer/planet_controller.hpp"
 
@@ -39,6 +42,14 @@ struct ViewerState {
   TerrainPreset edited;  // what the panel shows; handed to the scene when it validates
   CameraController camera;
   PlanetController* planet_camera = nullptr;  // set in planet mode, which drives it instead
+  // The Trees section: rules edited here, the forest placed again when they or the terrain change.
+  struct Trees {
+    bool enabled = false;
+    bool changed = true;
+    vegetation::PlacementSettings rules;
+    double boulder_density = 6.0;
+    std::string info;
+  } trees;
   bool wireframe = false;
   bool show_levels = false;  // tess: colour by tessellation level
   bool screenshot_requested = false;
@@ -241,6 +252,41 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
       if (sizes[i] == p.grid_size) grid_index = i;
     if (ImGui::Combo("grid", &grid_index, size_names, 5)) p.grid_size = sizes[grid_index];
   }
+  if (!state.infinite && ImGui::CollapsingHeader("Trees")) {
+    ViewerState::Trees& t = state.trees;
+    t.changed |= ImGui::Checkbox("grow trees and boulders", &t.enabled);
+    for (std::size_t k = 0; k < t.rules.species.size(); ++k) {
+      vegetation::SpeciesRule& rule = t.rules.species[k];
+      ImGui::PushID(static_cast<int>(k));
+      if (ImGui::TreeNode(rule.species.c_str())) {
+        float values[4] = {static_cast<float>(rule.min_altitude), static_cast<float>(rule.max_altitude),
+                           static_cast<float>(rule.max_slope_deg), static_cast<float>(rule.density)};
+        bool edited = ImGui::DragFloat("lowest (m)", &values[0], 1.0f, -1000.0f, values[1]);
+        edited |= ImGui::DragFloat("highest (m)", &values[1], 1.0f, values[0], 9000.0f);
+        edited |= ImGui::SliderFloat("max slope", &values[2], 0.0f, 90.0f, "%.0f deg");
+        edited |= ImGui::SliderFloat("per hectare", &values[3], 0.0f, 400.0f, "%.1f");
+        if (edited) {
+          rule.min_altitude = values[0];
+          rule.max_altitude = values[1];
+          rule.max_slope_deg = values[2];
+          rule.density = values[3];
+          t.changed = true;
+        }
+        ImGui::TreePop();
+      }
+      ImGui::PopID();
+    }
+    float spacing = static_cast<float>(t.rules.spacing), boulders = static_cast<float>(t.boulder_density);
+    if (ImGui::SliderFloat("spacing (m)", &spacing, 0.5f, 30.0f, "%.1f")) {
+      t.rules.spacing = spacing;
+      t.changed = true;
+    }
+    if (ImGui::SliderFloat("boulders / ha", &boulders, 0.0f, 100.0f, "%.1f")) {
+      t.boulder_density = boulders;
+      t.changed = true;
+    }
+    if (!t.info.empty()) ImGui::TextWrapped("%s", t.info.c_str());
+  }
   if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SliderFloat("sun azimuth", &p.shading.sun_azimuth_deg, 0.0f, 360.0f);
     ImGui::SliderFloat("sun elevation", &p.shading.sun_elevation_deg, -10.0f, 90.0f);
@@ -337,6 +383,37 @@ int run_viewer(const ViewerOptions& options) {
 
   ViewerState state;
   state.edited = options.preset;
+  // Trees: the species are grown once (when first asked for); their placement follows the panel.
+  std::unique_ptr<render::Forest> forest;
+  std::vector<vegetation::LSystem> species;
+  int placed_generation = -1;
+  state.trees.enabled = options.trees;
+  auto grow_forest = [&] {
+    if (!state.trees.enabled || state.infinite) return;
+    try {
+      if (!forest) {
+        species = vegetation::load_species(options.species_dir);
+        forest = std::make_unique<render::Forest>(shaders, species);
+        std::vector<std::string> names;
+        for (const vegetation::LSystem& s : species) names.push_back(s.name);
+        state.trees.rules = render::default_forest_rules(state.edited.shading, names);
+      }
+      if (!state.trees.changed && placed_generation == scene.generation_count()) return;
+      const TerrainPreset& preset = scene.preset();
+      const HeightField heights = scene.generator().read_back();
+      const vegetation::Ground ground(heights, preset.window);
+      forest->set_trees(vegetation::place_trees(ground, state.trees.rules, preset.window.origin_x,
+                                                preset.window.origin_z, preset.window.extent));
+      forest->set_boulders(vegetation::place_trees(
+          ground, render::default_boulder_rules(preset.shading, state.trees.boulder_density),
+          preset.window.origin_x, preset.window.origin_z, preset.window.extent));
+      placed_generation = scene.generation_count();
+      state.trees.changed = false;
+    } catch (const Error& error) {
+      state.trees.enabled = false;
+      state.status = error.what();
+    }
+  };
   if (planet) {
     planet_camera = std::make_unique<PlanetController>(options.radius, [&](const glm::dvec3& direction) {
       return planet->surface_height(direction, state.edited.shading);
@@ -479,8 +556,18 @@ int run_viewer(const ViewerOptions& options) {
             endless->generated_last_update());
         state.tile_info = info;
       } else {
-        scene.draw(state.camera.camera(), static_cast<float>(width) / static_cast<float>(height),
-                   {state.wireframe, state.show_levels});
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        scene.draw(state.camera.camera(), aspect, {state.wireframe, state.show_levels});
+        grow_forest();
+        if (forest && state.trees.enabled) {
+          render::draw_forest(*forest, scene, state.camera.camera(), aspect);
+          char info[160];
+          std::snprintf(info, sizeof info,
+                        "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
+                        forest->trees().size(), forest->boulders().size(), forest->drawn(0), forest->drawn(1),
+                        forest->drawn(2));
+          state.trees.info = info;
+        }
       }
       frame_timer.end();
       const double gpu = frame_timer.last_ms();

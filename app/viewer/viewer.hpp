@@ -18,6 +18,8 @@ struct ViewerOptions {
   bool infinite = false;   // fly over the endless terrain instead of the preset's window
   bool planet = false;     // orbit the planet (radius below) instead
   double radius = 6371000.0;
+  bool trees = false;                   // start with the forest grown (the Trees section toggles it)
+  std::string species_dir = "species";  // .lsys grammars of the forest
 };
 
 int run_viewer(const ViewerOptions& options);

@@ -86,3 +86,24 @@ TEST(Viewer, OrbitsThePlanet) {
   EXPECT_GT(std::max({middle[0], middle[1], middle[2]}), 20);
   EXPECT_LT(std::max({corner[0], corner[1], corner[2]}), 12);
 }
+
+// With --trees the viewer grows the shipped species and scatters them and boulders over the terrain;
+// a missing species folder is reported in the panel and switches the trees off, it does not stop it.
+TEST(Viewer, GrowsTreesOnTheTerrain) {
+  const TempFolder temp("relief-viewer-trees");
+  const fs::path shot = temp.path / "trees.png";
+  const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
+                              " view --trees --species " + std::string(RELIEF_SOURCE_DIR) +
+                              "/species --samples 1 --width 320 --height 180 --frames 3 --screenshot " +
+                              shot.string() + " > " + (temp.path / "log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream log_file(temp.path / "log");
+  const std::string log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << "viewer failed:\n" << log;
+  EXPECT_TRUE(fs::exists(shot));
+  const std::string missing = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
+                              " view --trees --species " + (temp.path / "nowhere").string() +
+                              " --samples 1 --width 160 --height 90 --frames 2 > " + (temp.path / "log2").string() +
+                              " 2>&1";
+  EXPECT_EQ(std::system(missing.c_str()), 0) << "a missing species folder must not stop the viewer";
+}

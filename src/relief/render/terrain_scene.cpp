@@ -62,6 +62,18 @@ void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRendere
   renderer_.draw(frame);
 }
 
+void draw_forest(Forest& forest, const TerrainScene& scene, const Camera& camera, float aspect) {
+  // The terrain's projection with the view's rotation only: trees are drawn relative to the eye.
+  Forest::Frame frame;
+  frame.eye = glm::dvec3(camera.position);
+  frame.rotation_view_projection =
+      camera.projection(aspect) * glm::lookAt(glm::vec3(0.0f), camera.forward(), glm::vec3(0.0f, 1.0f, 0.0f));
+  frame.shading = scene.preset().shading;
+  frame.fog_distance = scene.preset().window.extent;
+  frame.height_scale = scene.preset().shading.height_scale;
+  forest.draw(frame);
+}
+
 ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples,
                         const TerrainRenderer::View& view, Forest* forest) {
   OffscreenTarget target(width, height, samples);
@@ -69,18 +81,7 @@ ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, in
   target.bind();
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   scene.draw(camera, aspect, view);
-  if (forest) {
-    // The terrain's projection with the view's rotation only: trees are drawn relative to the eye.
-    Forest::Frame frame;
-    frame.eye = glm::dvec3(camera.position);
-    frame.rotation_view_projection =
-        camera.projection(aspect) *
-        glm::lookAt(glm::vec3(0.0f), camera.forward(), glm::vec3(0.0f, 1.0f, 0.0f));
-    frame.shading = scene.preset().shading;
-    frame.fog_distance = scene.preset().window.extent;
-    frame.height_scale = scene.preset().shading.height_scale;
-    forest->draw(frame);
-  }
+  if (forest) draw_forest(*forest, scene, camera, aspect);
   return target.read_pixels();
 }
 

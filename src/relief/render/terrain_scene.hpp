@@ -42,6 +42,9 @@ class TerrainScene {
 };
 
 class Forest;
+// Draws a forest over what `scene` drew with the same camera (eye-relative, the terrain's height scale).
+void draw_forest(Forest& forest, const TerrainScene& scene, const Camera& camera, float aspect);
+
 // Renders one frame offscreen and returns it, rows top to bottom; with a forest, its trees too.
 ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples = 4,
                         const TerrainRenderer::View& view = {}, Forest* forest = nullptr);
