@@ -183,8 +183,8 @@ int run_render(const RenderOptions& options) {
           "--scene materials renders the materials alone: leave out --planet, --infinite and --trees");
     gl::HeadlessContext context;
     gl::ShaderLibrary shaders;
-    io::write_png_rgba8(
-        out, render::render_material_showcase(shaders, options.width, options.height, options.samples));
+    io::write_png_rgba8(out, render::render_material_showcase(shaders, preset.materials, options.width,
+                                                              options.height, options.samples));
     std::printf("%s\n", out.string().c_str());
     return 0;
   }
@@ -211,18 +211,9 @@ int run_render(const RenderOptions& options) {
   view.show_levels = options.show_levels;
   std::unique_ptr<render::Forest> forest;
   if (options.trees) {
-    forest = std::make_unique<render::Forest>(shaders, species);
-    std::vector<std::string> names;
-    for (const vegetation::LSystem& s : species) names.push_back(s.name);
-    vegetation::PlacementSettings rules = render::default_forest_rules(preset.shading, names);
-    for (vegetation::SpeciesRule& rule : rules.species) rule.density *= options.tree_density;
-    const HeightField heights = scene.generator().read_back();
-    const vegetation::Ground ground(heights, preset.window);
-    forest->set_trees(vegetation::place_trees(ground, rules, preset.window.origin_x, preset.window.origin_z,
-                                              preset.window.extent));
-    forest->set_boulders(vegetation::place_trees(
-        ground, render::default_boulder_rules(preset.shading, 6.0 * options.tree_density),
-        preset.window.origin_x, preset.window.origin_z, preset.window.extent));
+    forest = std::make_unique<render::Forest>(shaders, species, preset.materials);
+    render::place_forest(*forest, preset, scene.generator().read_back(),
+                         static_cast<float>(options.tree_density));
     std::fprintf(stderr, "%zu trees of %zu species, %zu boulders\n", forest->trees().size(), species.size(),
                  forest->boulders().size());
   }

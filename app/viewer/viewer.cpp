@@ -393,10 +393,15 @@ int run_viewer(const ViewerOptions& options) {
     try {
       if (!forest) {
         species = vegetation::load_species(options.species_dir);
-        forest = std::make_unique<render::Forest>(shaders, species);
+        forest = std::make_unique<render::Forest>(shaders, species, state.edited.materials);
         std::vector<std::string> names;
         for (const vegetation::LSystem& s : species) names.push_back(s.name);
         state.trees.rules = render::default_forest_rules(state.edited.shading, names);
+        state.trees.rules.spacing = static_cast<double>(state.edited.trees.spacing);
+        state.trees.rules.seed = state.edited.trees.seed;
+        for (vegetation::SpeciesRule& rule : state.trees.rules.species)
+          rule.density *= static_cast<double>(state.edited.trees.density);
+        state.trees.boulder_density = static_cast<double>(state.edited.trees.boulders);
       }
       if (!state.trees.changed && placed_generation == scene.generation_count()) return;
       const TerrainPreset& preset = scene.preset();

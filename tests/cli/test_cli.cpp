@@ -804,7 +804,8 @@ TEST_F(Cli, SampleRefusesCpuWithGpu) {
 // --- bench -------------------------------------------------------------------------------------------
 
 TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
-  const Result result = relief({"bench", "--quick", "--json"});
+  const Result result =
+      relief({"bench", "--quick", "--json", "--species", std::string(RELIEF_SOURCE_DIR) + "/species"});
   ASSERT_EQ(result.exit_code, 0) << result;
   nlohmann::json report;
   ASSERT_NO_THROW(report = nlohmann::json::parse(result.out)) << result;
@@ -825,6 +826,15 @@ TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
       }
     }
   }
+  // Trees: every species timed, and frames with 10,000 and 100,000 trees from two views.
+  ASSERT_TRUE(report.contains("trees"));
+  EXPECT_EQ(report.at("trees").at("species").size(), 5u);
+  for (const nlohmann::json& species : report.at("trees").at("species"))
+    EXPECT_GT(species.at("triangles").get<int>(), 0);
+  ASSERT_EQ(report.at("trees").at("frames").size(), 4u);
+  for (const nlohmann::json& frame : report.at("trees").at("frames"))
+    EXPECT_GT(frame.at("frame_ms").get<double>(), 0.0);
+  EXPECT_EQ(report.at("trees").at("frames")[2].at("trees"), 100000);
   EXPECT_TRUE(files_in(work()).empty());
 }
 

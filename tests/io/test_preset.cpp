@@ -570,3 +570,29 @@ TEST(Preset, BadLayersAreRefusedNamingTheirPath) {
   EXPECT_HAS(message_of_text(R"({"layers": [{"noise": {"period": 4, "lacunarity": 2.5}}]})"),
              "layers[0]: period = 4 needs a whole lacunarity");
 }
+
+TEST(Preset, MaterialsAndTreesAreReadAndRoundTrip) {
+  const TerrainPreset p = relief::parse_preset(
+      R"({"materials": {"wood": {"ring_spacing": 0.01, "light": [0.9, 0.8, 0.7]}, "granite": {"crystal_size": 0.03}},
+          "trees": {"density": 2.5, "spacing": 6, "boulders": 0, "seed": 9}})");
+  EXPECT_EQ(p.materials.wood.ring_spacing, 0.01f);
+  EXPECT_EQ(p.materials.wood.light[1], 0.8f);
+  EXPECT_EQ(p.materials.wood.dark, TerrainPreset{}.materials.wood.dark);
+  EXPECT_EQ(p.materials.granite.crystal_size, 0.03f);
+  EXPECT_EQ(p.materials.marble, TerrainPreset{}.materials.marble);
+  EXPECT_EQ(p.trees.density, 2.5f);
+  EXPECT_EQ(p.trees.spacing, 6.0f);
+  EXPECT_EQ(p.trees.boulders, 0.0f);
+  EXPECT_EQ(p.trees.seed, 9u);
+  EXPECT_EQ(relief::preset_from_json(relief::to_json(p)), p);
+  EXPECT_HAS(message_of_text(R"({"materials": {"wood": {"light": [1, 0]}}})"),
+             "'materials.wood.light' must be three numbers");
+  EXPECT_HAS(message_of_text(R"({"materials": {"marble": {"dark": [0, 2, 0]}}})"),
+             "'materials.marble.dark[1]' = 2 is outside [0, 1]");
+  EXPECT_HAS(message_of_text(R"({"materials": {"granite": {"crystal_size": 0}}})"),
+             "'materials.granite.crystal_size' = 0 is outside");
+  EXPECT_HAS(message_of_text(R"({"materials": {"oak": {}}})"), "unknown preset key 'materials.oak'");
+  EXPECT_HAS(message_of_text(R"({"trees": {"spacing": 0.1}})"),
+             "'trees.spacing' = 0.1 is outside [0.5, 1000]");
+  EXPECT_HAS(message_of_text(R"({"trees": {"density": -1}})"), "'trees.density' = -1 is outside [0, 20]");
+}

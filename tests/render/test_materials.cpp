@@ -161,8 +161,8 @@ TEST(SolidTexture, MaterialsDifferFromEachOtherAndFromPlainColour) {
 
 // The showcase render is deterministic and shows three different materials.
 TEST_F(GlTest, MaterialShowcaseIsDeterministic) {
-  const ImageRgba8 a = render::render_material_showcase(shaders(), 240, 135, 1);
-  const ImageRgba8 b = render::render_material_showcase(shaders(), 240, 135, 1);
+  const ImageRgba8 a = render::render_material_showcase(shaders(), {}, 240, 135, 1);
+  const ImageRgba8 b = render::render_material_showcase(shaders(), {}, 240, 135, 1);
   EXPECT_EQ(compare_images(a, b).max, 0);
   // The three logs' middles (a third of the way up the picture's objects) are not the same colour.
   const std::uint8_t *wood = a.pixel(62, 60), *marble = a.pixel(120, 60), *granite = a.pixel(178, 60);

@@ -389,6 +389,58 @@ void read_lod(ObjectReader& r, LodSettings& lod) {
   r.integer("patches", lod.patches, 1, 256);
 }
 
+void read_colour(ObjectReader& r, const char* key, noise::Colour& colour) {
+  if (!r.has(key)) {
+    (void)r.array(key);  // known here
+    return;
+  }
+  const auto elements = r.array(key);
+  if (elements.size() != 3) {
+    throw Error("preset key '" + r.child_path(key) + "' must be three numbers [red, green, blue], not " +
+                std::to_string(elements.size()));
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    const json& value = *elements[c].first;
+    const double number = value.is_number() ? value.get<double>() : -1.0;
+    if (!(number >= 0.0 && number <= 1.0))
+      throw Error("preset key '" + elements[c].second + "' = " + value.dump() + " is outside [0, 1]");
+    colour[c] = static_cast<float>(number);
+  }
+}
+
+void read_material(ObjectReader& r, noise::SolidTextureParams& m) {
+  read_colour(r, "light", m.light);
+  read_colour(r, "dark", m.dark);
+  r.number("scale", m.scale, 1e-4f, 1e4f);
+  r.number("ring_spacing", m.ring_spacing, 1e-4f, 10.0f);
+  r.number("ring_wobble", m.ring_wobble, 0.0f, 20.0f);
+  r.number("grain", m.grain, 0.0f, 1.0f);
+  r.number("vein_frequency", m.vein_frequency, 1e-3f, 1e3f);
+  r.number("turbulence", m.turbulence, 0.0f, 20.0f);
+  r.number("crystal_size", m.crystal_size, 1e-4f, 10.0f);
+  r.seed("seed", m.seed);
+}
+
+json material_json(const noise::SolidTextureParams& m) {
+  return {{"light", {float_value(m.light[0]), float_value(m.light[1]), float_value(m.light[2])}},
+          {"dark", {float_value(m.dark[0]), float_value(m.dark[1]), float_value(m.dark[2])}},
+          {"scale", float_value(m.scale)},
+          {"ring_spacing", float_value(m.ring_spacing)},
+          {"ring_wobble", float_value(m.ring_wobble)},
+          {"grain", float_value(m.grain)},
+          {"vein_frequency", float_value(m.vein_frequency)},
+          {"turbulence", float_value(m.turbulence)},
+          {"crystal_size", float_value(m.crystal_size)},
+          {"seed", m.seed}};
+}
+
+void read_trees(ObjectReader& r, TreeSettings& t) {
+  r.number("density", t.density, 0.0f, 20.0f);
+  r.number("spacing", t.spacing, 0.5f, 1000.0f);
+  r.number("boulders", t.boulders, 0.0f, 1000.0f);
+  r.seed("seed", t.seed);
+}
+
 void read_camera(ObjectReader& r, CameraSettings& c) {
   r.number("yaw_deg", c.yaw_deg, -360.0f, 360.0f);
   r.number("pitch_deg", c.pitch_deg, -89.0f, 89.0f);
@@ -588,6 +640,15 @@ json to_json(const TerrainPreset& p) {
         {"distance", float_value(p.camera.distance)},
         {"target_height", float_value(p.camera.target_height)},
         {"fov_deg", float_value(p.camera.fov_deg)}}},
+      {"materials",
+       {{"wood", material_json(p.materials.wood)},
+        {"marble", material_json(p.materials.marble)},
+        {"granite", material_json(p.materials.granite)}}},
+      {"trees",
+       {{"density", float_value(p.trees.density)},
+        {"spacing", float_value(p.trees.spacing)},
+        {"boulders", float_value(p.trees.boulders)},
+        {"seed", p.trees.seed}}},
   };
 }
 
@@ -623,6 +684,12 @@ TerrainPreset preset_from_json(const json& document) {
   read_section(top, "shading", [&](ObjectReader& r) { read_shading(r, preset.shading); });
   read_section(top, "camera", [&](ObjectReader& r) { read_camera(r, preset.camera); });
   read_section(top, "lod", [&](ObjectReader& r) { read_lod(r, preset.lod); });
+  read_section(top, "materials", [&](ObjectReader& r) {
+    read_section(r, "wood", [&](ObjectReader& m) { read_material(m, preset.materials.wood); });
+    read_section(r, "marble", [&](ObjectReader& m) { read_material(m, preset.materials.marble); });
+    read_section(r, "granite", [&](ObjectReader& m) { read_material(m, preset.materials.granite); });
+  });
+  read_section(top, "trees", [&](ObjectReader& r) { read_trees(r, preset.trees); });
   top.finish();
   // What single keys cannot show: combinations (a derivative fractal of Worley noise, a period with a
   // fractional lacunarity).

@@ -8,6 +8,7 @@
 #include "relief/noise/fbm.hpp"
 #include "relief/noise/heightmap.hpp"
 #include "relief/noise/layered_terrain.hpp"
+#include "relief/noise/solid_texture.hpp"
 
 namespace relief {
 
@@ -53,6 +54,25 @@ struct LodSettings {
   bool operator==(const LodSettings&) const = default;
 };
 
+// The solid textures of the scene's meshes (noise/solid_texture.hpp): wood on tree trunks, granite on
+// boulders, marble in the materials showcase.
+struct MaterialSettings {
+  noise::SolidTextureParams wood = noise::default_solid_texture(noise::SolidTexture::wood);
+  noise::SolidTextureParams marble = noise::default_solid_texture(noise::SolidTexture::marble);
+  noise::SolidTextureParams granite = noise::default_solid_texture(noise::SolidTexture::granite);
+  bool operator==(const MaterialSettings&) const = default;
+};
+
+// Trees and boulders on the terrain (relief render --trees, the viewer's Trees section): the species'
+// own rules come from the terrain's colour bands; these scale and space them.
+struct TreeSettings {
+  float density = 1.0f;   // factor on every species' density
+  float spacing = 3.0f;   // metres between trees at least
+  float boulders = 6.0f;  // per hectare
+  std::uint32_t seed = 1;
+  bool operator==(const TreeSettings&) const = default;
+};
+
 // Everything that defines a terrain and how it is shown: what presets store.
 // Format version 2 stores the terrain as "layers"; version 1 files (one "fbm" object) load as the
 // one-layer terrain, and "fbm" stays accepted as that shorthand.
@@ -67,6 +87,8 @@ struct TerrainPreset {
   ShadingSettings shading;
   CameraSettings camera;
   LodSettings lod;
+  MaterialSettings materials;
+  TreeSettings trees;
 
   bool operator==(const TerrainPreset&) const = default;
 };

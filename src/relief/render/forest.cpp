@@ -12,12 +12,9 @@
 
 namespace relief::render {
 
-MeshSurface bark_surface() {
+MeshSurface bark_surface(const noise::SolidTextureParams& wood) {
   MeshSurface surface;
-  surface.material = noise::default_solid_texture(noise::SolidTexture::wood);
-  surface.material->light = {0.50f, 0.38f, 0.27f};
-  surface.material->dark = {0.24f, 0.17f, 0.11f};
-  surface.material->ring_spacing = 0.008f;
+  surface.material = wood;
   return surface;
 }
 
@@ -37,8 +34,9 @@ MeshSurface billboard_surface(const gl::Texture& picture) {
 }
 }  // namespace
 
-Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species)
-    : renderer_(library) {
+Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species,
+               const MaterialSettings& materials)
+    : renderer_(library), materials_(materials) {
   if (species.empty()) throw Error("a forest needs at least one species");
   boulder_[0] = std::make_unique<GpuMesh>(terrain::make_boulder(9, 1.0f, 3));
   boulder_[1] = std::make_unique<GpuMesh>(terrain::make_boulder(9, 1.0f, 1));
@@ -64,9 +62,9 @@ Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::L
     }
     s.card = std::make_unique<GpuMesh>(s.lods.billboard);
     ShadingSettings light;
-    s.impostor =
-        render_impostor(library, {{&s.lods.full.bark, bark_surface()}, {&s.lods.full.leaves, leaf_surface()}},
-                        s.lods.low, s.lods.high, 256, light);
+    s.impostor = render_impostor(
+        library, {{&s.lods.full.bark, bark_surface(materials_.wood)}, {&s.lods.full.leaves, leaf_surface()}},
+        s.lods.low, s.lods.high, 256, light);
     species_.push_back(std::move(s));
   }
 }
@@ -109,8 +107,7 @@ void Forest::draw(const Frame& frame) {
   }
   MeshRenderer::Frame mesh_frame{frame.rotation_view_projection, frame.shading, frame.fog_distance};
   MeshSurface granite;
-  granite.material = noise::default_solid_texture(noise::SolidTexture::granite);
-  granite.material->crystal_size = 0.02f;
+  granite.material = materials_.granite;
   drawn_boulders_ = rocks[0].size() + rocks[1].size();
   for (int level = 0; level < 2; ++level) renderer_.draw(*boulder_[level], granite, rocks[level], mesh_frame);
   last_triangles_ = 0;
@@ -122,7 +119,7 @@ void Forest::draw(const Frame& frame) {
       drawn_[level] += instances.size();
       const Species& s = species_[k];
       if (level < 2) {
-        renderer_.draw(*s.bark[level], bark_surface(), instances, mesh_frame);
+        renderer_.draw(*s.bark[level], bark_surface(materials_.wood), instances, mesh_frame);
         renderer_.draw(*s.leaves[level], leaf_surface(), instances, mesh_frame);
         last_triangles_ += (s.bark[level]->triangles() + s.leaves[level]->triangles()) * instances.size();
       } else {
@@ -144,6 +141,24 @@ vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shadi
   settings.moisture.amplitude = 0.0f;
   settings.species.push_back({"Boulder", -1e9, 1e9, 50.0, density, 1.0});
   return settings;
+}
+
+void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
+                  float density_factor) {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < forest.species_count(); ++k) names.push_back(forest.species(k).name);
+  vegetation::PlacementSettings rules = default_forest_rules(preset.shading, names);
+  rules.spacing = static_cast<double>(preset.trees.spacing);
+  rules.seed = preset.trees.seed;
+  for (vegetation::SpeciesRule& rule : rules.species)
+    rule.density *= static_cast<double>(preset.trees.density * density_factor);
+  const vegetation::Ground ground(heights, preset.window);
+  const auto& w = preset.window;
+  forest.set_trees(vegetation::place_trees(ground, rules, w.origin_x, w.origin_z, w.extent));
+  vegetation::PlacementSettings rocks =
+      default_boulder_rules(preset.shading, static_cast<double>(preset.trees.boulders * density_factor));
+  rocks.seed = preset.trees.seed ^ 0x5bd1e995u;
+  forest.set_boulders(vegetation::place_trees(ground, rocks, w.origin_x, w.origin_z, w.extent));
 }
 
 vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,

@@ -37,7 +37,9 @@ class Forest {
   };
 
   // Grows each grammar (its own iterations and seed) and makes its meshes and its billboard picture.
-  Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species);
+  // Trunks wear the materials' wood, boulders their granite.
+  Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species,
+         const MaterialSettings& materials = {});
 
   void set_trees(std::vector<vegetation::TreeInstance> trees) { trees_ = std::move(trees); }
   // Boulders in granite, drawn out to distances.boulders (their species index is ignored).
@@ -64,6 +66,7 @@ class Forest {
 
  private:
   MeshRenderer renderer_;
+  MaterialSettings materials_;
   std::vector<Species> species_;
   std::vector<vegetation::TreeInstance> trees_;
   std::vector<vegetation::TreeInstance> boulders_;
@@ -76,9 +79,14 @@ class Forest {
 // Boulders: density per hectare on ground up to 50 degrees steep, above water (metres of the preset).
 vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shading, double density = 6.0);
 
-// How trees look: trunks and branches in the wood solid texture (rings around each tree's vertical
-// axis), leaves plain green and two-sided.
-MeshSurface bark_surface();
+// The species and boulder rules of a preset (its colour bands and its `trees` section) for the species
+// grown, placed over the preset's window on `heights` (the height map the terrain is drawn from).
+void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
+                  float density_factor = 1.0f);
+
+// How trees look: trunks and branches in a wood solid texture (rings around each tree's vertical axis),
+// leaves plain green and two-sided.
+MeshSurface bark_surface(const noise::SolidTextureParams& wood = MaterialSettings{}.wood);
 MeshSurface leaf_surface();
 
 // The species rules a terrain preset suggests: broadleaves and shrubs low, firs and pines higher, a few

@@ -129,7 +129,8 @@ std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
   return picture;
 }
 
-ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, int width, int height, int samples) {
+ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, const MaterialSettings& materials,
+                                    int width, int height, int samples) {
   const glm::vec3 eye(0.0f, 2.0f, 4.6f);
   const glm::mat4 view =
       glm::lookAt(glm::vec3(0.0f), glm::vec3(0.0f, 0.35f, 0.0f) - eye, glm::vec3(0.0f, 1.0f, 0.0f));
@@ -155,11 +156,10 @@ ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, int width,
   renderer.draw(GpuMesh(make_box(6.0f, 0.1f, 4.0f)), floor, at(0.0f, -0.05f, 0.0f), frame);
   const GpuMesh log(make_cylinder(0.32f, 0.9f, 48));
   const GpuMesh rock(terrain::make_boulder(4, 0.42f, 4));
-  const noise::SolidTexture kinds[3] = {noise::SolidTexture::wood, noise::SolidTexture::marble,
-                                        noise::SolidTexture::granite};
+  const noise::SolidTextureParams* kinds[3] = {&materials.wood, &materials.marble, &materials.granite};
   for (int k = 0; k < 3; ++k) {
     MeshSurface surface;
-    surface.material = noise::default_solid_texture(kinds[k]);
+    surface.material = *kinds[k];
     const float x = -1.5f + 1.5f * static_cast<float>(k);
     renderer.draw(log, surface, at(x, 0.0f, -0.55f), frame);
     renderer.draw(rock, surface, at(x, 0.0f, 0.65f, 0.7f * static_cast<float>(k)), frame);

@@ -79,7 +79,8 @@ std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
 
 // The solid textures side by side: for wood, marble and granite (left to right) a log standing on end
 // (the top shows the rings) and a boulder, on a plain floor.
-ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, int width, int height, int samples = 4);
+ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, const MaterialSettings& materials,
+                                    int width, int height, int samples = 4);
 
 ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,
                                int width, int height, float yaw_deg = 30.0f, int samples = 4);
