@@ -140,8 +140,22 @@ int run_infinite_render(const RenderOptions& options, const TerrainPreset& prese
   settings.target_edge_px = preset.lod.target_edge_px;
   render::EndlessTerrain terrain(shaders, settings);
   terrain.update(preset.terrain, eye.x, eye.z, true);
+  std::unique_ptr<render::Forest> forest;
+  if (options.trees) {
+    forest = std::make_unique<render::Forest>(shaders, vegetation::load_species(options.species_dir),
+                                              preset.materials);
+    render::EndlessForest placer;
+    placer.update(terrain, *forest,
+                  render::forest_rules(*forest, preset, static_cast<float>(options.tree_density)),
+                  terrain.drawn_tiles());
+    std::fprintf(stderr, "%zu trees, %zu boulders on %zu tiles\n", forest->trees().size(),
+                 forest->boulders().size(), placer.placed_tiles());
+  }
   const ImageRgba8 image =
-      render::render_endless_image(terrain, frame, options.width, options.height, options.samples);
+      render::render_endless_image(terrain, frame, options.width, options.height, options.samples,
+                                   [&](const render::EndlessTerrain::Frame& sized) {
+                                     if (forest) render::draw_forest(*forest, sized);
+                                   });
   const std::filesystem::path out(options.out);
   io::write_png_rgba8(out, image);
   std::printf("%s\n", out.string().c_str());
@@ -188,8 +202,7 @@ int run_render(const RenderOptions& options) {
     std::printf("%s\n", out.string().c_str());
     return 0;
   }
-  if (options.trees && (options.planet || options.infinite))
-    throw Error("--trees grow on the preset's window; not yet with --planet or --infinite");
+  if (options.trees && options.planet) throw Error("--trees grow on the flat terrain; not yet with --planet");
   if (options.planet) return run_planet_render(options, preset);
   if (options.infinite) return run_infinite_render(options, preset);
   if (options.camera_pos.empty() != options.look_at.empty())

@@ -252,7 +252,7 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
       if (sizes[i] == p.grid_size) grid_index = i;
     if (ImGui::Combo("grid", &grid_index, size_names, 5)) p.grid_size = sizes[grid_index];
   }
-  if (!state.infinite && ImGui::CollapsingHeader("Trees")) {
+  if (!state.planet_camera && ImGui::CollapsingHeader("Trees")) {
     ViewerState::Trees& t = state.trees;
     t.changed |= ImGui::Checkbox("grow trees and boulders", &t.enabled);
     for (std::size_t k = 0; k < t.rules.species.size(); ++k) {
@@ -388,37 +388,40 @@ int run_viewer(const ViewerOptions& options) {
   std::vector<vegetation::LSystem> species;
   int placed_generation = -1;
   state.trees.enabled = options.trees;
-  auto grow_forest = [&] {
-    if (!state.trees.enabled || state.infinite) return;
+  // The species grown once, when trees are first asked for; the rules start from the preset's.
+  auto ensure_forest = [&] {
+    if (!state.trees.enabled || planet) return false;
+    if (forest) return true;
     try {
-      if (!forest) {
-        species = vegetation::load_species(options.species_dir);
-        forest = std::make_unique<render::Forest>(shaders, species, state.edited.materials);
-        std::vector<std::string> names;
-        for (const vegetation::LSystem& s : species) names.push_back(s.name);
-        state.trees.rules = render::default_forest_rules(state.edited.shading, names);
-        state.trees.rules.spacing = static_cast<double>(state.edited.trees.spacing);
-        state.trees.rules.seed = state.edited.trees.seed;
-        for (vegetation::SpeciesRule& rule : state.trees.rules.species)
-          rule.density *= static_cast<double>(state.edited.trees.density);
-        state.trees.boulder_density = static_cast<double>(state.edited.trees.boulders);
-      }
-      if (!state.trees.changed && placed_generation == scene.generation_count()) return;
-      const TerrainPreset& preset = scene.preset();
-      const HeightField heights = scene.generator().read_back();
-      const vegetation::Ground ground(heights, preset.window);
-      forest->set_trees(vegetation::place_trees(ground, state.trees.rules, preset.window.origin_x,
-                                                preset.window.origin_z, preset.window.extent));
-      forest->set_boulders(vegetation::place_trees(
-          ground, render::default_boulder_rules(preset.shading, state.trees.boulder_density),
-          preset.window.origin_x, preset.window.origin_z, preset.window.extent));
-      placed_generation = scene.generation_count();
-      state.trees.changed = false;
+      species = vegetation::load_species(options.species_dir);
+      forest = std::make_unique<render::Forest>(shaders, species, state.edited.materials);
+      state.trees.rules = render::forest_rules(*forest, state.edited).trees;
+      state.trees.boulder_density = static_cast<double>(state.edited.trees.boulders);
+      return true;
     } catch (const Error& error) {
       state.trees.enabled = false;
       state.status = error.what();
+      return false;
     }
   };
+  auto boulder_rules = [&] {
+    return render::default_boulder_rules(state.edited.shading, state.trees.boulder_density);
+  };
+  // Over the preset's window: placed again when the rules or the terrain change.
+  auto grow_forest = [&] {
+    if (state.infinite || !ensure_forest()) return;
+    if (!state.trees.changed && placed_generation == scene.generation_count()) return;
+    const TerrainPreset& preset = scene.preset();
+    const HeightField heights = scene.generator().read_back();
+    const vegetation::Ground ground(heights, preset.window);
+    const auto& w = preset.window;
+    forest->set_trees(vegetation::place_trees(ground, state.trees.rules, w.origin_x, w.origin_z, w.extent));
+    forest->set_boulders(vegetation::place_trees(ground, boulder_rules(), w.origin_x, w.origin_z, w.extent));
+    placed_generation = scene.generation_count();
+    state.trees.changed = false;
+  };
+  // Over the endless terrain: per tile, a few tiles a frame.
+  render::EndlessForest endless_forest;
   if (planet) {
     planet_camera = std::make_unique<PlanetController>(options.radius, [&](const glm::dvec3& direction) {
       return planet->surface_height(direction, state.edited.shading);
@@ -552,6 +555,14 @@ int run_viewer(const ViewerOptions& options) {
         view_frame.view.show_levels = state.show_levels;
         endless->update(state.edited.terrain, view_frame.eye.x, view_frame.eye.z, frame == 0);
         endless->draw(view_frame);
+        if (ensure_forest()) {
+          if (state.trees.changed) {
+            endless_forest = render::EndlessForest();
+            state.trees.changed = false;
+          }
+          endless_forest.update(*endless, *forest, {state.trees.rules, boulder_rules()});
+          render::draw_forest(*forest, view_frame);
+        }
         char info[256];
         std::snprintf(
             info, sizeof info,

@@ -485,6 +485,34 @@ TEST_F(Cli, LsystemPrintsExportsAndRendersAPlant) {
                  {"no/such"}, {"algae.lsys", "hazel.obj", "hazel.mtl", "hazel.png"});
 }
 
+// --trees over the window and over the endless terrain; refused with --planet; --scene materials.
+TEST_F(Cli, RenderGrowsTreesAndShowsMaterials) {
+  const std::string species = std::string(RELIEF_SOURCE_DIR) + "/species";
+  Result result =
+      relief({"render", "--trees", "--species", species, "--heightmap-size", "257", "--grid-size", "257",
+              "--samples", "1", "--width", "96", "--height", "54", "--out", in_work("window.png")});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_NE(result.err.find("trees of 5 species"), std::string::npos) << result;
+  result = relief({"render", "--infinite", "--trees", "--species", species, "--camera-pos", "0,300,0",
+                   "--look-at", "300,200,-300", "--samples", "1", "--width", "96", "--height", "54", "--out",
+                   in_work("endless.png")});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  EXPECT_NE(result.err.find("boulders on"), std::string::npos) << result;
+  result = relief({"render", "--scene", "materials", "--samples", "1", "--width", "96", "--height", "54",
+                   "--out", in_work("materials.png")});
+  ASSERT_EQ(result.exit_code, 0) << result;
+  const std::set<std::string> made = {"window.png", "endless.png", "materials.png"};
+  EXPECT_EQ(files_in(work()), made);
+  expect_refused(relief({"render", "--planet", "--trees", "--out", in_work("p.png")}),
+                 {"--trees", "--planet"}, made);
+  expect_refused(relief({"render", "--trees", "--species", in_work("none"), "--out", in_work("p.png")}),
+                 {"species folder", "none"}, made);
+  expect_refused(relief({"render", "--trees", "--tree-density", "50", "--out", in_work("p.png")}),
+                 {"--tree-density 50", "[0, 20]"}, made);
+  expect_refused(relief({"render", "--scene", "materials", "--trees", "--out", in_work("p.png")}),
+                 {"--scene"}, made);
+}
+
 TEST_F(Cli, HeightmapRefusesBadPlanetOptions) {
   expect_refused(relief({"heightmap", "--planet", "--face", "6", "--out", in_work("p.pfm")}),
                  {"--face 6", "[0, 5]"});

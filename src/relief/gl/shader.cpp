@@ -181,8 +181,20 @@ Program::Program(const ShaderLibrary& library, const std::vector<ShaderStage>& s
   }
 }
 
+namespace {
+// A deleted program stays alive while it is current and dies when something else is bound; code that
+// saves and restores the current program (Dear ImGui's back end does) would then restore a dead id.
+void delete_program(GLuint id) {
+  if (id == 0) return;
+  GLint current = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+  if (static_cast<GLuint>(current) == id) glUseProgram(0);
+  glDeleteProgram(id);
+}
+}  // namespace
+
 Program::~Program() {
-  if (id_ != 0) glDeleteProgram(id_);
+  delete_program(id_);
 }
 
 Program::Program(Program&& other) noexcept
@@ -192,7 +204,7 @@ Program::Program(Program&& other) noexcept
 
 Program& Program::operator=(Program&& other) noexcept {
   if (this != &other) {
-    if (id_ != 0) glDeleteProgram(id_);
+    delete_program(id_);
     id_ = std::exchange(other.id_, 0);
     files_ = std::move(other.files_);
     locations_ = std::move(other.locations_);

@@ -70,6 +70,22 @@ void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, 
   gl::check_errors("endless terrain update");
 }
 
+HeightField EndlessTerrain::read_tile(const TileKey& key) const {
+  const std::optional<std::size_t> slot = cache_.slot(key);
+  if (!slot || !cache_.ready(key))
+    throw Error("tile " + std::to_string(key.level) + "/" + std::to_string(key.x) + "/" +
+                std::to_string(key.z) + " is not resident");
+  return tiles_.read(*slot);
+}
+
+noise::WorldWindow EndlessTerrain::tile_window(const TileKey& key) const {
+  const double size = settings_.layout.tile_size(key.level);
+  const double spacing = size / (settings_.tile_samples - 1);
+  return {static_cast<float>(static_cast<double>(key.x) * size - spacing),
+          static_cast<float>(static_cast<double>(key.z) * size - spacing),
+          static_cast<float>(size + 2.0 * spacing)};
+}
+
 void EndlessTerrain::draw(const Frame& frame) {
   Camera camera = frame.camera;
   camera.position = glm::vec3(0.0f, 0.0f, 0.0f);  // camera-relative: the eye is the origin
@@ -163,13 +179,15 @@ std::string EndlessTerrain::shader_error() const {
 }
 
 ImageRgba8 render_endless_image(EndlessTerrain& terrain, const EndlessTerrain::Frame& frame, int width,
-                                int height, int samples) {
+                                int height, int samples,
+                                const std::function<void(const EndlessTerrain::Frame&)>& also) {
   OffscreenTarget target(width, height, samples);
   gl::FramebufferScope restore;
   target.bind();
   EndlessTerrain::Frame sized = frame;
   sized.aspect = static_cast<float>(width) / static_cast<float>(height);
   terrain.draw(sized);
+  if (also) also(sized);
   return target.read_pixels();
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
@@ -60,6 +61,10 @@ class EndlessTerrain {
 
   std::size_t resident_tiles() const { return cache_.size(); }
   std::size_t drawn_tiles() const { return drawn_.size(); }
+  const std::vector<TileKey>& drawn() const { return drawn_; }
+  // A drawn tile's samples, apron included, and the world window they cover (for placing things on it).
+  HeightField read_tile(const TileKey& key) const;
+  noise::WorldWindow tile_window(const TileKey& key) const;
   std::size_t generated_last_update() const { return generated_last_update_; }
   std::size_t last_triangle_count() const { return last_triangle_count_; }
   std::size_t memory_bytes() const;
@@ -92,7 +97,9 @@ class EndlessTerrain {
 };
 
 // Renders one frame of the endless terrain offscreen, rows top to bottom.
+// `also` draws more into the frame after the terrain (trees, say), with the frame's aspect.
 ImageRgba8 render_endless_image(EndlessTerrain& terrain, const EndlessTerrain::Frame& frame, int width,
-                                int height, int samples = 4);
+                                int height, int samples = 4,
+                                const std::function<void(const EndlessTerrain::Frame&)>& also = nullptr);
 
 }  // namespace relief::render

@@ -143,22 +143,70 @@ vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shadi
   return settings;
 }
 
-void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
-                  float density_factor) {
+void draw_forest(Forest& forest, const EndlessTerrain::Frame& frame) {
+  Camera camera = frame.camera;
+  camera.position = glm::vec3(0.0f);
+  Forest::Frame f;
+  f.eye = frame.eye;
+  f.rotation_view_projection = camera.projection(frame.aspect) * camera.view();
+  f.shading = frame.shading;
+  f.fog_distance = frame.fog_distance;
+  f.height_scale = frame.shading.height_scale;
+  forest.draw(f);
+}
+
+ForestRules forest_rules(const Forest& forest, const TerrainPreset& preset, float density_factor) {
   std::vector<std::string> names;
   for (std::size_t k = 0; k < forest.species_count(); ++k) names.push_back(forest.species(k).name);
-  vegetation::PlacementSettings rules = default_forest_rules(preset.shading, names);
-  rules.spacing = static_cast<double>(preset.trees.spacing);
-  rules.seed = preset.trees.seed;
-  for (vegetation::SpeciesRule& rule : rules.species)
+  ForestRules rules{
+      default_forest_rules(preset.shading, names),
+      default_boulder_rules(preset.shading, static_cast<double>(preset.trees.boulders * density_factor))};
+  rules.trees.spacing = static_cast<double>(preset.trees.spacing);
+  rules.trees.seed = preset.trees.seed;
+  for (vegetation::SpeciesRule& rule : rules.trees.species)
     rule.density *= static_cast<double>(preset.trees.density * density_factor);
+  rules.boulders.seed = preset.trees.seed ^ 0x5bd1e995u;
+  return rules;
+}
+
+void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
+                  float density_factor) {
+  const ForestRules rules = forest_rules(forest, preset, density_factor);
   const vegetation::Ground ground(heights, preset.window);
   const auto& w = preset.window;
-  forest.set_trees(vegetation::place_trees(ground, rules, w.origin_x, w.origin_z, w.extent));
-  vegetation::PlacementSettings rocks =
-      default_boulder_rules(preset.shading, static_cast<double>(preset.trees.boulders * density_factor));
-  rocks.seed = preset.trees.seed ^ 0x5bd1e995u;
-  forest.set_boulders(vegetation::place_trees(ground, rocks, w.origin_x, w.origin_z, w.extent));
+  forest.set_trees(vegetation::place_trees(ground, rules.trees, w.origin_x, w.origin_z, w.extent));
+  forest.set_boulders(vegetation::place_trees(ground, rules.boulders, w.origin_x, w.origin_z, w.extent));
+}
+
+void EndlessForest::update(const EndlessTerrain& terrain, Forest& forest, const ForestRules& rules,
+                           std::size_t budget) {
+  std::unordered_map<TileKey, Placed, TileKeyHash> kept;
+  std::size_t placed = 0;
+  for (const TileKey& key : terrain.drawn()) {
+    if (key.level > max_level_) continue;
+    auto found = cache_.find(key);
+    if (found != cache_.end()) {
+      kept.emplace(key, std::move(found->second));
+      continue;
+    }
+    if (placed >= budget) continue;
+    const HeightField heights = terrain.read_tile(key);
+    const vegetation::Ground ground(heights, terrain.tile_window(key));
+    // The tile proper, without its apron: neighbours place their own.
+    const double size = terrain.settings().layout.tile_size(key.level);
+    const double x0 = static_cast<double>(key.x) * size, z0 = static_cast<double>(key.z) * size;
+    kept.emplace(key, Placed{vegetation::place_trees(ground, rules.trees, x0, z0, size),
+                             vegetation::place_trees(ground, rules.boulders, x0, z0, size)});
+    ++placed;
+  }
+  cache_ = std::move(kept);
+  std::vector<vegetation::TreeInstance> trees, boulders;
+  for (const auto& [key, p] : cache_) {
+    trees.insert(trees.end(), p.trees.begin(), p.trees.end());
+    boulders.insert(boulders.end(), p.boulders.begin(), p.boulders.end());
+  }
+  forest.set_trees(std::move(trees));
+  forest.set_boulders(std::move(boulders));
 }
 
 vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,

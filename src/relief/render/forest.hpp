@@ -4,13 +4,16 @@
 #include <glm/vec3.hpp>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "relief/gl/objects.hpp"
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/endless_terrain.hpp"
 #include "relief/render/mesh_renderer.hpp"
+#include "relief/render/tile_quadtree.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
 #include "relief/vegetation/tree_mesh.hpp"
@@ -83,6 +86,33 @@ vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shadi
 // grown, placed over the preset's window on `heights` (the height map the terrain is drawn from).
 void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
                   float density_factor = 1.0f);
+
+// Draws a forest over the endless terrain's frame (the same lens and eye).
+void draw_forest(Forest& forest, const EndlessTerrain::Frame& frame);
+
+struct ForestRules {
+  vegetation::PlacementSettings trees, boulders;
+};
+ForestRules forest_rules(const Forest& forest, const TerrainPreset& preset, float density_factor = 1.0f);
+
+// Trees on the endless terrain: placed per drawn tile up to `max_level` (level-2 tiles are 1 km; coarser
+// ones lie beyond the billboard distance) from the tile's own samples, a few new tiles a call, cached
+// while the tile is drawn. Placement depends only on world coordinates, so a place keeps its trees when
+// its tile is replaced by a finer or coarser one (their heights differ by the coarser sampling).
+class EndlessForest {
+ public:
+  explicit EndlessForest(int max_level = 2) : max_level_(max_level) {}
+  void update(const EndlessTerrain& terrain, Forest& forest, const ForestRules& rules,
+              std::size_t budget = 4);
+  std::size_t placed_tiles() const { return cache_.size(); }
+
+ private:
+  struct Placed {
+    std::vector<vegetation::TreeInstance> trees, boulders;
+  };
+  int max_level_;
+  std::unordered_map<TileKey, Placed, TileKeyHash> cache_;
+};
 
 // How trees look: trunks and branches in a wood solid texture (rings around each tree's vertical axis),
 // leaves plain green and two-sided.

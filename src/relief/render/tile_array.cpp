@@ -54,6 +54,14 @@ glm::vec2 TileArray::range(std::size_t slot) const {
   return range;
 }
 
+HeightField TileArray::read(std::size_t slot) const {
+  HeightField heights(side_, side_);
+  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+  glGetTextureSubImage(texture_.id(), 0, 0, 0, static_cast<GLint>(slot), side_, side_, 1, GL_RED, GL_FLOAT,
+                       static_cast<GLsizei>(heights.size() * sizeof(float)), heights.data());
+  return heights;
+}
+
 std::size_t TileArray::memory_bytes() const {
   return capacity_ * static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_) * sizeof(float);
 }

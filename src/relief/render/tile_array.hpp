@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <glm/vec2.hpp>
 
+#include "relief/core/grid.hpp"
 #include "relief/gl/objects.hpp"
 #include "relief/gl/shader.hpp"
 
@@ -22,6 +23,8 @@ class TileArray {
   void bind() const;
   // Reads a slot's (lowest, highest) sample back: waits for the GPU, so not for every frame.
   glm::vec2 range(std::size_t slot) const;
+  // Reads a slot's samples back (row 0 first): waits for the GPU.
+  HeightField read(std::size_t slot) const;
   std::size_t memory_bytes() const;
   int side() const { return side_; }
 
