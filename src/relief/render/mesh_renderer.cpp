@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 #include <span>
@@ -129,13 +130,15 @@ std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
   return picture;
 }
 
-ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, const MaterialSettings& materials,
-                                    int width, int height, int samples) {
-  const glm::vec3 eye(0.0f, 2.0f, 4.6f);
-  const glm::mat4 view =
-      glm::lookAt(glm::vec3(0.0f), glm::vec3(0.0f, 0.35f, 0.0f) - eye, glm::vec3(0.0f, 1.0f, 0.0f));
+namespace {
+// One offscreen picture of meshes over a plain sky: `draw` places them relative to the eye.
+ImageRgba8 render_mesh_scene(const gl::ShaderLibrary& library, int width, int height, int samples,
+                             const glm::vec3& eye, const glm::vec3& look_at, float near_plane,
+                             float far_plane, const ShadingSettings& shading,
+                             const std::function<void(MeshRenderer&, const MeshRenderer::Frame&)>& draw) {
+  const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), look_at - eye, glm::vec3(0.0f, 1.0f, 0.0f));
   const glm::mat4 projection = glm::perspective(
-      glm::radians(40.0f), static_cast<float>(width) / static_cast<float>(height), 0.05f, 50.0f);
+      glm::radians(40.0f), static_cast<float>(width) / static_cast<float>(height), near_plane, far_plane);
   OffscreenTarget target(width, height, samples);
   gl::FramebufferScope restore;
   target.bind();
@@ -144,27 +147,40 @@ ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, const Mate
   MeshRenderer renderer(library);
   MeshRenderer::Frame frame;
   frame.view_projection = projection * view;
+  frame.shading = shading;
   frame.shading.fog_density = 0.0f;
-  frame.shading.sun_azimuth_deg = 150.0f;
-  frame.shading.sun_elevation_deg = 40.0f;
-  auto at = [&](float x, float y, float z, float turn = 0.0f) {
-    return std::vector<MeshInstance>{
-        {glm::vec4(glm::vec3(x, y, z) - eye, 1.0f), glm::vec4(turn, 0.0f, 0.0f, 0.0f)}};
-  };
-  MeshSurface floor;
-  floor.base_colour = glm::vec3(0.45f, 0.47f, 0.42f);
-  renderer.draw(GpuMesh(make_box(6.0f, 0.1f, 4.0f)), floor, at(0.0f, -0.05f, 0.0f), frame);
-  const GpuMesh log(make_cylinder(0.32f, 0.9f, 48));
-  const GpuMesh rock(terrain::make_boulder(4, 0.42f, 4));
-  const noise::SolidTextureParams* kinds[3] = {&materials.wood, &materials.marble, &materials.granite};
-  for (int k = 0; k < 3; ++k) {
-    MeshSurface surface;
-    surface.material = *kinds[k];
-    const float x = -1.5f + 1.5f * static_cast<float>(k);
-    renderer.draw(log, surface, at(x, 0.0f, -0.55f), frame);
-    renderer.draw(rock, surface, at(x, 0.0f, 0.65f, 0.7f * static_cast<float>(k)), frame);
-  }
+  draw(renderer, frame);
   return target.read_pixels();
+}
+}  // namespace
+
+ImageRgba8 render_material_showcase(const gl::ShaderLibrary& library, const MaterialSettings& materials,
+                                    int width, int height, int samples) {
+  const glm::vec3 eye(0.0f, 2.0f, 4.6f);
+  ShadingSettings light;
+  light.sun_azimuth_deg = 150.0f;
+  light.sun_elevation_deg = 40.0f;
+  return render_mesh_scene(
+      library, width, height, samples, eye, {0.0f, 0.35f, 0.0f}, 0.05f, 50.0f, light,
+      [&](MeshRenderer& renderer, const MeshRenderer::Frame& frame) {
+        auto at = [&](float x, float y, float z, float turn = 0.0f) {
+          return std::vector<MeshInstance>{
+              {glm::vec4(glm::vec3(x, y, z) - eye, 1.0f), glm::vec4(turn, 0.0f, 0.0f, 0.0f)}};
+        };
+        MeshSurface floor;
+        floor.base_colour = glm::vec3(0.45f, 0.47f, 0.42f);
+        renderer.draw(GpuMesh(make_box(6.0f, 0.1f, 4.0f)), floor, at(0.0f, -0.05f, 0.0f), frame);
+        const GpuMesh log(make_cylinder(0.32f, 0.9f, 48));
+        const GpuMesh rock(terrain::make_boulder(4, 0.42f, 4));
+        const noise::SolidTextureParams* kinds[3] = {&materials.wood, &materials.marble, &materials.granite};
+        for (int k = 0; k < 3; ++k) {
+          MeshSurface surface;
+          surface.material = *kinds[k];
+          const float x = -1.5f + 1.5f * static_cast<float>(k);
+          renderer.draw(log, surface, at(x, 0.0f, -0.55f), frame);
+          renderer.draw(rock, surface, at(x, 0.0f, 0.65f, 0.7f * static_cast<float>(k)), frame);
+        }
+      });
 }
 
 ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vector<MeshPart>& parts,
@@ -183,25 +199,12 @@ ImageRgba8 render_mesh_preview(const gl::ShaderLibrary& library, const std::vect
   const float yaw = glm::radians(yaw_deg), pitch = glm::radians(12.0f);
   const glm::vec3 eye = centre + distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
                                                       std::cos(yaw) * std::cos(pitch));
-  const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), centre - eye, glm::vec3(0.0f, 1.0f, 0.0f));
-  const glm::mat4 projection =
-      glm::perspective(glm::radians(40.0f), static_cast<float>(width) / static_cast<float>(height),
-                       distance * 0.05f, distance * 4.0f);
-  OffscreenTarget target(width, height, samples);
-  gl::FramebufferScope restore;
-  target.bind();
-  glClearColor(0.70f, 0.80f, 0.92f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  MeshRenderer renderer(library);
-  MeshRenderer::Frame frame;
-  frame.view_projection = projection * view;
-  frame.shading.fog_density = 0.0f;
-  const std::vector<MeshInstance> one = {{glm::vec4(-eye, 1.0f), glm::vec4(0.0f)}};
-  for (const MeshPart& part : parts) {
-    const GpuMesh mesh(*part.mesh);
-    renderer.draw(mesh, part.surface, one, frame);
-  }
-  return target.read_pixels();
+  return render_mesh_scene(library, width, height, samples, eye, centre, distance * 0.05f, distance * 4.0f,
+                           {}, [&](MeshRenderer& renderer, const MeshRenderer::Frame& frame) {
+                             const std::vector<MeshInstance> one = {{glm::vec4(-eye, 1.0f), glm::vec4(0.0f)}};
+                             for (const MeshPart& part : parts)
+                               renderer.draw(GpuMesh(*part.mesh), part.surface, one, frame);
+                           });
 }
 
 }  // namespace relief::render
