@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -449,7 +450,14 @@ int run_bench(const BenchOptions& options) {
         near_ms / flat_ms);
   }
 
-  if (options.only.empty() || options.only == "trees") {
+  // The trees need the species grammars: run from the repository root or give --species. The full bench
+  // says so and goes on without them; --only trees fails.
+  const bool species_found = std::filesystem::is_directory(options.species_dir);
+  if (options.only.empty() && !species_found) {
+    report["trees"]["skipped"] = "no species folder '" + options.species_dir + "' (give --species)";
+    log("\n%-26s skipped: no species folder '%s' (give --species)\n", "trees", options.species_dir.c_str());
+  }
+  if ((options.only.empty() && species_found) || options.only == "trees") {
     // L-systems: derivation and meshing per species; then frames of the default scene with 10,000 and
     // 100,000 trees, from the preset's camera (most trees far off: billboards) and from inside the forest.
     const std::vector<vegetation::LSystem> species = vegetation::load_species(options.species_dir);
