@@ -16,4 +16,8 @@ echo "run: no display; rendering the default terrain headless into out/"
 "$relief" render --out out/terrain.png "$@"
 "$relief" heightmap --out out/heightmap.png
 "$relief" heightmap --out out/heightmap.tif
-echo "run: wrote $(pwd)/out/terrain.png, out/heightmap.png (16-bit), out/heightmap.tif (float32) and their .json sidecars"
+"$relief" render --preset presets/rolling-hills.json --trees --camera-pos 200,262,200 --look-at 0,170,-200 \
+  --out out/forest.png 2>/dev/null
+"$relief" lsystem --grammar species/oak.lsys --out out/oak.obj >/dev/null
+echo "run: wrote $(pwd)/out/terrain.png, out/heightmap.png (16-bit), out/heightmap.tif (float32) and their .json"
+echo "     sidecars, out/forest.png (trees grown from the L-systems in species/) and out/oak.obj (+ .mtl)"
