@@ -77,3 +77,25 @@ TEST_F(GlTest, BillboardPicturesAreTheTreeOnATransparentGround) {
 
 }  // namespace
 }  // namespace relief
+
+namespace relief {
+namespace {
+
+// A tree's species index means the same in the rules and in the forest: the default rules come one per
+// species, in the forest's order, whatever order the names are known in.
+TEST_F(GlTest, DefaultRulesFollowTheForestsSpeciesOrder) {
+  const std::vector<vegetation::LSystem> species = {
+      vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/dead-tree.lsys"),
+      vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/oak.lsys"),
+      vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/scots-pine.lsys")};
+  render::Forest forest(shaders(), species);
+  const render::ForestRules rules = render::forest_rules(forest, TerrainPreset{});
+  ASSERT_EQ(rules.trees.species.size(), species.size());
+  for (std::size_t k = 0; k < species.size(); ++k)
+    EXPECT_EQ(rules.trees.species[k].species, forest.species(k).name);
+  // The dead tree is the rare one: its density is far below the oak's.
+  EXPECT_LT(rules.trees.species[0].density * 5.0, rules.trees.species[1].density);
+}
+
+}  // namespace
+}  // namespace relief

@@ -641,7 +641,8 @@ json to_json(const TerrainPreset& p) {
         {"target_height", float_value(p.camera.target_height)},
         {"fov_deg", float_value(p.camera.fov_deg)}}},
       {"materials",
-       {{"wood", material_json(p.materials.wood)},
+       {{"bark", material_json(p.materials.bark)},
+        {"wood", material_json(p.materials.wood)},
         {"marble", material_json(p.materials.marble)},
         {"granite", material_json(p.materials.granite)}}},
       {"trees",
@@ -685,6 +686,7 @@ TerrainPreset preset_from_json(const json& document) {
   read_section(top, "camera", [&](ObjectReader& r) { read_camera(r, preset.camera); });
   read_section(top, "lod", [&](ObjectReader& r) { read_lod(r, preset.lod); });
   read_section(top, "materials", [&](ObjectReader& r) {
+    read_section(r, "bark", [&](ObjectReader& m) { read_material(m, preset.materials.bark); });
     read_section(r, "wood", [&](ObjectReader& m) { read_material(m, preset.materials.wood); });
     read_section(r, "marble", [&](ObjectReader& m) { read_material(m, preset.materials.marble); });
     read_section(r, "granite", [&](ObjectReader& m) { read_material(m, preset.materials.granite); });

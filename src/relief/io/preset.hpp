@@ -54,9 +54,20 @@ struct LodSettings {
   bool operator==(const LodSettings&) const = default;
 };
 
-// The solid textures of the scene's meshes (noise/solid_texture.hpp): wood on tree trunks, granite on
-// boulders, marble in the materials showcase.
+// The solid textures of the scene's meshes (noise/solid_texture.hpp): bark (a dark, fine-ringed wood) on
+// tree trunks and branches, granite on boulders, wood, marble and granite in the materials showcase.
+inline noise::SolidTextureParams default_bark() {
+  noise::SolidTextureParams bark = noise::default_solid_texture(noise::SolidTexture::wood);
+  bark.light = {0.34f, 0.27f, 0.21f};
+  bark.dark = {0.16f, 0.12f, 0.09f};
+  bark.ring_spacing = 0.006f;
+  bark.grain = 0.6f;
+  bark.seed = 4;
+  return bark;
+}
+
 struct MaterialSettings {
+  noise::SolidTextureParams bark = default_bark();
   noise::SolidTextureParams wood = noise::default_solid_texture(noise::SolidTexture::wood);
   noise::SolidTextureParams marble = noise::default_solid_texture(noise::SolidTexture::marble);
   noise::SolidTextureParams granite = noise::default_solid_texture(noise::SolidTexture::granite);

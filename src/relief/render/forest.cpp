@@ -12,9 +12,9 @@
 
 namespace relief::render {
 
-MeshSurface bark_surface(const noise::SolidTextureParams& wood) {
+MeshSurface bark_surface(const noise::SolidTextureParams& bark) {
   MeshSurface surface;
-  surface.material = wood;
+  surface.material = bark;
   return surface;
 }
 
@@ -53,7 +53,7 @@ Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::L
     vegetation::TreeMeshSettings far;
     far.sides = 3;
     far.min_radius = 6.0 * system.turtle.tip_radius;
-    far.leaf_fraction = 0.15;
+    far.leaf_fraction = 0.3;
     s.lods.simplified = vegetation::build_tree_mesh(skeleton, far);
     const vegetation::TreeMesh* meshes[2] = {&s.lods.full, &s.lods.simplified};
     for (int level = 0; level < 2; ++level) {
@@ -63,7 +63,7 @@ Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::L
     s.card = std::make_unique<GpuMesh>(s.lods.billboard);
     ShadingSettings light;
     s.impostor = render_impostor(
-        library, {{&s.lods.full.bark, bark_surface(materials_.wood)}, {&s.lods.full.leaves, leaf_surface()}},
+        library, {{&s.lods.full.bark, bark_surface(materials_.bark)}, {&s.lods.full.leaves, leaf_surface()}},
         s.lods.low, s.lods.high, 256, light);
     species_.push_back(std::move(s));
   }
@@ -119,7 +119,7 @@ void Forest::draw(const Frame& frame) {
       drawn_[level] += instances.size();
       const Species& s = species_[k];
       if (level < 2) {
-        renderer_.draw(*s.bark[level], bark_surface(materials_.wood), instances, mesh_frame);
+        renderer_.draw(*s.bark[level], bark_surface(materials_.bark), instances, mesh_frame);
         renderer_.draw(*s.leaves[level], leaf_surface(), instances, mesh_frame);
         last_triangles_ += (s.bark[level]->triangles() + s.leaves[level]->triangles()) * instances.size();
       } else {
@@ -221,16 +221,23 @@ vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shadin
   settings.moisture.amplitude = 0.9f;
   settings.moisture.octaves = 4.0f;
   settings.moisture.seed = 31;
-  auto rule = [&](const std::string& name, double low, double high, double slope, double density) {
-    if (std::find(names.begin(), names.end(), name) != names.end())
-      settings.species.push_back({name, low, high, slope, density, 1.0});
-  };
-  rule("Oak", beach + 2.0, beach + 0.55 * (rock - beach), 28.0, 30.0);
-  rule("Hazel", beach + 1.0, beach + 0.6 * (rock - beach), 32.0, 15.0);
-  rule("Scots pine", beach + 0.35 * (rock - beach), beach + 0.9 * (rock - beach), 30.0, 20.0);
-  rule("Balsam fir", beach + 0.5 * (rock - beach), rock, 35.0, 45.0);
-  rule("Dead tree", beach + 2.0, rock, 35.0, 1.5);
-  if (settings.species.empty()) throw Error("none of the forest's species has a default rule");
+  // One rule per species, in the forest's order: a tree's species index is an index into both.
+  const std::vector<vegetation::SpeciesRule> known = {
+      {"Oak", beach + 2.0, beach + 0.55 * (rock - beach), 28.0, 30.0, 1.0},
+      {"Hazel", beach + 1.0, beach + 0.6 * (rock - beach), 32.0, 15.0, 1.0},
+      {"Scots pine", beach + 0.35 * (rock - beach), beach + 0.9 * (rock - beach), 30.0, 20.0, 1.0},
+      {"Balsam fir", beach + 0.5 * (rock - beach), rock, 35.0, 45.0, 1.0},
+      {"Dead tree", beach + 2.0, rock, 35.0, 1.5, 1.0}};
+  bool any = false;
+  for (const std::string& name : names) {
+    const auto found =
+        std::find_if(known.begin(), known.end(), [&](const auto& r) { return r.species == name; });
+    // A species without a default rule grows nowhere until the viewer's Trees section gives it one.
+    settings.species.push_back(found != known.end() ? *found
+                                                    : vegetation::SpeciesRule{name, 0.0, 0.0, 0.0, 0.0, 1.0});
+    any = any || found != known.end();
+  }
+  if (!any) throw Error("none of the forest's species has a default rule");
   return settings;
 }
 

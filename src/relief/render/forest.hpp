@@ -40,10 +40,11 @@ class Forest {
   };
 
   // Grows each grammar (its own iterations and seed) and makes its meshes and its billboard picture.
-  // Trunks wear the materials' wood, boulders their granite.
+  // Trunks wear the materials' bark, boulders their granite.
   Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::LSystem>& species,
          const MaterialSettings& materials = {});
 
+  // A tree's species is an index into the species the forest was made with (in that order).
   void set_trees(std::vector<vegetation::TreeInstance> trees) { trees_ = std::move(trees); }
   // Boulders in granite, drawn out to distances.boulders (their species index is ignored).
   void set_boulders(std::vector<vegetation::TreeInstance> boulders) { boulders_ = std::move(boulders); }
@@ -116,11 +117,12 @@ class EndlessForest {
 
 // How trees look: trunks and branches in a wood solid texture (rings around each tree's vertical axis),
 // leaves plain green and two-sided.
-MeshSurface bark_surface(const noise::SolidTextureParams& wood = MaterialSettings{}.wood);
+MeshSurface bark_surface(const noise::SolidTextureParams& bark = MaterialSettings{}.bark);
 MeshSurface leaf_surface();
 
-// The species rules a terrain preset suggests: broadleaves and shrubs low, firs and pines higher, a few
-// dead trees everywhere, none on rock, snow or steep ground (the preset's colour bands).
+// The species rules a terrain preset suggests, one per name in that order (the forest's species order):
+// broadleaves and shrubs low, firs and pines higher, a few dead trees everywhere, none on rock, snow or
+// steep ground (the preset's colour bands).
 vegetation::PlacementSettings default_forest_rules(const ShadingSettings& shading,
                                                    const std::vector<std::string>& species_names);
 
