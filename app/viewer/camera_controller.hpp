@@ -9,6 +9,27 @@ struct GLFWwindow;
 
 namespace relief::app {
 
+// The mouse since the last call: which button drags (outside the UI) and how far the cursor moved.
+struct MouseDrag {
+  bool left = false, right = false;
+  double dx = 0.0, dy = 0.0;  // pixels; 0 on the first frame of a drag
+};
+class DragTracker {
+ public:
+  MouseDrag update(GLFWwindow* window, bool ui_wants_mouse);
+
+ private:
+  double last_x_ = 0.0, last_y_ = 0.0;
+  bool dragging_ = false;
+};
+
+// The fly keys held: W/S forward and back, D/A right and left, E/Q up and down (each -1, 0 or 1), Shift.
+struct FlyKeys {
+  double forward = 0.0, right = 0.0, up = 0.0;
+  bool fast = false;
+};
+FlyKeys read_fly_keys(GLFWwindow* window);
+
 // Orbit and fly controls over one state: a target point, a distance from it and a heading.
 // Left drag orbits around the target; right drag looks around from where the camera stands; WASD (Q/E
 // down/up, Shift faster) flies camera and target together; the wheel zooms; F frames the terrain.
@@ -31,8 +52,7 @@ class CameraController {
   float yaw_deg_ = 0.0f;
   float pitch_deg_ = 30.0f;
   float world_size_ = 4096.0f;
-  double last_x_ = 0.0, last_y_ = 0.0;
-  bool dragging_ = false;
+  DragTracker drag_;
 };
 
 }  // namespace relief::app

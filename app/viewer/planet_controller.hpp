@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "relief/render/planet_camera.hpp"
+#include "viewer/camera_controller.hpp"
 
 struct GLFWwindow;
 
@@ -26,8 +27,7 @@ class PlanetController {
  private:
   double radius_;
   render::PlanetCamera camera_;
-  double last_x_ = 0.0, last_y_ = 0.0;
-  bool dragging_ = false;
+  DragTracker drag_;
 };
 
 }  // namespace relief::app
