@@ -70,8 +70,8 @@ int run_lsystem(const LsystemOptions& options) {
     gl::HeadlessContext context;
     gl::ShaderLibrary shaders;
     const ImageRgba8 image = render::render_mesh_preview(
-        shaders, {{&tree.bark, render::bark_surface()}, {&tree.leaves, render::leaf_surface()}}, options.width,
-        options.height);
+        shaders, {{&tree.bark, render::bark_surface()}, {&tree.leaves, render::leaf_surface()}},
+        options.width, options.height);
     io::write_png_rgba8(options.render, image);
     std::printf("%s\n", options.render.c_str());
   }

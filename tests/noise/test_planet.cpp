@@ -172,7 +172,8 @@ TEST(Planet, EquirectangularMapSampledAnywhereGivesThePlanetsHeight) {
   // Both sides of the date line and the poles: the lookup wraps and holds.
   EXPECT_NEAR(sample_equirectangular(map, 0.1, std::numbers::pi - 1e-9),
               sample_equirectangular(map, 0.1, -std::numbers::pi + 1e-9), 1e-3);
-  EXPECT_EQ(sample_equirectangular(map, std::numbers::pi / 2, 0.3), sample_equirectangular(map, std::numbers::pi / 2 - 1e-4, 0.3));
+  EXPECT_EQ(sample_equirectangular(map, std::numbers::pi / 2, 0.3),
+            sample_equirectangular(map, std::numbers::pi / 2 - 1e-4, 0.3));
 }
 
 // A cube face map's edge column equals the neighbouring face's edge samples.

@@ -164,8 +164,10 @@ TEST(Species, ShippedSpeciesGrowIntoPlausibleTrees) {
     bool leaves;
     bool taller_than_wide;
   };
-  const Expectation species[] = {{"balsam-fir", 4.0, 12.0, true, true},  {"scots-pine", 6.0, 20.0, true, true},
-                                 {"oak", 4.0, 20.0, true, false},        {"hazel", 1.0, 6.0, true, false},
+  const Expectation species[] = {{"balsam-fir", 4.0, 12.0, true, true},
+                                 {"scots-pine", 6.0, 20.0, true, true},
+                                 {"oak", 4.0, 20.0, true, false},
+                                 {"hazel", 1.0, 6.0, true, false},
                                  {"dead-tree", 3.0, 15.0, false, false}};
   for (const Expectation& e : species) {
     SCOPED_TRACE(e.file);

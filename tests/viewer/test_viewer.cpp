@@ -103,8 +103,8 @@ TEST(Viewer, GrowsTreesOnTheTerrain) {
   EXPECT_TRUE(fs::exists(shot));
   const std::string missing = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
                               " view --trees --species " + (temp.path / "nowhere").string() +
-                              " --samples 1 --width 160 --height 90 --frames 2 > " + (temp.path / "log2").string() +
-                              " 2>&1";
+                              " --samples 1 --width 160 --height 90 --frames 2 > " +
+                              (temp.path / "log2").string() + " 2>&1";
   EXPECT_EQ(std::system(missing.c_str()), 0) << "a missing species folder must not stop the viewer";
   // And over the endless terrain, where trees are placed per tile.
   const std::string endless = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +

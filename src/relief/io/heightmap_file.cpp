@@ -14,8 +14,8 @@
 #include "relief/core/atomic_file.hpp"
 #include "relief/core/error.hpp"
 #include "relief/io/binary_file.hpp"
-#include "relief/io/png.hpp"
 #include "relief/io/exr.hpp"
+#include "relief/io/png.hpp"
 #include "relief/io/tiff.hpp"
 
 namespace relief::io {
