@@ -127,17 +127,9 @@ void EndlessTerrain::draw(const Frame& frame) {
     program.set("u_ambient", frame.shading.ambient);
     set_ground_uniforms(program, frame.shading, frame.view.wireframe);
     program.set("u_show_levels", frame.view.show_levels ? 1 : 0);
-    program.set("u_max_level", static_cast<float>(max_level_));
-    GLint viewport[4] = {0, 0, 1, 1};
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    program.set("u_pixels_per_radian",
-                static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(camera.fov_deg) * 0.5f)));
-    program.set("u_target_edge_px", settings_.target_edge_px);
-    program.set("u_max_level", static_cast<float>(max_level_));
+    set_tessellation_uniforms(program, view_projection, camera.fov_deg, settings_.target_edge_px,
+                              static_cast<float>(max_level_));
     program.set("u_cull", frame.view.cull ? 1 : 0);
-    const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
-    for (std::size_t i = 0; i < planes.size(); ++i)
-      program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
     tiles_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, tile_buffer_.id());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

@@ -134,6 +134,9 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
   patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
   patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
   patch_array_.float_attribute(0, 0, 2, 0);
+  GLint max_level = 64;
+  glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
+  max_level_ = std::min(max_level, 64);
 }
 
 std::size_t PlanetTerrain::memory_bytes() const {
@@ -251,9 +254,6 @@ void PlanetTerrain::draw(const Frame& frame) {
     program.set("u_centre", glm::vec3(-frame.eye));
     program.set("u_occluder_radius", static_cast<float>(occluder_radius(frame.shading)));
     program.set("u_cull", frame.cull ? 1 : 0);
-    const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
-    for (std::size_t i = 0; i < planes.size(); ++i)
-      program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
     program.set("u_tile_samples", settings_.tile_samples);
     program.set("u_planet_height_scale", frame.shading.height_scale);
     program.set("u_planet_sea_level", frame.shading.sea_level);
@@ -266,12 +266,8 @@ void PlanetTerrain::draw(const Frame& frame) {
     program.set("u_extent", static_cast<float>(std::max(altitude * 20.0, 4096.0)));
     program.set("u_sea_level", frame.shading.sea_level);
     set_ground_uniforms(program, planet_bands(frame.shading), frame.wireframe);
-    GLint viewport[4] = {0, 0, 1, 1};
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    program.set("u_pixels_per_radian",
-                static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(camera.fov_deg) * 0.5f)));
-    program.set("u_target_edge_px", settings_.target_edge_px);
-    program.set("u_max_level", 64.0f);
+    set_tessellation_uniforms(program, view_projection, camera.fov_deg, settings_.target_edge_px,
+                              static_cast<float>(max_level_));
     tiles_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tile_buffer_.id());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

@@ -112,6 +112,7 @@ class PlanetTerrain {
   gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;
   int patch_vertex_count_ = 0;
+  int max_level_ = 64;  // GL_MAX_TESS_GEN_LEVEL, at most 64
 };
 
 // The background of a planet view with `program` = sky.vert + space.frag: black space, the limb's glow,

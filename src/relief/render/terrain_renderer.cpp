@@ -169,20 +169,10 @@ void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view
   set_common_uniforms(terrain, frame);
   set_ground_uniforms(terrain, frame.shading, frame.view.wireframe);
   terrain.set("u_view_projection", view_projection);
-  const float viewport_height = [] {
-    GLint viewport[4] = {0, 0, 1, 1};
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    return static_cast<float>(viewport[3]);
-  }();
-  terrain.set("u_pixels_per_radian",
-              viewport_height / (2.0f * std::tan(glm::radians(frame.camera.fov_deg) * 0.5f)));
-  terrain.set("u_target_edge_px", frame.lod.target_edge_px);
-  terrain.set("u_max_level", static_cast<float>(max_tess_level_));
+  set_tessellation_uniforms(terrain, view_projection, frame.camera.fov_deg, frame.lod.target_edge_px,
+                            static_cast<float>(max_tess_level_));
   terrain.set("u_cull", frame.view.cull ? 1 : 0);
   terrain.set("u_show_levels", frame.view.show_levels ? 1 : 0);
-  const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
-  for (std::size_t i = 0; i < planes.size(); ++i)
-    terrain.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, patch_ranges_->id());
   terrain.use();
   patch_array_.bind();
@@ -199,6 +189,19 @@ void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Fram
   program.set("u_fog_density", frame.shading.fog_density);
   program.set("u_sea_level", frame.shading.sea_level);
   program.set("u_ambient", frame.shading.ambient);
+}
+
+void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view_projection, float fov_deg,
+                               float target_edge_px, float max_level) {
+  GLint viewport[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  program.set("u_pixels_per_radian",
+              static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(fov_deg) * 0.5f)));
+  program.set("u_target_edge_px", target_edge_px);
+  program.set("u_max_level", max_level);
+  const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
 }
 
 void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading, bool wireframe) {

@@ -97,6 +97,10 @@ class TerrainRenderer {
 // Sets the uniforms of ground.glsl (colour bands by height and slope, wireframe) on a program that
 // includes it: the window terrain, the endless tiles and the planet all colour ground this way.
 void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading, bool wireframe);
+// The uniforms of tessellation.glsl: pixels per radian of the bound viewport for the vertical field of
+// view, the target edge length, the level limit, and the six frustum planes of `view_projection`.
+void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view_projection, float fov_deg,
+                               float target_edge_px, float max_level);
 
 // The bands of `shading` stretched to a planet's relief (kilometres, where a window's are hundreds of
 // metres), for the planet renderers.
