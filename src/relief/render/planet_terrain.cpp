@@ -118,7 +118,7 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
       generator_(library),
       tiles_(library, settings.tile_samples, settings.capacity),
       cache_(settings.capacity),
-      program_(library, {{GL_VERTEX_SHADER, "planet_tile.vert.glsl"},
+      program_(library, {{GL_VERTEX_SHADER, "tile.vert.glsl"},
                          {GL_TESS_CONTROL_SHADER, "planet_tile.tesc.glsl"},
                          {GL_TESS_EVALUATION_SHADER, "planet_tile.tese.glsl"},
                          {GL_FRAGMENT_SHADER, "planet_tile.frag.glsl"}}),

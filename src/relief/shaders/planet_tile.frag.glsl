@@ -22,10 +22,8 @@ void main() {
   // The normal per pixel from the tile's neighbouring samples (the apron covers the edges) and the
   // sphere's tangents: the surface is up * height over the tangent plane.
   vec3 up = normalize(v_up);
-  float texel = 1.0 / float(u_tile_samples + 2);
-  float dhdu = (texture(u_tiles, v_tile + vec3(texel, 0.0, 0.0)).r - texture(u_tiles, v_tile - vec3(texel, 0.0, 0.0)).r) * 0.5;
-  float dhdv = (texture(u_tiles, v_tile + vec3(0.0, texel, 0.0)).r - texture(u_tiles, v_tile - vec3(0.0, texel, 0.0)).r) * 0.5;
-  vec3 normal = normalize(cross(v_tangent_u + up * (dhdu * u_planet_height_scale), v_tangent_v + up * (dhdv * u_planet_height_scale)));
+  vec2 rise = tile_height_step(v_tile) * u_planet_height_scale;
+  vec3 normal = normalize(cross(v_tangent_u + up * rise.x, v_tangent_v + up * rise.y));
   if (dot(normal, up) < 0.0) normal = -normal;
   vec3 colour = planet_colour(normal, up, v_ground, normalize(-v_relative));
   out_colour = vec4(apply_fog(colour, v_relative), 1.0);

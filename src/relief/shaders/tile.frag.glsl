@@ -20,12 +20,8 @@ void main() {
     out_colour = vec4(0.05, 0.05, 0.05, 1.0);
     return;
   }
-  float texel = 1.0 / float(u_tile_samples + 2);
-  float dhdx = (texture(u_tiles, v_tile + vec3(texel, 0.0, 0.0)).r - texture(u_tiles, v_tile - vec3(texel, 0.0, 0.0)).r) /
-               (2.0 * v_spacing);
-  float dhdz = (texture(u_tiles, v_tile + vec3(0.0, texel, 0.0)).r - texture(u_tiles, v_tile - vec3(0.0, texel, 0.0)).r) /
-               (2.0 * v_spacing);
-  vec3 normal = normalize(vec3(-dhdx * u_height_scale, 1.0, -dhdz * u_height_scale));
+  vec2 slope = tile_height_step(v_tile) / v_spacing;
+  vec3 normal = normalize(vec3(-slope.x * u_height_scale, 1.0, -slope.y * u_height_scale));
   vec3 colour;
   float diffuse;
   if (u_water && v_ground < u_sea_level) {

@@ -19,3 +19,11 @@ vec3 tile_uv(vec2 g, float layer) {
 }
 
 float tile_height(vec2 g, float layer) { return textureLod(u_tiles, tile_uv(g, layer), 0.0).r; }
+
+// The height change per sample step along the tile's two axes at texture point `uv` (central
+// differences of the neighbouring samples; the apron covers the edges): for normals.
+vec2 tile_height_step(vec3 uv) {
+  float texel = 1.0 / float(u_tile_samples + 2);
+  return vec2(texture(u_tiles, uv + vec3(texel, 0.0, 0.0)).r - texture(u_tiles, uv - vec3(texel, 0.0, 0.0)).r,
+              texture(u_tiles, uv + vec3(0.0, texel, 0.0)).r - texture(u_tiles, uv - vec3(0.0, texel, 0.0)).r) * 0.5;
+}
