@@ -63,7 +63,8 @@ Forest::Forest(const gl::ShaderLibrary& library, const std::vector<vegetation::L
     s.card = std::make_unique<GpuMesh>(s.lods.billboard);
     ShadingSettings light;
     s.impostor = render_impostor(
-        library, {{&s.lods.full.bark, bark_surface(materials_.bark)}, {&s.lods.full.leaves, leaf_surface()}},
+        renderer_,
+        {{&s.lods.full.bark, bark_surface(materials_.bark)}, {&s.lods.full.leaves, leaf_surface()}},
         s.lods.low, s.lods.high, 256, light);
     species_.push_back(std::move(s));
   }
@@ -199,7 +200,10 @@ void EndlessForest::update(const EndlessTerrain& terrain, Forest& forest, const 
                              vegetation::place_trees(ground, rules.boulders, x0, z0, size)});
     ++placed;
   }
+  // The forest's lists change only when a tile came or went: most frames keep them as they are.
+  const bool changed = placed > 0 || kept.size() != cache_.size();
   cache_ = std::move(kept);
+  if (!changed) return;
   std::vector<vegetation::TreeInstance> trees, boulders;
   for (const auto& [key, p] : cache_) {
     trees.insert(trees.end(), p.trees.begin(), p.trees.end());

@@ -100,6 +100,7 @@ ForestRules forest_rules(const Forest& forest, const TerrainPreset& preset, floa
 // ones lie beyond the billboard distance) from the tile's own samples, a few new tiles a call, cached
 // while the tile is drawn. Placement depends only on world coordinates, so a place keeps its trees when
 // its tile is replaced by a finer or coarser one (their heights differ by the coarser sampling).
+// The forest's tree and boulder lists are set again only when a tile came or went.
 class EndlessForest {
  public:
   explicit EndlessForest(int max_level = 2) : max_level_(max_level) {}

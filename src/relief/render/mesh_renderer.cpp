@@ -97,9 +97,8 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
   gl::check_errors("mesh drawing");
 }
 
-std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
-                                             const std::vector<MeshPart>& parts, const glm::vec3& low,
-                                             const glm::vec3& high, int size,
+std::unique_ptr<gl::Texture> render_impostor(MeshRenderer& renderer, const std::vector<MeshPart>& parts,
+                                             const glm::vec3& low, const glm::vec3& high, int size,
                                              const ShadingSettings& shading) {
   gl::TextureDesc desc;
   desc.internal_format = GL_RGBA8;
@@ -120,7 +119,6 @@ std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
   const glm::vec3 eye(0.0f, 0.0f, high.z + half + 1.0f);
   const glm::mat4 projection =
       glm::ortho(-half, half, low.y - eye.y, high.y - eye.y, 0.01f, 2.0f * (half + 1.0f) + (high.z - low.z));
-  MeshRenderer renderer(library);
   MeshRenderer::Frame frame;
   frame.view_projection = projection;  // looking along -z already
   frame.shading = shading;

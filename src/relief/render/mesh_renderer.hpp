@@ -73,9 +73,9 @@ struct MeshPart {
 };
 // A side view of meshes (looking along -z, orthographic, exactly the box low-high in x and y) into an
 // RGBA texture with a transparent background: the picture on a tree's billboard cards.
-std::unique_ptr<gl::Texture> render_impostor(const gl::ShaderLibrary& library,
-                                             const std::vector<MeshPart>& parts, const glm::vec3& low,
-                                             const glm::vec3& high, int size, const ShadingSettings& shading);
+std::unique_ptr<gl::Texture> render_impostor(MeshRenderer& renderer, const std::vector<MeshPart>& parts,
+                                             const glm::vec3& low, const glm::vec3& high, int size,
+                                             const ShadingSettings& shading);
 
 // The solid textures side by side: for wood, marble and granite (left to right) a log standing on end
 // (the top shows the rings) and a boulder, on a plain floor.
