@@ -27,4 +27,9 @@ constexpr float hash_to_unit_float(std::uint32_t h) {
   return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
 }
 
+// Maps a hash to [0, 1) with all 32 bits (CPU-only choices: placement, stochastic rules).
+constexpr double hash_to_unit_double(std::uint32_t h) {
+  return static_cast<double>(h) / 4294967296.0;
+}
+
 }  // namespace relief

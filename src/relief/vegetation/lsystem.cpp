@@ -397,7 +397,7 @@ std::vector<Module> derive(const LSystem& system, int iterations, std::uint32_t 
         const std::uint32_t h =
             hash_combine(hash_combine(hash_u32(seed), static_cast<std::uint32_t>(iteration)),
                          static_cast<std::uint32_t>(i));
-        double pick = static_cast<double>(h) / 4294967296.0 * total;
+        double pick = hash_to_unit_double(h) * total;
         std::size_t k = 0;
         while (k + 1 < candidates.size() && pick >= *candidates[k]->weight) {
           pick -= *candidates[k]->weight;

@@ -55,9 +55,6 @@ void validate(const PlacementSettings& settings) {
 }
 
 namespace {
-double unit(std::uint32_t h) {
-  return static_cast<double>(h) / 4294967296.0;
-}
 
 std::uint32_t cell_hash(std::uint32_t seed, std::int64_t i, std::int64_t j, std::uint32_t salt) {
   std::uint32_t h = hash_combine(hash_u32(seed ^ salt), static_cast<std::uint32_t>(i));
@@ -83,9 +80,9 @@ std::vector<TreeInstance> place_trees(const Ground& ground, const PlacementSetti
   // One candidate of cell (i, j), or none: position, priority, species and whether density keeps it.
   auto candidate = [&](std::int64_t i, std::int64_t j) {
     Candidate c{};
-    c.x = (static_cast<double>(i) + unit(cell_hash(settings.seed, i, j, 0x9e3779b9u))) * cell;
-    c.z = (static_cast<double>(j) + unit(cell_hash(settings.seed, i, j, 0x85ebca6bu))) * cell;
-    c.priority = unit(cell_hash(settings.seed, i, j, 0xc2b2ae35u));
+    c.x = (static_cast<double>(i) + hash_to_unit_double(cell_hash(settings.seed, i, j, 0x9e3779b9u))) * cell;
+    c.z = (static_cast<double>(j) + hash_to_unit_double(cell_hash(settings.seed, i, j, 0x85ebca6bu))) * cell;
+    c.priority = hash_to_unit_double(cell_hash(settings.seed, i, j, 0xc2b2ae35u));
     c.kept = false;
     const double h = ground.height(c.x, c.z);
     if (settings.water && h < settings.sea_level) return c;
@@ -96,7 +93,7 @@ std::vector<TreeInstance> place_trees(const Ground& ground, const PlacementSetti
       if (h >= rule.min_altitude && h <= rule.max_altitude && slope <= rule.max_slope_deg)
         total += rule.weight;
     if (total <= 0.0) return c;
-    double pick = unit(cell_hash(settings.seed, i, j, 0x27d4eb2fu)) * total;
+    double pick = hash_to_unit_double(cell_hash(settings.seed, i, j, 0x27d4eb2fu)) * total;
     for (std::size_t k = 0; k < settings.species.size(); ++k) {
       const SpeciesRule& rule = settings.species[k];
       if (!(h >= rule.min_altitude && h <= rule.max_altitude && slope <= rule.max_slope_deg)) continue;
@@ -110,7 +107,7 @@ std::vector<TreeInstance> place_trees(const Ground& ground, const PlacementSetti
           0.5 + static_cast<double>(moisture.at(static_cast<float>(c.x), static_cast<float>(c.z))), 0.0, 1.0);
     const double keep =
         settings.species[static_cast<std::size_t>(c.species)].density * cell_area_ha * wetness;
-    c.kept = unit(cell_hash(settings.seed, i, j, 0x165667b1u)) < keep;
+    c.kept = hash_to_unit_double(cell_hash(settings.seed, i, j, 0x165667b1u)) < keep;
     return c;
   };
   const auto i0 = static_cast<std::int64_t>(std::floor(x0 / cell)),
@@ -146,11 +143,11 @@ std::vector<TreeInstance> place_trees(const Ground& ground, const PlacementSetti
       tree.y = ground.height(c.x, c.z);
       tree.species = c.species;
       const std::int64_t gi = i0 - 2 + i, gj = j0 - 2 + j;
-      tree.scale =
-          static_cast<float>(settings.min_scale + (settings.max_scale - settings.min_scale) *
-                                                      unit(cell_hash(settings.seed, gi, gj, 0xd3a2646cu)));
-      tree.turn =
-          static_cast<float>(2.0 * std::numbers::pi * unit(cell_hash(settings.seed, gi, gj, 0xfd7046c5u)));
+      tree.scale = static_cast<float>(settings.min_scale +
+                                      (settings.max_scale - settings.min_scale) *
+                                          hash_to_unit_double(cell_hash(settings.seed, gi, gj, 0xd3a2646cu)));
+      tree.turn = static_cast<float>(2.0 * std::numbers::pi *
+                                     hash_to_unit_double(cell_hash(settings.seed, gi, gj, 0xfd7046c5u)));
       trees.push_back(tree);
     }
   return trees;

@@ -170,7 +170,7 @@ TreeMesh build_tree_mesh(const Skeleton& skeleton, const TreeMeshSettings& setti
   if (settings.leaves) {
     const double scale = std::sqrt(1.0 / settings.leaf_fraction);  // the same total area
     for (std::size_t k = 0; k < skeleton.leaves.size(); ++k) {
-      const double keep = static_cast<double>(hash_u32(static_cast<std::uint32_t>(k))) / 4294967296.0;
+      const double keep = hash_to_unit_double(hash_u32(static_cast<std::uint32_t>(k)));
       if (keep < settings.leaf_fraction) add_leaf(mesh.leaves, skeleton.leaves[k], scale);
     }
   }
