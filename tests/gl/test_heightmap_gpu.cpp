@@ -366,7 +366,8 @@ TEST_F(GlTest, PlanetFaceEqualsCpuReference) {
   const int size = 65;
   HeightField faces[6];
   for (int face = 0; face < 6; ++face) {
-    generator.generate_planet_face(planet.terrain, planet.radius, face, size);
+    // A whole face is the tile from (-1, -1) with spacing 2 / (size - 1), as noise::planet_face samples it.
+    generator.generate_planet_tile(planet.terrain, planet.radius, face, -1.0, -1.0, 2.0 / (size - 1), size);
     faces[face] = generator.read_back();
     const HeightField cpu = noise::planet_face(planet, static_cast<noise::CubeFace>(face), size);
     double worst = 0.0;

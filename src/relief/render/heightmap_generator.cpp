@@ -48,16 +48,6 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const no
                               grid.spacing, grid.size});
 }
 
-void HeightmapGenerator::generate_planet_face(const noise::LayeredTerrain& terrain, double radius, int face,
-                                              int size) {
-  if (face < 0 || face > 5) throw Error("cube face " + std::to_string(face) + " is outside [0, 5]");
-  noise::validate_heightmap_size(size);
-  // The CPU's -1 + 2 i / (size - 1), as origin plus i times spacing: equal at the first and last texel,
-  // within a rounding between.
-  generate(terrain, Placement{0.0f, 0.0f, 1.0f, 0.0f, size, face, static_cast<float>(radius), -1.0f, -1.0f,
-                              2.0f / static_cast<float>(size - 1)});
-}
-
 void HeightmapGenerator::generate_planet_tile(const noise::LayeredTerrain& terrain, double radius, int face,
                                               double u0, double v0, double spacing, int size) {
   if (face < 0 || face > 5) throw Error("cube face " + std::to_string(face) + " is outside [0, 5]");

@@ -28,9 +28,9 @@ class HeightmapGenerator {
   void generate(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window, int size);
   // The same on a sample grid (texel i at origin + i * spacing), as generate_heightmap_cpu does.
   void generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid);
-  // One cube face of a planet, size x size, as noise::planet_face does (3D noise on the sphere).
-  void generate_planet_face(const noise::LayeredTerrain& terrain, double radius, int face, int size);
-  // Part of a face: texel (i, j) at face coordinates (u0 + i * spacing, v0 + j * spacing).
+  // Part of a planet's cube face (3D noise on the sphere): texel (i, j) at face coordinates
+  // (u0 + i * spacing, v0 + j * spacing); the whole face as noise::planet_face has u0 = v0 = -1 and
+  // spacing 2 / (size - 1).
   void generate_planet_tile(const noise::LayeredTerrain& terrain, double radius, int face, double u0,
                             double v0, double spacing, int size);
 
