@@ -148,11 +148,7 @@ void EndlessTerrain::draw(const Frame& frame) {
     sky.set("u_sun_direction", sun_direction(frame.shading));
     sky.set("u_eye", glm::vec3(0.0f));
     sky.set("u_inverse_view_projection", glm::inverse(view_projection));
-    sky.use();
-    glDepthMask(GL_FALSE);
-    empty_array_.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
+    draw_background(sky, empty_array_);
   }
   glBindVertexArray(0);
   gl::check_errors("endless terrain drawing");

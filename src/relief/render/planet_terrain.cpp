@@ -66,11 +66,7 @@ void draw_planet_background(const gl::Program& program, const gl::VertexArray& e
   program.set("u_radius", static_cast<float>(radius));
   program.set("u_atmosphere", static_cast<float>(radius * 0.012));  // the glow's scale height
   program.set("u_sun_direction", sun_direction(shading));
-  program.use();
-  glDepthMask(GL_FALSE);
-  empty_array.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
+  draw_background(program, empty_array);
 }
 
 double PlanetLayout::uv_size(int level) const {

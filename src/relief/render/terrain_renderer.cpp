@@ -204,6 +204,14 @@ void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view
     program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
 }
 
+void draw_background(const gl::Program& program, const gl::VertexArray& empty_array) {
+  program.use();
+  glDepthMask(GL_FALSE);
+  empty_array.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+}
+
 void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading, bool wireframe) {
   program.set("u_beach_height", shading.beach_height);
   program.set("u_rock_height", shading.rock_height);
@@ -262,11 +270,7 @@ void TerrainRenderer::draw(const Frame& frame) {
     const gl::Program& sky = sky_program_.program();
     set_common_uniforms(sky, frame);
     sky.set("u_inverse_view_projection", glm::inverse(view_projection));
-    sky.use();
-    glDepthMask(GL_FALSE);
-    empty_array_.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
+    draw_background(sky, empty_array_);
   }
 
   if (frame.shading.water && !frame.view.wireframe) {

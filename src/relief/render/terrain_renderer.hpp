@@ -96,6 +96,10 @@ class TerrainRenderer {
 
 // Sets the uniforms of ground.glsl (colour bands by height and slope, wireframe) on a program that
 // includes it: the window terrain, the endless tiles and the planet all colour ground this way.
+// A full-screen triangle (sky.vert.glsl) drawn at the far plane without writing depth, after the
+// surfaces: only the pixels nothing covers run `program`'s fragment shader.
+void draw_background(const gl::Program& program, const gl::VertexArray& empty_array);
+
 void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading, bool wireframe);
 // The uniforms of tessellation.glsl: pixels per radian of the bound viewport for the vertical field of
 // view, the target edge length, the level limit, and the six frustum planes of `view_projection`.
