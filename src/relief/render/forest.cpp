@@ -106,26 +106,40 @@ void Forest::draw(const Frame& frame) {
     rocks[distance < 60.0 ? 0 : 1].push_back(
         {glm::vec4(relative, rock.scale), glm::vec4(rock.turn, 0.0f, 0.0f, 0.0f)});
   }
+  // Every instance of the frame in one upload; each draw takes its range (bark and leaves share one).
+  std::vector<MeshInstance> all;
+  auto append = [&](const std::vector<MeshInstance>& part) {
+    const std::size_t first = all.size();
+    all.insert(all.end(), part.begin(), part.end());
+    return first;
+  };
+  std::size_t rock_first[2];
+  std::vector<std::size_t> firsts[3];
+  for (int level = 0; level < 2; ++level) rock_first[level] = append(rocks[level]);
+  for (int level = 0; level < 3; ++level)
+    for (std::size_t k = 0; k < species_.size(); ++k) firsts[level].push_back(append(levels[level][k]));
+  renderer_.upload(all);
   MeshRenderer::Frame mesh_frame{frame.rotation_view_projection, frame.shading, frame.fog_distance};
   MeshSurface granite;
   granite.material = materials_.granite;
   drawn_boulders_ = rocks[0].size() + rocks[1].size();
-  for (int level = 0; level < 2; ++level) renderer_.draw(*boulder_[level], granite, rocks[level], mesh_frame);
+  for (int level = 0; level < 2; ++level)
+    renderer_.draw(*boulder_[level], granite, rock_first[level], rocks[level].size(), mesh_frame);
   last_triangles_ = 0;
   for (int level = 0; level < 3; ++level) {
     drawn_[level] = 0;
     for (std::size_t k = 0; k < species_.size(); ++k) {
-      const std::vector<MeshInstance>& instances = levels[level][k];
-      if (instances.empty()) continue;
-      drawn_[level] += instances.size();
+      const std::size_t first = firsts[level][k], count = levels[level][k].size();
+      if (count == 0) continue;
+      drawn_[level] += count;
       const Species& s = species_[k];
       if (level < 2) {
-        renderer_.draw(*s.bark[level], bark_surface(materials_.bark), instances, mesh_frame);
-        renderer_.draw(*s.leaves[level], leaf_surface(), instances, mesh_frame);
-        last_triangles_ += (s.bark[level]->triangles() + s.leaves[level]->triangles()) * instances.size();
+        renderer_.draw(*s.bark[level], bark_surface(materials_.bark), first, count, mesh_frame);
+        renderer_.draw(*s.leaves[level], leaf_surface(), first, count, mesh_frame);
+        last_triangles_ += (s.bark[level]->triangles() + s.leaves[level]->triangles()) * count;
       } else {
-        renderer_.draw(*s.card, billboard_surface(*s.impostor), instances, mesh_frame);
-        last_triangles_ += s.card->triangles() * instances.size();
+        renderer_.draw(*s.card, billboard_surface(*s.impostor), first, count, mesh_frame);
+        last_triangles_ += s.card->triangles() * count;
       }
     }
   }

@@ -63,15 +63,25 @@ void set_material_uniforms(const gl::Program& program,
   program.set("u_crystal_size", material->crystal_size);
 }
 
-void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
-                        const std::vector<MeshInstance>& instances, const Frame& frame) {
-  if (instances.empty()) return;
+void MeshRenderer::upload(const std::vector<MeshInstance>& instances) {
   const std::size_t bytes = instances.size() * sizeof(MeshInstance);
+  if (bytes == 0) return;
   if (!instances_ || instances_->size() < bytes) {
     instances_ = std::make_unique<gl::Buffer>(
         gl::Buffer::dynamic(std::max<std::size_t>(bytes, 64 * sizeof(MeshInstance))));
   }
   instances_->update(0, bytes, instances.data());
+}
+
+void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
+                        const std::vector<MeshInstance>& instances, const Frame& frame) {
+  upload(instances);
+  draw(mesh, surface, 0, instances.size(), frame);
+}
+
+void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface, std::size_t first, std::size_t count,
+                        const Frame& frame) {
+  if (count == 0) return;
   const gl::Program& program = program_.program();
   program.set("u_view_projection", frame.view_projection);
   program.set("u_sun_direction", sun_direction(frame.shading));
@@ -83,6 +93,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
   program.set("u_two_sided", surface.two_sided ? 1 : 0);
   program.set("u_textured", surface.picture ? 1 : 0);
   set_material_uniforms(program, surface.material);
+  program.set("u_first_instance", static_cast<int>(first));
   if (surface.picture) surface.picture->bind(3);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, instances_->id());
   glEnable(GL_DEPTH_TEST);
@@ -92,7 +103,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface,
     glEnable(GL_CULL_FACE);
   }
   program.use();
-  mesh.draw_instanced(static_cast<GLsizei>(instances.size()));
+  mesh.draw_instanced(static_cast<GLsizei>(count));
   glEnable(GL_CULL_FACE);
   gl::check_errors("mesh drawing");
 }

@@ -57,7 +57,12 @@ class MeshRenderer {
     ShadingSettings shading;
     float fog_distance = 1e9f;
   };
+  // Uploads `instances` and draws them all.
   void draw(const GpuMesh& mesh, const MeshSurface& surface, const std::vector<MeshInstance>& instances,
+            const Frame& frame);
+  // For many draws a frame: upload every instance once, then draw ranges of them.
+  void upload(const std::vector<MeshInstance>& instances);
+  void draw(const GpuMesh& mesh, const MeshSurface& surface, std::size_t first, std::size_t count,
             const Frame& frame);
 
  private:

@@ -10,13 +10,14 @@ struct MeshInstance {
 };
 layout(std430, binding = 8) readonly buffer Instances { MeshInstance instances[]; };
 uniform mat4 u_view_projection;
+uniform int u_first_instance;  // this draw's instances start here in the buffer
 out vec3 v_relative;  // from the eye
 out vec3 v_normal;
 out vec3 v_object;    // object-space position, for solid (3D) textures
 out vec2 v_uv;
 
 void main() {
-  MeshInstance instance = instances[gl_InstanceID];
+  MeshInstance instance = instances[u_first_instance + gl_InstanceID];
   float c = cos(instance.turn.x), s = sin(instance.turn.x);
   mat3 turn = mat3(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c);
   v_object = a_position;
