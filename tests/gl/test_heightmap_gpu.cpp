@@ -3,6 +3,8 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "gl_test_environment.hpp"
@@ -378,8 +380,100 @@ TEST_F(GlTest, PlanetFaceEqualsCpuReference) {
       worst = std::max(worst, std::abs(double(faces[face].values()[k]) - cpu.values()[k]));
     EXPECT_LE(worst / 1800.0, 1e-4) << "face " << face << ": worst " << worst << " m";
   }
-  // +x at u = 1 and -z at u = -1 are the same cube edge (see noise/planet.cpp).
-  for (int j = 0; j < size; ++j) EXPECT_EQ(faces[0].at(size - 1, j), faces[5].at(0, j)) << j;
+  // +x at u = 1 and -z at u = -1 are the same cube edge (see noise/planet.cpp). Each tile anchors its
+  // noise at its own centre, so the two agree to float rounding of the offsets, not bit for bit.
+  for (int j = 0; j < size; ++j) EXPECT_NEAR(faces[0].at(size - 1, j), faces[5].at(0, j), 1e-5 * 1800.0) << j;
+}
+
+// The planet at Earth's radius on the GPU (issue 11): tiles of 65 samples about 1 cm apart equal the CPU
+// reference (noise::planet_tile) within 1e-4 of the amplitude, no two neighbours on a sloped row are
+// equal, and rows are no rougher than on a planet of 1000 m, whose points all lie within the origin's anchor
+// square. Before, the shader formed the sphere point in float and a tile this fine held a handful of values.
+TEST_F(GlTest, PlanetTilesOneCentimetreApartAreSmoothAtEarthRadius) {
+  std::vector<noise::FbmParams> configurations;
+  for (noise::Basis basis :
+       {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley}) {
+    noise::FbmParams p;
+    p.basis = basis;
+    p.seed = 7;
+    configurations.push_back(p);
+  }
+  for (noise::Fractal fractal : {noise::Fractal::ridged, noise::Fractal::warp, noise::Fractal::derivative}) {
+    noise::FbmParams p;
+    p.fractal = fractal;
+    p.seed = 7;
+    configurations.push_back(p);
+  }
+  render::HeightmapGenerator generator(shaders());
+  auto row_second_difference = [](const HeightField& map) {
+    double worst = 0.0;
+    for (int i = 2; i < map.width(); ++i)
+      worst = std::max(
+          worst, std::abs(double(map.at(i, 0)) - 2.0 * double(map.at(i - 1, 0)) + double(map.at(i - 2, 0))));
+    return worst;
+  };
+  for (const noise::FbmParams& params : configurations) {
+    const std::string name =
+        std::string(noise::to_string(params.basis)) + " " + std::string(noise::to_string(params.fractal));
+    noise::PlanetParams planet;
+    planet.terrain.layers[0].noise = params;
+    auto tile = [&](double radius, int face, double u0, double v0) {
+      planet.radius = radius;
+      const double spacing = 0.01 / radius;  // about 1 cm: the face step is 0.74 to 1.0 of it on the sphere
+      generator.generate_planet_tile(planet.terrain, radius, face, u0, v0, spacing, 65);
+      return std::pair{generator.read_back(),
+                       noise::planet_tile(planet, static_cast<noise::CubeFace>(face), u0, v0, spacing, 65)};
+    };
+    double near_worst = 0.0;
+    for (const auto& [face, u0, v0] :
+         {std::tuple{0, 0.1, 0.2}, std::tuple{3, -0.7, 0.4}, std::tuple{4, 0.9, -0.9},
+          std::tuple{2, 0.31, -0.52}, std::tuple{1, -0.2, 0.66}, std::tuple{5, 0.5, 0.5},
+          std::tuple{0, -0.8, -0.1}, std::tuple{2, 0.0, 0.9}})
+      near_worst = std::max(near_worst, row_second_difference(tile(1000.0, face, u0, v0).first));
+    for (const auto& [face, u0, v0] :
+         {std::tuple{2, 0.31, -0.52}, std::tuple{1, -0.99, 0.98}, std::tuple{5, 0.0004, 0.6}}) {
+      std::optional<std::pair<HeightField, HeightField>> found;
+      for (int m = 0; m < 10 && !found; ++m) {
+        auto candidate = tile(6371000.0, face, u0 + 1e-6 * m, v0);
+        const HeightField& gpu = candidate.first;
+        const double sign = gpu.at(64, 0) > gpu.at(0, 0) ? 1.0 : -1.0;
+        bool sloped = true;
+        for (int i = 16; i < 65; i += 16)
+          sloped = sloped && sign * (double(gpu.at(i, 0)) - double(gpu.at(i - 16, 0))) >= 0.002;
+        if (sloped) found = std::move(candidate);
+      }
+      ASSERT_TRUE(found) << name << ": no sloped row on face " << face;
+      const auto& [gpu, cpu] = *found;
+      int equal = 0;
+      double worst = 0.0;
+      for (int i = 0; i < 65; ++i) {
+        if (i > 0) equal += gpu.at(i, 0) == gpu.at(i - 1, 0);
+        for (int j = 0; j < 65; ++j)
+          worst = std::max(worst, std::abs(double(gpu.at(i, j)) - double(cpu.at(i, j))));
+      }
+      EXPECT_EQ(equal, 0) << name << " on face " << face;
+      EXPECT_LE(row_second_difference(gpu), 1.5 * near_worst) << name << " on face " << face;
+      EXPECT_LE(worst, 1e-4 * params.amplitude) << name << " on face " << face;
+    }
+  }
+}
+
+// A whole face at Earth's radius: the GPU tile anchored at the face's centre (offsets up to 9,000 km in
+// float) still equals the CPU reference within 1e-4 of the amplitude.
+TEST_F(GlTest, WholePlanetFaceAtEarthRadiusEqualsCpuReference) {
+  noise::PlanetParams planet;
+  planet.terrain.layers[0].noise.frequency = 1.0f / 400000.0f;
+  planet.terrain.layers[0].noise.amplitude = 4000.0f;
+  render::HeightmapGenerator generator(shaders());
+  for (int face = 0; face < 6; ++face) {
+    generator.generate_planet_tile(planet.terrain, planet.radius, face, -1.0, -1.0, 2.0 / 128.0, 129);
+    const HeightField gpu = generator.read_back();
+    const HeightField cpu = noise::planet_face(planet, static_cast<noise::CubeFace>(face), 129);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < cpu.size(); ++k)
+      worst = std::max(worst, std::abs(double(gpu.values()[k]) - cpu.values()[k]));
+    EXPECT_LE(worst, 1e-4 * 4000.0) << "face " << face;
+  }
 }
 
 // Precision far from the origin (issue 11): rows of samples 1 cm apart at 1e7 m (and -1e7, and 1e6 on a

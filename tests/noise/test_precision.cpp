@@ -6,9 +6,11 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "relief/noise/heightmap.hpp"
+#include "relief/noise/planet.hpp"
 
 using namespace relief;
 
@@ -119,6 +121,74 @@ TEST(Precision, PeriodicNoiseTilesExactlyFarFromTheOrigin) {
       const double x = -1e7 + 0.37 * k, z = -1e7 + 1.9 * k;
       ASSERT_EQ(fbm.at(x + 600 * repeat, z + 3 * repeat), fbm.at(x, z))
           << noise::to_string(basis) << " " << k;
+    }
+  }
+}
+
+namespace {
+// 65 heights 1 cm apart on the sphere of `radius`, along face u from (u, v) (or along v): the face step
+// that moves the sphere point by 1 cm there, measured in double.
+std::vector<float> planet_row(const noise::FbmParams& params, double radius, noise::CubeFace face, double u,
+                              double v, bool along_u) {
+  noise::PlanetParams planet;
+  planet.radius = radius;
+  planet.terrain.layers[0].noise = params;
+  const noise::PlanetEvaluator evaluator(planet);
+  auto point = [&](double t) {
+    return noise::cube_to_sphere(noise::cube_point(face, along_u ? u + t : u, along_u ? v : v + t));
+  };
+  const noise::Direction a = point(0.0), b = point(1e-7);
+  const double metres_per_unit =
+      radius * std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z)) /
+      1e-7;
+  const double step = 0.01 / metres_per_unit;
+  std::vector<float> row;
+  for (int i = 0; i < 65; ++i) row.push_back(evaluator.height(point(i * step)));
+  return row;
+}
+bool is_sloped(const std::vector<float>& row) {
+  const double sign = row.back() > row.front() ? 1.0 : -1.0;
+  bool sloped = true;
+  for (std::size_t i = 16; i < row.size(); i += 16)
+    sloped = sloped && sign * (double(row[i]) - double(row[i - 16])) >= 0.002;
+  return sloped;
+}
+}  // namespace
+
+// The planet at Earth's radius resolves 1 cm: rows 1 cm apart on the sphere are as smooth as on a planet
+// of 1000 m, all of whose points lie within the origin's anchor square (offsets up to 1 km there as far
+// out, so the same float rounding of the offsets). In float the sphere point of
+// radius 6.371e6 m steps by 0.5 m, so a row of 64 cm held one or two values.
+TEST(Precision, PlanetRowsOneCentimetreApartAreSmoothAtEarthRadius) {
+  using noise::CubeFace;
+  for (const Named& c : configurations()) {
+    double near_worst = 0.0;
+    for (const auto& [face, u, v] :
+         {std::tuple{CubeFace::pos_x, 0.1, 0.2}, std::tuple{CubeFace::neg_y, -0.7, 0.4},
+          std::tuple{CubeFace::pos_z, 0.95, -0.9}, std::tuple{CubeFace::pos_y, 0.31, -0.52},
+          std::tuple{CubeFace::neg_x, -0.2, 0.66}, std::tuple{CubeFace::neg_z, 0.5, 0.5},
+          std::tuple{CubeFace::pos_x, -0.8, -0.1}, std::tuple{CubeFace::pos_y, 0.0, 0.9}})
+      for (bool along_u : {true, false})
+        near_worst = std::max(
+            near_worst, stats_of(planet_row(c.params, 1000.0, face, u, v, along_u)).max_second_difference);
+    for (const auto& [face, u, v] :
+         {std::tuple{CubeFace::pos_y, 0.31, -0.52}, std::tuple{CubeFace::neg_x, -0.99, 0.98},
+          std::tuple{CubeFace::neg_z, 0.0004, 0.6}}) {
+      std::optional<std::vector<float>> found;
+      for (int m = 0; m < 10 && !found; ++m) {
+        for (bool along_u : {true, false}) {
+          std::vector<float> row = planet_row(c.params, 6371000.0, face, u + 1e-6 * m, v, along_u);
+          if (is_sloped(row)) {
+            found = std::move(row);
+            break;
+          }
+        }
+      }
+      ASSERT_TRUE(found) << c.name << ": no sloped row near face " << int(face) << " " << u << "," << v;
+      const RowStats s = stats_of(*found);
+      EXPECT_EQ(s.equal_neighbours, 0)
+          << c.name << " on face " << int(face) << " " << testing::PrintToString(*found);
+      EXPECT_LE(s.max_second_difference, 1.5 * near_worst) << c.name << " on face " << int(face);
     }
   }
 }

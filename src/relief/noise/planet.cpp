@@ -70,8 +70,18 @@ PlanetEvaluator::PlanetEvaluator(const PlanetParams& planet) : planet_(planet), 
 }
 
 float PlanetEvaluator::height(const Direction& d) const {
-  return terrain_.at(static_cast<float>(d.x * planet_.radius), static_cast<float>(d.y * planet_.radius),
-                     static_cast<float>(d.z * planet_.radius));
+  AnchorCache cache;
+  return height(d, cache);
+}
+
+float PlanetEvaluator::height(const Direction& d, AnchorCache& cache) const {
+  const double x = d.x * planet_.radius, y = d.y * planet_.radius, z = d.z * planet_.radius;
+  const double ax = snap_to_anchor(x), ay = snap_to_anchor(y), az = snap_to_anchor(z);
+  if (!cache.anchors || ax != cache.x || ay != cache.y || az != cache.z) {
+    cache = {ax, ay, az, terrain_.anchor(ax, ay, az)};
+  }
+  return terrain_.at(*cache.anchors, static_cast<float>(x - ax), static_cast<float>(y - ay),
+                     static_cast<float>(z - az));
 }
 
 HeightField planet_equirectangular(const PlanetParams& planet, int rows) {
@@ -83,10 +93,11 @@ HeightField planet_equirectangular(const PlanetParams& planet, int rows) {
   const PlanetEvaluator evaluator(planet);
   const int width = 2 * rows;
   return fill_rows(width, rows, [&](int j, HeightField& field) {
+    PlanetEvaluator::AnchorCache cache;
     const double latitude = std::numbers::pi / 2.0 - std::numbers::pi * (j + 0.5) / rows;
     for (int i = 0; i < width; ++i) {
       const double longitude = -std::numbers::pi + 2.0 * std::numbers::pi * (i + 0.5) / width;
-      field.at(i, j) = evaluator.height(direction_at(latitude, longitude));
+      field.at(i, j) = evaluator.height(direction_at(latitude, longitude), cache);
     }
   });
 }
@@ -115,11 +126,27 @@ HeightField planet_face(const PlanetParams& planet, CubeFace face, int size) {
   validate_heightmap_size(size);
   const PlanetEvaluator evaluator(planet);
   return fill_rows(size, size, [&](int j, HeightField& field) {
+    PlanetEvaluator::AnchorCache cache;
     const double v = -1.0 + 2.0 * j / (size - 1);
     for (int i = 0; i < size; ++i) {
       const double u = -1.0 + 2.0 * i / (size - 1);
-      field.at(i, j) = evaluator.height(cube_to_sphere(cube_point(face, u, v)));
+      field.at(i, j) = evaluator.height(cube_to_sphere(cube_point(face, u, v)), cache);
     }
+  });
+}
+
+HeightField planet_tile(const PlanetParams& planet, CubeFace face, double u0, double v0, double spacing,
+                        int size) {
+  validate_heightmap_size(size);
+  if (!std::isfinite(u0) || !std::isfinite(v0) || !std::isfinite(spacing) || spacing <= 0.0)
+    throw Error("planet tile at (" + std::to_string(u0) + ", " + std::to_string(v0) + ") with spacing " +
+                std::to_string(spacing) + " is not a finite tile");
+  const PlanetEvaluator evaluator(planet);
+  return fill_rows(size, size, [&](int j, HeightField& field) {
+    PlanetEvaluator::AnchorCache cache;
+    const double v = v0 + j * spacing;
+    for (int i = 0; i < size; ++i)
+      field.at(i, j) = evaluator.height(cube_to_sphere(cube_point(face, u0 + i * spacing, v)), cache);
   });
 }
 

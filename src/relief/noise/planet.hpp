@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "relief/core/grid.hpp"
 #include "relief/noise/layered_terrain.hpp"
@@ -40,10 +41,20 @@ Direction cube_to_sphere(const Direction& cube_point);
 Direction direction_at(double latitude, double longitude);
 
 // The CPU reference of the planet's height (metres above the sphere) in a direction (unit length).
+// The point direction * radius is formed in double and anchored on the 1024 m grid (fbm.hpp), so at
+// Earth's radius points 1 cm apart are as distinct as they are near the origin.
 class PlanetEvaluator {
  public:
   explicit PlanetEvaluator(const PlanetParams& planet);
   float height(const Direction& direction) const;
+
+  // For many directions in a row: the octave anchors of the last anchor cell, reused while consecutive
+  // points lie in the same cell (they change at most every 1024 m along a row).
+  struct AnchorCache {
+    double x = 0.0, y = 0.0, z = 0.0;
+    std::optional<TerrainEvaluator::Anchors> anchors;
+  };
+  float height(const Direction& direction, AnchorCache& cache) const;
 
  private:
   PlanetParams planet_;
@@ -59,5 +70,9 @@ float sample_equirectangular(const HeightField& map, double latitude, double lon
 // One cube face as size x size samples, sample (i, j) at u = -1 + 2 i / (size - 1), v likewise: the
 // faces' edge samples coincide with their neighbours'.
 HeightField planet_face(const PlanetParams& planet, CubeFace face, int size);
+// Part of a face: sample (i, j) at u = u0 + i * spacing, v = v0 + j * spacing, as the GPU planet tiles
+// (render::HeightmapGenerator::generate_planet_tile) place theirs.
+HeightField planet_tile(const PlanetParams& planet, CubeFace face, double u0, double v0, double spacing,
+                        int size);
 
 }  // namespace relief::noise

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
 
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
+#include "relief/noise/planet.hpp"
 
 namespace relief::render {
 
@@ -55,8 +58,12 @@ void HeightmapGenerator::generate_planet_tile(const noise::LayeredTerrain& terra
                                               double u0, double v0, double spacing, int size) {
   if (face < 0 || face > 5) throw Error("cube face " + std::to_string(face) + " is outside [0, 5]");
   noise::validate_heightmap_size(size);
-  generate(terrain, Placement{0.0, 0.0, 0.0f, 0.0f, 1.0f, 0.0f, size, face, static_cast<float>(radius),
-                              static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(spacing)});
+  if (!std::isfinite(u0) || !std::isfinite(v0) || !std::isfinite(spacing) || spacing <= 0.0)
+    throw Error("planet tile at (" + std::to_string(u0) + ", " + std::to_string(v0) + ") with spacing " +
+                std::to_string(spacing) + " is not a finite tile");
+  const double half = 0.5 * static_cast<double>(size - 1) * spacing;
+  generate(terrain, Placement{0.0, 0.0, 0.0f, 0.0f, 1.0f, 0.0f, size, face, radius, u0 + half, v0 + half,
+                              static_cast<float>(spacing)});
 }
 
 void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Placement& placement) {
@@ -96,17 +103,27 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   // llvmpipe runs both sides of a branch on a uniform, so the flat map and the planet are two programs.
   const bool planet = placement.planet_face >= 0;
   const gl::Program& program = programs_.get(noise, planet ? "#define RELIEF_PLANET 1\n" : "");
-  // The planet's points are absolute (anchored at the centre); the map's are offsets from its anchor.
+  // Both anchor the noise in double: the map at its anchor, a planet tile at its centre on the sphere.
   const noise::Fbm fbm(noise);
-  set_fbm_uniforms(program, noise,
-                   planet ? fbm.anchor(0.0, 0.0, 0.0) : fbm.anchor(placement.anchor_x, placement.anchor_z));
+  if (planet) {
+    const auto face = static_cast<noise::CubeFace>(placement.planet_face);
+    const noise::Direction centre =
+        noise::cube_point(face, placement.planet_u_centre, placement.planet_v_centre);
+    const noise::Direction on_sphere = noise::cube_to_sphere(centre);
+    const double r = placement.planet_radius;
+    set_fbm_uniforms(program, noise, fbm.anchor(on_sphere.x * r, on_sphere.y * r, on_sphere.z * r));
+    program.set("u_planet_centre", glm::vec3(static_cast<float>(centre.x), static_cast<float>(centre.y),
+                                             static_cast<float>(centre.z)));
+  } else {
+    set_fbm_uniforms(program, noise, fbm.anchor(placement.anchor_x, placement.anchor_z));
+  }
   set_layer_uniforms(program, shape, noise.amplitude, blend);
   program.set("u_origin", glm::vec2(placement.origin_x, placement.origin_z));
   program.set("u_extent", placement.extent);
   program.set("u_spacing", placement.spacing);
   program.set("u_planet_face", placement.planet_face);
-  program.set("u_planet_radius", placement.planet_radius);
-  program.set("u_planet_uv_origin", glm::vec2(placement.planet_u0, placement.planet_v0));
+  program.set("u_planet_radius", static_cast<float>(placement.planet_radius));
+  program.set("u_planet_centre_texel", 0.5f * static_cast<float>(size - 1));
   program.set("u_planet_uv_spacing", placement.planet_spacing);
   program.set("u_inverse_last", 1.0f / static_cast<float>(size - 1));
   noise_textures_.get(noise.seed).bind();

@@ -56,9 +56,12 @@ class HeightmapGenerator {
     double anchor_x, anchor_z;
     float origin_x, origin_z, extent, spacing;
     int size;
+    // A planet tile: face coordinates of its centre (in double: the noise is anchored there) and of
+    // the step between texels.
     int planet_face = -1;
-    float planet_radius = 0.0f;
-    float planet_u0 = -1.0f, planet_v0 = -1.0f, planet_spacing = 0.0f;
+    double planet_radius = 0.0;
+    double planet_u_centre = 0.0, planet_v_centre = 0.0;
+    float planet_spacing = 0.0f;
   };
   void generate(const noise::LayeredTerrain& terrain, const Placement& placement);
   void draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,

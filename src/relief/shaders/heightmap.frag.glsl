@@ -12,10 +12,13 @@
 
 #if RELIEF_PLANET
 #include "cube_sphere.glsl"
+// The noise is anchored (in double, on the CPU) at the sphere point of the tile's centre, so the shader
+// forms only the offset from there: precise to float rounding of the tile's size, not of the radius.
 uniform int u_planet_face;          // a cube face of the planet (noise::planet_face)
 uniform float u_planet_radius;      // metres
-uniform vec2 u_planet_uv_origin;    // face coordinates of texel (0, 0)
-uniform float u_planet_uv_spacing;  // between texels (a whole face: 2 / (size - 1))
+uniform vec3 u_planet_centre;       // the cube point of the centre, where the noise is anchored
+uniform float u_planet_centre_texel;  // (size - 1) / 2: the centre in texels, on both axes
+uniform float u_planet_uv_spacing;  // face coordinates between texels (a whole face: 2 / (size - 1))
 #else
 uniform vec2 u_origin;   // texel (0, 0): metres from the noise's anchor (noise::map_anchor)
 uniform float u_extent;  // metres from the first to the last texel
@@ -30,8 +33,9 @@ layout(location = 0) out float out_height;
 void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
 #if RELIEF_PLANET
-  vec2 uv = u_planet_uv_origin + vec2(texel) * u_planet_uv_spacing;
-  float noise_value = relief_fbm3(relief_cube_to_sphere(relief_cube_point(u_planet_face, uv)) * u_planet_radius);
+  vec2 duv = (vec2(texel) - u_planet_centre_texel) * u_planet_uv_spacing;
+  vec3 step = duv.x * relief_face_right[u_planet_face] + duv.y * relief_face_up[u_planet_face];
+  float noise_value = relief_fbm3(relief_sphere_step(u_planet_centre, step) * u_planet_radius);
 #else
   float x = u_origin.x + (float(texel.x) * u_inverse_last) * u_extent;
   float z = u_origin.y + (float(texel.y) * u_inverse_last) * u_extent;

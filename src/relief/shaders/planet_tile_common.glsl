@@ -3,7 +3,7 @@
 //
 // Precision without doubles: the CPU computes, in double, each tile's anchor (its low corner on the
 // sphere) relative to the eye. A vertex adds to it its offset from the anchor, R (d - d0) + h d, where
-// d - d0 comes from relief_sphere_step: the spherified cube's difference written so that it never
+// d - d0 comes from relief_sphere_step (cube_sphere.glsl): the spherified cube's difference written so that it never
 // subtracts two nearly equal numbers. The offset's error is then relative to the offset, not to the
 // radius: a millimetre at most on the tiles near the eye, and the surface holds still at Earth radius.
 #include "tile_common.glsl"
@@ -18,20 +18,6 @@ layout(std430, binding = 7) readonly buffer PlanetTiles { PlanetTile planet_tile
 uniform float u_radius;  // metres
 uniform float u_planet_height_scale;
 uniform float u_planet_sea_level;  // where RELIEF_WATER is 1, the sea lifts the surface to it
-
-// relief_cube_to_sphere(c + step) - relief_cube_to_sphere(c) without cancellation. Per axis,
-// s_x = x f with f^2 = 1 - y^2/2 - z^2/2 + y^2 z^2/3, so s_x' - s_x = dx f' + x (f'^2 - f^2) / (f' + f),
-// and f'^2 - f^2 expands into products of the steps (y'^2 - y^2 = dy (2y + dy)).
-vec3 relief_sphere_step(vec3 c, vec3 step) {
-  vec3 next = c + step;
-  vec3 square = c * c, next_square = next * next;
-  vec3 square_step = step * (2.0 * c + step);  // next_square - square
-  vec3 f = sqrt(vec3(1.0) - square.yzx / 2.0 - square.zxy / 2.0 + square.yzx * square.zxy / 3.0);
-  vec3 f_next = sqrt(vec3(1.0) - next_square.yzx / 2.0 - next_square.zxy / 2.0 + next_square.yzx * next_square.zxy / 3.0);
-  vec3 f_square_step = -square_step.yzx / 2.0 - square_step.zxy / 2.0 +
-                       (square_step.yzx * next_square.zxy + square.yzx * square_step.zxy) / 3.0;
-  return step * f_next + c * f_square_step / (f_next + f);
-}
 
 struct PlanetPoint {
   vec3 relative;   // from the eye, metres
