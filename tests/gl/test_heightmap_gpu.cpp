@@ -282,7 +282,7 @@ TEST_F(GlTest, FractionalOctavesEqualCpu) {
   }
 }
 
-// A terrain of five layers using every blend mode and every shaping operation, a mask among them, on the
+// A terrain of six layers using every blend mode and every shaping operation, a mask among them, on the
 // height-map passes and the compute sampler, against the CPU reference.
 TEST_F(GlTest, LayeredTerrainEqualsCpu) {
   noise::LayeredTerrain terrain;
@@ -322,7 +322,13 @@ TEST_F(GlTest, LayeredTerrainEqualsCpu) {
   cap.shape.clamp_low = 200.0f;
   cap.shape.clamp_high = 900.0f;
   cap.blend = noise::LayerBlend::min;
-  terrain.layers = {terrain.layers[0], ridges, detail, scale, cap};
+  noise::TerrainLayer floor;  // max with a layer bounded on one side only
+  floor.noise.basis = noise::Basis::simplex;
+  floor.noise.amplitude = 80.0f;
+  floor.noise.offset = 240.0f;
+  floor.shape.clamp_high = 260.0f;
+  floor.blend = noise::LayerBlend::max;
+  terrain.layers = {terrain.layers[0], ridges, detail, scale, cap, floor};
 
   const noise::WorldWindow window{-2000.0f, -1000.0f, 4000.0f};
   render::HeightmapGenerator generator(shaders());

@@ -10,7 +10,7 @@ namespace relief::noise {
 
 // How a layer meets the layers before it (`below`, metres): add, multiply, max, min, or mask, which
 // blends from below to the layer by a factor in [0, 1] made by the layer's own mask noise. The order is
-// the GLSL u_blend number (layers.glsl): append only.
+// the GLSL RELIEF_BLEND number (layers.glsl): append only.
 enum class LayerBlend { add, multiply, max, min, mask };
 
 std::string_view to_string(LayerBlend blend);

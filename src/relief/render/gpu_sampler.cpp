@@ -1,6 +1,7 @@
 #include "relief/render/gpu_sampler.hpp"
 
 #include <map>
+#include <string>
 #include <tuple>
 
 #include "relief/gl/debug.hpp"
@@ -39,7 +40,7 @@ std::vector<float> GpuSampler::evaluate(const noise::LayeredTerrain& terrain,
     for (std::size_t i : indices) {
       const SamplePoint& p = points[i];
       packed.emplace_back(static_cast<float>(p.x - ax), static_cast<float>(p.y - ay),
-                          static_cast<float>(p.z - az), static_cast<float>(p.dimensions));
+                          static_cast<float>(p.z - az), 0.0f);
     }
     gl::Buffer input{std::span<const glm::vec4>(packed)};
     gl::Buffer values(indices.size() * sizeof(float), nullptr);
@@ -48,10 +49,12 @@ std::vector<float> GpuSampler::evaluate(const noise::LayeredTerrain& terrain,
     auto dispatch = [&](const noise::Fbm& fbm, const noise::LayerShape& shape,
                         std::optional<noise::LayerBlend> blend, const gl::Buffer& output) {
       const noise::FbmParams& noise = fbm.params();
-      const gl::Program& program = programs_.get(noise);
+      const gl::Program& program =
+          programs_.get(noise, layer_defines(shape, noise.amplitude, blend) +
+                                   "#define RELIEF_SAMPLE_DIMENSIONS " + std::to_string(dimensions) + "\n");
       // A 2D point (x, y) is the ground's (x, z): Fbm::at(x, z) anchors it in 2D.
       set_fbm_uniforms(program, noise, dimensions == 2 ? fbm.anchor(ax, ay) : fbm.anchor(ax, ay, az));
-      set_layer_uniforms(program, shape, noise.amplitude, blend);
+      set_layer_uniforms(program, shape, noise.amplitude);
       program.set("u_count", static_cast<unsigned>(indices.size()));
       noise_textures_.get(noise.seed).bind();
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, output.id());

@@ -102,7 +102,11 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   const int size = placement.size;
   // llvmpipe runs both sides of a branch on a uniform, so the flat map and the planet are two programs.
   const bool planet = placement.planet_face >= 0;
-  const gl::Program& program = programs_.get(noise, planet ? "#define RELIEF_PLANET 1\n" : "");
+  const std::string placement_defines = planet                     ? "#define RELIEF_PLANET 1\n"
+                                        : placement.spacing > 0.0f ? "#define RELIEF_SAMPLE_GRID 1\n"
+                                                                   : "";
+  const gl::Program& program =
+      programs_.get(noise, layer_defines(shape, noise.amplitude, blend) + placement_defines);
   // Both anchor the noise in double: the map at its anchor, a planet tile at its centre on the sphere.
   const noise::Fbm fbm(noise);
   if (planet) {
@@ -117,7 +121,7 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   } else {
     set_fbm_uniforms(program, noise, fbm.anchor(placement.anchor_x, placement.anchor_z));
   }
-  set_layer_uniforms(program, shape, noise.amplitude, blend);
+  set_layer_uniforms(program, shape, noise.amplitude);
   program.set("u_origin", glm::vec2(placement.origin_x, placement.origin_z));
   program.set("u_extent", placement.extent);
   program.set("u_spacing", placement.spacing);

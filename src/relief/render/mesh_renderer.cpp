@@ -49,8 +49,7 @@ void set_material_uniforms(const gl::Program& program,
   if (!material) return;
   program.set("u_seed_key", noise::seed_key(material->seed));
   program.set("u_jitter", 1.0f);
-  program.set("u_cellular_distance", 0);
-  program.set("u_cellular_return", 0);
+  // Worley's distance and result are noise.glsl's defaults (euclidean F1), compiled in.
   program.set("u_material_light", glm::vec3(material->light[0], material->light[1], material->light[2]));
   program.set("u_material_dark", glm::vec3(material->dark[0], material->dark[1], material->dark[2]));
   program.set("u_material_scale", material->scale);

@@ -44,24 +44,40 @@ const NoiseTextures& NoiseTextureCache::get(std::uint32_t seed) {
 NoiseProgramCache::NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages)
     : library_(&library), stages_(std::move(stages)) {}
 
-const gl::Program& NoiseProgramCache::get(const noise::FbmParams& params, std::string_view pass_defines) {
+std::string noise_defines(const noise::FbmParams& params) {
   const int count = noise::octave_count(params);
-  const bool periodic = params.period > 0;
   const bool warp = params.fractal == noise::Fractal::warp;
   const int warp_octaves = warp ? std::min(params.warp_octaves, count) : 0;
   const int warp_levels = warp ? params.warp_levels : 0;
-  auto& slot = programs_[{params.basis, params.fractal, count, periodic, warp_octaves, warp_levels,
-                          std::string(pass_defines)}];
-  if (!slot) {
-    const std::string defines =
-        "#define RELIEF_OCTAVES " + std::to_string(count) + "\n#define RELIEF_BASIS " +
-        std::to_string(static_cast<int>(params.basis)) + "\n#define RELIEF_FRACTAL " +
-        std::to_string(static_cast<int>(params.fractal)) + "\n#define RELIEF_PERIODIC " +
-        (periodic ? "1" : "0") + "\n#define RELIEF_WARP_OCTAVES " +
-        std::to_string(std::max(warp_octaves, 1)) + "\n#define RELIEF_WARP_LEVELS " +
-        std::to_string(std::max(warp_levels, 1)) + "\n" + std::string(pass_defines);
-    slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_, defines);
-  }
+  const bool worley = params.basis == noise::Basis::worley;
+  // Choices a program does not use are left at their defaults, so they do not multiply the programs.
+  return "#define RELIEF_OCTAVES " + std::to_string(count) + "\n#define RELIEF_BASIS " +
+         std::to_string(static_cast<int>(params.basis)) + "\n#define RELIEF_FRACTAL " +
+         std::to_string(static_cast<int>(params.fractal)) + "\n#define RELIEF_PERIODIC " +
+         (params.period > 0 ? "1" : "0") + "\n#define RELIEF_WARP_OCTAVES " +
+         std::to_string(std::max(warp_octaves, 1)) + "\n#define RELIEF_WARP_LEVELS " +
+         std::to_string(std::max(warp_levels, 1)) + "\n#define RELIEF_CELLULAR_DISTANCE " +
+         std::to_string(worley ? static_cast<int>(params.cellular.distance) : 0) +
+         "\n#define RELIEF_CELLULAR_RETURN " +
+         std::to_string(worley ? static_cast<int>(params.cellular.result) : 0) + "\n";
+}
+
+std::string layer_defines(const noise::LayerShape& shape, float amplitude,
+                          std::optional<noise::LayerBlend> blend) {
+  // The same conditions as noise::apply_shape's steps.
+  const bool power = shape.power != 1.0f && std::abs(amplitude) > 0.0f;
+  const bool clamped = shape.clamp_low.has_value() || shape.clamp_high.has_value();
+  return std::string("#define RELIEF_SHAPE_ABSOLUTE ") + (shape.absolute ? "1" : "0") +
+         "\n#define RELIEF_SHAPE_INVERT " + (shape.invert ? "1" : "0") + "\n#define RELIEF_SHAPE_POWER " +
+         (power ? "1" : "0") + "\n#define RELIEF_TERRACE " + (shape.terrace_step > 0.0f ? "1" : "0") +
+         "\n#define RELIEF_SHAPE_CLAMP " + (clamped ? "1" : "0") + "\n#define RELIEF_BLEND " +
+         std::to_string(blend ? static_cast<int>(*blend) : -1) + "\n";
+}
+
+const gl::Program& NoiseProgramCache::get(const noise::FbmParams& params, std::string_view pass_defines) {
+  std::string defines = noise_defines(params) + std::string(pass_defines);
+  auto& slot = programs_[defines];
+  if (!slot) slot = std::make_unique<gl::ReloadableProgram>(*library_, stages_, std::move(defines));
   return slot->program();
 }
 
@@ -87,8 +103,6 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   program.set("u_offset", params.offset);
   program.set("u_seed_key", noise::seed_key(params.seed));
   program.set("u_jitter", params.cellular.jitter);
-  program.set("u_cellular_distance", static_cast<int>(params.cellular.distance));
-  program.set("u_cellular_return", static_cast<int>(params.cellular.result));
   program.set("u_ridge_offset", params.ridge_offset);
   program.set("u_ridge_gain", params.ridge_gain);
   program.set("u_warp_strength", params.warp_strength);
@@ -104,12 +118,9 @@ void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params
   }
 }
 
-void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& shape, float amplitude,
-                        std::optional<noise::LayerBlend> blend) {
+void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& shape, float amplitude) {
   noise::validate(shape);
   constexpr float unbounded = std::numeric_limits<float>::max();
-  program.set("u_shape_absolute", shape.absolute ? 1 : 0);
-  program.set("u_shape_invert", shape.invert ? 1 : 0);
   program.set("u_shape_power", shape.power);
   program.set("u_shape_reference", std::abs(amplitude));
   program.set("u_terrace_step", shape.terrace_step);
@@ -118,7 +129,6 @@ void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& sha
   program.set("u_shape_offset", shape.offset);
   program.set("u_shape_clamp",
               glm::vec2(shape.clamp_low.value_or(-unbounded), shape.clamp_high.value_or(unbounded)));
-  program.set("u_blend", blend ? static_cast<int>(*blend) : -1);
 }
 
 }  // namespace relief::render

@@ -39,26 +39,33 @@ class NoiseTextureCache {
   std::unique_ptr<NoiseTextures> textures_;
 };
 
-// Programs that include noise.glsl, one per basis, fractal, octave count, periodicity and warp shape: all are
-// compile-time constants, so
-// the octave loop unrolls (on llvmpipe that halves the cost of a height map, see docs/benchmarks.md)
-// and only the chosen basis is compiled.
+// The compile-time choices of noise.glsl for `params`: basis, fractal, octave count, periodicity, warp
+// shape and Worley's distance and result. All are constants, so the octave loop unrolls (on llvmpipe
+// that halves the cost of a height map, see docs/benchmarks.md) and only the chosen paths are compiled:
+// llvmpipe runs every side of a branch on a uniform.
+std::string noise_defines(const noise::FbmParams& params);
+// The same for layers.glsl: which shaping steps of `shape` run (those noise::apply_shape would run for a
+// layer of this amplitude) and how the pass blends (nullopt: it writes the shaped value itself, as the
+// first layer and a mask do).
+std::string layer_defines(const noise::LayerShape& shape, float amplitude,
+                          std::optional<noise::LayerBlend> blend);
+
+// Programs that include noise.glsl, one per set of compile-time choices.
 class NoiseProgramCache {
  public:
   NoiseProgramCache(const gl::ShaderLibrary& library, std::vector<gl::ShaderStage> stages);
-  // `pass_defines` are the pass's own compile-time choices (e.g. "#define RELIEF_PLANET 1\n" for the
-  // planet's height-map pass), part of the key like the noise's.
+  // The program of noise_defines(params) followed by the pass's own choices (layer_defines, and e.g.
+  // "#define RELIEF_PLANET 1\n" for the planet's height-map pass); the whole text is the key.
   const gl::Program& get(const noise::FbmParams& params, std::string_view pass_defines = {});
   bool reload_if_changed();
   // The compile error of the last failed reload, empty when every program is current.
   std::string last_error() const;
+  std::size_t size() const { return programs_.size(); }
 
  private:
   const gl::ShaderLibrary* library_;
   std::vector<gl::ShaderStage> stages_;
-  // (basis, fractal, octave count, periodic, warp octaves, warp levels, pass defines)
-  using Key = std::tuple<noise::Basis, noise::Fractal, int, bool, int, int, std::string>;
-  std::map<Key, std::unique_ptr<gl::ReloadableProgram>> programs_;
+  std::map<std::string, std::unique_ptr<gl::ReloadableProgram>> programs_;
 };
 
 // Sets the fBm uniforms of noise.glsl on a program that includes it, anchored at `anchor`
@@ -66,9 +73,7 @@ class NoiseProgramCache {
 void set_fbm_uniforms(const gl::Program& program, const noise::FbmParams& params,
                       const noise::NoiseAnchor& anchor);
 
-// Sets the shaping and blending uniforms of layers.glsl: `blend` is a noise::LayerBlend, or nullopt
-// for a pass that writes the shaped value itself (the first layer, a mask).
-void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& shape, float amplitude,
-                        std::optional<noise::LayerBlend> blend);
+// Sets the shaping values of layers.glsl (the steps themselves are layer_defines).
+void set_layer_uniforms(const gl::Program& program, const noise::LayerShape& shape, float amplitude);
 
 }  // namespace relief::render

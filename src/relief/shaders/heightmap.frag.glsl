@@ -9,6 +9,9 @@
 #ifndef RELIEF_PLANET
 #define RELIEF_PLANET 0
 #endif
+#ifndef RELIEF_SAMPLE_GRID  // 1: texel i at origin + i * spacing (noise::SampleGrid); 0: a window
+#define RELIEF_SAMPLE_GRID 0
+#endif
 
 #if RELIEF_PLANET
 #include "cube_sphere.glsl"
@@ -23,10 +26,10 @@ uniform float u_planet_uv_spacing;  // face coordinates between texels (a whole 
 uniform vec2 u_origin;   // texel (0, 0): metres from the noise's anchor (noise::map_anchor)
 uniform float u_extent;  // metres from the first to the last texel
 uniform float u_inverse_last;  // 1 / (size - 1), computed on the CPU as noise::sample_coordinate does
-uniform float u_spacing;  // > 0: texel i is at origin + i * spacing (noise::SampleGrid), exact for tiles
+uniform float u_spacing;  // RELIEF_SAMPLE_GRID: texel i is at origin + i * spacing, exact for tiles
 #endif
-layout(binding = 2) uniform sampler2D u_below;  // the height of the layers so far (u_blend >= 0)
-layout(binding = 3) uniform sampler2D u_mask;   // this layer's blend factor (u_blend == mask)
+layout(binding = 2) uniform sampler2D u_below;  // the height of the layers so far (RELIEF_BLEND >= 0)
+layout(binding = 3) uniform sampler2D u_mask;   // this layer's blend factor (RELIEF_BLEND == mask)
 
 layout(location = 0) out float out_height;
 
@@ -37,19 +40,21 @@ void main() {
   vec3 step = duv.x * relief_face_right[u_planet_face] + duv.y * relief_face_up[u_planet_face];
   float noise_value = relief_fbm3(relief_sphere_step(u_planet_centre, step) * u_planet_radius);
 #else
+#if RELIEF_SAMPLE_GRID
+  float x = u_origin.x + float(texel.x) * u_spacing;
+  float z = u_origin.y + float(texel.y) * u_spacing;
+#else
   float x = u_origin.x + (float(texel.x) * u_inverse_last) * u_extent;
   float z = u_origin.y + (float(texel.y) * u_inverse_last) * u_extent;
-  if (u_spacing > 0.0) {
-    x = u_origin.x + float(texel.x) * u_spacing;
-    z = u_origin.y + float(texel.y) * u_spacing;
-  }
+#endif
   float noise_value = relief_fbm2(vec2(x, z));
 #endif
   float value = relief_shape(noise_value);
-  if (u_blend < 0) {
-    out_height = value;
-  } else {
-    float mask = u_blend == 4 ? texelFetch(u_mask, texel, 0).r : 0.0;
-    out_height = relief_blend(texelFetch(u_below, texel, 0).r, value, mask);
-  }
+#if RELIEF_BLEND < 0
+  out_height = value;
+#elif RELIEF_BLEND == 4
+  out_height = relief_blend(texelFetch(u_below, texel, 0).r, value, texelFetch(u_mask, texel, 0).r);
+#else
+  out_height = relief_blend(texelFetch(u_below, texel, 0).r, value, 0.0);
+#endif
 }

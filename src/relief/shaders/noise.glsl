@@ -22,14 +22,18 @@ layout(binding = 1) uniform usampler2D u_perm;
 #ifndef RELIEF_PERIODIC
 #define RELIEF_PERIODIC 0
 #endif
+#ifndef RELIEF_CELLULAR_DISTANCE  // worley: 0 euclidean, 1 manhattan, 2 chebyshev
+#define RELIEF_CELLULAR_DISTANCE 0
+#endif
+#ifndef RELIEF_CELLULAR_RETURN  // worley: 0 F1, 1 F2, 2 F2 - F1
+#define RELIEF_CELLULAR_RETURN 0
+#endif
 #define RELIEF_MAX_OCTAVES 16
 
 #include "hash.glsl"
 
 uniform uint u_seed_key;          // noise::seed_key(seed), for the hashed bases
 uniform float u_jitter;           // worley: feature point spread in its cell, [0, 1]
-uniform int u_cellular_distance;  // worley: 0 euclidean, 1 manhattan, 2 chebyshev
-uniform int u_cellular_return;    // worley: 0 F1, 1 F2, 2 F2 - F1
 uniform float u_ridge_offset;     // ridged, hybrid, hetero: Musgrave's offset
 uniform float u_ridge_gain;       // ridged: Musgrave's gain
 uniform float u_lacunarity;
@@ -325,19 +329,27 @@ float relief_simplex3(vec3 p) {
 
 // Worley noise: noise::cellular2 / cellular3.
 float relief_cell_distance(vec3 d) {
-  if (u_cellular_distance == 1) return abs(d.x) + abs(d.y) + abs(d.z);
-  if (u_cellular_distance == 2) return max(max(abs(d.x), abs(d.y)), abs(d.z));
+#if RELIEF_CELLULAR_DISTANCE == 1
+  return abs(d.x) + abs(d.y) + abs(d.z);
+#elif RELIEF_CELLULAR_DISTANCE == 2
+  return max(max(abs(d.x), abs(d.y)), abs(d.z));
+#else
   return d.x * d.x + d.y * d.y + d.z * d.z;
+#endif
 }
 
 float relief_cellular_result(float f1, float f2) {
-  if (u_cellular_distance == 0) {
-    f1 = sqrt(f1);
-    f2 = sqrt(f2);
-  }
-  if (u_cellular_return == 1) return f2;
-  if (u_cellular_return == 2) return f2 - f1;
+#if RELIEF_CELLULAR_DISTANCE == 0
+  f1 = sqrt(f1);
+  f2 = sqrt(f2);
+#endif
+#if RELIEF_CELLULAR_RETURN == 1
+  return f2;
+#elif RELIEF_CELLULAR_RETURN == 2
+  return f2 - f1;
+#else
   return f1;
+#endif
 }
 
 float relief_feature_offset(uint h) { return 0.5 + u_jitter * (relief_hash_to_unit_float(h) - 0.5); }
