@@ -1,5 +1,6 @@
 add_library(relief_core
   atomic_file.cpp
+  parameter.cpp
   input_file.cpp
   mesh.cpp
   log.cpp)

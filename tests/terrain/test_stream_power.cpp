@@ -1,0 +1,142 @@
+// Stream-power erosion (issue 12): the steady state of the implicit solver is the stream-power law
+// itself, the network drains every cell, and the run is reproducible.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "relief/core/error.hpp"
+#include "relief/core/hash.hpp"
+#include "relief/terrain/drainage_network.hpp"
+#include "relief/terrain/stage.hpp"
+#include "relief/terrain/stream_power.hpp"
+
+using namespace relief;
+using namespace relief::terrain;
+
+namespace {
+// A bumpy start: heights from our hash, so every run starts the same.
+HeightField bumpy(int w, int h, float amplitude) {
+  HeightField field(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const std::uint32_t bits =
+          hash_combine(hash_u32(static_cast<std::uint32_t>(i)), static_cast<std::uint32_t>(j));
+      field.at(i, j) = amplitude * static_cast<float>(bits & 0xffffu) / 65535.0f;
+    }
+  return field;
+}
+
+Stage stream_power(double m, double n, int steps, double dt) {
+  Stage stage(stream_power_stage);
+  stage.values.set("area_exponent", m, "");
+  stage.values.set("slope_exponent", n, "");
+  stage.values.set("steps", steps, "");
+  stage.values.set("time_step", dt, "");
+  stage.values.set("uplift_from_terrain", 0, "");
+  stage.values.set("diffusion", 0, "");
+  return stage;
+}
+}  // namespace
+
+// After enough steps the landscape stops changing and every inner cell satisfies U = K A^m S^n, that is
+// S = (U / K)^(1/n) A^(-m/n), with S the slope to its receiver: checked within 1e-3 for n = 1 and 2.
+TEST(StreamPower, SteadyStateIsTheStreamPowerLaw) {
+  for (const auto& [m, n] : {std::pair{0.45, 1.0}, std::pair{0.9, 2.0}}) {
+    TerrainMaps maps{bumpy(48, 40, 5.0f), 30.0, 40.0, {}};
+    const Stage stage = stream_power(m, n, 1500, 2e4);
+    run_stages(maps, std::span(&stage, 1));
+    // The network of the result, as the last step saw it.
+    const std::vector<double> heights(maps.height.values().begin(), maps.height.values().end());
+    const DrainageNetwork net = drainage_network(fill_depressions(maps.height), 48, 40, 30.0, 40.0);
+    const double u = stage.values["uplift"], k = stage.values["erodibility"];
+    double worst = 0.0;
+    int checked = 0;
+    for (std::size_t c = 0; c < heights.size(); ++c) {
+      const auto r = static_cast<std::size_t>(net.receiver[c]);
+      if (r == c) continue;
+      const double slope = (heights[c] - heights[r]) / net.distance[c];
+      const double expected = std::pow(u / k, 1.0 / n) * std::pow(net.area[c], -m / n);
+      worst = std::max(worst, std::abs(slope / expected - 1.0));
+      ++checked;
+    }
+    EXPECT_EQ(checked, 46 * 38);
+    EXPECT_LE(worst, 1e-3) << "m " << m << ", n " << n;
+  }
+}
+
+// Every cell drains to the border, areas add up: the outlets receive the whole domain.
+TEST(StreamPower, NetworkDrainsEveryCellAndConservesArea) {
+  const HeightField field = bumpy(37, 29, 50.0f);
+  const DrainageNetwork net = drainage_network(fill_depressions(field), 37, 29, 2.0, 3.0);
+  double outlet_area = 0.0;
+  for (std::size_t c = 0; c < net.receiver.size(); ++c)
+    if (net.receiver[c] == static_cast<std::int32_t>(c)) outlet_area += net.area[c];
+  EXPECT_NEAR(outlet_area, 37 * 29 * 6.0, 1e-6);
+  EXPECT_EQ(net.order.size(), net.receiver.size());
+  // Receivers come before their donors.
+  std::vector<std::size_t> position(net.order.size());
+  for (std::size_t k = 0; k < net.order.size(); ++k) position[static_cast<std::size_t>(net.order[k])] = k;
+  for (std::size_t c = 0; c < net.receiver.size(); ++c)
+    EXPECT_LE(position[static_cast<std::size_t>(net.receiver[c])], position[c]);
+}
+
+// A pit is filled to its spill height (plus the tiny drainage rise) and nothing else moves.
+TEST(StreamPower, FillRaisesOnlyTheDepression) {
+  HeightField field(9, 9, 10.0f);
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 9; ++i) field.at(i, j) = 10.0f + static_cast<float>(i);  // a ramp down to x = 0
+  field.at(4, 4) = 2.0f;                                                         // a pit below its neighbours
+  const std::vector<double> filled = fill_depressions(field);
+  EXPECT_GT(filled[4 * 9 + 4], 13.0);  // at least its lowest neighbour (x = 3)
+  EXPECT_LT(filled[4 * 9 + 4], 13.001);
+  for (int j = 0; j < 9; ++j) {
+    for (int i = 0; i < 9; ++i) {
+      if (i == 4 && j == 4) continue;
+      EXPECT_NEAR(filled[static_cast<std::size_t>(j * 9 + i)], field.at(i, j), 1e-6);
+    }
+  }
+}
+
+// The same input gives the same output bit for bit; the masks are written and finite.
+TEST(StreamPower, RerunsAreBitIdenticalAndMasksAreWritten) {
+  Stage stage(stream_power_stage);
+  stage.values.set("steps", 20, "");
+  TerrainMaps a{bumpy(64, 64, 300.0f), 10.0, 10.0, {}}, b = a;
+  run_stages(a, std::span(&stage, 1));
+  run_stages(b, std::span(&stage, 1));
+  ASSERT_EQ(a.height.size(), b.height.size());
+  for (std::size_t c = 0; c < a.height.size(); ++c)
+    ASSERT_EQ(a.height.values()[c], b.height.values()[c]) << c;
+  for (const char* name : {"drainage_area", "eroded_depth", "sediment"}) {
+    ASSERT_TRUE(a.masks.count(name)) << name;
+    for (float v : a.masks[name].values()) ASSERT_TRUE(std::isfinite(v)) << name;
+  }
+  // The valleys cut: some rock was removed, and the largest drainage area is a good part of the map.
+  float most_eroded = 0.0f, largest_area = 0.0f;
+  for (float v : a.masks["eroded_depth"].values()) most_eroded = std::max(most_eroded, v);
+  for (float v : a.masks["drainage_area"].values()) largest_area = std::max(largest_area, v);
+  EXPECT_GT(most_eroded, 1.0f);
+  EXPECT_GT(largest_area, 0.02f * 64 * 64 * 100);
+}
+
+// Parameters are checked against their descriptions, naming the value and the range.
+TEST(StreamPower, ParametersOutsideTheirRangeAreRefused) {
+  Stage stage(stream_power_stage);
+  try {
+    stage.values.set("erodibility", -1.0, "stages[0].erodibility");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("stages[0].erodibility = -1 is outside [1e-09, 0.01]"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(stage.values.set("steps", 2.5, ""), Error);
+  EXPECT_THROW(stage.values.set("steps", std::nan(""), ""), Error);
+  EXPECT_THROW(stage.values.set("no_such", 1.0, ""), Error);
+  TerrainMaps tiny{HeightField(2, 2), 1.0, 1.0, {}};
+  EXPECT_THROW(run_stages(tiny, std::span(&stage, 1)), Error);
+  TerrainMaps bad{HeightField(8, 8), 1.0, 0.0, {}};
+  EXPECT_THROW(run_stages(bad, std::span(&stage, 1)), Error);
+}
