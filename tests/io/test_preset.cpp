@@ -590,9 +590,9 @@ TEST(Preset, VersionOneFilesLoadAsTheOneLayerTerrain) {
   described.name = current.name;  // both written into the upgraded file by hand
   described.description = current.description;
   expect_same(described, current);
-  // Saved again, it is written as version 2 with a "layers" list.
+  // Saved again, it is written in the current format with a "layers" list.
   const json upgraded = relief::to_json(old);
-  EXPECT_EQ(upgraded.at("version"), 2);
+  EXPECT_EQ(upgraded.at("version"), TerrainPreset::format_version);
   EXPECT_FALSE(upgraded.contains("fbm"));
   EXPECT_EQ(upgraded.at("layers").size(), 1u);
 }
@@ -671,4 +671,55 @@ TEST(Preset, MaterialsAndTreesAreReadAndRoundTrip) {
   EXPECT_HAS(message_of_text(R"({"trees": {"spacing": 0.1}})"),
              "'trees.spacing' = 0.1 is outside [0.5, 1000]");
   EXPECT_HAS(message_of_text(R"({"trees": {"density": -1}})"), "'trees.density' = -1 is outside [0, 20]");
+}
+
+// Stages (format 3): every key, type and range comes from the stage's parameter description, and a
+// preset with stages reads back as it was written.
+TEST(Preset, StagesRoundTripWithTheirParameters) {
+  TerrainPreset preset;
+  relief::terrain::Stage stage(relief::terrain::find_stage_kind("stream_power"));
+  stage.values.set("erodibility", 3.5e-5, "");
+  stage.values.set("steps", 40, "");
+  stage.values.set("uplift_from_terrain", 0, "");
+  preset.stages = {stage, relief::terrain::Stage(relief::terrain::find_stage_kind("stream_power"))};
+  const json written = relief::to_json(preset);
+  EXPECT_EQ(written.at("stages").at(0).at("kind"), "stream_power");
+  EXPECT_EQ(written.at("stages").at(0).at("steps"), 40);
+  EXPECT_EQ(written.at("stages").at(0).at("uplift_from_terrain"), false);
+  const TerrainPreset read = relief::preset_from_json(written);
+  EXPECT_TRUE(read == preset);
+  EXPECT_EQ(read.stages.at(0).values["erodibility"], 3.5e-5);
+  // Keys left out keep the description's defaults; older files have no stages at all.
+  json sparse = written;
+  sparse["stages"] = json::array({{{"kind", "stream_power"}}});
+  EXPECT_EQ(relief::preset_from_json(sparse).stages.at(0).values["erodibility"],
+            relief::terrain::find_stage_kind("stream_power").parameters[4].default_value);
+  json version_2 = relief::to_json(TerrainPreset{});
+  version_2["version"] = 2;
+  version_2.erase("stages");
+  EXPECT_TRUE(relief::preset_from_json(version_2).stages.empty());
+}
+
+TEST(Preset, BadStagesAreRefusedNamingTheKeyAndRange) {
+  auto with_stage = [](const json& stage) {
+    json document = relief::to_json(TerrainPreset{});
+    document["stages"] = json::array({stage});
+    return document;
+  };
+  EXPECT_HAS(message_of(with_stage({{"kind", "glaciers"}})),
+             "preset key 'stages[0].kind': unknown stage kind 'glaciers' (known: stream_power");
+  EXPECT_HAS(message_of(with_stage({{"steps", 3}})), "'stages[0].kind' is missing");
+  EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"erodibility", 0.5}})),
+             "'stages[0].erodibility' = 0.5 is outside [1e-09, 0.01] m^(1-2m)/yr");
+  EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"steps", 2.5}})),
+             "'stages[0].steps' must be an integer");
+  EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"diffusion", "a lot"}})),
+             "'stages[0].diffusion' must be a number");
+  EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"rainfall", 1}})),
+             "unknown preset key 'stages[0].rainfall' (known here: kind, steps, time_step");
+  EXPECT_HAS(message_of(with_stage(json::array())), "'stages[0]' must be an object");
+  json many = relief::to_json(TerrainPreset{});
+  many["stages"] = json::array();
+  for (int i = 0; i < 33; ++i) many["stages"].push_back({{"kind", "stream_power"}});
+  EXPECT_HAS(message_of(many), "more than 32 stages");
 }

@@ -128,6 +128,21 @@ class ObjectReader {
   }
 
   bool has(const char* key) const { return object_.find(key) != object_.end(); }
+  // Marks a key as known here without reading it (for the message about unknown keys).
+  void known(const char* key) { (void)take(key); }
+
+  // A double whose limits and value the message shows exactly, with its unit.
+  void exact_number(const char* key, double& value, double low, double high, std::string_view unit) {
+    const json* item = take(key);
+    if (!item) return;
+    if (!item->is_number()) throw Error(where(key) + " must be a number, not " + describe(*item));
+    const double number = item->get<double>();
+    if (!std::isfinite(number) || number < low || number > high) {
+      throw Error(where(key) + " = " + format_shortest(number) + " is outside [" + format_shortest(low) +
+                  ", " + format_shortest(high) + "]" + (unit.empty() ? "" : " " + std::string(unit)));
+    }
+    value = number;
+  }
 
   void integer(const char* key, int& value, int low, int high) {
     if (const auto taken = whole_number(key, low, high)) value = static_cast<int>(*taken);
@@ -379,6 +394,58 @@ json layer_json(const noise::TerrainLayer& layer) {
     out["mask"] = std::move(mask);
   }
   return out;
+}
+
+// A stage: its "kind" and the parameters that kind describes (terrain/stage.hpp); every key, type and
+// range comes from the description, and so does the writer below.
+terrain::Stage read_stage(ObjectReader& r, const std::string& path) {
+  std::string kind_name;
+  r.string("kind", kind_name);
+  if (kind_name.empty()) throw Error("preset key '" + path + ".kind' is missing: every stage names its kind");
+  const terrain::StageKind* kind = nullptr;
+  try {
+    kind = &terrain::find_stage_kind(kind_name);
+  } catch (const Error& error) {
+    throw Error("preset key '" + path + ".kind': " + error.what());
+  }
+  terrain::Stage stage(*kind);
+  for (std::size_t i = 0; i < kind->parameters.size(); ++i) {
+    const ParameterSpec& spec = kind->parameters[i];
+    const std::string key(spec.key);
+    if (!r.has(key.c_str())) {
+      r.known(key.c_str());
+      continue;
+    }
+    double value = spec.default_value;
+    if (spec.type == ParameterType::boolean) {
+      bool flag = false;
+      r.boolean(key.c_str(), flag);
+      value = flag ? 1.0 : 0.0;
+    } else if (spec.type == ParameterType::integer) {
+      int whole = 0;
+      r.integer(key.c_str(), whole, static_cast<int>(spec.min), static_cast<int>(spec.max));
+      value = whole;
+    } else {
+      r.exact_number(key.c_str(), value, spec.min, spec.max, spec.unit);
+    }
+    stage.values.set(i, value, path + "." + key);
+  }
+  return stage;
+}
+
+json stage_json(const terrain::Stage& stage) {
+  json object = {{"kind", std::string(stage.kind->name)}};
+  for (std::size_t i = 0; i < stage.kind->parameters.size(); ++i) {
+    const ParameterSpec& spec = stage.kind->parameters[i];
+    const double value = stage.values.value(i);
+    if (spec.type == ParameterType::boolean)
+      object[std::string(spec.key)] = value != 0.0;
+    else if (spec.type == ParameterType::integer)
+      object[std::string(spec.key)] = static_cast<std::int64_t>(value);
+    else
+      object[std::string(spec.key)] = value;
+  }
+  return object;
 }
 
 void read_window(ObjectReader& r, noise::WorldWindow& window) {
@@ -641,11 +708,14 @@ void validate(const TerrainPreset& preset) {
 json to_json(const TerrainPreset& p) {
   json layers = json::array();
   for (const noise::TerrainLayer& layer : p.terrain.layers) layers.push_back(layer_json(layer));
+  json stages = json::array();
+  for (const terrain::Stage& stage : p.stages) stages.push_back(stage_json(stage));
   return json{
       {"version", TerrainPreset::format_version},
       {"name", p.name},
       {"description", p.description},
       {"layers", layers},
+      {"stages", stages},
       {"window",
        {{"origin_x", p.window.origin_x},
         {"origin_z", p.window.origin_z},
@@ -712,6 +782,13 @@ TerrainPreset preset_from_json(const json& document) {
     }
   } else {
     (void)top.array("layers");  // known here, for the message about unknown keys
+  }
+  for (const auto& [element, path] : top.array("stages")) {
+    if (preset.stages.size() == max_stages)
+      throw Error("preset key 'stages' has more than " + std::to_string(max_stages) + " stages");
+    ObjectReader stage(*element, path);
+    preset.stages.push_back(read_stage(stage, path));
+    stage.finish();
   }
   read_section(top, "window", [&](ObjectReader& r) { read_window(r, preset.window); });
   top.integer("heightmap_size", preset.heightmap_size, noise::min_heightmap_size, noise::max_heightmap_size);

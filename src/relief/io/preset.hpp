@@ -4,11 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "relief/noise/fbm.hpp"
 #include "relief/noise/heightmap.hpp"
 #include "relief/noise/layered_terrain.hpp"
 #include "relief/noise/solid_texture.hpp"
+#include "relief/terrain/stage.hpp"
 
 namespace relief {
 
@@ -86,12 +88,14 @@ struct TreeSettings {
 
 // Everything that defines a terrain and how it is shown: what presets store.
 // Format version 2 stores the terrain as "layers"; version 1 files (one "fbm" object) load as the
-// one-layer terrain, and "fbm" stays accepted as that shorthand.
+// one-layer terrain, and "fbm" stays accepted as that shorthand. Version 3 adds "stages": what runs on
+// the generated height field, in order (erosion); older files have none and load unchanged.
 struct TerrainPreset {
-  static constexpr int format_version = 2;
+  static constexpr int format_version = 3;
   std::string name = "default";
   std::string description;  // one line for galleries and the viewer
   noise::LayeredTerrain terrain;
+  std::vector<terrain::Stage> stages;  // run in order on the layer stack's height field
   noise::WorldWindow window;
   int heightmap_size = 1024;  // texels per side of the generated height map
   int grid_size = 1024;       // vertices per side of the rendered grid
@@ -105,6 +109,7 @@ struct TerrainPreset {
 };
 
 inline constexpr int min_grid_size = 2;
+inline constexpr std::size_t max_stages = 32;
 inline constexpr int max_grid_size = 4096;
 
 // Every value checked against its range; throws relief::Error naming the key path, value and range.
