@@ -1,6 +1,7 @@
 add_executable(relief
   main.cpp
   generation_options.cpp
+  terrain_pipeline.cpp
   cmd_render.cpp
   cmd_heightmap.cpp
   cmd_sample.cpp

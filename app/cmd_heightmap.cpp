@@ -12,6 +12,7 @@
 #include "relief/io/heightmap_file.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/heightmap_generator.hpp"
+#include "terrain_pipeline.hpp"
 
 namespace relief::app {
 
@@ -27,7 +28,16 @@ struct HeightmapOptions {
   std::optional<int> face;
   std::optional<std::string> height_range;
   std::string encoding = "linear";
+  PipelineOptions pipeline;
+  bool masks = false;
 };
+
+// Where mask NAME of `out` goes: "map.png" -> "map.drainage_area.png", same format family.
+std::filesystem::path mask_path(const std::filesystem::path& out, const std::string& name) {
+  std::filesystem::path path = out;
+  path.replace_filename(out.stem().string() + "." + name + out.extension().string());
+  return path;
+}
 
 // How the 16-bit codes encode heights (--height-range, --encoding), checked before any terrain is made.
 io::HeightmapExportOptions export_options_for(const HeightmapOptions& options, io::HeightmapFormat format) {
@@ -145,11 +155,28 @@ int run_planet_heightmap(const HeightmapOptions& options, const TerrainPreset& p
 
 int run_heightmap(const HeightmapOptions& options) {
   const std::filesystem::path out(options.out);
-  require_output_destinations(io::heightmap_files(out));
   const io::HeightmapFormat format = io::heightmap_format_for(out);  // refuses unknown extensions up front
   io::HeightmapExportOptions file_options = export_options_for(options, format);
   TerrainPreset preset = options.generation.resolve();
-  if (options.planet) return run_planet_heightmap(options, preset, file_options);
+  std::vector<std::filesystem::path> destinations = io::heightmap_files(out);
+  if (options.masks) {
+    if (preset.stages.empty() || options.pipeline.no_stages)
+      throw Error(
+          "--masks writes the masks the preset's stages make, and " +
+          std::string(options.pipeline.no_stages ? "--no-stages skips them" : "this preset has no stages"));
+    for (const terrain::Stage& stage : preset.stages)
+      for (std::string_view name : stage.kind->masks)
+        for (const auto& file : io::heightmap_files(mask_path(out, std::string(name))))
+          destinations.push_back(file);
+  }
+  require_output_destinations(destinations);
+  if (options.planet) {
+    if (!preset.stages.empty() && !options.pipeline.no_stages)
+      throw Error(
+          "the preset's stages erode a flat window and a --planet map has none: add --no-stages to "
+          "export the planet's layers");
+    return run_planet_heightmap(options, preset, file_options);
+  }
   if (options.face) throw Error("--face picks a cube face of a --planet map; add --planet");
   if (options.size) preset.heightmap_size = *options.size;
   if (options.origin)
@@ -166,7 +193,9 @@ int run_heightmap(const HeightmapOptions& options) {
   gl::ShaderLibrary shaders;
   render::HeightmapGenerator generator(shaders);
   generator.generate(preset.terrain, preset.window, preset.heightmap_size);
-  const HeightField heights = generator.read_back();
+  const terrain::TerrainMaps maps = run_pipeline(preset, generator.read_back(), file_options.sample_spacing_m,
+                                                 file_options.sample_spacing_m, options.pipeline);
+  const HeightField& heights = maps.height;
 
   nlohmann::json parameters = to_json(preset);
   parameters.erase("camera");
@@ -174,9 +203,24 @@ int run_heightmap(const HeightmapOptions& options) {
   parameters.erase("grid_size");
   parameters["generator"] = {
       {"path", "gpu"}, {"renderer", context.info().renderer}, {"gl_version", context.info().version}};
+  if (options.pipeline.no_stages) parameters["stages"] = nlohmann::json::array();
+  if (options.masks) {
+    // Each mask is a height map of its own (its values in the mask's unit), named in the main sidecar.
+    nlohmann::json mask_files = nlohmann::json::object();
+    for (const auto& [name, mask] : maps.masks) mask_files[name] = mask_path(out, name).filename().string();
+    parameters["masks"] = mask_files;
+  }
   io::export_heightmap(out, heights, parameters, file_options);
   std::printf("%s (%s, %dx%d)\n%s.json\n", out.string().c_str(), std::string(io::to_string(format)).c_str(),
               heights.width(), heights.height(), out.string().c_str());
+  if (options.masks) {
+    io::HeightmapExportOptions mask_options;  // each mask over its own range: they are not heights
+    for (const auto& [name, mask] : maps.masks) {
+      const std::filesystem::path path = mask_path(out, name);
+      io::export_heightmap(path, mask, {{"mask", name}, {"of", out.filename().string()}}, mask_options);
+      std::printf("%s\n%s.json\n", path.string().c_str(), path.string().c_str());
+    }
+  }
   return 0;
 }
 }  // namespace
@@ -206,6 +250,10 @@ void add_heightmap_command(CLI::App& app, Runner& run) {
   command->add_option("--radius", options->radius, "--planet: radius in metres [1, 1e8] (default 6371000)");
   command->add_option("--face", options->face,
                       "--planet: one cube face instead, 0-5 (+x, -x, +y, -y, +z, -z)");
+  options->pipeline.add_to(*command);
+  command->add_flag("--masks", options->masks,
+                    "Also write the stages' masks (drainage_area, eroded_depth, ...) beside the map: "
+                    "OUT's name with .MASK before the extension, each with its sidecar");
   command->callback([&run, options] { run = [options] { return run_heightmap(*options); }; });
 }
 

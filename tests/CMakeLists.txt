@@ -30,6 +30,7 @@ relief_add_test(test_cli LABEL gl SOURCES
   cli/test_cli_exports.cpp
   cli/test_cli_bench.cpp
   cli/test_cli_precision.cpp
+  cli/test_cli_stages.cpp
   LIBS relief::io relief::render)
 target_compile_definitions(test_cli PRIVATE RELIEF_BINARY="$<TARGET_FILE:relief>")
 add_dependencies(test_cli relief)

@@ -72,21 +72,18 @@ void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progr
   std::vector<double> rate(count, uplift);
   if (follow && *high > *low)
     for (std::size_t c = 0; c < count; ++c) rate[c] = uplift * (h[c] - *low) / (*high - *low);
-  std::vector<double> eroded(count, 0.0), sediment(count, 0.0);
+  const std::vector<double> initial = h;
+  std::vector<double> uplifted(count, 0.0);  // metres of uplift each cell received
   DrainageNetwork net;
   for (int step = 0; step < steps; ++step) {
     std::vector<double> filled = fill_depressions(h, w, ht);
-    if (deposit) {
-      for (std::size_t c = 0; c < count; ++c) sediment[c] += filled[c] - h[c];
-      h = filled;
-    }
+    if (deposit) h = filled;
     net = drainage_network(filled, w, ht, dx, dz);
     // Outlets first: each receiver's new height is known before its donors are solved.
     for (const std::int32_t cell : net.order) {
       const auto c = static_cast<std::size_t>(cell);
       const auto r = static_cast<std::size_t>(net.receiver[c]);
       if (r == c) continue;
-      const double before = h[c];
       const double raised = h[c] + rate[c] * dt;
       const double f = k * dt * std::pow(net.area[c], m) / std::pow(net.distance[c], n);
       double x = raised;
@@ -110,17 +107,20 @@ void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progr
         }
       }
       h[c] = x;
-      eroded[c] += before + rate[c] * dt - x;
+      uplifted[c] += rate[c] * dt;
     }
     diffuse(h, w, ht, dx, dz, kh, dt);
     if (progress && !progress(static_cast<double>(step + 1) / steps)) break;
   }
   for (std::size_t c = 0; c < count; ++c) field.values()[c] = static_cast<float>(h[c]);
+  // Net change against the uplifted start: below it rock was removed, above it sediment lies (filled
+  // depressions, diffused soil); material eroded and later deposited again counts once.
   HeightField area(w, ht), eroded_map(w, ht), sediment_map(w, ht);
   for (std::size_t c = 0; c < count; ++c) {
+    const double change = h[c] - (initial[c] + uplifted[c]);
     area.values()[c] = net.area.empty() ? static_cast<float>(dx * dz) : static_cast<float>(net.area[c]);
-    eroded_map.values()[c] = static_cast<float>(eroded[c]);
-    sediment_map.values()[c] = static_cast<float>(sediment[c]);
+    eroded_map.values()[c] = static_cast<float>(std::max(0.0, -change));
+    sediment_map.values()[c] = static_cast<float>(std::max(0.0, change));
   }
   maps.masks["drainage_area"] = std::move(area);
   maps.masks["eroded_depth"] = std::move(eroded_map);

@@ -10,7 +10,8 @@ namespace relief::terrain {
 // fills closed depressions (the fill is deposited sediment), routes flow by steepest descent, accumulates
 // the area, and solves the erosion term implicitly from the outlets upstream (Braun & Willett 2013: O(n),
 // stable at any time step; Newton's method per cell where n != 1). The border is base level.
-// Masks: drainage_area (m²), eroded_depth (m of rock removed), sediment (m deposited in depressions).
+// Masks: drainage_area (m², of the last step), eroded_depth and sediment (m below or above the start
+// plus its uplift: the net change, so material moved twice counts once).
 extern const StageKind stream_power_stage;
 
 }  // namespace relief::terrain

@@ -1,0 +1,82 @@
+// End-to-end tests of the `relief` command: the preset's stages (erosion) in `heightmap`, with masks,
+// progress and the refusals around them.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "../support/cli_fixture.hpp"
+#include "relief/io/preset.hpp"
+#include "relief/terrain/stage.hpp"
+
+namespace {
+using namespace relief_cli_test;
+
+// The default terrain with a short stream-power stage, as a file the test owns.
+std::string write_eroded_preset(const fs::path& folder) {
+  relief::TerrainPreset preset;
+  preset.name = "eroded";
+  relief::terrain::Stage stage(relief::terrain::find_stage_kind("stream_power"));
+  stage.values.set("steps", 6, "");
+  preset.stages = {stage};
+  const fs::path path = folder / "eroded.json";
+  relief::save_preset(path, preset);
+  return path.string();
+}
+}  // namespace
+
+// The exported map is the layer stack's map run through the stages by the library itself (bit for bit:
+// the stages are the CPU reference), the masks lie beside it and the sidecar names them.
+TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
+  const std::string preset = write_eroded_preset(work());
+  const Result plain =
+      relief({"heightmap", "--preset", preset, "--size", "65", "--no-stages", "--out", in_work("plain.pfm")});
+  ASSERT_EQ(plain.exit_code, 0) << plain;
+  const Result eroded =
+      relief({"heightmap", "--preset", preset, "--size", "65", "--masks", "--out", in_work("e.pfm")});
+  ASSERT_EQ(eroded.exit_code, 0) << eroded;
+  EXPECT_NE(eroded.err.find("stages (stream_power): 100%"), std::string::npos) << eroded;
+
+  relief::terrain::TerrainMaps maps{
+      relief::io::read_heightmap(in_work("plain.pfm")), 4096.0 / 64, 4096.0 / 64, {}};
+  const relief::TerrainPreset loaded = relief::load_preset(preset);
+  relief::terrain::run_stages(maps, loaded.stages);
+  const relief::HeightField written = relief::io::read_heightmap(in_work("e.pfm"));
+  ASSERT_EQ(written.size(), maps.height.size());
+  int differ_from_plain = 0;
+  const relief::HeightField before = relief::io::read_heightmap(in_work("plain.pfm"));
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    ASSERT_EQ(written.values()[k], maps.height.values()[k]) << k;
+    differ_from_plain += written.values()[k] != before.values()[k];
+  }
+  EXPECT_GT(differ_from_plain, 1000);
+  const nlohmann::json sidecar = nlohmann::json::parse(read_text(in_work("e.pfm") + ".json"));
+  for (const char* mask : {"drainage_area", "eroded_depth", "sediment"}) {
+    const std::string file = std::string("e.") + mask + ".pfm";
+    EXPECT_EQ(sidecar.at("parameters").at("masks").at(mask), file) << sidecar.dump();
+    const relief::HeightField values = relief::io::read_heightmap(in_work(file));
+    const relief::HeightField& expected = maps.masks.at(mask);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      ASSERT_EQ(values.values()[k], expected.values()[k]) << mask;
+  }
+  // --quiet: no progress.
+  const Result quiet =
+      relief({"heightmap", "--preset", preset, "--size", "33", "--quiet", "--out", in_work("q.pfm")});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet;
+  EXPECT_EQ(quiet.err, "") << quiet;
+}
+
+TEST_F(Cli, MasksWithoutStagesAndStagesOnAPlanetAreRefused) {
+  const std::string preset = write_eroded_preset(work());
+  expect_refused(relief({"heightmap", "--size", "33", "--masks", "--out", in_work("m.pfm")}),
+                 {"--masks writes the masks the preset's stages make", "no stages"}, {"eroded.json"});
+  expect_refused(relief({"heightmap", "--preset", preset, "--size", "33", "--masks", "--no-stages", "--out",
+                         in_work("m.pfm")}),
+                 {"--no-stages skips them"}, {"eroded.json"});
+  expect_refused(
+      relief({"heightmap", "--preset", preset, "--planet", "--size", "33", "--out", in_work("p.pfm")}),
+      {"a --planet map has none: add --no-stages"}, {"eroded.json"});
+  // A mask's destination is checked before any work, like the map's own.
+  expect_refused(
+      relief({"heightmap", "--preset", preset, "--size", "33", "--masks", "--out", in_work("missing/m.pfm")}),
+      {"missing"}, {"eroded.json"});
+}
