@@ -3,6 +3,7 @@ add_library(relief_terrain
   boulder.cpp
   drainage_network.cpp
   stage.cpp
-  stream_power.cpp)
+  stream_power.cpp
+  thermal.cpp)
 add_library(relief::terrain ALIAS relief_terrain)
 target_link_libraries(relief_terrain PUBLIC relief::core relief::noise PRIVATE relief_warnings)

@@ -5,11 +5,12 @@
 
 #include "relief/core/error.hpp"
 #include "relief/terrain/stream_power.hpp"
+#include "relief/terrain/thermal.hpp"
 
 namespace relief::terrain {
 
 std::span<const StageKind* const> stage_kinds() {
-  static constexpr std::array<const StageKind*, 1> kinds = {&stream_power_stage};
+  static constexpr std::array<const StageKind*, 2> kinds = {&stream_power_stage, &thermal_stage};
   return kinds;
 }
 
