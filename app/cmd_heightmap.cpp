@@ -193,8 +193,10 @@ int run_heightmap(const HeightmapOptions& options) {
   gl::ShaderLibrary shaders;
   render::HeightmapGenerator generator(shaders);
   generator.generate(preset.terrain, preset.window, preset.heightmap_size);
-  const terrain::TerrainMaps maps = run_pipeline(preset, generator.read_back(), file_options.sample_spacing_m,
-                                                 file_options.sample_spacing_m, options.pipeline);
+  render::StageRunnerGpu stage_runner(shaders);
+  const terrain::TerrainMaps maps =
+      run_pipeline(preset, generator.read_back(), file_options.sample_spacing_m,
+                   file_options.sample_spacing_m, options.pipeline, &stage_runner);
   const HeightField& heights = maps.height;
 
   nlohmann::json parameters = to_json(preset);
@@ -204,6 +206,7 @@ int run_heightmap(const HeightmapOptions& options) {
   parameters["generator"] = {
       {"path", "gpu"}, {"renderer", context.info().renderer}, {"gl_version", context.info().version}};
   if (options.pipeline.no_stages) parameters["stages"] = nlohmann::json::array();
+  parameters["stages_ran"] = describe_pipeline(preset, options.pipeline, &stage_runner);
   if (options.masks) {
     // Each mask is a height map of its own (its values in the mask's unit), named in the main sidecar.
     nlohmann::json mask_files = nlohmann::json::object();

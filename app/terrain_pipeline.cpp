@@ -51,7 +51,8 @@ class ProgressPrinter {
 }  // namespace
 
 terrain::TerrainMaps run_pipeline(const TerrainPreset& preset, HeightField heights, double spacing_x,
-                                  double spacing_z, const PipelineOptions& options) {
+                                  double spacing_z, const PipelineOptions& options,
+                                  render::StageRunnerGpu* gpu) {
   terrain::TerrainMaps maps{std::move(heights), spacing_x, spacing_z, {}};
   if (options.no_stages || preset.stages.empty()) return maps;
   std::string names;
@@ -60,8 +61,21 @@ terrain::TerrainMaps run_pipeline(const TerrainPreset& preset, HeightField heigh
   ProgressPrinter printer("stages (" + names + ")");
   terrain::StageProgress progress;
   if (!options.quiet) progress = [&printer](double fraction) { return printer(fraction); };
-  terrain::run_stages(maps, preset.stages, progress);
+  if (gpu)
+    gpu->run(maps, preset.stages, progress);
+  else
+    terrain::run_stages(maps, preset.stages, progress);
   return maps;
+}
+
+nlohmann::json describe_pipeline(const TerrainPreset& preset, const PipelineOptions& options,
+                                 const render::StageRunnerGpu* gpu) {
+  nlohmann::json ran = nlohmann::json::array();
+  if (options.no_stages) return ran;
+  for (const terrain::Stage& stage : preset.stages)
+    ran.push_back({{"kind", std::string(stage.kind->name)},
+                   {"path", gpu && gpu->has_gpu_pass(*stage.kind) ? "gpu" : "cpu"}});
+  return ran;
 }
 
 }  // namespace relief::app

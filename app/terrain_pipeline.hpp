@@ -4,6 +4,7 @@
 
 #include "relief/core/grid.hpp"
 #include "relief/io/preset.hpp"
+#include "relief/render/erosion_gpu.hpp"
 #include "relief/terrain/stage.hpp"
 
 namespace relief::app {
@@ -17,9 +18,14 @@ struct PipelineOptions {
 };
 
 // Runs `preset.stages` (none with --no-stages) on `heights`, samples `spacing_x` by `spacing_z` metres
-// apart; progress goes to stderr (a bar redrawn in place on a terminal, a line every 10 % otherwise).
+// apart: on the GPU where `gpu` is given and the stage has a pass there, else on its C++ reference.
+// Progress goes to stderr (a bar redrawn in place on a terminal, a line every 10 % otherwise).
 // Returns the maps, heights included.
 terrain::TerrainMaps run_pipeline(const TerrainPreset& preset, HeightField heights, double spacing_x,
-                                  double spacing_z, const PipelineOptions& options);
+                                  double spacing_z, const PipelineOptions& options,
+                                  render::StageRunnerGpu* gpu = nullptr);
+// For the sidecar: each stage's kind, its parameters and where it ran ("gpu" or "cpu").
+nlohmann::json describe_pipeline(const TerrainPreset& preset, const PipelineOptions& options,
+                                 const render::StageRunnerGpu* gpu);
 
 }  // namespace relief::app

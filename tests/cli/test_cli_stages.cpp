@@ -17,15 +17,18 @@ std::string write_eroded_preset(const fs::path& folder) {
   preset.name = "eroded";
   relief::terrain::Stage stage(relief::terrain::find_stage_kind("stream_power"));
   stage.values.set("steps", 6, "");
-  preset.stages = {stage};
+  relief::terrain::Stage scree(relief::terrain::find_stage_kind("thermal"));
+  scree.values.set("steps", 20, "");
+  preset.stages = {stage, scree};
   const fs::path path = folder / "eroded.json";
   relief::save_preset(path, preset);
   return path.string();
 }
 }  // namespace
 
-// The exported map is the layer stack's map run through the stages by the library itself (bit for bit:
-// the stages are the CPU reference), the masks lie beside it and the sidecar names them.
+// The exported map is the layer stack's map run through the stages by the library's C++ references
+// (stream power on the CPU, thermal on the GPU: within 1e-4 m), the masks lie beside it and the sidecar
+// names them and where each stage ran.
 TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const std::string preset = write_eroded_preset(work());
   const Result plain =
@@ -34,7 +37,7 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const Result eroded =
       relief({"heightmap", "--preset", preset, "--size", "65", "--masks", "--out", in_work("e.pfm")});
   ASSERT_EQ(eroded.exit_code, 0) << eroded;
-  EXPECT_NE(eroded.err.find("stages (stream_power): 100%"), std::string::npos) << eroded;
+  EXPECT_NE(eroded.err.find("stages (stream_power, thermal): 100%"), std::string::npos) << eroded;
 
   relief::terrain::TerrainMaps maps{
       relief::io::read_heightmap(in_work("plain.pfm")), 4096.0 / 64, 4096.0 / 64, {}};
@@ -45,12 +48,15 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   int differ_from_plain = 0;
   const relief::HeightField before = relief::io::read_heightmap(in_work("plain.pfm"));
   for (std::size_t k = 0; k < written.size(); ++k) {
-    ASSERT_EQ(written.values()[k], maps.height.values()[k]) << k;
+    ASSERT_NEAR(written.values()[k], maps.height.values()[k], 1e-4) << k;
     differ_from_plain += written.values()[k] != before.values()[k];
   }
   EXPECT_GT(differ_from_plain, 1000);
   const nlohmann::json sidecar = nlohmann::json::parse(read_text(in_work("e.pfm") + ".json"));
-  for (const char* mask : {"drainage_area", "eroded_depth", "sediment"}) {
+  EXPECT_EQ(sidecar.at("parameters").at("stages_ran"),
+            nlohmann::json::parse(
+                R"([{"kind": "stream_power", "path": "cpu"}, {"kind": "thermal", "path": "gpu"}])"));
+  for (const char* mask : {"drainage_area", "eroded_depth", "sediment", "talus"}) {
     const std::string file = std::string("e.") + mask + ".pfm";
     EXPECT_EQ(sidecar.at("parameters").at("masks").at(mask), file) << sidecar.dump();
     const relief::HeightField values = relief::io::read_heightmap(in_work(file));

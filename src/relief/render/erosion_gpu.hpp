@@ -1,0 +1,34 @@
+#pragma once
+
+#include <memory>
+#include <string_view>
+
+#include "relief/gl/shader.hpp"
+#include "relief/terrain/stage.hpp"
+
+namespace relief::render {
+
+// The GPU passes of the terrain pipeline's stages: compute shaders doing the same float operations as
+// the stages' C++ references (terrain/*.cpp), so the tests hold GPU = CPU. A stage without a GPU pass
+// runs on its reference.
+class StageRunnerGpu {
+ public:
+  explicit StageRunnerGpu(const gl::ShaderLibrary& library);
+  ~StageRunnerGpu();
+
+  // True when `kind` has a GPU pass.
+  bool has_gpu_pass(const terrain::StageKind& kind) const;
+  // Runs the stages in order, each on the GPU where it has a pass, else on its C++ reference; the same
+  // progress and cancelling as terrain::run_stages. Returns false if cancelled.
+  bool run(terrain::TerrainMaps& maps, std::span<const terrain::Stage> stages,
+           const terrain::StageProgress& progress = {});
+
+ private:
+  void run_thermal(terrain::TerrainMaps& maps, const ParameterValues& values,
+                   const terrain::StageProgress& progress);
+
+  gl::ReloadableProgram thermal_shed_;
+  gl::ReloadableProgram thermal_settle_;
+};
+
+}  // namespace relief::render
