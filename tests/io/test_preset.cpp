@@ -693,7 +693,8 @@ TEST(Preset, StagesRoundTripWithTheirParameters) {
   json sparse = written;
   sparse["stages"] = json::array({{{"kind", "stream_power"}}});
   EXPECT_EQ(relief::preset_from_json(sparse).stages.at(0).values["erodibility"],
-            relief::terrain::find_stage_kind("stream_power").parameters[4].default_value);
+            relief::find_parameter(relief::terrain::find_stage_kind("stream_power").parameters, "erodibility")
+                ->default_value);
   json version_2 = relief::to_json(TerrainPreset{});
   version_2["version"] = 2;
   version_2.erase("stages");

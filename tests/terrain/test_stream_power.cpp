@@ -8,6 +8,7 @@
 
 #include "relief/core/error.hpp"
 #include "relief/core/hash.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/terrain/drainage_network.hpp"
 #include "relief/terrain/stage.hpp"
 #include "relief/terrain/stream_power.hpp"
@@ -139,4 +140,40 @@ TEST(StreamPower, ParametersOutsideTheirRangeAreRefused) {
   EXPECT_THROW(run_stages(tiny, std::span(&stage, 1)), Error);
   TerrainMaps bad{HeightField(8, 8), 1.0, 0.0, {}};
   EXPECT_THROW(run_stages(bad, std::span(&stage, 1)), Error);
+}
+
+// Multi-scale: coarse levels first, then the full map. With few steps at full size it ends closer to a
+// long single-scale run than the same few steps alone do.
+TEST(StreamPower, MultiScaleReachesTheLongRunsLandscapeInFewerFineSteps) {
+  noise::FbmParams fbm;  // what the layer stack makes: detail at every scale, most relief at the largest
+  fbm.frequency = 1.0f / 600.0f;
+  fbm.amplitude = 200.0f;
+  const HeightField start = noise::generate_heightmap_cpu(fbm, noise::WorldWindow{0.0, 0.0, 1280.0f}, 129);
+  auto run_with = [&](int levels, int steps, int finest) {
+    Stage stage(stream_power_stage);
+    stage.values.set("levels", levels, "");
+    stage.values.set("steps", steps, "");
+    stage.values.set("finest_steps", finest, "");
+    stage.values.set("time_step", 5000, "");
+    TerrainMaps maps{start, 10.0, 10.0, {}};
+    run_stages(maps, std::span(&stage, 1));
+    return maps;
+  };
+  const TerrainMaps reference = run_with(1, 400, 1);  // the long run
+  const TerrainMaps short_single = run_with(1, 40, 1);
+  const TerrainMaps multi = run_with(4, 100, 40);  // 100 steps on each coarse level, 40 at full size
+  ASSERT_EQ(multi.height.width(), 129);
+  auto distance = [&](const TerrainMaps& a) {
+    double sum = 0.0;
+    for (std::size_t c = 0; c < a.height.size(); ++c) {
+      const double d = double(a.height.values()[c]) - double(reference.height.values()[c]);
+      sum += d * d;
+    }
+    return std::sqrt(sum / static_cast<double>(a.height.size()));
+  };
+  // Measured: 23.9 m against 29.2 m (the coarse levels still cut somewhat deeper than the full map).
+  EXPECT_LT(distance(multi), 0.9 * distance(short_single))
+      << "multi " << distance(multi) << " m, single " << distance(short_single) << " m from the long run";
+  for (float v : multi.height.values()) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(multi.masks.at("drainage_area").width(), 129);
 }
