@@ -22,6 +22,7 @@
 #include "relief/render/planet_camera.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "terrain_pipeline.hpp"
 
 namespace relief::app {
 
@@ -31,6 +32,7 @@ constexpr int max_image_size = 16384;  // OffscreenTarget's limit
 struct RenderOptions {
   GenerationOptions generation;
   LodOptions lod;
+  PipelineOptions pipeline;
   std::string out;
   int width = 1280;
   int height = 720;
@@ -215,6 +217,11 @@ int run_render(const RenderOptions& options) {
     return 0;
   }
   if (options.trees && options.planet) throw Error("--trees grow on the flat terrain; not yet with --planet");
+  if ((options.planet || options.infinite) && !preset.stages.empty() && !options.pipeline.no_stages)
+    std::fprintf(stderr,
+                 "relief: note: the preset's stages erode the window's height map; %s tiles are the layer "
+                 "stack alone (--no-stages says so and silences this)\n",
+                 options.planet ? "--planet" : "--infinite");
   if (options.planet) return run_planet_render(options, preset);
   if (options.infinite) return run_infinite_render(options, preset);
   if (options.camera_pos.empty() != options.look_at.empty())
@@ -229,7 +236,8 @@ int run_render(const RenderOptions& options) {
                          options.heightmap_size ? "--heightmap-size" : "heightmap_size",
                          preset.heightmap_size, gl::ImageAxis::width);
   gl::ShaderLibrary shaders;
-  render::TerrainScene scene(shaders, preset);
+  const terrain::StageProgress progress = stage_progress_for(preset, options.pipeline);
+  render::TerrainScene scene(shaders, preset, progress);
   const render::Camera camera =
       options.camera_pos.empty()
           ? render::orbit_camera(preset.camera, preset.window)
@@ -258,6 +266,7 @@ void add_render_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = app.add_subcommand("render", "Render the terrain headless to a PNG file");
   options->generation.add_to(*command);
+  options->pipeline.add_to(*command);
   command->add_option("--out", options->out, "Output PNG file")->required();
   options->lod.add_to(*command);
   command->add_option("--width", options->width, "Image width in pixels [1, 16384]");

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 namespace relief::app {
@@ -66,6 +67,16 @@ terrain::TerrainMaps run_pipeline(const TerrainPreset& preset, HeightField heigh
   else
     terrain::run_stages(maps, preset.stages, progress);
   return maps;
+}
+
+terrain::StageProgress stage_progress_for(TerrainPreset& preset, const PipelineOptions& options) {
+  if (options.no_stages) preset.stages.clear();
+  if (options.quiet || preset.stages.empty()) return {};
+  std::string names;
+  for (const terrain::Stage& stage : preset.stages)
+    names += (names.empty() ? "" : ", ") + std::string(stage.kind->name);
+  auto printer = std::make_shared<ProgressPrinter>("stages (" + names + ")");
+  return [printer](double fraction) { return (*printer)(fraction); };
 }
 
 nlohmann::json describe_pipeline(const TerrainPreset& preset, const PipelineOptions& options,

@@ -24,6 +24,10 @@ struct PipelineOptions {
 terrain::TerrainMaps run_pipeline(const TerrainPreset& preset, HeightField heights, double spacing_x,
                                   double spacing_z, const PipelineOptions& options,
                                   render::StageRunnerGpu* gpu = nullptr);
+// What the commands that draw (render, view) hand to render::TerrainScene: a progress printer on
+// stderr, or nothing with --quiet. Also drops the stages with --no-stages.
+terrain::StageProgress stage_progress_for(TerrainPreset& preset, const PipelineOptions& options);
+
 // For the sidecar: each stage's kind, its parameters and where it ran ("gpu" or "cpu").
 nlohmann::json describe_pipeline(const TerrainPreset& preset, const PipelineOptions& options,
                                  const render::StageRunnerGpu* gpu);

@@ -37,6 +37,7 @@ Stage stream_power(double m, double n, int steps, double dt) {
   stage.values.set("time_step", dt, "");
   stage.values.set("uplift_from_terrain", 0, "");
   stage.values.set("diffusion", 0, "");
+  stage.values.set("sea_level", -10000, "");  // only the border is base level
   return stage;
 }
 }  // namespace
@@ -140,6 +141,16 @@ TEST(StreamPower, ParametersOutsideTheirRangeAreRefused) {
   EXPECT_THROW(run_stages(tiny, std::span(&stage, 1)), Error);
   TerrainMaps bad{HeightField(8, 8), 1.0, 0.0, {}};
   EXPECT_THROW(run_stages(bad, std::span(&stage, 1)), Error);
+  // Diffusion too strong for explicit substeps on this grid: refused, not blown up.
+  stage.values.set("diffusion", 10, "");
+  stage.values.set("time_step", 1e7, "");
+  TerrainMaps fine{HeightField(8, 8), 1.0, 1.0, {}};
+  try {
+    run_stages(fine, std::span(&stage, 1));
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("lower time_step or diffusion"), std::string::npos) << e.what();
+  }
 }
 
 // Multi-scale: coarse levels first, then the full map. With few steps at full size it ends closer to a
@@ -155,6 +166,8 @@ TEST(StreamPower, MultiScaleReachesTheLongRunsLandscapeInFewerFineSteps) {
     stage.values.set("steps", steps, "");
     stage.values.set("finest_steps", finest, "");
     stage.values.set("time_step", 5000, "");
+    stage.values.set("diffusion", 0.01, "");
+    stage.values.set("sea_level", -10000, "");
     TerrainMaps maps{start, 10.0, 10.0, {}};
     run_stages(maps, std::span(&stage, 1));
     return maps;
@@ -176,4 +189,24 @@ TEST(StreamPower, MultiScaleReachesTheLongRunsLandscapeInFewerFineSteps) {
       << "multi " << distance(multi) << " m, single " << distance(short_single) << " m from the long run";
   for (float v : multi.height.values()) ASSERT_TRUE(std::isfinite(v));
   EXPECT_EQ(multi.masks.at("drainage_area").width(), 129);
+}
+
+// Rivers end in the sea: ground at or below sea level is base level, neither cut nor filled, and the
+// land drains into it (the sea basin is not filled up to the map's edge).
+TEST(StreamPower, TheSeaIsBaseLevel) {
+  HeightField start = bumpy(48, 48, 60.0f);
+  for (int j = 10; j < 30; ++j)
+    for (int i = 12; i < 36; ++i) start.at(i, j) = -40.0f - static_cast<float>((i + j) % 5);  // an inland sea
+  Stage stage(stream_power_stage);
+  stage.values.set("steps", 30, "");
+  stage.values.set("sea_level", 0, "");
+  TerrainMaps maps{start, 10.0, 10.0, {}};
+  run_stages(maps, std::span(&stage, 1));
+  for (int j = 10; j < 30; ++j)
+    for (int i = 12; i < 36; ++i) ASSERT_EQ(maps.height.at(i, j), start.at(i, j)) << i << "," << j;
+  // Some land next to the sea drains into it: its drainage reaches the sea's cells' neighbours.
+  float largest_coastal_area = 0.0f;
+  for (int j = 10; j < 30; ++j)
+    largest_coastal_area = std::max(largest_coastal_area, maps.masks["drainage_area"].at(11, j));
+  EXPECT_GT(largest_coastal_area, 300.0f);
 }

@@ -148,6 +148,22 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   gl::check_errors("height map generation");
 }
 
+void HeightmapGenerator::upload(const HeightField& heights) {
+  if (heights.width() != heights.height())
+    throw Error("HeightmapGenerator::upload: a height map is square, not " + std::to_string(heights.width()) +
+                " x " + std::to_string(heights.height()));
+  noise::validate_heightmap_size(heights.width());
+  if (!result_.texture || result_.texture->width() != heights.width()) {
+    result_ = make_target(heights.width());
+    scratch_ = {};
+    mask_ = {};
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(result_.texture->id(), 0, 0, 0, heights.width(), heights.height(), GL_RED, GL_FLOAT,
+                      heights.data());
+  gl::check_errors("height map upload");
+}
+
 HeightField HeightmapGenerator::read_back() const {
   const gl::Texture& texture = *result_.texture;
   HeightField heights(texture.width(), texture.height());

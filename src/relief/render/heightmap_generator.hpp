@@ -35,6 +35,9 @@ class HeightmapGenerator {
                             double v0, double spacing, int size);
 
   const gl::Texture& texture() const { return *result_.texture; }
+  // Replaces the height map with `heights` (square, a valid height-map size): what the terrain pipeline's
+  // stages made of the generated one. texture() and read_back() then hold it.
+  void upload(const HeightField& heights);
   // Copies the last height map back to the CPU (row j = z index).
   HeightField read_back() const;
 

@@ -9,12 +9,18 @@ namespace relief::render {
 
 namespace {
 bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
-  return a.terrain == b.terrain && a.window == b.window && a.heightmap_size == b.heightmap_size;
+  return a.terrain == b.terrain && a.stages == b.stages && a.window == b.window &&
+         a.heightmap_size == b.heightmap_size;
 }
 }  // namespace
 
-TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset)
-    : preset_(preset), generator_(library), renderer_(library, preset.grid_size) {
+TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
+                           terrain::StageProgress stage_progress)
+    : preset_(preset),
+      generator_(library),
+      stage_runner_(library),
+      stage_progress_(std::move(stage_progress)),
+      renderer_(library, preset.grid_size) {
   validate(preset_);
   regenerate();
 }
@@ -32,6 +38,14 @@ void TerrainScene::regenerate() {
   generation_timer_.begin();
   generator_.generate(preset_.terrain, preset_.window, preset_.heightmap_size);
   generation_timer_.end();
+  masks_.clear();
+  if (!preset_.stages.empty()) {
+    const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
+    terrain::TerrainMaps maps{generator_.read_back(), spacing, spacing, {}};
+    stage_runner_.run(maps, preset_.stages, stage_progress_);
+    generator_.upload(maps.height);
+    masks_ = std::move(maps.masks);
+  }
   ++generation_count_;
 }
 

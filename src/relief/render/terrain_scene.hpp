@@ -4,19 +4,23 @@
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/erosion_gpu.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/terrain_renderer.hpp"
 
 namespace relief::render {
 
 // A preset turned into pictures: the GPU height map, generated once and again only when a generation
-// parameter changes, and the renderer that draws it. The viewer, `relief render` and `relief bench`
-// all draw through this one class.
+// parameter changes, run through the preset's stages (erosion; GPU passes where a stage has one), and
+// the renderer that draws it. The viewer, `relief render` and `relief bench` all draw through this one
+// class.
 class TerrainScene {
  public:
-  TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset);
+  // `stage_progress` hears how the preset's stages advance, here and in every later regeneration.
+  TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
+               terrain::StageProgress stage_progress = {});
 
-  // Takes new settings; regenerates the height map only if fbm, window or size differ.
+  // Takes new settings; regenerates the height map only if layers, stages, window or size differ.
   void set_preset(const TerrainPreset& preset);
   const TerrainPreset& preset() const { return preset_; }
 
@@ -26,6 +30,8 @@ class TerrainScene {
   std::string shader_error() const;
 
   HeightmapGenerator& generator() { return generator_; }
+  // The masks the stages made of the current height map (empty without stages).
+  const std::map<std::string, HeightField, std::less<>>& masks() const { return masks_; }
   TerrainRenderer& renderer() { return renderer_; }
   int generation_count() const { return generation_count_; }
   double last_generation_ms() const { return last_generation_ms_; }
@@ -35,6 +41,9 @@ class TerrainScene {
 
   TerrainPreset preset_;
   HeightmapGenerator generator_;
+  StageRunnerGpu stage_runner_;
+  terrain::StageProgress stage_progress_;
+  std::map<std::string, HeightField, std::less<>> masks_;
   TerrainRenderer renderer_;
   gl::GpuTimer generation_timer_;
   int generation_count_ = 0;

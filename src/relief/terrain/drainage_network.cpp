@@ -33,7 +33,8 @@ std::vector<double> fill_depressions(const HeightField& heights) {
                           heights.width(), heights.height());
 }
 
-std::vector<double> fill_depressions(const std::vector<double>& heights, int w, int h) {
+std::vector<double> fill_depressions(const std::vector<double>& heights, int w, int h,
+                                     const std::vector<char>* outlets) {
   if (heights.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h))
     throw Error("fill_depressions: heights do not match the grid size");
   std::vector<double> filled = heights;
@@ -43,7 +44,8 @@ std::vector<double> fill_depressions(const std::vector<double>& heights, int w, 
   auto cell = [w](int i, int j) { return static_cast<std::int32_t>(j * w + i); };
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
-      if (i == 0 || j == 0 || i == w - 1 || j == h - 1) {
+      if (i == 0 || j == 0 || i == w - 1 || j == h - 1 ||
+          (outlets && (*outlets)[static_cast<std::size_t>(cell(i, j))])) {
         open.push({filled[static_cast<std::size_t>(cell(i, j))], cell(i, j)});
         done[static_cast<std::size_t>(cell(i, j))] = 1;
       }
@@ -77,7 +79,7 @@ std::vector<double> fill_depressions(const std::vector<double>& heights, int w, 
 }
 
 DrainageNetwork drainage_network(const std::vector<double>& filled, int width, int height, double spacing_x,
-                                 double spacing_z) {
+                                 double spacing_z, const std::vector<char>* outlets) {
   DrainageNetwork net;
   net.width = width;
   net.height = height;
@@ -92,7 +94,7 @@ DrainageNetwork drainage_network(const std::vector<double>& filled, int width, i
       const auto c =
           static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
       net.receiver[c] = static_cast<std::int32_t>(c);
-      if (i == 0 || j == 0 || i == width - 1 || j == height - 1) continue;
+      if (i == 0 || j == 0 || i == width - 1 || j == height - 1 || (outlets && (*outlets)[c])) continue;
       double steepest = 0.0;
       for (int k = 0; k < 8; ++k) {
         const auto n = static_cast<std::size_t>(j + neighbour_dz[k]) * static_cast<std::size_t>(width) +

@@ -23,13 +23,16 @@ struct DrainageNetwork {
 // path ("+epsilon"), in double: the result has no closed depression and no flat, so D8 routing on it
 // drains every cell to the border. The rise is relative (1e-9 of the local height, at least 1e-9 m),
 // below any height a float stores, so the filled heights read back as the float input on open ground.
-std::vector<double> fill_depressions(const std::vector<double>& heights, int width, int height);
+// `outlets` (optional, one flag per cell) adds base-level cells inside the map, such as the sea: they
+// drain like the border and are never raised.
+std::vector<double> fill_depressions(const std::vector<double>& heights, int width, int height,
+                                     const std::vector<char>* outlets = nullptr);
 std::vector<double> fill_depressions(const HeightField& heights);
 
 // Receivers, order and area on heights without depressions (fill_depressions' output), cells
 // spacing_x by spacing_z metres. Ties between equal slopes go to the first neighbour in a fixed order, so
 // the network is the same on every run and compiler.
 DrainageNetwork drainage_network(const std::vector<double>& filled, int width, int height, double spacing_x,
-                                 double spacing_z);
+                                 double spacing_z, const std::vector<char>* outlets = nullptr);
 
 }  // namespace relief::terrain

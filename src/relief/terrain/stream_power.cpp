@@ -6,12 +6,13 @@
 #include <cstddef>
 #include <vector>
 
+#include "relief/core/error.hpp"
 #include "relief/terrain/drainage_network.hpp"
 
 namespace relief::terrain {
 
 namespace {
-constexpr std::array<ParameterSpec, 11> parameters = {{
+constexpr std::array<ParameterSpec, 12> parameters = {{
     {"steps", "Steps", ParameterType::integer, 1, 100000, 200, "",
      "Time steps to run (on each coarser level when levels > 1)."},
     {"levels", "Levels", ParameterType::integer, 1, 8, 1, "",
@@ -30,8 +31,10 @@ constexpr std::array<ParameterSpec, 11> parameters = {{
     {"area_exponent", "Area exponent", ParameterType::real, 0.1, 2, 0.45, "",
      "m; together with n it sets the concavity of river profiles, theta = m / n (real rivers: about 0.45)."},
     {"slope_exponent", "Slope exponent", ParameterType::real, 0.5, 4, 1, "", "n in K A^m S^n."},
-    {"diffusion", "Hillslope diffusion", ParameterType::real, 0, 10, 0.01, "m²/yr",
+    {"diffusion", "Hillslope diffusion", ParameterType::real, 0, 10, 0.001, "m²/yr",
      "k_h: soil creep rounding ridges and hillslopes.", true},
+    {"sea_level", "Sea level", ParameterType::real, -10000, 10000, 0, "m",
+     "Rivers end in the sea: ground at or below this height is base level, neither eroded nor filled."},
     {"deposit_in_depressions", "Fill depressions", ParameterType::boolean, 0, 1, 1, "",
      "Fill closed depressions with sediment each step (lakes silt up); otherwise water crosses them and "
      "they stay."},
@@ -40,11 +43,26 @@ constexpr std::array<ParameterSpec, 11> parameters = {{
 constexpr std::array<std::string_view, 3> masks = {"drainage_area", "eroded_depth", "sediment"};
 
 // Hillslope diffusion, explicit, in as many sub-steps as stability needs (dt k (2/dx² + 2/dz²) <= 1/2);
-// the border stays at base level.
-void diffuse(std::vector<double>& h, int w, int ht, double dx, double dz, double k, double dt) {
+// the border and the sea stay at base level.
+constexpr double max_diffusion_substeps = 1024;
+
+// Explicit diffusion needs dt k (2/dx² + 2/dz²) <= 1/2 per substep; refused beyond max substeps a step
+// (rather than capped, which would blow up), naming the values.
+void check_diffusion_substeps(double k, double dt, double dx, double dz) {
+  if (k <= 0.0) return;
+  const double substeps = std::ceil(dt * k * (2.0 / (dx * dx) + 2.0 / (dz * dz)) / 0.5);
+  if (substeps > max_diffusion_substeps)
+    throw Error("stream_power: diffusion " + format_shortest(k) + " m²/yr over time_step " +
+                format_shortest(dt) + " yr on samples " + format_shortest(dx) + " x " + format_shortest(dz) +
+                " m apart needs " + format_shortest(substeps) + " explicit substeps a step, more than " +
+                format_shortest(max_diffusion_substeps) + ": lower time_step or diffusion");
+}
+
+void diffuse(std::vector<double>& h, const std::vector<char>& sea, int w, int ht, double dx, double dz,
+             double k, double dt) {
   if (k <= 0.0) return;
   const double limit = 0.5 / (k * (2.0 / (dx * dx) + 2.0 / (dz * dz)));
-  const int substeps = static_cast<int>(std::min(1024.0, std::ceil(dt / limit)));
+  const int substeps = static_cast<int>(std::ceil(dt / limit));  // bounded: check_diffusion_substeps
   const double sub = dt / substeps;
   std::vector<double> next = h;
   for (int s = 0; s < substeps; ++s) {
@@ -52,6 +70,7 @@ void diffuse(std::vector<double>& h, int w, int ht, double dx, double dz, double
       for (int i = 1; i < w - 1; ++i) {
         const auto c =
             static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
+        if (sea[c]) continue;  // base level; both buffers keep its height
         const double lx = (h[c - 1] - 2.0 * h[c] + h[c + 1]) / (dx * dx);
         const double lz =
             (h[c - static_cast<std::size_t>(w)] - 2.0 * h[c] + h[c + static_cast<std::size_t>(w)]) /
@@ -64,7 +83,7 @@ void diffuse(std::vector<double>& h, int w, int ht, double dx, double dz, double
 }
 
 struct Settings {
-  double dt, uplift, k, m, n, kh;
+  double dt, uplift, k, m, n, kh, sea_level;
   bool follow, deposit;
 };
 
@@ -76,7 +95,7 @@ std::vector<double> uplift_rates(const std::vector<double>& h0, int w, int ht, c
   for (int j = 0; j < ht; ++j)
     for (int i = 0; i < w; ++i) {
       const auto c = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
-      if (i == 0 || j == 0 || i == w - 1 || j == ht - 1)
+      if (i == 0 || j == 0 || i == w - 1 || j == ht - 1 || h0[c] <= s.sea_level)
         rate[c] = 0.0;
       else if (s.follow && *high > *low)
         rate[c] = s.uplift * (h0[c] - *low) / (*high - *low);
@@ -93,10 +112,12 @@ DrainageNetwork erode(std::vector<double>& h, const std::vector<double>& rate, i
   // finest cell keeps ridges as the full map sees them; large channels (A >> a cell) are unchanged.
   const double own_area_excess = dx * dz - finest_cell_area;
   DrainageNetwork net;
+  std::vector<char> sea(h.size());
   for (int step = 0; step < steps; ++step) {
-    std::vector<double> filled = fill_depressions(h, w, ht);
+    for (std::size_t c = 0; c < h.size(); ++c) sea[c] = h[c] <= s.sea_level ? 1 : 0;
+    std::vector<double> filled = fill_depressions(h, w, ht, &sea);
     if (s.deposit) h = filled;
-    net = drainage_network(filled, w, ht, dx, dz);
+    net = drainage_network(filled, w, ht, dx, dz, &sea);
     // Outlets first: each receiver's new height is known before its donors are solved.
     for (const std::int32_t cell : net.order) {
       const auto c = static_cast<std::size_t>(cell);
@@ -127,7 +148,7 @@ DrainageNetwork erode(std::vector<double>& h, const std::vector<double>& rate, i
       }
       h[c] = x;
     }
-    diffuse(h, w, ht, dx, dz, s.kh, s.dt);
+    diffuse(h, sea, w, ht, dx, dz, s.kh, s.dt);
     if (!step_done()) break;
   }
   return net;
@@ -165,14 +186,16 @@ std::vector<double> upsample(const std::vector<double>& coarse, int cw, int cht,
 
 void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progress) {
   HeightField& field = maps.height;
-  const Settings s{v["time_step"],
-                   v["uplift"],
-                   v["erodibility"],
-                   v["area_exponent"],
-                   v["slope_exponent"],
-                   v["diffusion"],
-                   v["uplift_from_terrain"] != 0.0,
-                   v["deposit_in_depressions"] != 0.0};
+  Settings s{};
+  s.dt = v["time_step"];
+  s.uplift = v["uplift"];
+  s.k = v["erodibility"];
+  s.m = v["area_exponent"];
+  s.n = v["slope_exponent"];
+  s.kh = v["diffusion"];
+  s.sea_level = v["sea_level"];
+  s.follow = v["uplift_from_terrain"] != 0.0;
+  s.deposit = v["deposit_in_depressions"] != 0.0;
   const auto steps = static_cast<int>(v["steps"]);
   const auto finest_steps = static_cast<int>(v["finest_steps"]);
   // The level pyramid of the generated heights, finest first; coarser levels stop at 9 samples a side.
@@ -181,6 +204,7 @@ void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progr
     int w, ht;
     double dx, dz;
   };
+  check_diffusion_substeps(s.kh, s.dt, maps.spacing_x, maps.spacing_z);
   std::vector<Level> levels{{std::vector<double>(field.values().begin(), field.values().end()), field.width(),
                              field.height(), maps.spacing_x, maps.spacing_z}};
   while (static_cast<int>(levels.size()) < static_cast<int>(v["levels"]) && levels.back().w >= 17 &&
