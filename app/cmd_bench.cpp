@@ -26,11 +26,14 @@
 #include "relief/noise/heightmap.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/endless_terrain.hpp"
+#include "relief/render/erosion_gpu.hpp"
 #include "relief/render/forest.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/terrain/stream_power.hpp"
+#include "relief/terrain/thermal.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
 #include "relief/vegetation/tree_mesh.hpp"
@@ -910,6 +913,82 @@ int run_bench(const BenchOptions& given) {
     }
   }
 
+  // Erosion: per-step ms of every stage at three sizes, on the GPU where the stage has a pass and on its
+  // C++ reference, on the default terrain; then the time to a whole eroded map of the default preset.
+  if (options.only.empty() || options.only == "erosion") {
+    render::StageRunnerGpu gpu_stages(shaders);
+    const std::vector<int> erosion_sizes =
+        options.quick ? std::vector<int>{129} : std::vector<int>{513, 1025, 2049};
+    log("\n%-26s %6s %8s %12s %12s\n", "erosion step", "size", "steps", "GPU ms", "CPU ms");
+    for (const terrain::StageKind* kind : terrain::stage_kinds()) {
+      for (int size : erosion_sizes) {
+        TerrainPreset input;
+        const double spacing = static_cast<double>(input.window.extent) / (size - 1);
+        generator.generate(input.terrain, input.window, size);
+        const HeightField start = generator.read_back();
+        // Few steps where a step is slow: the figure is a per-step mean over them.
+        const int steps = kind == &terrain::stream_power_stage ? (size >= 2049   ? 2
+                                                                  : size >= 1025 ? 3
+                                                                                 : 6)
+                                                               : 20;
+        terrain::Stage stage(*kind);
+        stage.values.set("steps", steps, "");
+        auto per_step = [&](bool on_gpu) {
+          terrain::TerrainMaps maps{start, spacing, spacing, {}};
+          const auto begin = std::chrono::steady_clock::now();
+          if (on_gpu) {
+            gpu_stages.run(maps, std::span(&stage, 1));
+          } else {
+            terrain::run_stages(maps, std::span(&stage, 1));
+          }
+          return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count() /
+                 steps;
+        };
+        const std::string key = "erosion." + std::string(kind->name) + "." + std::to_string(size) + ".";
+        double gpu_ms = -1.0;
+        if (gpu_stages.has_gpu_pass(*kind)) {
+          (void)per_step(true);  // compiles the programs
+          gpu_ms = per_step(true);
+          time_figure(key + "gpu.step.ms", gpu_ms);
+        }
+        const double cpu_ms = per_step(false);
+        time_figure(key + "cpu.step.ms", cpu_ms);
+        report["erosion"].push_back(
+            {{"stage", std::string(kind->name)},
+             {"size", size},
+             {"steps", steps},
+             {"gpu_ms_per_step", gpu_ms >= 0.0 ? nlohmann::json(gpu_ms) : nlohmann::json()},
+             {"cpu_ms_per_step", cpu_ms}});
+        if (gpu_ms >= 0.0)
+          log("%-26s %6d %8d %12.2f %12.2f\n", kind->name.data(), size, steps, gpu_ms, cpu_ms);
+        else
+          log("%-26s %6d %8d %12s %12.2f\n", kind->name.data(), size, steps, "-", cpu_ms);
+      }
+    }
+    // A whole eroded map: the default preset at 1025² (129² quick) through a multi-scale stream-power
+    // schedule and a thermal pass, as a user's eroded preset would run.
+    TerrainPreset eroded;
+    eroded.heightmap_size = options.quick ? 129 : 1025;
+    terrain::Stage fluvial(terrain::stream_power_stage);
+    fluvial.values.set("levels", 4, "");
+    fluvial.values.set("steps", 100, "");
+    fluvial.values.set("finest_steps", options.quick ? 5 : 20, "");
+    terrain::Stage scree(terrain::thermal_stage);
+    scree.values.set("steps", 50, "");
+    eroded.stages = {fluvial, scree};
+    const auto begin = std::chrono::steady_clock::now();
+    generator.generate(eroded.terrain, eroded.window, eroded.heightmap_size);
+    const double spacing = static_cast<double>(eroded.window.extent) / (eroded.heightmap_size - 1);
+    terrain::TerrainMaps maps{generator.read_back(), spacing, spacing, {}};
+    gpu_stages.run(maps, eroded.stages);
+    const double whole_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    time_figure("erosion.preset." + std::to_string(eroded.heightmap_size) + ".ms", whole_ms);
+    report["erosion_preset"] = {{"size", eroded.heightmap_size}, {"ms", whole_ms}};
+    log("%-26s %6d %8s %12.0f ms (stream power: levels 4, 100 coarse + %d fine steps; thermal 50 steps)\n",
+        "eroded default preset", eroded.heightmap_size, "-", whole_ms, options.quick ? 5 : 20);
+  }
+
   TerrainPreset preset;
   if (options.quick) {
     preset.heightmap_size = 256;
@@ -964,8 +1043,9 @@ void add_bench_command(CLI::App& app, Runner& run) {
   command->add_flag("--json", options->json, "Print the results as JSON");
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
   command
-      ->add_option("--only", options->only, "Run one part: heightmap, basis, frame, flight, planet or trees")
-      ->check(CLI::IsMember({"heightmap", "basis", "frame", "flight", "planet", "trees"}));
+      ->add_option("--only", options->only,
+                   "Run one part: heightmap, basis, erosion, frame, flight, planet or trees")
+      ->check(CLI::IsMember({"heightmap", "basis", "erosion", "frame", "flight", "planet", "trees"}));
   command->add_option("--species", options->species_dir, "trees: folder of .lsys grammars (default species)");
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
   command->add_option("--shader-dir", options->shader_dir,
