@@ -3,6 +3,7 @@ add_library(relief_render
   heightmap_generator.cpp
   gpu_sampler.cpp
   erosion_gpu.cpp
+  stream_power_gpu.cpp
   camera.cpp
   terrain_renderer.cpp
   tessellation_lod.cpp

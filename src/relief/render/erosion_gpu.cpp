@@ -8,18 +8,20 @@
 
 #include "relief/gl/debug.hpp"
 #include "relief/gl/objects.hpp"
+#include "relief/terrain/stream_power.hpp"
 #include "relief/terrain/thermal.hpp"
 
 namespace relief::render {
 
 StageRunnerGpu::StageRunnerGpu(const gl::ShaderLibrary& library)
     : thermal_shed_(library, {{GL_COMPUTE_SHADER, "thermal_shed.comp.glsl"}}),
-      thermal_settle_(library, {{GL_COMPUTE_SHADER, "thermal_settle.comp.glsl"}}) {}
+      thermal_settle_(library, {{GL_COMPUTE_SHADER, "thermal_settle.comp.glsl"}}),
+      stream_power_(library) {}
 
 StageRunnerGpu::~StageRunnerGpu() = default;
 
 bool StageRunnerGpu::has_gpu_pass(const terrain::StageKind& kind) const {
-  return &kind == &terrain::thermal_stage;
+  return &kind == &terrain::thermal_stage || &kind == &terrain::stream_power_stage;
 }
 
 bool StageRunnerGpu::run(terrain::TerrainMaps& maps, std::span<const terrain::Stage> stages,
@@ -36,6 +38,8 @@ bool StageRunnerGpu::run(terrain::TerrainMaps& maps, std::span<const terrain::St
     const terrain::Stage& stage = stages[s];
     if (stage.kind == &terrain::thermal_stage)
       run_thermal(maps, stage.values, within);
+    else if (stage.kind == &terrain::stream_power_stage)
+      stream_power_.run(maps, stage.values, within);
     else
       stage.kind->run(maps, stage.values, within);
     if (cancelled) return false;

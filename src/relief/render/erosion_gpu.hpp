@@ -4,13 +4,14 @@
 #include <string_view>
 
 #include "relief/gl/shader.hpp"
+#include "relief/render/stream_power_gpu.hpp"
 #include "relief/terrain/stage.hpp"
 
 namespace relief::render {
 
-// The GPU passes of the terrain pipeline's stages: compute shaders doing the same float operations as
-// the stages' C++ references (terrain/*.cpp), so the tests hold GPU = CPU. A stage without a GPU pass
-// runs on its reference.
+// The GPU passes of the terrain pipeline's stages: compute shaders doing the same operations as the
+// stages' C++ references (terrain/*.cpp), so the tests hold GPU = CPU: thermal in float, stream power in
+// double (stream_power_gpu.hpp). A stage without a GPU pass runs on its reference.
 class StageRunnerGpu {
  public:
   explicit StageRunnerGpu(const gl::ShaderLibrary& library);
@@ -29,6 +30,7 @@ class StageRunnerGpu {
 
   gl::ReloadableProgram thermal_shed_;
   gl::ReloadableProgram thermal_settle_;
+  StreamPowerGpu stream_power_;
 };
 
 }  // namespace relief::render

@@ -1,0 +1,456 @@
+#include "relief/render/stream_power_gpu.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include "relief/core/error.hpp"
+#include "relief/gl/debug.hpp"
+#include "relief/gl/objects.hpp"
+
+namespace relief::render {
+
+namespace {
+// terrain/drainage_network.cpp's neighbour order (stream_power_common.glsl has the same table).
+constexpr int neighbour_dx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int neighbour_dz[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+constexpr std::uint32_t outlet = 8;
+
+// The shaders' CellList: a list of cells and the indirect dispatch over it.
+struct CellList {
+  std::uint32_t first = 0, count = 0, groups = 0, one_y = 1, one_z = 1, unused[3] = {0, 0, 0};
+};
+static_assert(sizeof(CellList) == 32);
+constexpr std::size_t dispatch_offset = 8;  // of groups, one_y, one_z within a CellList
+constexpr std::size_t visits_offset = 32;   // of the visit lists in the control buffer
+// Fill passes (and levels) issued between two looks at whether the work is done: each look waits for
+// the GPU, each pass issued after the end costs an empty dispatch.
+constexpr int fill_batch = 16;
+constexpr int level_batch = 32;
+
+enum Binding : GLuint {
+  heights_binding = 0,
+  fill_a_binding = 1,
+  fill_b_binding = 2,
+  rate_binding = 3,
+  uplifted_binding = 4,
+  receiver_binding = 5,
+  area_binding = 6,
+  order_binding = 7,
+  levels_binding = 8,
+  visit_binding = 9,
+  visit_next_binding = 10,
+  queued_binding = 11,
+  control_binding = 12,
+  area_power_binding = 13,
+  next_heights_binding = 14,
+};
+
+void bind(GLuint binding, const gl::Buffer& buffer) {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer.id());
+}
+
+void clear(const gl::Buffer& buffer, std::size_t offset, std::size_t bytes) {
+  glClearNamedBufferSubData(buffer.id(), GL_R32UI, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes),
+                            GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+}
+
+void after_pass() {
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+}
+
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+struct StreamPowerGpu::Buffers {
+  int width, height;
+  std::size_t cells;
+  std::size_t level_capacity;  // a chain can hold every inner cell: one level each, plus the border
+  gl::Buffer heights, next_heights, fill_a, fill_b, rate, uplifted, receiver, area, order, levels, visit_a,
+      visit_b, queued, control, area_power;
+  std::size_t levels_written = 0;  // entries of `levels` the last step wrote: cleared before the next
+
+  Buffers(int w, int h)
+      : width(w),
+        height(h),
+        cells(static_cast<std::size_t>(w) * static_cast<std::size_t>(h)),
+        level_capacity(cells + 2),
+        heights(gl::Buffer::dynamic(cells * sizeof(double))),
+        next_heights(cells * sizeof(double), nullptr),
+        fill_a(cells * sizeof(double), nullptr),
+        fill_b(cells * sizeof(double), nullptr),
+        rate(gl::Buffer::dynamic(cells * sizeof(double))),
+        uplifted(cells * sizeof(double), nullptr),
+        receiver(cells * sizeof(std::uint32_t), nullptr),
+        area(cells * sizeof(std::uint32_t), nullptr),
+        order(cells * sizeof(std::uint32_t), nullptr),
+        levels(level_capacity * sizeof(CellList), nullptr),
+        visit_a(cells * sizeof(std::uint32_t), nullptr),
+        visit_b(cells * sizeof(std::uint32_t), nullptr),
+        queued(cells * sizeof(std::uint32_t), nullptr),
+        control(gl::Buffer::dynamic(visits_offset + (fill_batch + 1) * sizeof(CellList))),
+        area_power(gl::Buffer::dynamic((cells + 1) * sizeof(double))) {
+    clear(levels, 0, levels.size());
+  }
+};
+
+// What every step of one run uses, computed once on the CPU as the reference computes it.
+struct StreamPowerGpu::StepSettings {
+  double time_step = 0.0;
+  double erodibility_time = 0.0;  // K dt
+  double slope_exponent = 1.0;
+  std::array<double, 8> distance_power{};
+  int erode_variant = 1;  // SLOPE_EXPONENT: 1, 2, or 0 for any other n
+  int substeps = 0;       // diffusion; 0 without
+  double sub_k = 0.0, dx2 = 0.0, dz2 = 0.0;
+};
+
+StreamPowerGpu::StreamPowerGpu(const gl::ShaderLibrary& library)
+    : fill_init_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_init.comp.glsl"}}),
+      fill_pass_(library, {{GL_COMPUTE_SHADER, "stream_power_fill.comp.glsl"}}),
+      receivers_(library, {{GL_COMPUTE_SHADER, "stream_power_receivers.comp.glsl"}}),
+      levels_(library, {{GL_COMPUTE_SHADER, "stream_power_levels.comp.glsl"}}),
+      area_(library, {{GL_COMPUTE_SHADER, "stream_power_area.comp.glsl"}}),
+      erode_(library, {{GL_COMPUTE_SHADER, "stream_power_erode.comp.glsl"}}),
+      diffuse_(library, {{GL_COMPUTE_SHADER, "stream_power_diffuse.comp.glsl"}}) {}
+
+StreamPowerGpu::~StreamPowerGpu() = default;
+
+StreamPowerGpu::Buffers& StreamPowerGpu::buffers_for(int width, int height) {
+  if (!buffers_ || buffers_->width != width || buffers_->height != height) {
+    buffers_.reset();
+    buffers_ = std::make_unique<Buffers>(width, height);
+  }
+  Buffers& b = *buffers_;
+  // A new run restarts the queue stamps.
+  clear(b.queued, 0, b.queued.size());
+  pass_ = 0;
+  const gl::Program* programs[] = {&fill_init_.program(),
+                                   &fill_pass_.program(),
+                                   &receivers_.get(gl::shader_defines({{"DEPOSIT", 0}})),
+                                   &receivers_.get(gl::shader_defines({{"DEPOSIT", 1}})),
+                                   &levels_.program(),
+                                   &area_.program(),
+                                   &diffuse_.program()};
+  for (const gl::Program* program : programs)
+    glProgramUniform2i(program->id(), program->location("u_size"), width, height);
+  for (int variant : {0, 1, 2}) {
+    const gl::Program& program = erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", variant}}));
+    glProgramUniform2i(program.id(), program.location("u_size"), width, height);
+  }
+  return b;
+}
+
+void StreamPowerGpu::set_distances(double spacing_x, double spacing_z) {
+  std::array<double, 8> distance{};
+  for (int d = 0; d < 8; ++d)
+    distance[static_cast<std::size_t>(d)] = std::hypot(neighbour_dx[d] * spacing_x, neighbour_dz[d] * spacing_z);
+  for (int deposit : {0, 1}) {
+    const gl::Program& program = receivers_.get(gl::shader_defines({{"DEPOSIT", deposit}}));
+    glProgramUniform1dv(program.id(), program.location("u_distance"), 8, distance.data());
+  }
+}
+
+void StreamPowerGpu::upload_heights(Buffers& b, const std::vector<double>& heights) {
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  b.heights.update(0, b.cells * sizeof(double), heights.data());
+  // The border never changes in a run, so the diffusion's second buffer keeps it from this copy on.
+  glCopyNamedBufferSubData(b.heights.id(), b.next_heights.id(), 0, 0,
+                           static_cast<GLsizeiptr>(b.cells * sizeof(double)));
+}
+
+void StreamPowerGpu::phase_done(double& total) {
+  if (!timing_) return;
+  glFinish();
+  const double t = now_ms();
+  total += t - phase_start_;
+  phase_start_ = t;
+}
+
+int StreamPowerGpu::fill(Buffers& b) {
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  std::array<CellList, fill_batch + 1> fresh{};
+  b.control.update(visits_offset, sizeof(fresh), fresh.data());
+  bind(heights_binding, b.heights);
+  bind(fill_a_binding, b.fill_a);
+  bind(fill_b_binding, b.fill_b);
+  bind(visit_binding, b.visit_a);
+  bind(queued_binding, b.queued);
+  bind(control_binding, b.control);
+  fill_init_.program().use();
+  glDispatchCompute(static_cast<GLuint>((b.width + 7) / 8), static_cast<GLuint>((b.height + 7) / 8), 1);
+  after_pass();
+  const gl::Program& pass = fill_pass_.program();
+  pass.use();
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.control.id());
+  const GLint pass_location = pass.location("u_pass"), slot_location = pass.location("u_slot");
+  int passes = 0;
+  for (;;) {
+    for (int slot = 0; slot < fill_batch; ++slot, ++passes) {
+      const bool odd = passes % 2 == 1;
+      bind(fill_a_binding, odd ? b.fill_b : b.fill_a);
+      bind(fill_b_binding, odd ? b.fill_a : b.fill_b);
+      bind(visit_binding, odd ? b.visit_b : b.visit_a);
+      bind(visit_next_binding, odd ? b.visit_a : b.visit_b);
+      glProgramUniform1ui(pass.id(), pass_location, ++pass_);
+      glProgramUniform1ui(pass.id(), slot_location, static_cast<GLuint>(slot));
+      glDispatchComputeIndirect(
+          static_cast<GLintptr>(visits_offset + static_cast<std::size_t>(slot) * sizeof(CellList) + dispatch_offset));
+      after_pass();
+    }
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    CellList last;
+    b.control.read_bytes(visits_offset + fill_batch * sizeof(CellList), sizeof(last), &last);
+    if (last.count == 0) break;
+    // The list the batch ended with starts the next batch, in slot 0.
+    glCopyNamedBufferSubData(b.control.id(), b.control.id(),
+                             static_cast<GLintptr>(visits_offset + fill_batch * sizeof(CellList)),
+                             static_cast<GLintptr>(visits_offset), sizeof(CellList));
+    b.control.update(visits_offset + sizeof(CellList), fill_batch * sizeof(CellList), fresh.data());
+  }
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  // Converged: the last passes changed nothing, so both buffers hold the filled surface; make fill_a the
+  // binding the next passes read.
+  bind(fill_a_binding, b.fill_a);
+  bind(fill_b_binding, b.fill_b);
+  return passes;
+}
+
+int StreamPowerGpu::order_levels(Buffers& b, bool deposit) {
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  clear(b.levels, 0, std::min(b.level_capacity, b.levels_written + 2) * sizeof(CellList));
+  clear(b.control, 0, sizeof(std::uint32_t));
+  bind(heights_binding, b.heights);
+  bind(fill_a_binding, b.fill_a);
+  bind(receiver_binding, b.receiver);
+  bind(area_binding, b.area);
+  bind(order_binding, b.order);
+  bind(levels_binding, b.levels);
+  bind(control_binding, b.control);
+  const gl::Program& receivers = receivers_.get(gl::shader_defines({{"DEPOSIT", deposit ? 1 : 0}}));
+  receivers.use();
+  glDispatchCompute(static_cast<GLuint>((b.width + 7) / 8), static_cast<GLuint>((b.height + 7) / 8), 1);
+  after_pass();
+  const gl::Program& levels = levels_.program();
+  levels.use();
+  const GLint level_location = levels.location("u_level");
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
+  std::size_t level = 0;
+  std::size_t count = 0;  // levels: the first empty one
+  std::vector<CellList> seen(level_batch + 1);
+  while (count == 0) {
+    const std::size_t first = level;
+    for (int k = 0; k < level_batch && level + 1 < b.level_capacity; ++k, ++level) {
+      glProgramUniform1ui(levels.id(), level_location, static_cast<GLuint>(level));
+      glDispatchComputeIndirect(static_cast<GLintptr>(level * sizeof(CellList) + dispatch_offset));
+      after_pass();
+    }
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    const std::size_t entries = level - first + 1;
+    b.levels.read_bytes(first * sizeof(CellList), entries * sizeof(CellList), seen.data());
+    for (std::size_t k = 0; k < entries && count == 0; ++k)
+      if (seen[k].count == 0) count = first + k;
+    if (count == 0 && level + 1 >= b.level_capacity) throw Error("stream power (GPU): more levels than cells");
+  }
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  b.levels_written = count + 1;
+  std::uint32_t no_receiver = 0;
+  b.control.read_bytes(0, sizeof(no_receiver), &no_receiver);
+  CellList end;
+  b.levels.read_bytes(count * sizeof(CellList), sizeof(end), &end);
+  if (no_receiver != 0)
+    throw Error("stream power (GPU): a cell has no lower neighbour after the depression fill");
+  if (end.first != b.cells)
+    throw Error("stream power (GPU): " + std::to_string(b.cells - end.first) + " cells do not reach the border");
+  return static_cast<int>(count);
+}
+
+void StreamPowerGpu::accumulate_area(Buffers& b, int levels) {
+  bind(receiver_binding, b.receiver);
+  bind(area_binding, b.area);
+  bind(order_binding, b.order);
+  bind(levels_binding, b.levels);
+  const gl::Program& program = area_.program();
+  program.use();
+  const GLint level_location = program.location("u_level");
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
+  for (int level = levels - 1; level >= 1; --level) {
+    glProgramUniform1ui(program.id(), level_location, static_cast<GLuint>(level));
+    glDispatchComputeIndirect(static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
+    after_pass();
+  }
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+}
+
+void StreamPowerGpu::erode(Buffers& b, int levels, const StepSettings& s) {
+  bind(heights_binding, b.heights);
+  bind(rate_binding, b.rate);
+  bind(uplifted_binding, b.uplifted);
+  bind(receiver_binding, b.receiver);
+  bind(area_binding, b.area);
+  bind(order_binding, b.order);
+  bind(levels_binding, b.levels);
+  bind(area_power_binding, b.area_power);
+  const gl::Program& program = erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", s.erode_variant}}));
+  program.use();
+  glProgramUniform1d(program.id(), program.location("u_time_step"), s.time_step);
+  glProgramUniform1d(program.id(), program.location("u_erodibility_time"), s.erodibility_time);
+  glProgramUniform1d(program.id(), program.location("u_slope_exponent"), s.slope_exponent);
+  glProgramUniform1dv(program.id(), program.location("u_distance_power"), 8, s.distance_power.data());
+  const GLint level_location = program.location("u_level");
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
+  for (int level = 1; level < levels; ++level) {
+    glProgramUniform1ui(program.id(), level_location, static_cast<GLuint>(level));
+    glDispatchComputeIndirect(static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
+    after_pass();
+  }
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+}
+
+void StreamPowerGpu::diffuse(Buffers& b, const StepSettings& s) {
+  if (s.substeps == 0) return;
+  const gl::Program& program = diffuse_.program();
+  program.use();
+  glProgramUniform1d(program.id(), program.location("u_dx2"), s.dx2);
+  glProgramUniform1d(program.id(), program.location("u_dz2"), s.dz2);
+  glProgramUniform1d(program.id(), program.location("u_sub_k"), s.sub_k);
+  for (int step = 0; step < s.substeps; ++step) {
+    const bool odd = step % 2 == 1;
+    bind(heights_binding, odd ? b.next_heights : b.heights);
+    bind(next_heights_binding, odd ? b.heights : b.next_heights);
+    glDispatchCompute(static_cast<GLuint>((b.width + 7) / 8), static_cast<GLuint>((b.height + 7) / 8), 1);
+    after_pass();
+  }
+  if (s.substeps % 2 == 1) {
+    glMemoryBarrier(GL_ALL_BARRIER_BITS);
+    glCopyNamedBufferSubData(b.next_heights.id(), b.heights.id(), 0, 0,
+                             static_cast<GLsizeiptr>(b.cells * sizeof(double)));
+  }
+}
+
+void StreamPowerGpu::run(terrain::TerrainMaps& maps, const ParameterValues& v,
+                         const terrain::StageProgress& progress) {
+  terrain::validate(maps);
+  HeightField& field = maps.height;
+  const int w = field.width(), ht = field.height();
+  const auto count = static_cast<std::size_t>(w) * static_cast<std::size_t>(ht);
+  const double dx = maps.spacing_x, dz = maps.spacing_z;
+  const auto steps = static_cast<int>(v["steps"]);
+  const double dt = v["time_step"], uplift = v["uplift"], k = v["erodibility"], m = v["area_exponent"],
+               n = v["slope_exponent"], kh = v["diffusion"];
+  const bool follow = v["uplift_from_terrain"] != 0.0, deposit = v["deposit_in_depressions"] != 0.0;
+
+  // Inputs as the reference builds them.
+  const std::vector<double> initial(field.values().begin(), field.values().end());
+  const auto [low, high] = std::minmax_element(initial.begin(), initial.end());
+  std::vector<double> rate(count, uplift);
+  if (follow && *high > *low)
+    for (std::size_t c = 0; c < count; ++c) rate[c] = uplift * (initial[c] - *low) / (*high - *low);
+  StepSettings s;
+  s.time_step = dt;
+  s.erodibility_time = k * dt;
+  s.slope_exponent = n;
+  s.erode_variant = n == 1.0 ? 1 : n == 2.0 ? 2 : 0;
+  for (int d = 0; d < 8; ++d)
+    s.distance_power[static_cast<std::size_t>(d)] =
+        std::pow(std::hypot(neighbour_dx[d] * dx, neighbour_dz[d] * dz), n);
+  if (kh > 0.0) {
+    const double limit = 0.5 / (kh * (2.0 / (dx * dx) + 2.0 / (dz * dz)));
+    s.substeps = static_cast<int>(std::min(1024.0, std::ceil(dt / limit)));
+    s.sub_k = dt / s.substeps * kh;
+    s.dx2 = dx * dx;
+    s.dz2 = dz * dz;
+  }
+  // A drainage area is a whole number of cells, so A^m comes from a table the CPU fills with std::pow,
+  // as the reference evaluates it (its sums of cell areas are exact where dx dz has few mantissa bits).
+  const double cell_area = dx * dz;
+  std::vector<double> area_power(count + 1, 0.0);
+  for (std::size_t c = 1; c <= count; ++c) area_power[c] = std::pow(static_cast<double>(c) * cell_area, m);
+
+  if (timing_) {
+    glFinish();
+    phase_start_ = now_ms();
+  }
+  Buffers& b = buffers_for(w, ht);
+  upload_heights(b, initial);
+  set_distances(dx, dz);
+  b.rate.update(0, count * sizeof(double), rate.data());
+  b.area_power.update(0, area_power.size() * sizeof(double), area_power.data());
+  clear(b.uplifted, 0, b.uplifted.size());
+  bool any_step = false;
+  for (int step = 0; step < steps; ++step) {
+    const int passes = fill(b);
+    phase_done(timings_.fill);
+    const int levels = order_levels(b, deposit);
+    phase_done(timings_.levels);
+    accumulate_area(b, levels);
+    phase_done(timings_.area);
+    erode(b, levels, s);
+    phase_done(timings_.erode);
+    diffuse(b, s);
+    phase_done(timings_.diffuse);
+    any_step = true;
+    ++timings_.steps;
+    timings_.fill_passes += passes;
+    timings_.level_passes += levels;
+    timings_.diffusion_passes += s.substeps;
+    if (progress && !progress(static_cast<double>(step + 1) / steps)) break;
+  }
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::check_errors("stream power erosion");
+  const std::vector<double> h = b.heights.read<double>(count);
+  const std::vector<double> uplifted = b.uplifted.read<double>(count);
+  const std::vector<std::uint32_t> cells = b.area.read<std::uint32_t>(count);
+  for (std::size_t c = 0; c < count; ++c) field.values()[c] = static_cast<float>(h[c]);
+  HeightField area(w, ht), eroded_map(w, ht), sediment_map(w, ht);
+  for (std::size_t c = 0; c < count; ++c) {
+    const double change = h[c] - (initial[c] + uplifted[c]);
+    area.values()[c] = any_step ? static_cast<float>(static_cast<double>(cells[c]) * cell_area)
+                                : static_cast<float>(cell_area);
+    eroded_map.values()[c] = static_cast<float>(std::max(0.0, -change));
+    sediment_map.values()[c] = static_cast<float>(std::max(0.0, change));
+  }
+  maps.masks["drainage_area"] = std::move(area);
+  maps.masks["eroded_depth"] = std::move(eroded_map);
+  maps.masks["sediment"] = std::move(sediment_map);
+}
+
+StreamPowerGpu::Network StreamPowerGpu::network(const std::vector<double>& heights, int width, int height,
+                                                double spacing_x, double spacing_z) {
+  if (width < 3 || height < 3 || heights.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    throw Error("stream power (GPU): network needs at least 3 x 3 heights of the grid's size");
+  Buffers& b = buffers_for(width, height);
+  upload_heights(b, heights);
+  Network net;
+  net.fill_passes = fill(b);
+  set_distances(spacing_x, spacing_z);
+  net.levels = order_levels(b, false);
+  accumulate_area(b, net.levels);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  net.filled = b.fill_a.read<double>(b.cells);
+  const std::vector<std::uint32_t> direction = b.receiver.read<std::uint32_t>(b.cells);
+  net.area_cells = b.area.read<std::uint32_t>(b.cells);
+  const std::vector<std::uint32_t> order = b.order.read<std::uint32_t>(b.cells);
+  std::vector<CellList> levels(static_cast<std::size_t>(net.levels));
+  b.levels.read_bytes(0, levels.size() * sizeof(CellList), levels.data());
+  net.receiver.resize(b.cells);
+  for (std::size_t c = 0; c < b.cells; ++c) {
+    const auto i = static_cast<int>(c % static_cast<std::size_t>(width)), j = static_cast<int>(c / static_cast<std::size_t>(width));
+    const std::uint32_t d = direction[c];
+    net.receiver[c] = d == outlet ? static_cast<std::int32_t>(c)
+                                  : (j + neighbour_dz[d]) * width + (i + neighbour_dx[d]);
+  }
+  net.level.assign(b.cells, 0);
+  for (std::size_t l = 0; l < levels.size(); ++l)
+    for (std::uint32_t k = 0; k < levels[l].count; ++k)
+      net.level[order[levels[l].first + k]] = static_cast<std::uint32_t>(l);
+  gl::check_errors("stream power network");
+  return net;
+}
+
+}  // namespace relief::render

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "relief/gl/program_variants.hpp"
+#include "relief/gl/shader.hpp"
+#include "relief/terrain/stage.hpp"
+
+namespace relief::render {
+
+// The stream-power stage (terrain/stream_power.cpp) as compute passes (stream_power_*.comp.glsl), in
+// double like the reference: its depression fill raises flats by 1e-9 of the height, which a float
+// cannot hold, and the receivers on those flats decide where whole rivers go. Each step:
+//  - the fill: Planchon & Darboux's fixed point, one Jacobi pass at a time over the cells that can still
+//    change, until none can (it equals the reference's priority flood bit for bit);
+//  - D8 receivers on the filled surface, with the reference's slopes and tie order;
+//  - the outlet-first order, one level (receiver steps to the border) per pass;
+//  - drainage area as integer cell counts, added to the receivers level by level from the deepest;
+//  - the implicit solve level by level from the outlets (closed form for n = 1, Newton otherwise),
+//    each cell once its receiver is final, with the reference's double operations;
+//  - the diffusion sub-steps.
+// No pass depends on the order cells run in (gathers, integer atomics), so reruns are bit-identical.
+class StreamPowerGpu {
+ public:
+  explicit StreamPowerGpu(const gl::ShaderLibrary& library);
+  ~StreamPowerGpu();
+  StreamPowerGpu(const StreamPowerGpu&) = delete;
+  StreamPowerGpu& operator=(const StreamPowerGpu&) = delete;
+
+  // The stage: the same parameters, masks, progress and cancelling as its reference. Throws
+  // relief::Error as the reference does for maps it cannot work on.
+  void run(terrain::TerrainMaps& maps, const ParameterValues& values, const terrain::StageProgress& progress);
+
+  // The network one step sees on `heights` (width x height, row-major): for checking the passes against
+  // fill_depressions and drainage_network.
+  struct Network {
+    std::vector<double> filled;
+    std::vector<std::int32_t> receiver;    // cell index, itself for an outlet
+    std::vector<std::uint32_t> area_cells;  // drainage area in cells
+    std::vector<std::uint32_t> level;       // receiver steps to the border
+    int levels = 0;                         // 1 + the deepest level
+    int fill_passes = 0;
+  };
+  Network network(const std::vector<double>& heights, int width, int height, double spacing_x,
+                  double spacing_z);
+
+  // Where the time of the runs since the last reset went (wall clock, milliseconds). Only counted when
+  // enabled: each phase then ends with glFinish, which the plain run avoids.
+  struct Timings {
+    double fill = 0, receivers = 0, levels = 0, area = 0, erode = 0, diffuse = 0;
+    long steps = 0, fill_passes = 0, level_passes = 0, diffusion_passes = 0;
+  };
+  void enable_timings(bool on) { timing_ = on; }
+  const Timings& timings() const { return timings_; }
+  void reset_timings() { timings_ = {}; }
+
+ private:
+  struct Buffers;
+  struct StepSettings;
+  Buffers& buffers_for(int width, int height);
+  void upload_heights(Buffers& b, const std::vector<double>& heights);
+  void set_distances(double spacing_x, double spacing_z);
+  int fill(Buffers& b);
+  int order_levels(Buffers& b, bool deposit);
+  void accumulate_area(Buffers& b, int levels);
+  void erode(Buffers& b, int levels, const StepSettings& s);
+  void diffuse(Buffers& b, const StepSettings& s);
+  void phase_done(double& total);
+
+  gl::ReloadableProgram fill_init_;
+  gl::ReloadableProgram fill_pass_;
+  gl::ProgramVariants receivers_;
+  gl::ReloadableProgram levels_;
+  gl::ReloadableProgram area_;
+  gl::ProgramVariants erode_;
+  gl::ReloadableProgram diffuse_;
+  std::unique_ptr<Buffers> buffers_;
+  std::uint32_t pass_ = 0;  // fill passes so far on the current buffers: the queue stamps
+  bool timing_ = false;
+  Timings timings_;
+  double phase_start_ = 0.0;
+};
+
+}  // namespace relief::render

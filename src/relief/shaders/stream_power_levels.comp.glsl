@@ -1,0 +1,32 @@
+#version 450 core
+// The outlet-first order, one level per pass: level t + 1 holds the donors of level t's cells, that is
+// the cells t + 1 receivers away from the border. Within a level cells land in any order; no later pass
+// depends on that order, only on the levels.
+layout(local_size_x = 64) in;
+#include "stream_power_common.glsl"
+layout(std430, binding = 5) readonly buffer Receiver { uint receiver_direction[]; };
+layout(std430, binding = 7) buffer Order { uint order[]; };
+layout(std430, binding = 8) buffer Levels { CellList levels[]; };
+uniform uint u_level;
+
+void main() {
+  uint first = levels[u_level].first, count = levels[u_level].count;
+  uint next_first = first + count;
+  if (gl_GlobalInvocationID.x == 0u) {
+    levels[u_level + 1u].first = next_first;
+    levels[u_level + 1u].one_y = 1u;
+    levels[u_level + 1u].one_z = 1u;
+  }
+  if (gl_GlobalInvocationID.x >= count) return;
+  ivec2 p = cell_position(order[first + gl_GlobalInvocationID.x]);
+  for (uint n = 0u; n < 8u; ++n) {
+    ivec2 q = p + neighbour_offset[n];
+    if (q.x < 0 || q.y < 0 || q.x >= u_size.x || q.y >= u_size.y) continue;
+    uint d = cell_index(q);
+    if (receiver_direction[d] == opposite[n]) {
+      uint at;
+      APPEND(levels[u_level + 1u], at);
+      order[next_first + at] = d;
+    }
+  }
+}
