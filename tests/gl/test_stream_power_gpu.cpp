@@ -1,6 +1,7 @@
 // The stream-power stage on the GPU (issue 12) against its C++ reference (terrain/stream_power.cpp).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -97,5 +98,25 @@ TEST_F(GlTest, StreamPowerStageOnGpuEqualsReference) {
       }
       std::printf("n %g kh %g follow %d deposit %d steps %d: worst %g, differ %zu\n", config.n, config.diffusion, config.follow, config.deposit, steps, worst, differ);
     }
+  }
+}
+
+TEST_F(GlTest, StreamPowerTimingScratch) {
+  render::StreamPowerGpu gpu(shaders());
+  gpu.enable_timings(true);
+  for (int size : {256, 512}) {
+    const terrain::Stage stage = stream_power(Config{1.0, 0.001, true, true}, 3);
+    terrain::TerrainMaps maps{mountains(size, 16.0f * 256 / size), 16.0 * 256 / size, 16.0 * 256 / size, {}};
+    terrain::TerrainMaps cpu = maps;
+    auto t0 = std::chrono::steady_clock::now();
+    terrain::run_stages(cpu, std::span(&stage, 1));
+    double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 3;
+    gpu.reset_timings();
+    t0 = std::chrono::steady_clock::now();
+    gpu.run(maps, stage.values, {});
+    double gpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 3;
+    const auto& t = gpu.timings();
+    std::printf("%d: cpu %.1f gpu %.1f ms/step | fill %.1f levels %.1f area %.1f erode %.1f diffuse %.1f | passes %ld levels %ld diff %ld\n", size, cpu_ms, gpu_ms,
+                t.fill / t.steps, t.levels / t.steps, t.area / t.steps, t.erode / t.steps, t.diffuse / t.steps, t.fill_passes / t.steps, t.level_passes / t.steps, t.diffusion_passes / t.steps);
   }
 }

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -43,8 +45,9 @@ class StreamPowerGpu {
     int levels = 0;                         // 1 + the deepest level
     int fill_passes = 0;
   };
+  // Cells at or below sea_level are outlets, as the stage's sea.
   Network network(const std::vector<double>& heights, int width, int height, double spacing_x,
-                  double spacing_z);
+                  double spacing_z, double sea_level = -std::numeric_limits<double>::infinity());
 
   // Where the time of the runs since the last reset went (wall clock, milliseconds). Only counted when
   // enabled: each phase then ends with glFinish, which the plain run avoids.
@@ -56,10 +59,18 @@ class StreamPowerGpu {
   const Timings& timings() const { return timings_; }
   void reset_timings() { timings_ = {}; }
 
+ struct Settings;  // the stage's parameters as the reference reads them
+
  private:
   struct Buffers;
   struct StepSettings;
+  std::vector<const gl::Program*> all_programs();
   Buffers& buffers_for(int width, int height);
+  void set_sea_level(double sea_level);
+  // `steps` steps of one level of the schedule on h; false if none ran (then area_cells is untouched).
+  bool erode_level(std::vector<double>& h, const std::vector<double>& rate, int w, int ht, double dx, double dz,
+                   double finest_cell_area, const Settings& settings, int steps, const std::function<bool()>& step_done,
+                   std::vector<std::uint32_t>& area_cells);
   void upload_heights(Buffers& b, const std::vector<double>& heights);
   void set_distances(double spacing_x, double spacing_z);
   int fill(Buffers& b);

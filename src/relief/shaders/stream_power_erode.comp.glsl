@@ -11,7 +11,8 @@ layout(std430, binding = 5) readonly buffer Receiver { uint receiver_direction[]
 layout(std430, binding = 6) readonly buffer Area { uint area_cells[]; };
 layout(std430, binding = 7) readonly buffer Order { uint order[]; };
 layout(std430, binding = 8) readonly buffer Levels { CellList levels[]; };
-layout(std430, binding = 13) readonly buffer AreaPower { double area_power[]; };  // (cells * dx dz)^m
+// (cells dx dz - own area excess)^m by drainage area in cells, as the reference evaluates it
+layout(std430, binding = 13) readonly buffer AreaPower { double area_power[]; };
 uniform uint u_level;
 uniform double u_time_step;
 uniform double u_erodibility_time;  // K dt

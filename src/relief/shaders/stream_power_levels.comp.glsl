@@ -1,6 +1,6 @@
 #version 450 core
 // The outlet-first order, one level per pass: level t + 1 holds the donors of level t's cells, that is
-// the cells t + 1 receivers away from the border. Within a level cells land in any order; no later pass
+// the cells t + 1 receivers away from an outlet. Within a level cells land in any order; no later pass
 // depends on that order, only on the levels.
 layout(local_size_x = 64) in;
 #include "stream_power_common.glsl"
@@ -17,16 +17,20 @@ void main() {
     levels[u_level + 1u].one_y = 1u;
     levels[u_level + 1u].one_z = 1u;
   }
-  if (gl_GlobalInvocationID.x >= count) return;
-  ivec2 p = cell_position(order[first + gl_GlobalInvocationID.x]);
-  for (uint n = 0u; n < 8u; ++n) {
-    ivec2 q = p + neighbour_offset[n];
-    if (q.x < 0 || q.y < 0 || q.x >= u_size.x || q.y >= u_size.y) continue;
-    uint d = cell_index(q);
-    if (receiver_direction[d] == opposite[n]) {
-      uint at;
-      APPEND(levels[u_level + 1u], at);
-      order[next_first + at] = d;
+  GROUP_APPEND_BEGIN();
+  uint donors[8];
+  uint found = 0u;
+  if (gl_GlobalInvocationID.x < count) {
+    ivec2 p = cell_position(order[first + gl_GlobalInvocationID.x]);
+    for (uint n = 0u; n < 8u; ++n) {
+      ivec2 q = p + neighbour_offset[n];
+      if (q.x < 0 || q.y < 0 || q.x >= u_size.x || q.y >= u_size.y) continue;
+      uint d = cell_index(q);
+      if (receiver_direction[d] == opposite[n]) donors[found++] = d;
     }
   }
+  uint local;
+  GROUP_APPEND_RESERVE(found, local);
+  GROUP_APPEND_END(levels[u_level + 1u]);
+  for (uint k = 0u; k < found; ++k) order[next_first + group_base + local + k] = donors[k];
 }
