@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <sys/resource.h>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -108,15 +109,16 @@ TEST_F(GlTest, StreamPowerTimingScratch) {
     const terrain::Stage stage = stream_power(Config{1.0, 0.001, true, true}, 3);
     terrain::TerrainMaps maps{mountains(size, 16.0f * 256 / size), 16.0 * 256 / size, 16.0 * 256 / size, {}};
     terrain::TerrainMaps cpu = maps;
-    auto t0 = std::chrono::steady_clock::now();
+    auto cputime = [] { rusage u{}; getrusage(RUSAGE_SELF, &u); return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3; };
+    auto t0 = cputime();
     terrain::run_stages(cpu, std::span(&stage, 1));
-    double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 3;
+    double cpu_ms = (cputime() - t0) / 3;
     gpu.reset_timings();
-    t0 = std::chrono::steady_clock::now();
+    t0 = cputime();
     gpu.run(maps, stage.values, {});
-    double gpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 3;
+    double gpu_ms = (cputime() - t0) / 3;
     const auto& t = gpu.timings();
-    std::printf("%d: cpu %.1f gpu %.1f ms/step | fill %.1f levels %.1f area %.1f erode %.1f diffuse %.1f | passes %ld levels %ld diff %ld\n", size, cpu_ms, gpu_ms,
-                t.fill / t.steps, t.levels / t.steps, t.area / t.steps, t.erode / t.steps, t.diffuse / t.steps, t.fill_passes / t.steps, t.level_passes / t.steps, t.diffusion_passes / t.steps);
+    std::printf("%d: cpu %.1f gpu %.1f ms/step | fill %.1f levels %.1f area %.1f erode %.1f diffuse %.1f | passes %ld levels %ld diff %ld visits %ld\n", size, cpu_ms, gpu_ms,
+                t.fill / t.steps, t.levels / t.steps, t.area / t.steps, t.erode / t.steps, t.diffuse / t.steps, t.fill_passes / t.steps, t.level_passes / t.steps, t.diffusion_passes / t.steps, t.visits / t.steps);
   }
 }

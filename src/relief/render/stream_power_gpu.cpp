@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <sys/resource.h>
 
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
@@ -64,7 +65,10 @@ void after_pass() {
 }
 
 double now_ms() {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
+         static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-3;
 }
 }  // namespace
 
@@ -72,8 +76,10 @@ struct StreamPowerGpu::Buffers {
   int width, height;
   std::size_t cells;
   std::size_t level_capacity;  // a chain can hold every inner cell: one level each, plus the border
+  int tiles_x, tiles_y;  // the fill's 8 x 8 tiles
+  std::size_t tiles;
   gl::Buffer heights, next_heights, fill_a, fill_b, rate, uplifted, receiver, area, order, levels, visit_a,
-      visit_b, queued, control, area_power;
+      visit_b, queued, control, area_power, every_tile;
   std::size_t levels_written = 0;  // entries of `levels` the last step wrote: cleared before the next
 
   Buffers(int w, int h)
@@ -81,6 +87,9 @@ struct StreamPowerGpu::Buffers {
         height(h),
         cells(static_cast<std::size_t>(w) * static_cast<std::size_t>(h)),
         level_capacity(cells + 2),
+        tiles_x((w + 7) / 8),
+        tiles_y((h + 7) / 8),
+        tiles(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y)),
         heights(gl::Buffer::dynamic(cells * sizeof(double))),
         next_heights(cells * sizeof(double), nullptr),
         fill_a(cells * sizeof(double), nullptr),
@@ -95,8 +104,12 @@ struct StreamPowerGpu::Buffers {
         visit_b(cells * sizeof(std::uint32_t), nullptr),
         queued(cells * sizeof(std::uint32_t), nullptr),
         control(gl::Buffer::dynamic(visits_offset + (fill_batch + 1) * sizeof(CellList))),
-        area_power(gl::Buffer::dynamic((cells + 1) * sizeof(double))) {
+        area_power(gl::Buffer::dynamic((cells + 1) * sizeof(double))),
+        every_tile(gl::Buffer::dynamic(tiles * sizeof(std::uint32_t))) {
     clear(levels, 0, levels.size());
+    std::vector<std::uint32_t> all(tiles);
+    for (std::size_t t = 0; t < tiles; ++t) all[t] = static_cast<std::uint32_t>(t);
+    every_tile.update(0, all.size() * sizeof(std::uint32_t), all.data());
   }
 };
 
@@ -146,6 +159,7 @@ StreamPowerGpu::Buffers& StreamPowerGpu::buffers_for(int width, int height) {
   pass_ = 0;
   for (const gl::Program* program : all_programs())
     glProgramUniform2i(program->id(), program->location("u_size"), width, height);
+  glProgramUniform2i(fill_pass_.program().id(), fill_pass_.program().location("u_tiles"), b.tiles_x, b.tiles_y);
   return b;
 }
 
@@ -182,12 +196,17 @@ void StreamPowerGpu::phase_done(double& total) {
 
 int StreamPowerGpu::fill(Buffers& b) {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  // The first pass visits every tile; tiles out of reach of an outlet change nothing and drop out.
   std::array<CellList, fill_batch + 1> fresh{};
+  fresh[0].count = static_cast<std::uint32_t>(b.tiles);
+  fresh[0].groups = static_cast<std::uint32_t>((b.tiles + 15) / 16);
   b.control.update(visits_offset, sizeof(fresh), fresh.data());
+  fresh[0] = CellList{};
+  glCopyNamedBufferSubData(b.every_tile.id(), b.visit_a.id(), 0, 0,
+                           static_cast<GLsizeiptr>(b.tiles * sizeof(std::uint32_t)));
   bind(heights_binding, b.heights);
   bind(fill_a_binding, b.fill_a);
   bind(fill_b_binding, b.fill_b);
-  bind(visit_binding, b.visit_a);
   bind(queued_binding, b.queued);
   bind(control_binding, b.control);
   fill_init_.program().use();
@@ -212,8 +231,10 @@ int StreamPowerGpu::fill(Buffers& b) {
       after_pass();
     }
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    CellList last;
-    b.control.read_bytes(visits_offset + fill_batch * sizeof(CellList), sizeof(last), &last);
+    std::array<CellList, fill_batch + 1> all{};
+    b.control.read_bytes(visits_offset, sizeof(all), all.data());
+    for (int q = 0; q < fill_batch; ++q) timings_.visits += all[static_cast<std::size_t>(q)].count;
+    CellList last = all[fill_batch];
     if (last.count == 0) break;
     // The list the batch ended with starts the next batch, in slot 0.
     glCopyNamedBufferSubData(b.control.id(), b.control.id(),

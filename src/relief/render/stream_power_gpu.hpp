@@ -53,7 +53,7 @@ class StreamPowerGpu {
   // enabled: each phase then ends with glFinish, which the plain run avoids.
   struct Timings {
     double fill = 0, receivers = 0, levels = 0, area = 0, erode = 0, diffuse = 0;
-    long steps = 0, fill_passes = 0, level_passes = 0, diffusion_passes = 0;
+    long steps = 0, fill_passes = 0, level_passes = 0, diffusion_passes = 0, visits = 0;
   };
   void enable_timings(bool on) { timing_ = on; }
   const Timings& timings() const { return timings_; }
