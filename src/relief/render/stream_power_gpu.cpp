@@ -1,8 +1,9 @@
 #include "relief/render/stream_power_gpu.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -64,7 +65,7 @@ void after_pass() {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
 }
 
-double now_ms() {
+double process_ms() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
@@ -189,7 +190,7 @@ void StreamPowerGpu::upload_heights(Buffers& b, const std::vector<double>& heigh
 void StreamPowerGpu::phase_done(double& total) {
   if (!timing_) return;
   glFinish();
-  const double t = now_ms();
+  const double t = process_ms();
   total += t - phase_start_;
   phase_start_ = t;
 }
@@ -531,7 +532,7 @@ void StreamPowerGpu::run(terrain::TerrainMaps& maps, const ParameterValues& v,
   };
   if (timing_) {
     glFinish();
-    phase_start_ = now_ms();
+    phase_start_ = process_ms();
   }
   std::vector<double> h = levels.back().h0;
   std::vector<std::uint32_t> area_cells;
