@@ -27,8 +27,8 @@ std::string write_eroded_preset(const fs::path& folder) {
 }  // namespace
 
 // The exported map is the layer stack's map run through the stages by the library's C++ references
-// (stream power on the CPU, thermal on the GPU: within 1e-4 m), the masks lie beside it and the sidecar
-// names them and where each stage ran.
+// (both ran on the GPU: within 1e-4 m), the masks lie beside it and the sidecar names them and where
+// each stage ran.
 TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const std::string preset = write_eroded_preset(work());
   const Result plain =
@@ -55,7 +55,7 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const nlohmann::json sidecar = nlohmann::json::parse(read_text(in_work("e.pfm") + ".json"));
   EXPECT_EQ(sidecar.at("parameters").at("stages_ran"),
             nlohmann::json::parse(
-                R"([{"kind": "stream_power", "path": "cpu"}, {"kind": "thermal", "path": "gpu"}])"));
+                R"([{"kind": "stream_power", "path": "gpu"}, {"kind": "thermal", "path": "gpu"}])"));
   for (const char* mask : {"drainage_area", "eroded_depth", "sediment", "talus"}) {
     const std::string file = std::string("e.") + mask + ".pfm";
     EXPECT_EQ(sidecar.at("parameters").at("masks").at(mask), file) << sidecar.dump();

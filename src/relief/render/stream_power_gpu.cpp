@@ -50,6 +50,7 @@ enum Binding : GLuint {
   control_binding = 12,
   area_power_binding = 13,
   next_heights_binding = 14,
+  donors_binding = 19,
 };
 
 void bind(GLuint binding, const gl::Buffer& buffer) {
@@ -80,7 +81,7 @@ struct StreamPowerGpu::Buffers {
   int tiles_x, tiles_y;  // the fill's 8 x 8 tiles
   std::size_t tiles;
   gl::Buffer heights, next_heights, fill_a, fill_b, rate, uplifted, receiver, area, order, levels, visit_a,
-      visit_b, queued, control, area_power, every_tile;
+      visit_b, queued, control, area_power, every_tile, donors;
   std::size_t levels_written = 0;  // entries of `levels` the last step wrote: cleared before the next
 
   Buffers(int w, int h)
@@ -106,7 +107,8 @@ struct StreamPowerGpu::Buffers {
         queued(cells * sizeof(std::uint32_t), nullptr),
         control(gl::Buffer::dynamic(visits_offset + (fill_batch + 1) * sizeof(CellList))),
         area_power(gl::Buffer::dynamic((cells + 1) * sizeof(double))),
-        every_tile(gl::Buffer::dynamic(tiles * sizeof(std::uint32_t))) {
+        every_tile(gl::Buffer::dynamic(tiles * sizeof(std::uint32_t))),
+        donors(cells * sizeof(std::uint32_t), nullptr) {
     clear(levels, 0, levels.size());
     std::vector<std::uint32_t> all(tiles);
     for (std::size_t t = 0; t < tiles; ++t) all[t] = static_cast<std::uint32_t>(t);
@@ -127,6 +129,7 @@ struct StreamPowerGpu::StepSettings {
 
 StreamPowerGpu::StreamPowerGpu(const gl::ShaderLibrary& library)
     : fill_init_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_init.comp.glsl"}}),
+      fill_warm_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_warm.comp.glsl"}}),
       fill_pass_(library, {{GL_COMPUTE_SHADER, "stream_power_fill.comp.glsl"}}),
       receivers_(library, {{GL_COMPUTE_SHADER, "stream_power_receivers.comp.glsl"}}),
       levels_(library, {{GL_COMPUTE_SHADER, "stream_power_levels.comp.glsl"}}),
@@ -138,6 +141,7 @@ StreamPowerGpu::~StreamPowerGpu() = default;
 
 std::vector<const gl::Program*> StreamPowerGpu::all_programs() {
   return {&fill_init_.program(),
+          &fill_warm_.program(),
           &fill_pass_.program(),
           &receivers_.get(gl::shader_defines({{"DEPOSIT", 0}})),
           &receivers_.get(gl::shader_defines({{"DEPOSIT", 1}})),
@@ -195,7 +199,7 @@ void StreamPowerGpu::phase_done(double& total) {
   phase_start_ = t;
 }
 
-int StreamPowerGpu::fill(Buffers& b) {
+int StreamPowerGpu::fill(Buffers& b, int previous_levels) {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
   // The first pass visits every tile; tiles out of reach of an outlet change nothing and drop out.
   std::array<CellList, fill_batch + 1> fresh{};
@@ -210,9 +214,26 @@ int StreamPowerGpu::fill(Buffers& b) {
   bind(fill_b_binding, b.fill_b);
   bind(queued_binding, b.queued);
   bind(control_binding, b.control);
-  fill_init_.program().use();
-  glDispatchCompute(static_cast<GLuint>((b.width + 7) / 8), static_cast<GLuint>((b.height + 7) / 8), 1);
-  after_pass();
+  if (previous_levels == 0) {
+    fill_init_.program().use();
+    glDispatchCompute(static_cast<GLuint>((b.width + 7) / 8), static_cast<GLuint>((b.height + 7) / 8), 1);
+    after_pass();
+  } else {
+    // From the previous step's network (its receivers, order and levels are still in their buffers).
+    bind(receiver_binding, b.receiver);
+    bind(order_binding, b.order);
+    bind(levels_binding, b.levels);
+    const gl::Program& warm = fill_warm_.program();
+    warm.use();
+    const GLint level_location = warm.location("u_level");
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
+    for (int level = 0; level < previous_levels; ++level) {
+      glProgramUniform1ui(warm.id(), level_location, static_cast<GLuint>(level));
+      glDispatchComputeIndirect(
+          static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
+      after_pass();
+    }
+  }
   const gl::Program& pass = fill_pass_.program();
   pass.use();
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.control.id());
@@ -255,6 +276,8 @@ int StreamPowerGpu::order_levels(Buffers& b, bool deposit) {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
   clear(b.levels, 0, std::min(b.level_capacity, b.levels_written + 2) * sizeof(CellList));
   clear(b.control, 0, sizeof(std::uint32_t));
+  clear(b.donors, 0, b.donors.size());
+  bind(donors_binding, b.donors);
   bind(heights_binding, b.heights);
   bind(fill_a_binding, b.fill_a);
   bind(receiver_binding, b.receiver);
@@ -465,10 +488,11 @@ bool StreamPowerGpu::erode_level(std::vector<double>& h, const std::vector<doubl
   b.rate.update(0, count * sizeof(double), rate.data());
   b.area_power.update(0, area_power.size() * sizeof(double), area_power.data());
   bool any_step = false;
+  int levels = 0;  // of the previous step's network: the next fill starts from it
   for (int step = 0; step < steps; ++step) {
-    const int passes = fill(b);
+    const int passes = fill(b, levels);
     phase_done(timings_.fill);
-    const int levels = order_levels(b, settings_.deposit);
+    levels = order_levels(b, settings_.deposit);
     phase_done(timings_.levels);
     accumulate_area(b, levels);
     phase_done(timings_.area);
@@ -576,7 +600,7 @@ StreamPowerGpu::Network StreamPowerGpu::network(const std::vector<double>& heigh
   upload_heights(b, heights);
   set_sea_level(sea_level);
   Network net;
-  net.fill_passes = fill(b);
+  net.fill_passes = fill(b, 0);
   set_distances(spacing_x, spacing_z);
   net.levels = order_levels(b, false);
   accumulate_area(b, net.levels);

@@ -73,7 +73,8 @@ class StreamPowerGpu {
                    std::vector<std::uint32_t>& area_cells);
   void upload_heights(Buffers& b, const std::vector<double>& heights);
   void set_distances(double spacing_x, double spacing_z);
-  int fill(Buffers& b);
+  // From +infinity, or from the previous step's network when it has `previous_levels` levels.
+  int fill(Buffers& b, int previous_levels);
   int order_levels(Buffers& b, bool deposit);
   void accumulate_area(Buffers& b, int levels);
   void erode(Buffers& b, int levels, const StepSettings& s);
@@ -81,6 +82,7 @@ class StreamPowerGpu {
   void phase_done(double& total);
 
   gl::ReloadableProgram fill_init_;
+  gl::ReloadableProgram fill_warm_;
   gl::ReloadableProgram fill_pass_;
   gl::ProgramVariants receivers_;
   gl::ReloadableProgram levels_;

@@ -4,7 +4,7 @@
 // depends on that order, only on the levels.
 layout(local_size_x = 64) in;
 #include "stream_power_common.glsl"
-layout(std430, binding = 5) readonly buffer Receiver { uint receiver_direction[]; };
+layout(std430, binding = 19) readonly buffer Donors { uint donors[]; };  // bit k: neighbour k drains here
 layout(std430, binding = 7) buffer Order { uint order[]; };
 layout(std430, binding = 8) buffer Levels { CellList levels[]; };
 uniform uint u_level;
@@ -18,19 +18,16 @@ void main() {
     levels[u_level + 1u].one_z = 1u;
   }
   GROUP_APPEND_BEGIN();
-  uint donors[8];
+  uint found_cells[8];
   uint found = 0u;
   if (gl_GlobalInvocationID.x < count) {
-    ivec2 p = cell_position(order[first + gl_GlobalInvocationID.x]);
-    for (uint n = 0u; n < 8u; ++n) {
-      ivec2 q = p + neighbour_offset[n];
-      if (q.x < 0 || q.y < 0 || q.x >= u_size.x || q.y >= u_size.y) continue;
-      uint d = cell_index(q);
-      if (receiver_direction[d] == opposite[n]) donors[found++] = d;
-    }
+    uint c = order[first + gl_GlobalInvocationID.x];
+    ivec2 p = cell_position(c);
+    for (uint mask = donors[c]; mask != 0u; mask &= mask - 1u)
+      found_cells[found++] = cell_index(p + neighbour_offset[findLSB(mask)]);
   }
   uint local;
   GROUP_APPEND_RESERVE(found, local);
   GROUP_APPEND_END(levels[u_level + 1u]);
-  for (uint k = 0u; k < found; ++k) order[next_first + group_base + local + k] = donors[k];
+  for (uint k = 0u; k < found; ++k) order[next_first + group_base + local + k] = found_cells[k];
 }

@@ -1,6 +1,7 @@
 #version 450 core
 // D8 receivers on the filled surface, as drainage_network: the neighbour of steepest descent, the first
-// in neighbour order among equal slopes, the same double slopes. Also starts the other per-step buffers:
+// in neighbour order among equal slopes, the same double slopes; each receiver learns its donors (a bit
+// a neighbour, for the order's passes). Also starts the other per-step buffers:
 // each cell's area as a count of cells (1), the outlets as level 0 of the outlet-first order, and with
 // DEPOSIT the heights become the filled surface (the reference's "h = filled").
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -11,6 +12,7 @@ layout(std430, binding = 5) writeonly buffer Receiver { uint receiver_direction[
 layout(std430, binding = 6) writeonly buffer Area { uint area_cells[]; };
 layout(std430, binding = 7) writeonly buffer Order { uint order[]; };
 layout(std430, binding = 8) buffer Levels { CellList levels[]; };  // cleared before the pass
+layout(std430, binding = 19) buffer Donors { uint donors[]; };      // bit k: neighbour k drains here; cleared
 layout(std430, binding = 12) buffer Control { uint no_receiver; uint unused[7]; CellList visits[]; };
 uniform double u_distance[8];  // metres to neighbour k, std::hypot as the reference computes them
 
@@ -40,7 +42,10 @@ void main() {
           direction = k;
         }
       }
-      if (direction == outlet) atomicOr(no_receiver, 1u);
+      if (direction == outlet)
+        atomicOr(no_receiver, 1u);
+      else
+        atomicOr(donors[cell_index(p + neighbour_offset[direction])], 1u << opposite[direction]);
     }
     receiver_direction[c] = direction;
   }
