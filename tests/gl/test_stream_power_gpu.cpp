@@ -101,13 +101,13 @@ terrain::Stage stream_power(const Config& config, int steps) {
 }
 
 std::string describe(const Config& c, int steps) {
-  return "n " + std::to_string(c.n) + ", diffusion " + std::to_string(c.diffusion) + ", uplift_from_terrain " +
-         std::to_string(c.follow) + ", deposit " + std::to_string(c.deposit) + ", levels " +
-         std::to_string(c.levels) + ", " + std::to_string(steps) + " steps";
+  return "n " + std::to_string(c.n) + ", diffusion " + std::to_string(c.diffusion) +
+         ", uplift_from_terrain " + std::to_string(c.follow) + ", deposit " + std::to_string(c.deposit) +
+         ", levels " + std::to_string(c.levels) + ", " + std::to_string(steps) + " steps";
 }
 
 struct Difference {
-  double worst = 0.0;       // metres
+  double worst = 0.0;      // metres
   std::size_t differ = 0;  // samples not bit-identical
 };
 Difference compare(const HeightField& a, const HeightField& b) {
@@ -182,9 +182,11 @@ TEST_F(GlTest, StreamPowerFillOnFlatsIsTheFixedPoint) {
 TEST_F(GlTest, StreamPowerStageOnGpuEqualsReference) {
   render::StageRunnerGpu gpu(shaders());
   const HeightField start = mountains(256, 16.0);
+  // Diffusion 0.05 m²/yr needs 4 explicit sub-steps a step on this grid, the others one.
   const Config configs[] = {
       {1.0, 0.001, true, true, 1}, {1.0, 0.0, false, false, 1}, {2.0, 0.01, true, true, 1},
-      {2.0, 0.0, false, false, 1}, {1.5, 0.001, true, true, 1}, {1.0, 0.001, true, true, 3},
+      {2.0, 0.0, false, false, 1}, {1.0, 0.05, true, true, 1},  {1.5, 0.001, true, true, 1},
+      {1.0, 0.001, true, true, 3},
   };
   for (const Config& config : configs) {
     for (const int steps : {10, 100}) {
@@ -200,7 +202,8 @@ TEST_F(GlTest, StreamPowerStageOnGpuEqualsReference) {
       RecordProperty("max_abs_error_m " + describe(config, steps), std::to_string(heights.worst));
       RecordProperty("samples_differing " + describe(config, steps), std::to_string(heights.differ));
       EXPECT_GT(moved.worst, 1.0) << describe(config, steps);
-      EXPECT_LE(heights.worst, 1e-6) << describe(config, steps) << ": " << heights.differ << " samples differ";
+      EXPECT_LE(heights.worst, 1e-6) << describe(config, steps) << ": " << heights.differ
+                                     << " samples differ";
       for (const char* mask : {"drainage_area", "eroded_depth", "sediment"}) {
         ASSERT_TRUE(on_gpu.masks.count(mask)) << mask;
         EXPECT_LE(compare(on_gpu.masks[mask], cpu.masks[mask]).worst, mask[0] == 'd' ? 0.0 : 1e-6)
@@ -305,7 +308,8 @@ TEST_F(GlTest, StreamPowerWithFlatLakesMatchesTheFixedPointReference) {
       terrain::run_stages(pit_first, std::span(&stage, 1));
       const Difference heights = compare(on_gpu.height, expected);
       EXPECT_GT(compare(expected, start).worst, 1.0) << describe(config, steps);
-      EXPECT_LE(heights.worst, 1e-6) << describe(config, steps) << ": " << heights.differ << " samples differ";
+      EXPECT_LE(heights.worst, 1e-6) << describe(config, steps) << ": " << heights.differ
+                                     << " samples differ";
       RecordProperty("max_abs_error_m " + describe(config, steps), std::to_string(heights.worst));
       RecordProperty("pit_first_reference_max_abs_difference_m " + describe(config, steps),
                      std::to_string(compare(pit_first.height, expected).worst));
@@ -363,9 +367,10 @@ TEST_F(GlTest, StreamPowerGpuReachesTheSteadyState) {
     HeightField field(48, 40);
     for (int j = 0; j < 40; ++j)
       for (int i = 0; i < 48; ++i)
-        field.at(i, j) = 5.0f * static_cast<float>(hash_combine(hash_u32(static_cast<std::uint32_t>(i)),
-                                                                static_cast<std::uint32_t>(j)) &
-                                                   0xffffu) /
+        field.at(i, j) = 5.0f *
+                         static_cast<float>(hash_combine(hash_u32(static_cast<std::uint32_t>(i)),
+                                                         static_cast<std::uint32_t>(j)) &
+                                            0xffffu) /
                          65535.0f;
     terrain::Stage stage(terrain::stream_power_stage);
     stage.values.set("area_exponent", m, "");

@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <functional>
 #include <string>
-#include <sys/resource.h>
 
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
@@ -39,7 +38,6 @@ enum Binding : GLuint {
   fill_a_binding = 1,
   fill_b_binding = 2,
   rate_binding = 3,
-  uplifted_binding = 4,
   receiver_binding = 5,
   area_binding = 6,
   order_binding = 7,
@@ -58,14 +56,16 @@ void bind(GLuint binding, const gl::Buffer& buffer) {
 }
 
 void clear(const gl::Buffer& buffer, std::size_t offset, std::size_t bytes) {
-  glClearNamedBufferSubData(buffer.id(), GL_R32UI, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes),
-                            GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+  glClearNamedBufferSubData(buffer.id(), GL_R32UI, static_cast<GLintptr>(offset),
+                            static_cast<GLsizeiptr>(bytes), GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
 }
 
 void after_pass() {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
 }
 
+// Processor time of the whole process (llvmpipe's threads included), milliseconds: on a shared machine
+// wall-clock time mostly measures the neighbours.
 double process_ms() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -78,10 +78,10 @@ struct StreamPowerGpu::Buffers {
   int width, height;
   std::size_t cells;
   std::size_t level_capacity;  // a chain can hold every inner cell: one level each, plus the border
-  int tiles_x, tiles_y;  // the fill's 8 x 8 tiles
+  int tiles_x, tiles_y;        // the fill's 8 x 8 tiles
   std::size_t tiles;
-  gl::Buffer heights, next_heights, fill_a, fill_b, rate, uplifted, receiver, area, order, levels, visit_a,
-      visit_b, queued, control, area_power, every_tile, donors;
+  gl::Buffer heights, next_heights, fill_a, fill_b, rate, receiver, area, order, levels, visit_a, visit_b,
+      queued, control, area_power, every_tile, donors;
   std::size_t levels_written = 0;  // entries of `levels` the last step wrote: cleared before the next
 
   Buffers(int w, int h)
@@ -97,7 +97,6 @@ struct StreamPowerGpu::Buffers {
         fill_a(cells * sizeof(double), nullptr),
         fill_b(cells * sizeof(double), nullptr),
         rate(gl::Buffer::dynamic(cells * sizeof(double))),
-        uplifted(cells * sizeof(double), nullptr),
         receiver(cells * sizeof(std::uint32_t), nullptr),
         area(cells * sizeof(std::uint32_t), nullptr),
         order(cells * sizeof(std::uint32_t), nullptr),
@@ -164,14 +163,16 @@ StreamPowerGpu::Buffers& StreamPowerGpu::buffers_for(int width, int height) {
   pass_ = 0;
   for (const gl::Program* program : all_programs())
     glProgramUniform2i(program->id(), program->location("u_size"), width, height);
-  glProgramUniform2i(fill_pass_.program().id(), fill_pass_.program().location("u_tiles"), b.tiles_x, b.tiles_y);
+  glProgramUniform2i(fill_pass_.program().id(), fill_pass_.program().location("u_tiles"), b.tiles_x,
+                     b.tiles_y);
   return b;
 }
 
 void StreamPowerGpu::set_distances(double spacing_x, double spacing_z) {
   std::array<double, 8> distance{};
   for (int d = 0; d < 8; ++d)
-    distance[static_cast<std::size_t>(d)] = std::hypot(neighbour_dx[d] * spacing_x, neighbour_dz[d] * spacing_z);
+    distance[static_cast<std::size_t>(d)] =
+        std::hypot(neighbour_dx[d] * spacing_x, neighbour_dz[d] * spacing_z);
   for (int deposit : {0, 1}) {
     const gl::Program& program = receivers_.get(gl::shader_defines({{"DEPOSIT", deposit}}));
     glProgramUniform1dv(program.id(), program.location("u_distance"), 8, distance.data());
@@ -186,9 +187,6 @@ void StreamPowerGpu::set_sea_level(double sea_level) {
 void StreamPowerGpu::upload_heights(Buffers& b, const std::vector<double>& heights) {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
   b.heights.update(0, b.cells * sizeof(double), heights.data());
-  // The border never changes in a run, so the diffusion's second buffer keeps it from this copy on.
-  glCopyNamedBufferSubData(b.heights.id(), b.next_heights.id(), 0, 0,
-                           static_cast<GLsizeiptr>(b.cells * sizeof(double)));
 }
 
 void StreamPowerGpu::phase_done(double& total) {
@@ -248,8 +246,8 @@ int StreamPowerGpu::fill(Buffers& b, int previous_levels) {
       bind(visit_next_binding, odd ? b.visit_a : b.visit_b);
       glProgramUniform1ui(pass.id(), pass_location, ++pass_);
       glProgramUniform1ui(pass.id(), slot_location, static_cast<GLuint>(slot));
-      glDispatchComputeIndirect(
-          static_cast<GLintptr>(visits_offset + static_cast<std::size_t>(slot) * sizeof(CellList) + dispatch_offset));
+      glDispatchComputeIndirect(static_cast<GLintptr>(
+          visits_offset + static_cast<std::size_t>(slot) * sizeof(CellList) + dispatch_offset));
       after_pass();
     }
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -308,7 +306,8 @@ int StreamPowerGpu::order_levels(Buffers& b, bool deposit) {
     b.levels.read_bytes(first * sizeof(CellList), entries * sizeof(CellList), seen.data());
     for (std::size_t k = 0; k < entries && count == 0; ++k)
       if (seen[k].count == 0) count = first + k;
-    if (count == 0 && level + 1 >= b.level_capacity) throw Error("stream power (GPU): more levels than cells");
+    if (count == 0 && level + 1 >= b.level_capacity)
+      throw Error("stream power (GPU): more levels than cells");
   }
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
   b.levels_written = count + 1;
@@ -319,7 +318,8 @@ int StreamPowerGpu::order_levels(Buffers& b, bool deposit) {
   if (no_receiver != 0)
     throw Error("stream power (GPU): a cell has no lower neighbour after the depression fill");
   if (end.first != b.cells)
-    throw Error("stream power (GPU): " + std::to_string(b.cells - end.first) + " cells do not reach the border");
+    throw Error("stream power (GPU): " + std::to_string(b.cells - end.first) +
+                " cells do not reach the border");
   return static_cast<int>(count);
 }
 
@@ -334,7 +334,8 @@ void StreamPowerGpu::accumulate_area(Buffers& b, int levels) {
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
   for (int level = levels - 1; level >= 1; --level) {
     glProgramUniform1ui(program.id(), level_location, static_cast<GLuint>(level));
-    glDispatchComputeIndirect(static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
+    glDispatchComputeIndirect(
+        static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
     after_pass();
   }
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
@@ -343,7 +344,6 @@ void StreamPowerGpu::accumulate_area(Buffers& b, int levels) {
 void StreamPowerGpu::erode(Buffers& b, int levels, const StepSettings& s) {
   bind(heights_binding, b.heights);
   bind(rate_binding, b.rate);
-  bind(uplifted_binding, b.uplifted);
   bind(receiver_binding, b.receiver);
   bind(area_binding, b.area);
   bind(order_binding, b.order);
@@ -359,7 +359,8 @@ void StreamPowerGpu::erode(Buffers& b, int levels, const StepSettings& s) {
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
   for (int level = 1; level < levels; ++level) {
     glProgramUniform1ui(program.id(), level_location, static_cast<GLuint>(level));
-    glDispatchComputeIndirect(static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
+    glDispatchComputeIndirect(
+        static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
     after_pass();
   }
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
@@ -373,6 +374,11 @@ void StreamPowerGpu::diffuse(Buffers& b, const StepSettings& s) {
   glProgramUniform1d(program.id(), program.location("u_dz2"), s.dz2);
   glProgramUniform1d(program.id(), program.location("u_sub_k"), s.sub_k);
   bind(receiver_binding, b.receiver);
+  // The sub-steps never write outlets (this step's border and sea), so both buffers must hold them, as
+  // the reference's copy of the heights does.
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  glCopyNamedBufferSubData(b.heights.id(), b.next_heights.id(), 0, 0,
+                           static_cast<GLsizeiptr>(b.cells * sizeof(double)));
   for (int step = 0; step < s.substeps; ++step) {
     const bool odd = step % 2 == 1;
     bind(heights_binding, odd ? b.next_heights : b.heights);
@@ -427,7 +433,8 @@ struct StreamPowerGpu::Settings {
 };
 
 namespace {
-std::vector<double> uplift_rates(const std::vector<double>& h0, int w, int ht, const StreamPowerGpu::Settings& s) {
+std::vector<double> uplift_rates(const std::vector<double>& h0, int w, int ht,
+                                 const StreamPowerGpu::Settings& s) {
   const auto [low, high] = std::minmax_element(h0.begin(), h0.end());
   std::vector<double> rate(h0.size(), s.uplift);
   for (int j = 0; j < ht; ++j)
@@ -455,8 +462,9 @@ void check_diffusion_substeps(double k, double dt, double dx, double dz) {
 }  // namespace
 
 bool StreamPowerGpu::erode_level(std::vector<double>& h, const std::vector<double>& rate, int w, int ht,
-                                 double dx, double dz, double finest_cell_area, const Settings& settings_, int steps,
-                                 const std::function<bool()>& step_done, std::vector<std::uint32_t>& area_cells) {
+                                 double dx, double dz, double finest_cell_area, const Settings& settings_,
+                                 int steps, const std::function<bool()>& step_done,
+                                 std::vector<std::uint32_t>& area_cells) {
   const auto count = static_cast<std::size_t>(w) * static_cast<std::size_t>(ht);
   StepSettings s;
   s.time_step = settings_.dt;
@@ -594,7 +602,8 @@ void StreamPowerGpu::run(terrain::TerrainMaps& maps, const ParameterValues& v,
 
 StreamPowerGpu::Network StreamPowerGpu::network(const std::vector<double>& heights, int width, int height,
                                                 double spacing_x, double spacing_z, double sea_level) {
-  if (width < 3 || height < 3 || heights.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+  if (width < 3 || height < 3 ||
+      heights.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
     throw Error("stream power (GPU): network needs at least 3 x 3 heights of the grid's size");
   Buffers& b = buffers_for(width, height);
   upload_heights(b, heights);
@@ -608,20 +617,14 @@ StreamPowerGpu::Network StreamPowerGpu::network(const std::vector<double>& heigh
   net.filled = b.fill_a.read<double>(b.cells);
   const std::vector<std::uint32_t> direction = b.receiver.read<std::uint32_t>(b.cells);
   net.area_cells = b.area.read<std::uint32_t>(b.cells);
-  const std::vector<std::uint32_t> order = b.order.read<std::uint32_t>(b.cells);
-  std::vector<CellList> levels(static_cast<std::size_t>(net.levels));
-  b.levels.read_bytes(0, levels.size() * sizeof(CellList), levels.data());
   net.receiver.resize(b.cells);
   for (std::size_t c = 0; c < b.cells; ++c) {
-    const auto i = static_cast<int>(c % static_cast<std::size_t>(width)), j = static_cast<int>(c / static_cast<std::size_t>(width));
+    const auto i = static_cast<int>(c % static_cast<std::size_t>(width)),
+               j = static_cast<int>(c / static_cast<std::size_t>(width));
     const std::uint32_t d = direction[c];
-    net.receiver[c] = d == outlet ? static_cast<std::int32_t>(c)
-                                  : (j + neighbour_dz[d]) * width + (i + neighbour_dx[d]);
+    net.receiver[c] =
+        d == outlet ? static_cast<std::int32_t>(c) : (j + neighbour_dz[d]) * width + (i + neighbour_dx[d]);
   }
-  net.level.assign(b.cells, 0);
-  for (std::size_t l = 0; l < levels.size(); ++l)
-    for (std::uint32_t k = 0; k < levels[l].count; ++k)
-      net.level[order[levels[l].first + k]] = static_cast<std::uint32_t>(l);
   gl::check_errors("stream power network");
   return net;
 }

@@ -15,15 +15,20 @@ namespace relief::render {
 // The stream-power stage (terrain/stream_power.cpp) as compute passes (stream_power_*.comp.glsl), in
 // double like the reference: its depression fill raises flats by 1e-9 of the height, which a float
 // cannot hold, and the receivers on those flats decide where whole rivers go. Each step:
-//  - the fill: Planchon & Darboux's fixed point, one Jacobi pass at a time over the cells that can still
-//    change, until none can (it equals the reference's priority flood bit for bit);
+//  - the depression fill: Planchon & Darboux's fixed point, unique, so any schedule of updates reaches
+//    it; passes over 8 x 8 tiles (one invocation sweeping each) that the previous pass queued, starting
+//    from the previous step's network, until no tile changes;
 //  - D8 receivers on the filled surface, with the reference's slopes and tie order;
-//  - the outlet-first order, one level (receiver steps to the border) per pass;
+//  - the outlet-first order, one level (receiver steps to an outlet) per pass;
 //  - drainage area as integer cell counts, added to the receivers level by level from the deepest;
 //  - the implicit solve level by level from the outlets (closed form for n = 1, Newton otherwise),
 //    each cell once its receiver is final, with the reference's double operations;
 //  - the diffusion sub-steps.
-// No pass depends on the order cells run in (gathers, integer atomics), so reruns are bit-identical.
+// No pass depends on the order cells run in (gathers, integer atomics, Jacobi between tiles), so reruns
+// are bit-identical. The fill is the order-independent one; the reference's priority flood takes
+// raised cells first-in first-out, which on exact flats (ties within its rise) drains them towards the
+// spill cell its queue reached first: there the two can route differently, elsewhere they agree bit for
+// bit. The multi-scale schedule (levels) resamples on the CPU between levels, as the reference does.
 class StreamPowerGpu {
  public:
   explicit StreamPowerGpu(const gl::ShaderLibrary& library);
@@ -39,27 +44,27 @@ class StreamPowerGpu {
   // fill_depressions and drainage_network.
   struct Network {
     std::vector<double> filled;
-    std::vector<std::int32_t> receiver;    // cell index, itself for an outlet
+    std::vector<std::int32_t> receiver;     // cell index, itself for an outlet
     std::vector<std::uint32_t> area_cells;  // drainage area in cells
-    std::vector<std::uint32_t> level;       // receiver steps to the border
-    int levels = 0;                         // 1 + the deepest level
+    int levels = 0;                         // of the outlet-first order: 1 + the longest receiver chain
     int fill_passes = 0;
   };
   // Cells at or below sea_level are outlets, as the stage's sea.
   Network network(const std::vector<double>& heights, int width, int height, double spacing_x,
                   double spacing_z, double sea_level = -std::numeric_limits<double>::infinity());
 
-  // Where the time of the runs since the last reset went (wall clock, milliseconds). Only counted when
-  // enabled: each phase then ends with glFinish, which the plain run avoids.
+  // Where the processor time of the runs since the last reset went (milliseconds, the whole process:
+  // llvmpipe's threads too; levels includes the receivers). Only counted when enabled: each phase then
+  // ends with glFinish, which the plain run avoids.
   struct Timings {
-    double fill = 0, receivers = 0, levels = 0, area = 0, erode = 0, diffuse = 0;
-    long steps = 0, fill_passes = 0, level_passes = 0, diffusion_passes = 0, visits = 0;
+    double fill = 0, levels = 0, area = 0, erode = 0, diffuse = 0;
+    long steps = 0, fill_passes = 0, level_passes = 0, diffusion_passes = 0, visits = 0;  // visits: tiles
   };
   void enable_timings(bool on) { timing_ = on; }
   const Timings& timings() const { return timings_; }
   void reset_timings() { timings_ = {}; }
 
- struct Settings;  // the stage's parameters as the reference reads them
+  struct Settings;  // the stage's parameters as the reference reads them
 
  private:
   struct Buffers;
@@ -68,9 +73,9 @@ class StreamPowerGpu {
   Buffers& buffers_for(int width, int height);
   void set_sea_level(double sea_level);
   // `steps` steps of one level of the schedule on h; false if none ran (then area_cells is untouched).
-  bool erode_level(std::vector<double>& h, const std::vector<double>& rate, int w, int ht, double dx, double dz,
-                   double finest_cell_area, const Settings& settings, int steps, const std::function<bool()>& step_done,
-                   std::vector<std::uint32_t>& area_cells);
+  bool erode_level(std::vector<double>& h, const std::vector<double>& rate, int w, int ht, double dx,
+                   double dz, double finest_cell_area, const Settings& settings, int steps,
+                   const std::function<bool()>& step_done, std::vector<std::uint32_t>& area_cells);
   void upload_heights(Buffers& b, const std::vector<double>& heights);
   void set_distances(double spacing_x, double spacing_z);
   // From +infinity, or from the previous step's network when it has `previous_levels` levels.
@@ -90,7 +95,7 @@ class StreamPowerGpu {
   gl::ProgramVariants erode_;
   gl::ReloadableProgram diffuse_;
   std::unique_ptr<Buffers> buffers_;
-  std::uint32_t pass_ = 0;  // fill passes so far on the current buffers: the queue stamps
+  std::uint32_t pass_ = 0;  // fill passes in this run: the tiles' queue stamps
   bool timing_ = false;
   Timings timings_;
   double phase_start_ = 0.0;

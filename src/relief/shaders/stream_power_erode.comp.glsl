@@ -6,7 +6,6 @@ layout(local_size_x = 64) in;
 #include "stream_power_common.glsl"
 layout(std430, binding = 0) buffer Heights { double heights[]; };
 layout(std430, binding = 3) readonly buffer Rate { double rate[]; };           // uplift, m/yr
-layout(std430, binding = 4) buffer Uplifted { double uplifted[]; };            // metres so far
 layout(std430, binding = 5) readonly buffer Receiver { uint receiver_direction[]; };
 layout(std430, binding = 6) readonly buffer Area { uint area_cells[]; };
 layout(std430, binding = 7) readonly buffer Order { uint order[]; };
@@ -90,5 +89,4 @@ void main() {
 #endif
   }
   heights[c] = x;
-  uplifted[c] += lift;
 }
