@@ -129,6 +129,7 @@ struct StreamPowerGpu::StepSettings {
 StreamPowerGpu::StreamPowerGpu(const gl::ShaderLibrary& library)
     : fill_init_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_init.comp.glsl"}}),
       fill_warm_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_warm.comp.glsl"}}),
+      fill_check_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_check.comp.glsl"}}),
       fill_pass_(library, {{GL_COMPUTE_SHADER, "stream_power_fill.comp.glsl"}}),
       receivers_(library, {{GL_COMPUTE_SHADER, "stream_power_receivers.comp.glsl"}}),
       levels_(library, {{GL_COMPUTE_SHADER, "stream_power_levels.comp.glsl"}}),
@@ -141,6 +142,7 @@ StreamPowerGpu::~StreamPowerGpu() = default;
 std::vector<const gl::Program*> StreamPowerGpu::all_programs() {
   return {&fill_init_.program(),
           &fill_warm_.program(),
+          &fill_check_.program(),
           &fill_pass_.program(),
           &receivers_.get(gl::shader_defines({{"DEPOSIT", 0}})),
           &receivers_.get(gl::shader_defines({{"DEPOSIT", 1}})),
@@ -199,14 +201,16 @@ void StreamPowerGpu::phase_done(double& total) {
 
 int StreamPowerGpu::fill(Buffers& b, int previous_levels) {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
-  // The first pass visits every tile; tiles out of reach of an outlet change nothing and drop out.
   std::array<CellList, fill_batch + 1> fresh{};
-  fresh[0].count = static_cast<std::uint32_t>(b.tiles);
-  fresh[0].groups = static_cast<std::uint32_t>((b.tiles + 15) / 16);
+  if (previous_levels == 0) {
+    // The first pass visits every tile; tiles out of reach of an outlet change nothing and drop out.
+    fresh[0].count = static_cast<std::uint32_t>(b.tiles);
+    fresh[0].groups = static_cast<std::uint32_t>((b.tiles + 15) / 16);
+    glCopyNamedBufferSubData(b.every_tile.id(), b.visit_a.id(), 0, 0,
+                             static_cast<GLsizeiptr>(b.tiles * sizeof(std::uint32_t)));
+  }
   b.control.update(visits_offset, sizeof(fresh), fresh.data());
   fresh[0] = CellList{};
-  glCopyNamedBufferSubData(b.every_tile.id(), b.visit_a.id(), 0, 0,
-                           static_cast<GLsizeiptr>(b.tiles * sizeof(std::uint32_t)));
   bind(heights_binding, b.heights);
   bind(fill_a_binding, b.fill_a);
   bind(fill_b_binding, b.fill_b);
@@ -231,6 +235,13 @@ int StreamPowerGpu::fill(Buffers& b, int previous_levels) {
           static_cast<GLintptr>(static_cast<std::size_t>(level) * sizeof(CellList) + dispatch_offset));
       after_pass();
     }
+    // The first pass visits only the tiles the warm start left off the fixed point.
+    const gl::Program& check = fill_check_.program();
+    check.use();
+    bind(visit_binding, b.visit_a);
+    glProgramUniform1ui(check.id(), check.location("u_pass"), pass_ + 1);
+    glDispatchCompute(static_cast<GLuint>(b.tiles_x), static_cast<GLuint>(b.tiles_y), 1);
+    after_pass();
   }
   const gl::Program& pass = fill_pass_.program();
   pass.use();

@@ -88,6 +88,7 @@ class StreamPowerGpu {
 
   gl::ReloadableProgram fill_init_;
   gl::ReloadableProgram fill_warm_;
+  gl::ReloadableProgram fill_check_;
   gl::ReloadableProgram fill_pass_;
   gl::ProgramVariants receivers_;
   gl::ReloadableProgram levels_;
