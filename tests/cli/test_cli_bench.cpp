@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/cli_fixture.hpp"
+#include "relief/terrain/stage.hpp"
 
 namespace {
 using namespace relief_cli_test;
@@ -71,8 +72,14 @@ TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
     EXPECT_TRUE(figure.at("unit") == "ms" || figure.at("unit") == "M/s") << figure;
     EXPECT_EQ(figure.at("lower_is_better").get<bool>(), figure.at("unit") == "ms") << figure;
   }
-  EXPECT_EQ(parts, (std::set<std::string>{"heightmap", "basis", "flight", "planet", "trees", "frame"}));
+  EXPECT_EQ(parts,
+            (std::set<std::string>{"heightmap", "basis", "erosion", "flight", "planet", "trees", "frame"}));
   EXPECT_TRUE(keys.contains("heightmap.gpu.256.8oct.ms"));
+  // Erosion: every stage kind on its C++ reference, the GPU where it has a pass, and a whole eroded map.
+  for (const relief::terrain::StageKind* kind : relief::terrain::stage_kinds())
+    EXPECT_TRUE(keys.contains("erosion." + std::string(kind->name) + ".129.cpu.step.ms")) << kind->name;
+  EXPECT_TRUE(keys.contains("erosion.thermal.129.gpu.step.ms"));
+  EXPECT_TRUE(keys.contains("erosion.preset.129.ms"));
   EXPECT_TRUE(keys.contains("frame.320x180.tess.msaa1.ms"));
   for (const nlohmann::json& row : report.at("basis"))
     for (const auto& [name, value] : row.items())

@@ -86,3 +86,21 @@ TEST_F(Cli, MasksWithoutStagesAndStagesOnAPlanetAreRefused) {
       relief({"heightmap", "--preset", preset, "--size", "33", "--masks", "--out", in_work("missing/m.pfm")}),
       {"missing"}, {"eroded.json"});
 }
+
+// `relief stages` prints every stage kind and every parameter from the same descriptions the preset
+// reader uses, with its exact range and default; --markdown as tables.
+TEST_F(Cli, StagesListsEveryKindAndParameterFromItsDescription) {
+  const Result plain = relief({"stages"});
+  ASSERT_EQ(plain.exit_code, 0) << plain;
+  const Result markdown = relief({"stages", "--markdown"});
+  ASSERT_EQ(markdown.exit_code, 0) << markdown;
+  for (const relief::terrain::StageKind* kind : relief::terrain::stage_kinds()) {
+    EXPECT_NE(plain.out.find(std::string(kind->name) + ": "), std::string::npos) << kind->name;
+    EXPECT_NE(markdown.out.find("### `" + std::string(kind->name) + "`"), std::string::npos) << kind->name;
+    for (const relief::ParameterSpec& spec : kind->parameters) {
+      EXPECT_NE(plain.out.find("  " + std::string(spec.key) + " "), std::string::npos) << spec.key;
+      EXPECT_NE(markdown.out.find("| `" + std::string(spec.key) + "` | "), std::string::npos) << spec.key;
+      EXPECT_NE(markdown.out.find(relief::describe_range(spec)), std::string::npos) << spec.key;
+    }
+  }
+}
