@@ -78,3 +78,12 @@ done
   --amplitude 3000 --octaves 6 >/dev/null && rm -f "$out/planet-equirectangular.png.json" && echo "docs: $out/planet-equirectangular.png"
 render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent": 4096}}'
 render "window-wide" '{"window": {"origin_x": -8192, "origin_z": -8192, "extent": 16384}}'
+
+# Erosion (docs/manual.md "Erosion"): the default terrain at 513², as generated and through the stages.
+echo '{"heightmap_size": 513, "grid_size": 513}' >"$work/erosion-before.json"
+echo '{"heightmap_size": 513, "grid_size": 513, "stages": [{"kind": "stream_power", "levels": 3, "steps": 100,
+  "finest_steps": 40}, {"kind": "thermal", "steps": 50}]}' >"$work/erosion-after.json"
+for name in erosion-before erosion-after; do
+  "$relief" render --preset "$work/$name.json" --out "$out/$name.png" --width 640 --height 360 --quiet >/dev/null
+  echo "docs: $out/$name.png"
+done
