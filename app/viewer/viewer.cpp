@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "relief/core/error.hpp"
 #include "relief/core/hash.hpp"
@@ -29,6 +30,7 @@
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/terrain/stage.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
 #include "viewer/camera_controller.hpp"
@@ -56,7 +58,11 @@ struct ViewerState {
   bool frame_requested = false;
   std::array<char, 512> preset_path{};
   std::size_t selected_layer = 0;  // in the layer list of the panel
-  bool infinite = false;           // the endless terrain: no window; tile figures instead
+  // The Erosion section edits a copy of the stages; it reaches `edited` (and the scene, which then erodes
+  // again) when a widget is let go, not at every step of a drag.
+  std::vector<terrain::Stage> stages_draft;
+  bool stages_draft_valid = false;
+  bool infinite = false;  // the endless terrain: no window; tile figures instead
   std::string tile_info;
   std::string status;  // last message for the panel (saved file, load error, ...)
   double frame_ms = 0.0;
@@ -222,6 +228,73 @@ void edit_layers(ViewerState& state, noise::LayeredTerrain& terrain) {
   ImGui::PopID();
 }
 
+// One widget per parameter, from its description (core/parameter.hpp): the same ranges, units and help
+// texts the preset reader checks against. Returns true when the user let go of an edited widget.
+bool edit_parameters(ParameterValues& values) {
+  bool committed = false;
+  for (std::size_t i = 0; i < values.specs().size(); ++i) {
+    const ParameterSpec& spec = values.specs()[i];
+    const std::string label(spec.label);
+    // The unit goes into the value's text, so labels stay short enough for the panel.
+    const std::string unit = spec.unit.empty() ? "" : " " + std::string(spec.unit);
+    double value = values.value(i);
+    bool changed = false;
+    if (spec.type == ParameterType::boolean) {
+      bool flag = value != 0.0;
+      changed = ImGui::Checkbox(label.c_str(), &flag);
+      value = flag ? 1.0 : 0.0;
+      committed |= changed;
+    } else {
+      const double low = spec.min, high = spec.max;
+      const std::string format = std::string(spec.type == ParameterType::integer ? "%.0f" : "%.4g") + unit;
+      changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &value, &low, &high, format.c_str(),
+                                    spec.logarithmic && low > 0.0 ? ImGuiSliderFlags_Logarithmic : 0);
+      if (spec.type == ParameterType::integer) value = std::round(value);
+      committed |= ImGui::IsItemDeactivatedAfterEdit();
+    }
+    if (ImGui::IsItemHovered() && !spec.help.empty()) ImGui::SetTooltip("%s", std::string(spec.help).c_str());
+    if (changed) values.set(i, std::clamp(value, spec.min, spec.max), spec.key);
+  }
+  return committed;
+}
+
+void edit_stages(ViewerState& state, TerrainPreset& preset) {
+  if (!state.stages_draft_valid || (!ImGui::IsAnyItemActive() && state.stages_draft != preset.stages)) {
+    state.stages_draft = preset.stages;
+    state.stages_draft_valid = true;
+  }
+  std::vector<terrain::Stage>& draft = state.stages_draft;
+  bool commit = false;
+  std::optional<std::size_t> removed;
+  for (std::size_t s = 0; s < draft.size(); ++s) {
+    ImGui::PushID(static_cast<int>(s));
+    const std::string title = std::to_string(s + 1) + ". " + std::string(draft[s].kind->name);
+    if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::TextWrapped("%s", std::string(draft[s].kind->help).c_str());
+      commit |= edit_parameters(draft[s].values);
+      if (ImGui::SmallButton("remove")) removed = s;
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (removed) {
+    draft.erase(draft.begin() + static_cast<std::ptrdiff_t>(*removed));
+    commit = true;
+  }
+  if (draft.size() < max_stages && ImGui::BeginCombo("add stage", "choose...")) {
+    for (const terrain::StageKind* kind : terrain::stage_kinds()) {
+      if (ImGui::Selectable(std::string(kind->name).c_str())) {
+        draft.emplace_back(*kind);
+        commit = true;
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(kind->help).c_str());
+    }
+    ImGui::EndCombo();
+  }
+  if (draft.empty()) ImGui::TextDisabled("no stages: the layer stack alone");
+  if (commit) preset.stages = draft;  // the scene erodes again when it next takes the preset
+}
+
 void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl::ContextInfo& info,
                 const std::string& shader_error) {
   TerrainPreset& p = state.edited;
@@ -236,6 +309,7 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
 
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state, p.terrain);
+  if (!state.infinite && !state.planet_camera && ImGui::CollapsingHeader("Erosion")) edit_stages(state, p);
   if (state.infinite) ImGui::TextWrapped("%s", state.tile_info.c_str());
   if (!state.infinite && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::DragScalar("origin x (m)", ImGuiDataType_Double, &p.window.origin_x, 10.0f);

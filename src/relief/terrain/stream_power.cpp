@@ -31,7 +31,7 @@ constexpr std::array<ParameterSpec, 12> parameters = {{
     {"area_exponent", "Area exponent", ParameterType::real, 0.1, 2, 0.45, "",
      "m; together with n it sets the concavity of river profiles, theta = m / n (real rivers: about 0.45)."},
     {"slope_exponent", "Slope exponent", ParameterType::real, 0.5, 4, 1, "", "n in K A^m S^n."},
-    {"diffusion", "Hillslope diffusion", ParameterType::real, 0, 10, 0.001, "m²/yr",
+    {"diffusion", "Diffusion", ParameterType::real, 0, 10, 0.001, "m²/yr",
      "k_h: soil creep rounding ridges and hillslopes.", true},
     {"sea_level", "Sea level", ParameterType::real, -10000, 10000, 0, "m",
      "Rivers end in the sea: ground at or below this height is base level, neither eroded nor filled."},
