@@ -33,10 +33,32 @@ std::vector<double> fill_depressions(const HeightField& heights) {
                           heights.width(), heights.height());
 }
 
+namespace {
+// True when every inner cell that is not an outlet has a strictly lower neighbour: then there is nothing
+// to fill (and no flat to tilt), and the priority queue can be skipped. After the first steps of an
+// erosion run this is the common case, and it costs a tenth of the flood.
+bool drains_everywhere(const std::vector<double>& heights, int w, int h, const std::vector<char>* outlets) {
+  for (int j = 1; j < h - 1; ++j) {
+    for (int i = 1; i < w - 1; ++i) {
+      const std::size_t c =
+          static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
+      if (outlets && (*outlets)[c]) continue;
+      bool lower = false;
+      for (int k = 0; k < 8 && !lower; ++k)
+        lower = heights[static_cast<std::size_t>(j + neighbour_dz[k]) * static_cast<std::size_t>(w) +
+                        static_cast<std::size_t>(i + neighbour_dx[k])] < heights[c];
+      if (!lower) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 std::vector<double> fill_depressions(const std::vector<double>& heights, int w, int h,
                                      const std::vector<char>* outlets) {
   if (heights.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h))
     throw Error("fill_depressions: heights do not match the grid size");
+  if (drains_everywhere(heights, w, h, outlets)) return heights;
   std::vector<double> filled = heights;
   std::vector<char> done(filled.size(), 0);
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;

@@ -23,6 +23,7 @@ struct DrainageNetwork {
 // path ("+epsilon"), in double: the result has no closed depression and no flat, so D8 routing on it
 // drains every cell to the border. The rise is relative (1e-9 of the local height, at least 1e-9 m),
 // below any height a float stores, so the filled heights read back as the float input on open ground.
+// Heights on which every cell already has a lower neighbour are returned as they are.
 // `outlets` (optional, one flag per cell) adds base-level cells inside the map, such as the sea: they
 // drain like the border and are never raised.
 std::vector<double> fill_depressions(const std::vector<double>& heights, int width, int height,
