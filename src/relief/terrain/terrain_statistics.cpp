@@ -289,9 +289,9 @@ TerrainStatistics analyse_terrain(const HeightField& heights, const GridSpacing&
   s.channel_cells = channels.size();
   const std::size_t needed = 3 * static_cast<std::size_t>(options.min_cells_per_bin);
   if (channels.size() < needed) {
-    throw Error("too few channel cells to fit: " + cells_text(channels.size()) + " of " +
+    throw Error("too few channel cells to fit: " + std::to_string(channels.size()) + " of the map's " +
                 cells_text(drainage.cells()) + " drain at least " + format_number(options.channel_area_m2) +
-                " m² (the channel threshold), and the fits need " + std::to_string(needed) +
+                " m² (the channel threshold), and the fits need at least " + std::to_string(needed) +
                 "; lower the channel area or analyse a larger map");
   }
 
