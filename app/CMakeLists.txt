@@ -6,7 +6,8 @@ add_executable(relief
   cmd_sample.cpp
   cmd_bench.cpp
   cmd_view.cpp
-  cmd_lsystem.cpp)
+  cmd_lsystem.cpp
+  cmd_analyze.cpp)
 target_link_libraries(relief PRIVATE relief::render relief::io CLI11::CLI11 relief_warnings)
 target_include_directories(relief PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -14,5 +14,6 @@ void add_sample_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
 void add_view_command(CLI::App& app, Runner& run);
 void add_lsystem_command(CLI::App& app, Runner& run);
+void add_analyze_command(CLI::App& app, Runner& run);
 
 }  // namespace relief::app

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   relief::app::add_sample_command(app, run);
   relief::app::add_bench_command(app, run);
   relief::app::add_lsystem_command(app, run);
+  relief::app::add_analyze_command(app, run);
   relief::app::refuse_malformed_option_values(app);
   try {
     app.parse(argc, argv);

@@ -37,6 +37,11 @@ relief_add_test(test_terrain LABEL unit SOURCES
   terrain/test_fft.cpp
   terrain/test_terrain_statistics.cpp
   LIBS relief::terrain relief::io)
+relief_add_test(test_cli_analyze LABEL unit SOURCES
+  cli/test_cli_analyze.cpp
+  LIBS relief::io)
+target_compile_definitions(test_cli_analyze PRIVATE RELIEF_BINARY="$<TARGET_FILE:relief>")
+add_dependencies(test_cli_analyze relief)
 relief_add_test(test_vegetation LABEL unit SOURCES vegetation/test_lsystem.cpp vegetation/test_turtle.cpp vegetation/test_placement.cpp LIBS relief::vegetation)
 relief_add_test(test_camera LABEL unit SOURCES render/test_camera.cpp render/test_tessellation_rule.cpp render/test_tile_quadtree.cpp render/test_planet_camera.cpp LIBS relief::render)
 
