@@ -198,18 +198,20 @@ std::string table(const Source& source, const terrain::TerrainStatistics& s,
   const std::string channels = "channels from " + format_number(options.channel_area_m2) + " m2";
   row("statistic", "value", "unit / notes");
   row("concavity theta", fixed(s.concavity, 3),
-      "S = k_s A^-theta; " + std::to_string(s.slope_area.bins) + " bins, " + channels + ", slopes over " +
+      "S = k_s A^-theta; " + std::to_string(s.slope_area.bins) + " bins, r2 " +
+          fixed(s.slope_area.r_squared, 2) + ", " + channels + ", slopes over " +
           std::to_string(options.reach_cells) + (options.reach_cells == 1 ? " cell" : " cells"));
   row("steepness k_s", general(s.steepness), "m^" + fixed(2.0 * s.concavity, 3) + " (S in m/m, A in m2)");
   row("Hack exponent h", fixed(s.hack_exponent, 3),
-      "L = C A^h, L the longest upstream flow path; " + std::to_string(s.hack.bins) + " bins");
+      "L = C A^h, L the longest upstream flow path; " + std::to_string(s.hack.bins) + " bins, r2 " +
+          fixed(s.hack.r_squared, 2));
   row("Hack coefficient C", general(s.hack_coefficient), "m^" + fixed(1.0 - 2.0 * s.hack_exponent, 3));
   row("hypsometric integral", fixed(s.hypsometric_integral, 3),
-      "(mean - min) / (max - min); heights " + format_number(s.min_height) + " to " +
-          format_number(s.max_height) + " m");
+      "(mean - min) / (max - min); heights " + fixed(s.min_height, 1) + " to " + fixed(s.max_height, 1) +
+          " m");
   row("spectral slope beta", fixed(s.spectrum.beta, 3),
-      "P(k) ~ k^-beta, wavelengths " + format_number(s.spectrum.min_wavelength_m) + " to " +
-          format_number(s.spectrum.max_wavelength_m) + " m");
+      "P(k) ~ k^-beta, wavelengths " + fixed(s.spectrum.min_wavelength_m, 0) + " to " +
+          fixed(s.spectrum.max_wavelength_m, 0) + " m");
   row("closed depressions", fixed(100.0 * s.depression_fraction, 2),
       "% of the area (raised by the fill > " + format_number(options.drainage.depression_tolerance_m) +
           " m)");
