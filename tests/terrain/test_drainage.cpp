@@ -33,6 +33,7 @@ TEST(Drainage, TiltedPlaneDrainsStraightDownTheSteepestD8Step) {
       EXPECT_DOUBLE_EQ(d.area[cell(d, x, z)], (39 - x) * 200.0) << x << ", " << z;
       EXPECT_DOUBLE_EQ(d.upstream_length[cell(d, x, z)], (38 - x) * 10.0) << x << ", " << z;
       EXPECT_DOUBLE_EQ(d.step_length(static_cast<std::int32_t>(cell(d, x, z))), 10.0);
+      EXPECT_DOUBLE_EQ(d.outlet_distance[cell(d, x, z)], x * 10.0);
     }
   }
 }
@@ -73,6 +74,7 @@ TEST(Drainage, VValleyAreaGrowsLinearlyDownTheThalweg) {
     EXPECT_NEAR(d.area[c], (height - 1 - z) * (width - 2) * cell_area, 1e-6) << "row " << z;
     EXPECT_NEAR(d.upstream_length[c], (floor - 1) * spacing.dx + (height - 2 - z) * spacing.dz, 1e-9)
         << "row " << z;
+    EXPECT_NEAR(d.outlet_distance[c], z * spacing.dz, 1e-9) << "row " << z;
     if (z > 1) {
       EXPECT_NEAR(d.area[cell(d, floor, z - 1)] - d.area[c], (width - 2) * cell_area, 1e-6) << "row " << z;
     }

@@ -296,8 +296,8 @@ TEST(TerrainStatistics, RefusesTooFewChannelCellsSayingHowMany) {
   TerrainStatisticsOptions options;
   options.channel_area_m2 = 28.0;
   EXPECT_EQ(error_of(ramp, {1.0, 1.0}, options),
-            "too few channel cells to fit the slope-area relation: 1 of 1 drainage-area bins hold at least 5 "
-            "cells, and the fit needs 3");
+            "too few channel cells to fit the slope-area relation: 90 cells fill 1 drainage-area bin of at "
+            "least 5 cells (10 bins per decade), and a line needs 3");
 }
 
 TEST(TerrainStatistics, RefusesBadOptions) {

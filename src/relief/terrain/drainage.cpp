@@ -190,6 +190,14 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
     d.upstream_length[r] = std::max(d.upstream_length[r], d.upstream_length[c] + d.step_length(cell));
   }
 
+  d.outlet_distance.assign(n, 0.0);
+  for (const std::int32_t cell : d.order) {  // receivers first
+    const std::int32_t to = d.receiver[static_cast<std::size_t>(cell)];
+    if (to == Drainage::no_receiver) continue;
+    d.outlet_distance[static_cast<std::size_t>(cell)] =
+        d.outlet_distance[static_cast<std::size_t>(to)] + d.step_length(cell);
+  }
+
   d.in_depression.assign(n, 0);
   std::size_t raised = 0;
   const std::span<const float> original = heights.values();

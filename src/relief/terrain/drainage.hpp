@@ -47,6 +47,8 @@ struct Drainage {
   std::vector<double> area;
   // Length in metres of the longest flow path from a divide down to each cell (0 where nothing flows in).
   std::vector<double> upstream_length;
+  // Flow distance in metres from each cell along its receivers to the outlet (0 on the border).
+  std::vector<double> outlet_distance;
   // 1 where the fill raised the cell by more than DrainageOptions::depression_tolerance_m.
   std::vector<std::uint8_t> in_depression;
   // Share of the map's area inside closed depressions, in [0, 1] (all cells have the same area).
@@ -59,10 +61,10 @@ struct Drainage {
 
 // Priority-flood depression filling (Barnes, Lehman & Mulla 2014, with the FIFO pit queue of their
 // improved variant) with the border as the outlet, then D8 steepest-descent receivers on the filled
-// surface, drainage area and longest upstream flow length. Cells with no lower neighbour (flats, filled
-// depressions) take the neighbour that flooded them as receiver, so they drain along the flood towards
-// the spill point. O(n log n) time, no recursion; deterministic (ties resolved by flood order and a
-// fixed neighbour order). Throws relief::Error for a bad spacing or a non-finite height.
+// surface, drainage area, longest upstream flow length and flow distance to the outlet. Cells with no lower
+// neighbour (flats, filled depressions) take the neighbour that flooded them as receiver, so they drain along
+// the flood towards the spill point. O(n log n) time, no recursion; deterministic (ties resolved by flood
+// order and a fixed neighbour order). Throws relief::Error for a bad spacing or a non-finite height.
 Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing,
                           const DrainageOptions& options = {});
 

@@ -95,17 +95,18 @@ PowerLawFit fit_binned_power_law(std::span<const double> x, std::span<const doub
     bin_y[bin].push_back(std::log10(y[i]));
   }
   std::vector<double> fit_x, fit_y;
+  std::size_t points = 0;
   for (std::size_t b = 0; b < bin_x.size(); ++b) {
+    points += bin_x[b].size();
     if (bin_x[b].size() < static_cast<std::size_t>(min_per_bin)) continue;
     fit_x.push_back(median(bin_x[b]));
     fit_y.push_back(median(bin_y[b]));
   }
   if (fit_x.size() < 3) {
-    std::size_t nonempty = 0;
-    for (const auto& b : bin_x) nonempty += b.empty() ? 0U : 1U;
-    throw Error(std::string("too few channel cells to fit ") + what + ": " + std::to_string(fit_x.size()) +
-                " of " + std::to_string(nonempty) + " drainage-area bins hold at least " +
-                std::to_string(min_per_bin) + " cells, and the fit needs 3");
+    throw Error(std::string("too few channel cells to fit ") + what + ": " + cells_text(points) + " fill " +
+                std::to_string(fit_x.size()) + " drainage-area " + (fit_x.size() == 1 ? "bin" : "bins") +
+                " of at least " + std::to_string(min_per_bin) + " cells (" + std::to_string(bins_per_decade) +
+                " bins per decade), and a line needs 3");
   }
   const Line line = fit_line(fit_x, fit_y);
   PowerLawFit fit;
