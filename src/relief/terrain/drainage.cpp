@@ -20,13 +20,8 @@ struct Offset {
 constexpr std::array<Offset, 8> neighbours = {
     {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1}, {-1, 1}, {-1, -1}, {1, -1}}};
 
-std::array<double, 8> neighbour_distances(const GridSpacing& spacing) {
-  std::array<double, 8> distances{};
-  for (std::size_t k = 0; k < neighbours.size(); ++k) {
-    distances[k] = std::hypot(neighbours[k].x * spacing.dx, neighbours[k].z * spacing.dz);
-  }
-  return distances;
-}
+// Drainage::step of each neighbour: 1 along x, 2 along z, 3 diagonal.
+constexpr std::array<std::uint8_t, 8> step_kind = {1, 2, 1, 2, 3, 3, 3, 3};
 
 // An entry of the priority queue. `sequence` numbers the pushes, so that cells of equal height leave
 // the queue in the order they entered it: the result does not depend on the heap's internal layout.
@@ -62,14 +57,6 @@ void require_finite_heights(const HeightField& heights) {
               " is " + format_shortest(*bad) + "; the analysis needs finite heights");
 }
 
-double Drainage::step_length(std::int32_t from) const {
-  const std::int32_t to = receiver[static_cast<std::size_t>(from)];
-  if (to == no_receiver) return 0.0;
-  const int columns = std::abs(to % width - from % width);
-  const int rows = std::abs(to / width - from / width);
-  return std::hypot(columns * spacing.dx, rows * spacing.dz);
-}
-
 Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing,
                           const DrainageOptions& options) {
   validate(spacing);
@@ -92,6 +79,8 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
   d.spacing = spacing;
   d.filled.assign(heights.values().begin(), heights.values().end());
   d.receiver.assign(n, Drainage::no_receiver);
+  d.step.assign(n, 0);
+  d.step_lengths = {0.0, spacing.dx, spacing.dz, std::hypot(spacing.dx, spacing.dz)};
   d.order.reserve(n);
 
   // The flood: the border enters the priority queue at its own heights; each cell taken out closes its
@@ -134,14 +123,15 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
     const int x = cell % width;
     const int z = cell / width;
     const float level = d.filled[static_cast<std::size_t>(cell)];
-    for (const Offset& o : neighbours) {
-      const int nx = x + o.x;
-      const int nz = z + o.z;
+    for (std::size_t k = 0; k < neighbours.size(); ++k) {
+      const int nx = x + neighbours[k].x;
+      const int nz = z + neighbours[k].z;
       if (nx < 0 || nz < 0 || nx >= width || nz >= height) continue;
       const std::size_t next = at(nx, nz);
       if (closed[next]) continue;
       closed[next] = 1;
       flooded_by[next] = cell;
+      d.step[next] = step_kind[k];
       if (d.filled[next] <= level) {
         d.filled[next] = level;
         pit.push(static_cast<std::int32_t>(next));
@@ -156,13 +146,14 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
   // between the cell centres (diagonals sqrt(dx² + dz²)). Where no neighbour is lower the flood parent
   // stays: it is no higher and was taken out earlier, so receivers always point to cells earlier in
   // `order` and no chain can loop.
-  const std::array<double, 8> distance = neighbour_distances(spacing);
+  std::array<double, 8> distance{};
+  for (std::size_t k = 0; k < neighbours.size(); ++k) distance[k] = d.step_lengths[step_kind[k]];
   for (int z = 1; z + 1 < height; ++z) {
     for (int x = 1; x + 1 < width; ++x) {
       const std::size_t cell = at(x, z);
       const double h = d.filled[cell];
       double steepest = 0.0;
-      std::int32_t best = Drainage::no_receiver;
+      std::size_t best = neighbours.size();
       for (std::size_t k = 0; k < neighbours.size(); ++k) {
         const std::size_t next = at(x + neighbours[k].x, z + neighbours[k].z);
         const double drop = h - static_cast<double>(d.filled[next]);
@@ -170,10 +161,13 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
         const double slope = drop / distance[k];
         if (slope > steepest) {
           steepest = slope;
-          best = static_cast<std::int32_t>(next);
+          best = k;
         }
       }
-      if (best != Drainage::no_receiver) d.receiver[cell] = best;
+      if (best < neighbours.size()) {
+        d.receiver[cell] = static_cast<std::int32_t>(at(x + neighbours[best].x, z + neighbours[best].z));
+        d.step[cell] = step_kind[best];
+      }
     }
   }
 

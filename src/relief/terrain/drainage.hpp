@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -54,9 +55,14 @@ struct Drainage {
   // Share of the map's area inside closed depressions, in [0, 1] (all cells have the same area).
   double depression_fraction = 0.0;
 
+  // The kind of D8 step from each cell to its receiver, an index into step_lengths: 0 none (an outlet),
+  // 1 along x, 2 along z, 3 diagonal. Kept so that walking the network needs no division or square root.
+  std::vector<std::uint8_t> step;
+  std::array<double, 4> step_lengths{};  // 0, dx, dz, sqrt(dx² + dz²)
+
   std::size_t cells() const { return receiver.size(); }
   // Metres from cell `from` to its receiver (0 for an outlet).
-  double step_length(std::int32_t from) const;
+  double step_length(std::int32_t from) const { return step_lengths[step[static_cast<std::size_t>(from)]]; }
 };
 
 // Priority-flood depression filling (Barnes, Lehman & Mulla 2014, with the FIFO pit queue of their
