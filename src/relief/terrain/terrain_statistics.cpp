@@ -11,6 +11,22 @@
 
 namespace relief::terrain {
 
+// The choices behind the statistics, and what they do on the Jacksboro DEM (tests/data/README.md, whose
+// reference values were measured with priority-flood filling, D8, channels from 1e5 m² and 10-cell reaches,
+// which are the defaults here):
+// - Channel slopes are taken on the filled surface over `reach_cells` receivers downstream; cells whose
+//   reach is flat (filled lakes) are left out of the slope fit rather than put into a bin's median as 0.
+//   Kept, they pull the medians of the large-area bins to 0 and θ goes to 0.48; single-cell slopes give
+//   0.33 (the README's implementation says about 0.20 for those).
+// - The fits use medians of log-binned channel cells, 10 bins per decade, bins of at least 5 cells, each
+//   bin one point (median log A, median log y), unweighted. θ is 0.399 with these, 0.384 with 5 bins per
+//   decade; Hack's exponent moves by under 0.002.
+// - The spectrum is fitted over the middle wavenumbers (see spectral_slope). The DEM's spectrum bends, so
+//   the range matters: a first version fitted from 4 samples up to a quarter of the shorter side and gave
+//   3.49; the range now ends at half the side, one octave from the fundamental as 4 samples is one octave
+//   from Nyquist, and gives 3.25. Bins weighted by their coefficient counts instead would give 4.17 (the
+//   shortest wavelengths dominate).
+
 namespace {
 // Median of `values` (reordered). The mean of the two middle values for an even count.
 double median(std::vector<double>& values) {
