@@ -15,5 +15,6 @@ void add_bench_command(CLI::App& app, Runner& run);
 void add_view_command(CLI::App& app, Runner& run);
 void add_lsystem_command(CLI::App& app, Runner& run);
 void add_stages_command(CLI::App& app, Runner& run);
+void add_analyze_command(CLI::App& app, Runner& run);
 
 }  // namespace relief::app
