@@ -16,6 +16,7 @@
 #include "relief/io/heightmap_file.hpp"
 #include "relief/noise/heightmap.hpp"
 #include "relief/terrain/terrain_statistics.hpp"
+#include "terrain_pipeline.hpp"
 
 namespace relief::app {
 
@@ -27,6 +28,8 @@ struct AnalyzeOptions {
   std::optional<int> size;
   std::optional<double> channel_area;
   std::optional<int> reach;
+  std::optional<double> sea_level;
+  PipelineOptions pipeline;
   bool json = false;
 };
 
@@ -89,6 +92,7 @@ struct Source {
   terrain::GridSpacing spacing;
   nlohmann::json description;
   std::string title;
+  std::optional<double> sea_level;  // a generated preset's, where it draws water
 };
 
 Source load_file(const AnalyzeOptions& options) {
@@ -127,13 +131,20 @@ Source generate(const AnalyzeOptions& options) {
   noise::validate_heightmap_size(preset.heightmap_size);
   noise::validate(preset.window);
   Source source;
-  source.heights = noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size);
   const double spacing = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
+  // The preset's stages (erosion) run on their C++ references, as the terrain it describes.
+  source.heights =
+      run_pipeline(preset,
+                   noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size),
+                   spacing, spacing, options.pipeline)
+          .height;
   source.spacing = {spacing, spacing};
+  if (preset.shading.water) source.sea_level = preset.shading.sea_level;
   source.description = {{"preset", options.generation.preset_path},
                         {"size", preset.heightmap_size},
                         {"extent_m", preset.window.extent},
-                        {"generator", "cpu"}};
+                        {"generator", "cpu"},
+                        {"stages", options.pipeline.no_stages ? 0 : preset.stages.size()}};
   source.title = options.generation.preset_path + " (" + std::to_string(preset.heightmap_size) + "x" +
                  std::to_string(preset.heightmap_size) + ", CPU reference)";
   return source;
@@ -156,7 +167,9 @@ nlohmann::json to_json(const Source& source, const terrain::TerrainStatistics& s
                     {"reach_cells", options.reach_cells},
                     {"bins_per_decade", options.bins_per_decade},
                     {"min_cells_per_bin", options.min_cells_per_bin},
-                    {"depression_tolerance_m", options.drainage.depression_tolerance_m}};
+                    {"depression_tolerance_m", options.drainage.depression_tolerance_m},
+                    {"sea_level_m", options.drainage.sea_level ? nlohmann::json(*options.drainage.sea_level)
+                                                               : nlohmann::json()}};
   out["heights_m"] = {{"min", s.min_height}, {"max", s.max_height}, {"mean", s.mean_height}};
   out["concavity"] = s.concavity;
   out["steepness"] = s.steepness;
@@ -213,8 +226,8 @@ std::string table(const Source& source, const terrain::TerrainStatistics& s,
       "P(k) ~ k^-beta, wavelengths " + fixed(s.spectrum.min_wavelength_m, 0) + " to " +
           fixed(s.spectrum.max_wavelength_m, 0) + " m");
   row("closed depressions", fixed(100.0 * s.depression_fraction, 2),
-      "% of the area (raised by the fill > " + format_number(options.drainage.depression_tolerance_m) +
-          " m)");
+      std::string(options.drainage.sea_level ? "% of the land" : "% of the area") +
+          " (raised by the fill > " + format_number(options.drainage.depression_tolerance_m) + " m)");
   row("drainage density", fixed(1000.0 * s.drainage_density, 3), "km/km2 (" + channels + ")");
   row("channel cells", std::to_string(s.channel_cells),
       "drainage area >= " + format_number(options.channel_area_m2) + " m2");
@@ -242,6 +255,14 @@ int run_analyze(const AnalyzeOptions& options) {
   // The spacing is checked before a possibly long read or generation.
   if (options.spacing) (void)parse_spacing(*options.spacing);
   const Source source = from_file ? load_file(options) : generate(options);
+  // The sea: given, or the preset's where it draws water; none for a file unless given.
+  if (options.sea_level) {
+    if (!std::isfinite(*options.sea_level))
+      throw Error("--sea-level " + format_shortest(*options.sea_level) + " is not a finite height");
+    statistics.drainage.sea_level = *options.sea_level;
+  } else if (source.sea_level) {
+    statistics.drainage.sea_level = *source.sea_level;
+  }
   const terrain::TerrainStatistics s = terrain::analyse_terrain(source.heights, source.spacing, statistics);
   const std::string text =
       options.json ? to_json(source, s, statistics).dump(2) + "\n" : table(source, s, statistics);
@@ -278,6 +299,15 @@ void add_analyze_command(CLI::App& app, Runner& run) {
                       "Drainage area in m² from which a cell is a channel (default 1e5)");
   command->add_option("--reach", options->reach,
                       "Cells downstream over which a channel slope is averaged (default 10)");
+  command->add_option("--sea-level", options->sea_level,
+                      "Ground at or below this height (m) is sea: an outlet, left out of the depressions and "
+                      "the hypsometric integral (--preset: the preset's sea level where it draws water)");
+  auto* no_stages = command->add_flag("--no-stages", options->pipeline.no_stages,
+                                      "--preset: the layer stack alone, without the preset's stages");
+  auto* quiet =
+      command->add_flag("--quiet", options->pipeline.quiet, "--preset: no progress while stages run");
+  no_stages->excludes(file);
+  quiet->excludes(file);
   command->add_flag("--json", options->json, "Print the statistics as JSON instead of a table");
   command->callback([&run, options] { run = [options] { return run_analyze(*options); }; });
 }

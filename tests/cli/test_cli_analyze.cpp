@@ -84,10 +84,11 @@ TEST_F(Cli, AnalyzeJsonHoldsTheSameStatistics) {
 }
 
 // The spacing of an exported map comes from its sidecar (window extent over size - 1), and analysing the
-// file gives what analysing the preset itself gives.
+// file with the preset's sea level gives what analysing the preset itself gives (which takes its sea
+// level from the preset).
 TEST_F(Cli, AnalyzeTakesTheSpacingFromTheSidecarAndMatchesThePreset) {
   export_default_preset(work() / "map.pfm", 129);
-  const Result file = relief({"analyze", in_work("map.pfm"), "--json"});
+  const Result file = relief({"analyze", in_work("map.pfm"), "--sea-level", "0", "--json"});
   ASSERT_EQ(file.exit_code, 0) << file;
   const json from_file = json::parse(file.out);
   EXPECT_EQ(from_file.at("spacing_from"), "sidecar");
@@ -103,6 +104,11 @@ TEST_F(Cli, AnalyzeTakesTheSpacingFromTheSidecarAndMatchesThePreset) {
                           "depression_fraction", "drainage_density_per_m", "channel_cells"}) {
     EXPECT_EQ(from_file.at(key), from_preset.at(key)) << key;
   }
+  // Without the sea, the sea floor's basins count as closed depressions and its cells as channels.
+  const Result dry = relief({"analyze", in_work("map.pfm"), "--json"});
+  ASSERT_EQ(dry.exit_code, 0) << dry;
+  EXPECT_GT(json::parse(dry.out).at("depression_fraction").get<double>(),
+            from_file.at("depression_fraction").get<double>());
   // --spacing overrides the sidecar.
   const Result overridden = relief({"analyze", in_work("map.pfm"), "--spacing", "64", "--json"});
   ASSERT_EQ(overridden.exit_code, 0) << overridden;

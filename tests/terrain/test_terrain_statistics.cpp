@@ -311,3 +311,37 @@ TEST(TerrainStatistics, RefusesBadOptions) {
 }
 
 }  // namespace
+
+// The sea is base level: a basin below sea level is an outlet, not a closed depression, and a river
+// falls to the water's surface, not to the sea floor.
+TEST(TerrainStatistics, TheSeaIsAnOutletNotADepression) {
+  relief::HeightField heights(64, 64);
+  for (int z = 0; z < 64; ++z)
+    for (int x = 0; x < 64; ++x) heights.at(x, z) = 2.0f + 0.5f * static_cast<float>(x);  // land rising east
+  for (int z = 20; z < 44; ++z)
+    for (int x = 10; x < 30; ++x) heights.at(x, z) = -50.0f;  // a sunk basin, below sea level
+  relief::terrain::DrainageOptions dry;
+  const relief::terrain::Drainage without = relief::terrain::analyse_drainage(heights, {10.0, 10.0}, dry);
+  EXPECT_GT(without.depression_fraction, 0.1);
+  relief::terrain::DrainageOptions wet;
+  wet.sea_level = 0.0;
+  const relief::terrain::Drainage with = relief::terrain::analyse_drainage(heights, {10.0, 10.0}, wet);
+  EXPECT_EQ(with.depression_fraction, 0.0);
+  const std::size_t sea_cell = 30 * 64 + 20, coast = 30 * 64 + 30;
+  EXPECT_EQ(with.receiver[sea_cell], relief::terrain::Drainage::no_receiver);
+  EXPECT_EQ(with.filled[sea_cell], 0.0f);                                    // the water's surface
+  EXPECT_EQ(with.receiver[coast], static_cast<std::int32_t>(30 * 64 + 29));  // into the sea, westwards
+  // The hypsometric integral of the land alone (the basin left out).
+  double sum = 0.0, low = 1e9, high = -1e9;
+  int land = 0;
+  for (float h : heights.values()) {
+    if (h <= 0.0f) continue;
+    sum += h;
+    low = std::min(low, double(h));
+    high = std::max(high, double(h));
+    ++land;
+  }
+  EXPECT_NEAR(relief::terrain::hypsometric_integral(heights, 0.0), (sum / land - low) / (high - low), 1e-12);
+  EXPECT_NE(relief::terrain::hypsometric_integral(heights, 0.0),
+            relief::terrain::hypsometric_integral(heights));
+}

@@ -107,6 +107,20 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
     push_border(0, z);
     push_border(width - 1, z);
   }
+  std::size_t sea_cells = 0;
+  if (options.sea_level) {
+    for (int z = 0; z < height; ++z)
+      for (int x = 0; x < width; ++x)
+        if (static_cast<double>(d.filled[at(x, z)]) <= *options.sea_level) {
+          // An outlet at the water's surface: rivers fall to the sea, not to its floor.
+          d.filled[at(x, z)] = static_cast<float>(*options.sea_level);
+          push_border(x, z);
+          ++sea_cells;
+        }
+  }
+  const auto is_sea = [&](std::size_t cell) {
+    return options.sea_level && static_cast<double>(heights.values()[cell]) <= *options.sea_level;
+  };
   // The cell that flooded each cell: the receiver of cells that have no lower neighbour. Border cells are
   // closed before the flood and keep no_receiver.
   std::vector<std::int32_t>& flooded_by = d.receiver;
@@ -151,6 +165,7 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
   for (int z = 1; z + 1 < height; ++z) {
     for (int x = 1; x + 1 < width; ++x) {
       const std::size_t cell = at(x, z);
+      if (is_sea(cell)) continue;
       const double h = d.filled[cell];
       double steepest = 0.0;
       std::size_t best = neighbours.size();
@@ -196,13 +211,15 @@ Drainage analyse_drainage(const HeightField& heights, const GridSpacing& spacing
   std::size_t raised = 0;
   const std::span<const float> original = heights.values();
   for (std::size_t i = 0; i < n; ++i) {
+    if (is_sea(i)) continue;
     if (static_cast<double>(d.filled[i]) - static_cast<double>(original[i]) >
         options.depression_tolerance_m) {
       d.in_depression[i] = 1;
       ++raised;
     }
   }
-  d.depression_fraction = static_cast<double>(raised) / static_cast<double>(n);
+  d.depression_fraction =
+      n > sea_cells ? static_cast<double>(raised) / static_cast<double>(n - sea_cells) : 0.0;
   return d;
 }
 

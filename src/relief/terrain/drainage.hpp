@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "relief/core/grid.hpp"
@@ -26,6 +27,9 @@ struct DrainageOptions {
   // A cell counts as inside a closed depression when the fill raised it by more than this many metres;
   // smaller raises are taken as float noise on a flat, not a basin.
   double depression_tolerance_m = 1e-3;
+  // Ground at or below this height is sea: outlets like the border (rivers end there), never filled, and
+  // left out of the depression fraction, which is then a share of the land.
+  std::optional<double> sea_level;
 };
 
 // Where water goes on a height field: every cell has one receiver (D8) and every chain of receivers ends

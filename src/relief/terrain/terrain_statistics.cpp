@@ -135,8 +135,16 @@ PowerLawFit fit_binned_power_law(std::span<const double> x, std::span<const doub
   return fit;
 }
 
-double hypsometric_integral(const HeightField& heights) {
-  const std::span<const float> values = heights.values();
+double hypsometric_integral(const HeightField& heights, std::optional<double> sea_level) {
+  std::vector<float> land;
+  if (sea_level) {
+    for (float h : heights.values())
+      if (static_cast<double>(h) > *sea_level) land.push_back(h);
+    if (land.empty())
+      throw Error("every height is at or below sea level " + format_number(*sea_level) +
+                  " m: no land to analyse");
+  }
+  const std::span<const float> values = sea_level ? std::span<const float>(land) : heights.values();
   const auto [low, high] = std::minmax_element(values.begin(), values.end());
   double sum = 0.0;
   for (float h : values) sum += static_cast<double>(h);
@@ -288,7 +296,7 @@ TerrainStatistics analyse_terrain(const HeightField& heights, const GridSpacing&
   s.spacing = spacing;
   s.channel_area_m2 = options.channel_area_m2;
   s.reach_cells = options.reach_cells;
-  s.hypsometric_integral = hypsometric_integral(heights);  // refuses a flat map
+  s.hypsometric_integral = hypsometric_integral(heights, options.drainage.sea_level);  // refuses a flat map
   const auto [low, high] = std::minmax_element(heights.values().begin(), heights.values().end());
   s.min_height = *low;
   s.max_height = *high;
@@ -301,7 +309,9 @@ TerrainStatistics analyse_terrain(const HeightField& heights, const GridSpacing&
 
   std::vector<std::int32_t> channels;
   for (std::size_t i = 0; i < drainage.cells(); ++i) {
-    if (drainage.area[i] >= options.channel_area_m2) channels.push_back(static_cast<std::int32_t>(i));
+    const bool sea =
+        options.drainage.sea_level && static_cast<double>(heights.values()[i]) <= *options.drainage.sea_level;
+    if (!sea && drainage.area[i] >= options.channel_area_m2) channels.push_back(static_cast<std::int32_t>(i));
   }
   s.channel_cells = channels.size();
   const std::size_t needed = 3 * static_cast<std::size_t>(options.min_cells_per_bin);

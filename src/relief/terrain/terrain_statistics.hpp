@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,7 +47,8 @@ PowerLawFit fit_binned_power_law(std::span<const double> x, std::span<const doub
                                  int bins_per_decade, int min_per_bin, const char* what);
 
 // (mean - min) / (max - min) of the heights: the share of the relief that lies below the mean.
-double hypsometric_integral(const HeightField& heights);
+// Over the land only when a sea level is given.
+double hypsometric_integral(const HeightField& heights, std::optional<double> sea_level = std::nullopt);
 
 // The radially averaged 2D power spectrum, in log-spaced bins of the wavenumber k (cycles per metre,
 // k = sqrt(kx² + kz²) with each axis's own spacing).
