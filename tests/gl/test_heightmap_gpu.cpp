@@ -360,6 +360,47 @@ TEST_F(GlTest, LayeredTerrainEqualsCpu) {
 }
 
 // A planet's cube face on the GPU (cube_sphere.glsl and 3D noise through the layer passes) equals the
+namespace {
+// The noises the precision tests run: every basis as fBm, Perlin's ridged, warp and derivative
+// fractals, and (flat maps only: a planet has no period) periodic Perlin noise.
+struct NamedNoise {
+  std::string name;
+  noise::FbmParams params;
+};
+std::vector<NamedNoise> precision_configurations(bool with_periodic) {
+  std::vector<NamedNoise> all;
+  for (noise::Basis basis :
+       {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley}) {
+    noise::FbmParams p;
+    p.basis = basis;
+    p.seed = 7;
+    all.push_back({std::string(noise::to_string(basis)) + " fbm", p});
+  }
+  for (noise::Fractal fractal : {noise::Fractal::ridged, noise::Fractal::warp, noise::Fractal::derivative}) {
+    noise::FbmParams p;
+    p.fractal = fractal;
+    p.seed = 7;
+    all.push_back({"perlin " + std::string(noise::to_string(fractal)), p});
+  }
+  if (with_periodic) {
+    noise::FbmParams periodic;
+    periodic.period = 16;
+    periodic.seed = 7;
+    all.push_back({"perlin periodic", periodic});
+  }
+  return all;
+}
+
+// The largest second difference along row 0: float rounding of the height where samples are 1 cm apart.
+double row_0_second_difference(const HeightField& map) {
+  double worst = 0.0;
+  for (int i = 2; i < map.width(); ++i)
+    worst = std::max(
+        worst, std::abs(double(map.at(i, 0)) - 2.0 * double(map.at(i - 1, 0)) + double(map.at(i - 2, 0))));
+  return worst;
+}
+}  // namespace
+
 // CPU reference noise::planet_face, and neighbouring faces share their edge samples.
 TEST_F(GlTest, PlanetFaceEqualsCpuReference) {
   noise::PlanetParams planet;
@@ -396,31 +437,11 @@ TEST_F(GlTest, PlanetFaceEqualsCpuReference) {
 // equal, and rows are no rougher than on a planet of 1000 m, whose points all lie within the origin's anchor
 // square. Before, the shader formed the sphere point in float and a tile this fine held a handful of values.
 TEST_F(GlTest, PlanetTilesOneCentimetreApartAreSmoothAtEarthRadius) {
-  std::vector<noise::FbmParams> configurations;
-  for (noise::Basis basis :
-       {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley}) {
-    noise::FbmParams p;
-    p.basis = basis;
-    p.seed = 7;
-    configurations.push_back(p);
-  }
-  for (noise::Fractal fractal : {noise::Fractal::ridged, noise::Fractal::warp, noise::Fractal::derivative}) {
-    noise::FbmParams p;
-    p.fractal = fractal;
-    p.seed = 7;
-    configurations.push_back(p);
-  }
   render::HeightmapGenerator generator(shaders());
-  auto row_second_difference = [](const HeightField& map) {
-    double worst = 0.0;
-    for (int i = 2; i < map.width(); ++i)
-      worst = std::max(
-          worst, std::abs(double(map.at(i, 0)) - 2.0 * double(map.at(i - 1, 0)) + double(map.at(i - 2, 0))));
-    return worst;
-  };
-  for (const noise::FbmParams& params : configurations) {
-    const std::string name =
-        std::string(noise::to_string(params.basis)) + " " + std::string(noise::to_string(params.fractal));
+  const auto row_second_difference = row_0_second_difference;
+  for (const NamedNoise& named : precision_configurations(false)) {
+    const noise::FbmParams& params = named.params;
+    const std::string& name = named.name;
     noise::PlanetParams planet;
     planet.terrain.layers[0].noise = params;
     auto tile = [&](double radius, int face, double u0, double v0) {
@@ -488,38 +509,10 @@ TEST_F(GlTest, WholePlanetFaceAtEarthRadiusEqualsCpuReference) {
 // CPU reference within 1e-4 of the amplitude, for every basis and for ridged, warp, derivative and
 // periodic noise.
 TEST_F(GlTest, RowsOneCentimetreApartAreSmoothFarFromTheOriginOnGpu) {
-  struct Named {
-    std::string name;
-    noise::FbmParams params;
-  };
-  std::vector<Named> configurations;
-  for (noise::Basis basis :
-       {noise::Basis::perlin, noise::Basis::value, noise::Basis::simplex, noise::Basis::worley}) {
-    noise::FbmParams p;
-    p.basis = basis;
-    p.seed = 7;
-    configurations.push_back({std::string(noise::to_string(basis)) + " fbm", p});
-  }
-  for (noise::Fractal fractal : {noise::Fractal::ridged, noise::Fractal::warp, noise::Fractal::derivative}) {
-    noise::FbmParams p;
-    p.fractal = fractal;
-    p.seed = 7;
-    configurations.push_back({"perlin " + std::string(noise::to_string(fractal)), p});
-  }
-  noise::FbmParams periodic;
-  periodic.period = 16;
-  periodic.seed = 7;
-  configurations.push_back({"perlin periodic", periodic});
-
+  const std::vector<NamedNoise> configurations = precision_configurations(true);
   render::HeightmapGenerator generator(shaders());
-  auto second_difference = [](const HeightField& map) {
-    double worst = 0.0;
-    for (int i = 2; i < map.width(); ++i)
-      worst = std::max(
-          worst, std::abs(double(map.at(i, 0)) - 2.0 * double(map.at(i - 1, 0)) + double(map.at(i - 2, 0))));
-    return worst;
-  };
-  for (const Named& c : configurations) {
+  const auto second_difference = row_0_second_difference;
+  for (const NamedNoise& c : configurations) {
     double near_worst = 0.0;
     for (const auto& [x, z] : {std::pair{37.3, 11.9}, std::pair{-210.5, 96.25}, std::pair{512.0, -700.1},
                                std::pair{1.7, 3.3}, std::pair{700.3, 650.2}}) {

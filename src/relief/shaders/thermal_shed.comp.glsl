@@ -4,24 +4,22 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(std430, binding = 0) readonly buffer Heights { float heights[]; };
 layout(std430, binding = 1) writeonly buffer Shed { float shed[]; };  // 8 per cell, pipe k = direction k
-uniform ivec2 u_size;
 uniform float u_limit[8];  // talus drop allowed along each pipe: its length times tan(talus angle)
 uniform float u_rate;
 
-const ivec2 pipe_offset[8] = ivec2[8](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1), ivec2(1, 1),
-                                      ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1));
+#include "thermal_common.glsl"
 
 void main() {
   ivec2 cell = ivec2(gl_GlobalInvocationID.xy);
-  if (cell.x >= u_size.x || cell.y >= u_size.y) return;
-  int c = cell.y * u_size.x + cell.x;
+  if (!inside(cell)) return;
+  int c = index_of(cell);
   float excess[8];
   float total = 0.0, largest = 0.0;
   for (int k = 0; k < 8; ++k) {
     ivec2 n = cell + pipe_offset[k];
     excess[k] = 0.0;
-    if (n.x < 0 || n.y < 0 || n.x >= u_size.x || n.y >= u_size.y) continue;
-    precise float drop = heights[c] - heights[n.y * u_size.x + n.x];
+    if (!inside(n)) continue;
+    precise float drop = heights[c] - heights[index_of(n)];
     excess[k] = max(drop - u_limit[k], 0.0);
     total += excess[k];
     largest = max(largest, excess[k]);
