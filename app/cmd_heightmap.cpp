@@ -155,21 +155,22 @@ int run_planet_heightmap(const HeightmapOptions& options, const TerrainPreset& p
 
 int run_heightmap(const HeightmapOptions& options) {
   const std::filesystem::path out(options.out);
+  require_output_destinations(io::heightmap_files(out));
   const io::HeightmapFormat format = io::heightmap_format_for(out);  // refuses unknown extensions up front
   io::HeightmapExportOptions file_options = export_options_for(options, format);
   TerrainPreset preset = options.generation.resolve();
-  std::vector<std::filesystem::path> destinations = io::heightmap_files(out);
   if (options.masks) {
     if (preset.stages.empty() || options.pipeline.no_stages)
       throw Error(
           "--masks writes the masks the preset's stages make, and " +
           std::string(options.pipeline.no_stages ? "--no-stages skips them" : "this preset has no stages"));
+    std::vector<std::filesystem::path> mask_files;
     for (const terrain::Stage& stage : preset.stages)
       for (std::string_view name : stage.kind->masks)
         for (const auto& file : io::heightmap_files(mask_path(out, std::string(name))))
-          destinations.push_back(file);
+          mask_files.push_back(file);
+    require_output_destinations(mask_files);
   }
-  require_output_destinations(destinations);
   if (options.planet) {
     if (!preset.stages.empty() && !options.pipeline.no_stages)
       throw Error(
