@@ -13,6 +13,7 @@ relief_add_test(test_core LABEL unit SOURCES core/test_core.cpp LIBS relief::cor
 relief_add_test(test_noise LABEL unit SOURCES noise/test_perlin.cpp noise/test_fbm.cpp noise/test_basis.cpp noise/test_fractal.cpp
                 noise/test_derivative.cpp noise/test_periodic.cpp noise/test_layered_terrain.cpp noise/test_spectrum.cpp noise/test_planet.cpp noise/test_precision.cpp LIBS relief::noise)
 relief_add_test(test_gl_heightmap LABEL gl SOURCES gl/test_heightmap_gpu.cpp LIBS relief::render)
+relief_add_test(test_gl_hydraulic LABEL gl SOURCES gl/test_hydraulic_gpu.cpp LIBS relief::render)
 relief_add_test(test_io LABEL unit SOURCES io/test_png.cpp io/test_heightmap_file.cpp io/test_input_file.cpp io/test_readers_hostile.cpp LIBS relief::io)
 relief_add_test(test_gl_shader LABEL gl SOURCES gl/test_shader.cpp LIBS relief::gl)
 relief_add_test(test_render LABEL gl SOURCES render/test_render.cpp render/test_lod.cpp render/test_endless.cpp render/test_planet.cpp render/test_forest.cpp render/test_materials.cpp render/test_shader_variants.cpp LIBS relief::render)

@@ -2,6 +2,7 @@ add_library(relief_render
   noise_program.cpp
   heightmap_generator.cpp
   gpu_sampler.cpp
+  hydraulic_gpu.cpp
   camera.cpp
   terrain_renderer.cpp
   tessellation_lod.cpp

@@ -4,12 +4,13 @@
 #include <cmath>
 
 #include "relief/core/error.hpp"
+#include "relief/terrain/hydraulic.hpp"
 #include "relief/terrain/stream_power.hpp"
 
 namespace relief::terrain {
 
 std::span<const StageKind* const> stage_kinds() {
-  static constexpr std::array<const StageKind*, 1> kinds = {&stream_power_stage};
+  static constexpr std::array<const StageKind*, 2> kinds = {&stream_power_stage, &hydraulic_stage};
   return kinds;
 }
 

@@ -1,0 +1,55 @@
+// Shared by the three passes of hydraulic erosion (render/hydraulic_gpu.cpp). Every float operation
+// repeats terrain/hydraulic.cpp one for one; `precise` keeps the compiler from fusing multiply-adds or
+// reassociating, so GPU and CPU runs agree to the bit where the hardware rounds as IEEE says.
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(std430, binding = 0) buffer Bed { float bed[]; };  // read by every pass
+layout(std430, binding = 1) buffer BedNext { float bed_next[]; };  // written by the water pass
+layout(std430, binding = 2) buffer Water { float water[]; };
+layout(std430, binding = 3) buffer Suspended { float suspended[]; };
+layout(std430, binding = 4) buffer Flux { float flux[]; };  // planar: pipe k of cell c at k * count + c
+layout(std430, binding = 5) buffer Ratio { float ratio[]; };  // sediment per m³/s of outflow
+layout(std430, binding = 6) buffer Wetness { float wetness_sum[]; };
+// The fastest signal of a step as uint bits (non-negative floats order as their bits do, so atomicMax
+// gives the same maximum in any thread order), two slots taking turns; and each step's dt.
+layout(std430, binding = 7) buffer Control {
+  uint signal_bits[2];
+  float time_steps[];
+};
+
+uniform ivec2 u_size;
+uniform int u_step;
+uniform int u_parity;  // the slot holding the previous step's signal
+uniform float u_rain;  // m/s this step
+uniform float u_source_rate;
+uniform int u_source_cell;
+uniform float u_cell_area, u_inv_cell_area;
+uniform float u_conductance[8];
+uniform float u_friction[8];
+uniform float u_direction_x, u_direction_z;
+uniform float u_half_min_length, u_min_signal, u_wave_coefficient;
+uniform float u_inv_two_dx, u_inv_two_dz, u_dx, u_dz;
+uniform float u_evaporation, u_capacity, u_capacity_depth, u_inv_capacity_depth, u_dissolving, u_deposition;
+
+const float FILM_DEPTH = 1e-3;  // hydraulic::film_depth
+const ivec2 OFFSET[8] = ivec2[8](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1), ivec2(1, 1),
+                                 ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1));
+
+#define RELIEF_SUM8(v) (((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])))
+
+uint cell_count() { return uint(u_size.x) * uint(u_size.y); }
+uint cell(ivec2 p) { return uint(p.y) * uint(u_size.x) + uint(p.x); }
+bool inside(ivec2 p) { return p.x >= 0 && p.y >= 0 && p.x < u_size.x && p.y < u_size.y; }
+
+float time_step() {
+  precise float dt = u_half_min_length / max(uintBitsToFloat(signal_bits[u_parity]), u_min_signal);
+  return dt;
+}
+
+// The water a cell holds once this step's rain and source arrived.
+float arrived(uint c, float rain_dt, float source_dt) {
+  precise float d = water[c] + rain_dt;
+  if (int(c) == u_source_cell) d = d + source_dt;
+  return d;
+}
