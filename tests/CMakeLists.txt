@@ -24,6 +24,7 @@ if(RELIEF_BUILD_VIEWER)
 endif()
 relief_add_test(test_preset LABEL unit SOURCES io/test_preset.cpp LIBS relief::io)
 relief_add_test(test_erosion LABEL unit SOURCES terrain/test_stream_power.cpp LIBS relief::terrain)
+relief_add_test(test_hydraulic LABEL unit SOURCES terrain/test_hydraulic.cpp LIBS relief::terrain relief::io)
 relief_add_test(test_cli LABEL gl SOURCES
   cli/test_cli.cpp
   cli/test_cli_inputs.cpp

@@ -42,6 +42,15 @@ uint cell_count() { return uint(u_size.x) * uint(u_size.y); }
 uint cell(ivec2 p) { return uint(p.y) * uint(u_size.x) + uint(p.x); }
 bool inside(ivec2 p) { return p.x >= 0 && p.y >= 0 && p.x < u_size.x && p.y < u_size.y; }
 
+// The ground at p just beyond the edge goes on with the slope it has there, reflected through the nearest
+// edge sample (rows and columns extend; a corner's diagonal extends the diagonal).
+float beyond(ivec2 p) {
+  ivec2 edge = clamp(p, ivec2(0), u_size - 1);
+  float b = bed[cell(edge)];
+  precise float extended = b + (b - bed[cell(2 * edge - p)]);
+  return extended;
+}
+
 float time_step() {
   precise float dt = u_half_min_length / max(uintBitsToFloat(signal_bits[u_parity]), u_min_signal);
   return dt;

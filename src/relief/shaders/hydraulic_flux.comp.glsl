@@ -30,10 +30,7 @@ void main() {
 #ifdef RELIEF_CLOSED_BOUNDARY
       continue;
 #else
-      // Beyond the edge the ground goes on with the slope it has there, dry.
-      float b = bed[c];
-      precise float ground = b + (b - bed[cell(p - OFFSET[k])]);
-      head = surface - ground;
+      head = surface - beyond(n);  // dry ground
 #endif
     }
     precise float previous = flux[uint(k) * count + c];

@@ -6,12 +6,7 @@
 
 shared uint group_signal;
 
-float ground(ivec2 p, ivec2 d, float b) {
-  ivec2 n = p + d;
-  if (inside(n)) return bed[cell(n)];
-  precise float extended = b + (b - bed[cell(p - d)]);
-  return extended;
-}
+float ground(ivec2 p) { return inside(p) ? bed[cell(p)] : beyond(p); }
 
 void main() {
   if (gl_LocalInvocationIndex == 0u) group_signal = 0u;
@@ -43,8 +38,8 @@ void main() {
     precise float signal = speed + u_wave_coefficient * sqrt(depth);
 
     float b = bed[c];
-    precise float gx = (ground(p, ivec2(1, 0), b) - ground(p, ivec2(-1, 0), b)) * u_inv_two_dx;
-    precise float gz = (ground(p, ivec2(0, 1), b) - ground(p, ivec2(0, -1), b)) * u_inv_two_dz;
+    precise float gx = (ground(p + ivec2(1, 0)) - ground(p - ivec2(1, 0))) * u_inv_two_dx;
+    precise float gz = (ground(p + ivec2(0, 1)) - ground(p - ivec2(0, 1))) * u_inv_two_dz;
     precise float g2 = gx * gx + gz * gz;
     precise float sin_tilt = sqrt(g2 / (1.0 + g2));
     precise float capacity =

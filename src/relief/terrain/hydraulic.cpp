@@ -125,19 +125,52 @@ float time_step(const Settings& s, float max_signal) {
   return s.half_min_length / std::max(max_signal, s.min_signal);
 }
 
+namespace {
+// Visits every cell, telling `pass` at compile time whether all eight neighbours are inside: interior
+// cells skip the bounds checks (the float operations are the same either way).
+template <class Pass>
+void for_each_cell(int w, int h, Pass&& pass) {
+  for (int j = 0; j < h; ++j) {
+    const bool edge_row = j == 0 || j == h - 1;
+    pass.template operator()<false>(0, j);
+    for (int i = 1; i < w - 1; ++i) {
+      if (edge_row)
+        pass.template operator()<false>(i, j);
+      else
+        pass.template operator()<true>(i, j);
+    }
+    pass.template operator()<false>(w - 1, j);
+  }
+}
+}  // namespace
+
 Totals run(TerrainMaps& maps, const ParameterValues& values, const StageProgress& progress) {
+  validate(maps);
   const Settings s = settings(maps, values);
   const int w = s.width, h = s.height;
   const auto count = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const std::vector<float> initial(maps.height.values().begin(), maps.height.values().end());
   State state{initial, initial_water(maps), std::vector<float>(count, 0.0f), std::vector<float>(count, 0.0f)};
-  std::vector<float> bed_next(count), ratio(count, 0.0f);
+  std::vector<float> bed_next(count), ratio(count, 0.0f), depth_now(count);
   std::vector<float> flux(count * pipes, 0.0f);  // planar: pipe k of cell c at k * count + c
-  const auto at = [count](int k, std::size_t c) { return static_cast<std::size_t>(k) * count + c; };
+  std::array<float*, pipes> flux_of{};
+  for (std::size_t k = 0; k < pipes; ++k) flux_of[k] = flux.data() + k * count;
+  std::array<std::ptrdiff_t, pipes> step_to{};  // index offset to the neighbour through pipe k
+  for (std::size_t k = 0; k < pipes; ++k) step_to[k] = std::ptrdiff_t{offset_z[k]} * w + offset_x[k];
   const auto index = [w](int i, int j) {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
   };
   const auto inside = [w, h](int i, int j) { return i >= 0 && j >= 0 && i < w && j < h; };
+  // The ground at (i, j) just beyond the edge goes on with the slope it has there, reflected through the
+  // nearest edge sample (rows and columns extend; a corner's diagonal extends the diagonal).
+  const auto beyond = [&](const std::vector<float>& bed, int i, int j) {
+    const int ci = std::clamp(i, 0, w - 1), cj = std::clamp(j, 0, h - 1);
+    const float edge = bed[index(ci, cj)];
+    return edge + (edge - bed[index(2 * ci - i, 2 * cj - j)]);
+  };
+  const auto neighbour = [&](std::size_t c, std::size_t k) {
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + step_to[k]);
+  };
   const double area = s.cell_area;
   const float one = 1.0f, zero = 0.0f;
 
@@ -149,130 +182,117 @@ Totals run(TerrainMaps& maps, const ParameterValues& values, const StageProgress
     const float dt = time_step(s, max_signal);
     const float rain_dt = dt * (step < s.rain_steps ? s.rain_rate : zero);
     const float source_dt = dt * s.source_rate;
-    const auto arrived = [&](std::size_t c) {
-      float d = state.water[c] + rain_dt;
-      if (static_cast<std::int32_t>(c) == s.source_cell) d = d + source_dt;
-      return d;
-    };
+    for (std::size_t c = 0; c < count; ++c) depth_now[c] = state.water[c] + rain_dt;
+    if (s.source_cell >= 0) {
+      const auto c = static_cast<std::size_t>(s.source_cell);
+      depth_now[c] = depth_now[c] + source_dt;
+    }
     totals.rain += static_cast<double>(count) * double{rain_dt} * area;
     if (s.source_cell >= 0) totals.source += double{source_dt} * area;
     totals.min_time_step = std::min(totals.min_time_step, double{dt});
     totals.max_time_step_used = std::max(totals.max_time_step_used, double{dt});
 
     // Pass 1: each cell's outflow flux, from the heads to its neighbours.
-    for (int j = 0; j < h; ++j) {
-      for (int i = 0; i < w; ++i) {
-        const std::size_t c = index(i, j);
-        const float depth = arrived(c);
-        const float surface = state.bed[c] + depth;
-        const float film = std::max(depth, film_depth) * std::max(depth, film_depth);
-        std::array<float, pipes> f{};
-        for (int k = 0; k < pipes; ++k) {
-          const auto ku = static_cast<std::size_t>(k);
-          const int ni = i + offset_x[ku], nj = j + offset_z[ku];
-          float head = 0.0f;
-          if (inside(ni, nj)) {
-            const std::size_t n = index(ni, nj);
-            head = surface - (state.bed[n] + arrived(n));
-          } else if (s.closed_boundary) {
-            continue;
-          } else {
-            // Beyond the edge the ground goes on with the slope it has there, dry.
-            const float bed = state.bed[c];
-            const float ground = bed + (bed - state.bed[index(i - offset_x[ku], j - offset_z[ku])]);
-            head = surface - ground;
-          }
-          const float previous = flux[at(k, c)];
-          const float pushed = std::max(zero, previous + dt * (s.conductance[ku] * depth * head));
-          f[ku] = pushed / (one + dt * (s.friction[ku] * previous / film));
+    for_each_cell(w, h, [&]<bool interior>(int i, int j) {
+      const std::size_t c = index(i, j);
+      const float depth = depth_now[c];
+      const float surface = state.bed[c] + depth;
+      const float film = std::max(depth, film_depth) * std::max(depth, film_depth);
+      std::array<float, pipes> f{};
+      for (std::size_t k = 0; k < pipes; ++k) {
+        float head = 0.0f;
+        const int ni = i + offset_x[k], nj = j + offset_z[k];
+        if (interior || inside(ni, nj)) {
+          const std::size_t n = neighbour(c, k);
+          head = surface - (state.bed[n] + depth_now[n]);
+        } else if (s.closed_boundary) {
+          continue;
+        } else {
+          head = surface - beyond(state.bed, ni, nj);
         }
-        const float total = sum8(f) * dt;
-        const float limit = depth * s.cell_area;
-        const float scale = total > limit ? limit / total : 1.0f;
-        for (int k = 0; k < pipes; ++k) flux[at(k, c)] = f[static_cast<std::size_t>(k)] * scale;
+        const float previous = flux_of[k][c];
+        const float pushed = std::max(zero, previous + dt * (s.conductance[k] * depth * head));
+        f[k] = pushed / (one + dt * (s.friction[k] * previous / film));
       }
-    }
+      const float total = sum8(f) * dt;
+      const float limit = depth * s.cell_area;
+      const float scale = total > limit ? limit / total : 1.0f;
+      for (std::size_t k = 0; k < pipes; ++k) flux_of[k][c] = f[k] * scale;
+    });
 
     // Pass 2: depth, velocity, erosion or deposition, evaporation; the sediment ratio for pass 3.
     const float keep = std::max(zero, one - s.evaporation * dt);
     const float take = std::min(one, s.dissolving * dt);
     const float drop = std::min(one, s.deposition * dt);
     float next_max_speed = 0.0f, next_max_signal = 0.0f;
-    for (int j = 0; j < h; ++j) {
-      for (int i = 0; i < w; ++i) {
-        const std::size_t c = index(i, j);
-        const float depth = arrived(c);
-        std::array<float, pipes> out{}, in{}, net{};
-        for (int k = 0; k < pipes; ++k) {
-          const auto ku = static_cast<std::size_t>(k);
-          out[ku] = flux[at(k, c)];
-          const int ni = i + offset_x[ku], nj = j + offset_z[ku];
-          if (inside(ni, nj)) {
-            in[ku] = flux[at(k ^ 1, index(ni, nj))];
-          } else {
-            const double lost = double{out[ku]} * double{dt};
-            totals.water_outflow += lost;
-            totals.edge_outflow[ni < 0 ? 0 : ni >= w ? 1 : nj < 0 ? 2 : 3] += lost;
-          }
-          net[ku] = out[ku] - in[ku];
+    for_each_cell(w, h, [&]<bool interior>(int i, int j) {
+      const std::size_t c = index(i, j);
+      const float depth = depth_now[c];
+      std::array<float, pipes> out{}, in{}, net{};
+      for (std::size_t k = 0; k < pipes; ++k) {
+        out[k] = flux_of[k][c];
+        const int ni = i + offset_x[k], nj = j + offset_z[k];
+        if (interior || inside(ni, nj)) {
+          in[k] = flux_of[k ^ 1][neighbour(c, k)];
+        } else {
+          const double lost = double{out[k]} * double{dt};
+          totals.water_outflow += lost;
+          totals.edge_outflow[ni < 0 ? 0 : ni >= w ? 1 : nj < 0 ? 2 : 3] += lost;
         }
-        const float after = std::max(zero, depth + (sum8(in) - sum8(out)) * dt * s.inv_cell_area);
-        const float mean = std::max(0.5f * (depth + after), film_depth);
-        const float qx = 0.5f * ((net[0] - net[1]) + ((net[4] - net[7]) + (net[6] - net[5])) * s.direction_x);
-        const float qz = 0.5f * ((net[2] - net[3]) + ((net[4] - net[6]) + (net[7] - net[5])) * s.direction_z);
-        const float vx = qx / (s.dz * mean), vz = qz / (s.dx * mean);
-        const float speed = std::sqrt(vx * vx + vz * vz);
-        next_max_speed = std::max(next_max_speed, speed);
-        next_max_signal = std::max(next_max_signal, speed + s.wave_coefficient * std::sqrt(depth));
-
-        const float bed = state.bed[c];
-        const auto ground = [&](int di, int dj) {
-          const int ni = i + di, nj = j + dj;
-          if (inside(ni, nj)) return state.bed[index(ni, nj)];
-          return bed + (bed - state.bed[index(i - di, j - dj)]);
-        };
-        const float gx = (ground(1, 0) - ground(-1, 0)) * s.inv_two_dx;
-        const float gz = (ground(0, 1) - ground(0, -1)) * s.inv_two_dz;
-        const float g2 = gx * gx + gz * gz;
-        const float sin_tilt = std::sqrt(g2 / (1.0f + g2));
-        const float capacity =
-            s.capacity * sin_tilt * speed * (std::min(after, s.capacity_depth) * s.inv_capacity_depth);
-        const float load = state.suspended[c];
-        const float change = load < capacity ? take * (capacity - load) : -(drop * (load - capacity));
-        bed_next[c] = bed - change;
-        const float carried = load + change;
-        state.suspended[c] = carried;
-
-        const float left = after * keep;
-        totals.evaporated += (double{after} - double{left}) * area;
-        state.water[c] = left;
-        state.wetness_sum[c] = state.wetness_sum[c] + left * dt;
-        ratio[c] = depth > zero ? (carried * dt) / (depth * s.cell_area) : zero;
+        net[k] = out[k] - in[k];
       }
-    }
+      const float after = std::max(zero, depth + (sum8(in) - sum8(out)) * dt * s.inv_cell_area);
+      const float mean = std::max(0.5f * (depth + after), film_depth);
+      const float qx = 0.5f * ((net[0] - net[1]) + ((net[4] - net[7]) + (net[6] - net[5])) * s.direction_x);
+      const float qz = 0.5f * ((net[2] - net[3]) + ((net[4] - net[6]) + (net[7] - net[5])) * s.direction_z);
+      const float vx = qx / (s.dz * mean), vz = qz / (s.dx * mean);
+      const float speed = std::sqrt(vx * vx + vz * vz);
+      next_max_speed = std::max(next_max_speed, speed);
+      next_max_signal = std::max(next_max_signal, speed + s.wave_coefficient * std::sqrt(depth));
+
+      const float bed = state.bed[c];
+      const auto ground = [&](int di, int dj) {
+        const int ni = i + di, nj = j + dj;
+        if (interior || inside(ni, nj)) return state.bed[index(ni, nj)];
+        return beyond(state.bed, ni, nj);
+      };
+      const float gx = (ground(1, 0) - ground(-1, 0)) * s.inv_two_dx;
+      const float gz = (ground(0, 1) - ground(0, -1)) * s.inv_two_dz;
+      const float g2 = gx * gx + gz * gz;
+      const float sin_tilt = std::sqrt(g2 / (1.0f + g2));
+      const float capacity =
+          s.capacity * sin_tilt * speed * (std::min(after, s.capacity_depth) * s.inv_capacity_depth);
+      const float load = state.suspended[c];
+      const float change = load < capacity ? take * (capacity - load) : -(drop * (load - capacity));
+      bed_next[c] = bed - change;
+      const float carried = load + change;
+      state.suspended[c] = carried;
+
+      const float left = after * keep;
+      totals.evaporated += (double{after} - double{left}) * area;
+      state.water[c] = left;
+      state.wetness_sum[c] = state.wetness_sum[c] + left * dt;
+      ratio[c] = depth > zero ? (carried * dt) / (depth * s.cell_area) : zero;
+    });
     state.bed.swap(bed_next);
     max_signal = next_max_signal;
     totals.max_speed = std::max(totals.max_speed, double{next_max_speed});
 
     // Pass 3: the load follows the water, pipe by pipe.
-    for (int j = 0; j < h; ++j) {
-      for (int i = 0; i < w; ++i) {
-        const std::size_t c = index(i, j);
-        std::array<float, pipes> out{}, in{};
-        for (int k = 0; k < pipes; ++k) {
-          const auto ku = static_cast<std::size_t>(k);
-          out[ku] = ratio[c] * flux[at(k, c)];
-          const int ni = i + offset_x[ku], nj = j + offset_z[ku];
-          if (inside(ni, nj)) {
-            const std::size_t n = index(ni, nj);
-            in[ku] = ratio[n] * flux[at(k ^ 1, n)];
-          } else {
-            totals.sediment_outflow += double{out[ku]} * area;
-          }
+    for_each_cell(w, h, [&]<bool interior>(int i, int j) {
+      const std::size_t c = index(i, j);
+      std::array<float, pipes> out{}, in{};
+      for (std::size_t k = 0; k < pipes; ++k) {
+        out[k] = ratio[c] * flux_of[k][c];
+        if (interior || inside(i + offset_x[k], j + offset_z[k])) {
+          const std::size_t n = neighbour(c, k);
+          in[k] = ratio[n] * flux_of[k ^ 1][n];
+        } else {
+          totals.sediment_outflow += double{out[k]} * area;
         }
-        state.suspended[c] = std::max(zero, (state.suspended[c] - sum8(out)) + sum8(in));
       }
-    }
+      state.suspended[c] = std::max(zero, (state.suspended[c] - sum8(out)) + sum8(in));
+    });
     totals.simulated_time += double{dt};
     state.elapsed += double{dt};
     ++totals.steps;
