@@ -87,8 +87,8 @@ void HydraulicErosionGpu::run(terrain::TerrainMaps& maps, const ParameterValues&
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, ratio.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, wetness.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, control_buffer.id());
-  const auto groups_x = static_cast<GLuint>((s.width + 7) / 8);
-  const auto groups_z = static_cast<GLuint>((s.height + 7) / 8);
+  const auto groups_x = static_cast<GLuint>((s.width + 63) / 64);
+  const auto groups_z = static_cast<GLuint>(s.height);
   int current = 0;  // the bed buffer holding this step's bed
   int done = 0;
   for (int step = 0; step < s.steps; ++step) {

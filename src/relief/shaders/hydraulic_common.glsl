@@ -2,7 +2,7 @@
 // repeats terrain/hydraulic.cpp one for one; `precise` keeps the compiler from fusing multiply-adds or
 // reassociating, so GPU and CPU runs agree to the bit where the hardware rounds as IEEE says.
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 64, local_size_y = 1) in;
 
 layout(std430, binding = 0) buffer Bed { float bed[]; };  // read by every pass
 layout(std430, binding = 1) buffer BedNext { float bed_next[]; };  // written by the water pass
@@ -36,6 +36,9 @@ const float FILM_DEPTH = 1e-3;  // hydraulic::film_depth
 const ivec2 OFFSET[8] = ivec2[8](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1), ivec2(1, 1),
                                  ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1));
 
+// Spelled out rather than looped, so every pipe index is a constant and the arrays stay in registers
+// (llvmpipe keeps a dynamically indexed array in memory).
+#define RELIEF_EACH_PIPE(X) X(0) X(1) X(2) X(3) X(4) X(5) X(6) X(7)
 #define RELIEF_SUM8(v) (((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])))
 
 uint cell_count() { return uint(u_size.x) * uint(u_size.y); }

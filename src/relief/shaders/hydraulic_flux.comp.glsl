@@ -3,6 +3,31 @@
 // to each neighbour, slowed by bed friction, scaled so the cell loses no more water than it holds.
 #include "hydraulic_common.glsl"
 
+float pipe_flux(int k, ivec2 p, uint c, uint count, float dt, float depth, float surface, float film,
+                float rain_dt, float source_dt) {
+  ivec2 n = p + OFFSET[k];
+  precise float head;
+  if (inside(n)) {
+    uint nc = cell(n);
+    head = surface - (bed[nc] + arrived(nc, rain_dt, source_dt));
+  } else {
+#ifdef RELIEF_CLOSED_BOUNDARY
+    return 0.0;
+#else
+    head = surface - beyond(n);  // dry ground
+#endif
+  }
+  precise float previous = flux[uint(k) * count + c];
+  precise float pushed = max(0.0, previous + dt * (u_conductance[k] * depth * head));
+  precise float damped = pushed / (1.0 + dt * (u_friction[k] * previous / film));
+  return damped;
+}
+
+float scale_flux(float f, float scale) {
+  precise float scaled = f * scale;
+  return scaled;
+}
+
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (!inside(p)) return;
@@ -19,29 +44,13 @@ void main() {
   precise float surface = bed[c] + depth;
   precise float film = max(depth, FILM_DEPTH) * max(depth, FILM_DEPTH);
   precise float f[8];
-  for (int k = 0; k < 8; ++k) {
-    f[k] = 0.0;
-    ivec2 n = p + OFFSET[k];
-    precise float head;
-    if (inside(n)) {
-      uint nc = cell(n);
-      head = surface - (bed[nc] + arrived(nc, rain_dt, source_dt));
-    } else {
-#ifdef RELIEF_CLOSED_BOUNDARY
-      continue;
-#else
-      head = surface - beyond(n);  // dry ground
-#endif
-    }
-    precise float previous = flux[uint(k) * count + c];
-    precise float pushed = max(0.0, previous + dt * (u_conductance[k] * depth * head));
-    f[k] = pushed / (1.0 + dt * (u_friction[k] * previous / film));
-  }
+#define RELIEF_PIPE(k) f[k] = pipe_flux(k, p, c, count, dt, depth, surface, film, rain_dt, source_dt);
+  RELIEF_EACH_PIPE(RELIEF_PIPE)
+#undef RELIEF_PIPE
   precise float total = RELIEF_SUM8(f) * dt;
   precise float limit = depth * u_cell_area;
   precise float scale = total > limit ? limit / total : 1.0;
-  for (int k = 0; k < 8; ++k) {
-    precise float scaled = f[k] * scale;
-    flux[uint(k) * count + c] = scaled;
-  }
+#define RELIEF_PIPE(k) flux[uint(k) * count + c] = scale_flux(f[k], scale);
+  RELIEF_EACH_PIPE(RELIEF_PIPE)
+#undef RELIEF_PIPE
 }

@@ -10,16 +10,13 @@ void main() {
   uint count = cell_count();
   float r = ratio[c];
   precise float out_[8], in_[8];
-  for (int k = 0; k < 8; ++k) {
-    out_[k] = r * flux[uint(k) * count + c];
-    ivec2 n = p + OFFSET[k];
-    if (inside(n)) {
-      uint nc = cell(n);
-      in_[k] = ratio[nc] * flux[uint(k ^ 1) * count + nc];
-    } else {
-      in_[k] = 0.0;
-    }
-  }
+#define RELIEF_PIPE(k)                                                        \
+  out_[k] = r * flux[uint(k) * count + c];                                    \
+  in_[k] = inside(p + OFFSET[k])                                              \
+               ? ratio[cell(p + OFFSET[k])] * flux[uint(k ^ 1) * count + cell(p + OFFSET[k])] \
+               : 0.0;
+  RELIEF_EACH_PIPE(RELIEF_PIPE)
+#undef RELIEF_PIPE
   precise float out_sum = RELIEF_SUM8(out_);
   precise float in_sum = RELIEF_SUM8(in_);
   precise float next = max(0.0, (suspended[c] - out_sum) + in_sum);
