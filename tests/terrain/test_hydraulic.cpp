@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ using namespace relief;
 using namespace relief::terrain;
 
 namespace {
+// What RecordProperty shows: 3 significant digits, small values included (std::to_string prints 0.000000).
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
 float roughness(int i, int j, std::uint32_t seed) {
   return hash_to_unit_float(hash_combine(hash_combine(hash_u32(seed), static_cast<std::uint32_t>(i)),
                                          static_cast<std::uint32_t>(j)));
@@ -71,7 +79,7 @@ const char* const mask_names[] = {"water_depth", "sediment", "eroded_depth", "we
 }  // namespace
 
 // In a closed box nothing leaves: bed plus suspended sediment stays what the terrain was, within 1e-5 of
-// the total after 1000 steps of rain, erosion and deposition (float state: measured about 1e-8), and the
+// the total after 1000 steps of rain, erosion and deposition (float state: measured 3e-7), and the
 // settled height map keeps it too.
 TEST(Hydraulic, MassIsConservedInAClosedBox) {
   TerrainMaps maps{hills(48, 40, 40.0f), 3.0, 2.0, {}};
@@ -83,7 +91,7 @@ TEST(Hydraulic, MassIsConservedInAClosedBox) {
   EXPECT_EQ(totals.water_outflow, 0.0);
   EXPECT_EQ(totals.sediment_outflow, 0.0);
   const double now = totals.bed + totals.suspended;
-  RecordProperty("relative_mass_error", std::to_string(std::abs(now - start) / start));
+  RecordProperty("relative_mass_error", number(std::abs(now - start) / start));
   EXPECT_LE(std::abs(now - start), 1e-5 * start) << "start " << start << ", now " << now;
   EXPECT_LE(std::abs(volume(maps.height, 6.0) - start), 1e-5 * start);
   // Something moved: a conservation test of a run that does nothing would prove nothing.
@@ -92,7 +100,7 @@ TEST(Hydraulic, MassIsConservedInAClosedBox) {
 }
 
 // With an open edge the water books balance: what stands now is what fell and sprang, less what
-// evaporated and left, within 1e-6 of it; each of those terms is in play.
+// evaporated and left, within 1e-6 of it (measured 9e-8); each of those terms is in play.
 TEST(Hydraulic, WaterBalancesWithAnOpenEdge) {
   TerrainMaps maps{hills(50, 44, 30.0f), 2.0, 2.5, {}};
   ParameterValues v = hydraulic_values(1500);
@@ -104,7 +112,7 @@ TEST(Hydraulic, WaterBalancesWithAnOpenEdge) {
   v.set("evaporation", 0.01, "");
   const hydraulic::Totals t = hydraulic::run(maps, v);
   const double expected = t.rain + t.source - t.evaporated - t.water_outflow;
-  RecordProperty("relative_water_error", std::to_string(std::abs(t.water - expected) / (t.rain + t.source)));
+  RecordProperty("relative_water_error", number(std::abs(t.water - expected) / (t.rain + t.source)));
   EXPECT_LE(std::abs(t.water - expected), 1e-6 * (t.rain + t.source))
       << "water " << t.water << ", books " << expected;
   EXPECT_GT(t.water_outflow, 0.01 * t.rain);
@@ -146,14 +154,15 @@ TEST(Hydraulic, StillWaterOnUnevenGroundStaysStill) {
   EXPECT_EQ(t.water_outflow, 0.0);
 }
 
-// Rain on a plane tilted down towards x = 0 leaves over that edge, none over the uphill one; a steeper
-// plane loses more ground.
+// Rain on a plane tilted down towards x = 0 (with a gentle valley along its middle) leaves over that
+// edge, none over the uphill one; a steeper plane loses more ground.
 TEST(Hydraulic, WaterRunsDownhillAndCarvesMoreWhereSteep) {
   auto plane = [](double slope) {
     TerrainMaps maps{HeightField(64, 32), 2.0, 2.0, {}};
     for (int j = 0; j < 32; ++j)
       for (int i = 0; i < 64; ++i)
-        maps.height.at(i, j) = static_cast<float>(slope * 2.0 * i) + 0.01f * roughness(i, j, 3);
+        maps.height.at(i, j) = static_cast<float>(slope * 2.0 * i + 0.02 * 2.0 * std::abs(j - 15.5)) +
+                               0.01f * roughness(i, j, 3);
     return maps;
   };
   ParameterValues v = hydraulic_values(600);
@@ -166,11 +175,7 @@ TEST(Hydraulic, WaterRunsDownhillAndCarvesMoreWhereSteep) {
     const HeightField before = maps.height;
     const hydraulic::Totals t = hydraulic::run(maps, v);
     ASSERT_GT(t.water_outflow, 0.2 * t.rain) << "slope " << slopes[k];
-    // The sides are level across, so sheets spill over them too, but per metre of edge the low edge
-    // takes several times more.
-    const double low_edge = t.edge_outflow[0] / 32.0, sides = (t.edge_outflow[2] + t.edge_outflow[3]) / 128.0;
-    EXPECT_GT(t.edge_outflow[0], 0.5 * t.water_outflow) << "slope " << slopes[k];
-    EXPECT_GT(low_edge, 5.0 * sides) << "slope " << slopes[k];
+    EXPECT_GT(t.edge_outflow[0], 0.9 * t.water_outflow) << "slope " << slopes[k];
     EXPECT_LT(t.edge_outflow[1], 1e-3 * t.water_outflow) << "uphill edge, slope " << slopes[k];
     eroded[k] = volume(before, 4.0) - volume(maps.height, 4.0);
     // The water deepens downhill, where more of the plane drains through.

@@ -70,6 +70,7 @@ void HydraulicErosionGpu::run(terrain::TerrainMaps& maps, const ParameterValues&
 
   const auto count = maps.height.size();
   const std::vector<float> initial(maps.height.values().begin(), maps.height.values().end());
+  const gl::Buffer initial_bed{std::span<const float>(initial)};
   std::array<gl::Buffer, 2> bed = {gl::Buffer(std::span<const float>(initial)),
                                    gl::Buffer(std::span<const float>(initial))};
   const std::vector<float> water_start = hydraulic::initial_water(maps);
@@ -87,6 +88,7 @@ void HydraulicErosionGpu::run(terrain::TerrainMaps& maps, const ParameterValues&
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, ratio.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, wetness.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, control_buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, initial_bed.id());
   const auto groups_x = static_cast<GLuint>((s.width + 63) / 64);
   const auto groups_z = static_cast<GLuint>(s.height);
   int current = 0;  // the bed buffer holding this step's bed

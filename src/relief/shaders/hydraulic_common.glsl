@@ -17,6 +17,7 @@ layout(std430, binding = 7) buffer Control {
   uint signal_bits[2];
   float time_steps[];
 };
+layout(std430, binding = 8) readonly buffer InitialBed { float initial_bed[]; };  // for the edge
 
 uniform ivec2 u_size;
 uniform int u_step;
@@ -45,12 +46,12 @@ uint cell_count() { return uint(u_size.x) * uint(u_size.y); }
 uint cell(ivec2 p) { return uint(p.y) * uint(u_size.x) + uint(p.x); }
 bool inside(ivec2 p) { return p.x >= 0 && p.y >= 0 && p.x < u_size.x && p.y < u_size.y; }
 
-// The ground at p just beyond the edge goes on with the slope it has there, reflected through the nearest
-// edge sample (rows and columns extend; a corner's diagonal extends the diagonal).
+// The ground at p just beyond the edge: the nearest edge sample plus the step the initial terrain makes
+// there, reflected (rows and columns extend; a corner's diagonal extends the diagonal). The initial step:
+// extrapolating the eroded edge would steepen the outflow as it cuts and dig a canyon along the border.
 float beyond(ivec2 p) {
   ivec2 edge = clamp(p, ivec2(0), u_size - 1);
-  float b = bed[cell(edge)];
-  precise float extended = b + (b - bed[cell(2 * edge - p)]);
+  precise float extended = bed[cell(edge)] + (initial_bed[cell(edge)] - initial_bed[cell(2 * edge - p)]);
   return extended;
 }
 

@@ -15,7 +15,7 @@ constexpr std::array<ParameterSpec, 14> parameters = {{
      "Time steps to run; each lasts what the CFL condition allows, at most the max time step."},
     {"max_time_step", "Max time step", ParameterType::real, 1e-4, 10, 1, "s",
      "Upper bound of the step; fast water and fine grids shorten it.", true},
-    {"friction", "Bed friction", ParameterType::real, 0, 1, 0.01, "",
+    {"friction", "Bed friction", ParameterType::real, 0, 1, 0.05, "",
      "Cf: the bed's drag on the water, Cf v² / d; water on a slope of S reaches sqrt(g S d / Cf)."},
     {"rain_rate", "Rain", ParameterType::real, 0, 0.1, 2e-3, "m/s",
      "Rain falling on every sample (exaggerated against real storms so few steps carve)."},
@@ -23,7 +23,7 @@ constexpr std::array<ParameterSpec, 14> parameters = {{
      "Fraction of the steps, from the start, with rain; the rest lets the water drain."},
     {"evaporation", "Evaporation", ParameterType::real, 0, 1, 0.005, "1/s",
      "Ke: the fraction of the standing water evaporating per second."},
-    {"sediment_capacity", "Sediment capacity", ParameterType::real, 0, 10, 0.5, "s",
+    {"sediment_capacity", "Sediment capacity", ParameterType::real, 0, 10, 0.1, "s",
      "Kc: metres of sediment water moving at 1 m/s down a vertical slope can carry; more carves deeper."},
     {"max_erosion_depth", "Capacity depth", ParameterType::real, 1e-3, 100, 0.5, "m",
      "d_max: water shallower than this carries proportionally less, so sheets of rain do not carve.", true},
@@ -88,7 +88,6 @@ Settings settings(const TerrainMaps& maps, const ParameterValues& v) {
   s.inv_two_dx = static_cast<float>(0.5 / dx);
   s.inv_two_dz = static_cast<float>(0.5 / dz);
   s.max_time_step = static_cast<float>(v["max_time_step"]);
-  s.bed_friction = static_cast<float>(v["friction"]);
   s.rain_rate = static_cast<float>(v["rain_rate"]);
   s.evaporation = static_cast<float>(v["evaporation"]);
   s.capacity = static_cast<float>(v["sediment_capacity"]);
@@ -161,12 +160,14 @@ Totals run(TerrainMaps& maps, const ParameterValues& values, const StageProgress
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
   };
   const auto inside = [w, h](int i, int j) { return i >= 0 && j >= 0 && i < w && j < h; };
-  // The ground at (i, j) just beyond the edge goes on with the slope it has there, reflected through the
-  // nearest edge sample (rows and columns extend; a corner's diagonal extends the diagonal).
-  const auto beyond = [&](const std::vector<float>& bed, int i, int j) {
+  // The ground at (i, j) just beyond the edge: the nearest edge sample plus the step the initial terrain
+  // makes there, reflected (rows and columns extend; a corner's diagonal extends the diagonal). The
+  // initial step, not the current one: extrapolating the eroded edge would steepen the outflow as it cuts
+  // and dig a canyon along the border.
+  const auto beyond = [&](int i, int j) {
     const int ci = std::clamp(i, 0, w - 1), cj = std::clamp(j, 0, h - 1);
-    const float edge = bed[index(ci, cj)];
-    return edge + (edge - bed[index(2 * ci - i, 2 * cj - j)]);
+    const std::size_t edge = index(ci, cj);
+    return state.bed[edge] + (initial[edge] - initial[index(2 * ci - i, 2 * cj - j)]);
   };
   const auto neighbour = [&](std::size_t c, std::size_t k) {
     return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + step_to[k]);
@@ -208,7 +209,7 @@ Totals run(TerrainMaps& maps, const ParameterValues& values, const StageProgress
         } else if (s.closed_boundary) {
           continue;
         } else {
-          head = surface - beyond(state.bed, ni, nj);
+          head = surface - beyond(ni, nj);
         }
         const float previous = flux_of[k][c];
         const float pushed = std::max(zero, previous + dt * (s.conductance[k] * depth * head));
@@ -254,7 +255,7 @@ Totals run(TerrainMaps& maps, const ParameterValues& values, const StageProgress
       const auto ground = [&](int di, int dj) {
         const int ni = i + di, nj = j + dj;
         if (interior || inside(ni, nj)) return state.bed[index(ni, nj)];
-        return beyond(state.bed, ni, nj);
+        return beyond(ni, nj);
       };
       const float gx = (ground(1, 0) - ground(-1, 0)) * s.inv_two_dx;
       const float gz = (ground(0, 1) - ground(0, -1)) * s.inv_two_dz;

@@ -68,7 +68,6 @@ struct Settings {
   float inv_two_dx = 0, inv_two_dz = 0;    // central differences
   float dx = 0, dz = 0;
   float max_time_step = 0;
-  float bed_friction = 0;        // Cf
   float rain_rate = 0;           // m/s
   float evaporation = 0;         // 1/s
   float capacity = 0;            // Kc, s
