@@ -123,17 +123,17 @@ TEST(Hydraulic, WaterBalancesWithAnOpenEdge) {
 }
 
 // A basin filled to a flat level without rain: the surface is level to float rounding, so the flux stays
-// near 0 and neither the bed nor the water moves.
+// near 0 and neither the bed nor the water moves (measured: no flux at all, nothing moved).
 TEST(Hydraulic, StillWaterOnUnevenGroundStaysStill) {
   const int n = 40;
   TerrainMaps maps{HeightField(n, n), 1.5, 1.5, {}};
   HeightField water(n, n);
-  const float level = 12.3f;
+  const float level = 12.3456f;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const float x = static_cast<float>(i - n / 2) / n, z = static_cast<float>(j - n / 2) / n;
       // A bowl with a bumpy floor and rim above the water everywhere near the edge.
-      const float ground = 5.0f + 60.0f * (x * x + z * z) + 2.0f * roughness(i, j, 9);
+      const float ground = 2.1f + 60.0f * (x * x + z * z) + 2.7f * roughness(i, j, 9);
       maps.height.at(i, j) = ground;
       water.at(i, j) = std::max(0.0f, level - ground);
     }
@@ -143,14 +143,16 @@ TEST(Hydraulic, StillWaterOnUnevenGroundStaysStill) {
   v.set("rain_rate", 0.0, "");
   v.set("evaporation", 0.0, "");
   const hydraulic::Totals t = hydraulic::run(maps, v);
+  const auto same = [](int i, int j) { return std::pair{i, j}; };
+  const double ground_moved = worst_difference(maps.height, ground, same);
+  const double water_moved = worst_difference(maps.masks["water_depth"], water, same);
+  RecordProperty("max_speed_m_s", number(t.max_speed));
+  RecordProperty("ground_moved_m", number(ground_moved));
+  RecordProperty("water_moved_m", number(water_moved));
   EXPECT_GT(t.initial_water, 100.0);
   EXPECT_LE(t.max_speed, 1e-3) << "m/s";
-  EXPECT_LE(worst_difference(maps.height, ground, [](int i, int j) { return std::pair{i, j}; }), 1e-5);
-  EXPECT_LE(worst_difference(maps.masks["water_depth"], water,
-                             [](int i, int j) {
-                               return std::pair{i, j};
-                             }),
-            1e-4);
+  EXPECT_LE(ground_moved, 1e-5);
+  EXPECT_LE(water_moved, 1e-4);
   EXPECT_EQ(t.water_outflow, 0.0);
 }
 
@@ -202,7 +204,7 @@ TEST(Hydraulic, MirrorsAndQuarterTurnsGiveTheSameTerrain) {
     for (int j = 0; j < h; ++j)
       for (int i = w / 2 + 1; i < w; ++i) maps.height.at(i, j) = maps.height.at(w - 1 - i, j);
     hydraulic::run(maps, v);
-    const auto mirror = [w](int i, int j) { return std::pair{w - 1 - i, j}; };
+    const auto mirror = [=](int i, int j) { return std::pair{w - 1 - i, j}; };
     EXPECT_LE(worst_difference(maps.height, maps.height, mirror), 1e-6);
     for (const char* name : mask_names)
       EXPECT_LE(worst_difference(maps.masks[name], maps.masks[name], mirror), 1e-6) << name;
@@ -216,7 +218,7 @@ TEST(Hydraulic, MirrorsAndQuarterTurnsGiveTheSameTerrain) {
       for (int i = 0; i < n; ++i) turned.height.at(i, j) = maps.height.at(j, n - 1 - i);
     hydraulic::run(maps, v);
     hydraulic::run(turned, v);
-    const auto turn = [n](int i, int j) { return std::pair{n - 1 - j, i}; };
+    const auto turn = [=](int i, int j) { return std::pair{n - 1 - j, i}; };
     EXPECT_LE(worst_difference(maps.height, turned.height, turn), 1e-6);
     for (const char* name : mask_names)
       EXPECT_LE(worst_difference(maps.masks[name], turned.masks[name], turn), 1e-6) << name;

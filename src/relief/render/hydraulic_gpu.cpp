@@ -43,10 +43,6 @@ gl::Buffer floats(std::size_t count, float value) {
   const std::vector<float> data(count, value);
   return gl::Buffer(std::span<const float>(data));
 }
-
-std::vector<float> read_floats(const gl::Buffer& buffer, std::size_t count) {
-  return buffer.read<float>(count);
-}
 }  // namespace
 
 HydraulicErosionGpu::HydraulicErosionGpu(const gl::ShaderLibrary& library) : library_(&library) {}
@@ -63,6 +59,7 @@ const HydraulicErosionGpu::Programs& HydraulicErosionGpu::programs(bool closed_b
 
 void HydraulicErosionGpu::run(terrain::TerrainMaps& maps, const ParameterValues& values,
                               const terrain::StageProgress& progress) {
+  terrain::validate(maps);
   const hydraulic::Settings s = hydraulic::settings(maps, values);
   const Programs& p = programs(s.closed_boundary);
   const std::array<const gl::Program*, 3> passes = {&p.flux, &p.water, &p.sediment};
@@ -108,15 +105,15 @@ void HydraulicErosionGpu::run(terrain::TerrainMaps& maps, const ParameterValues&
     }
     current = 1 - current;
     ++done;
+    // The fraction of the steps queued: the driver may still be running earlier ones.
     if (progress && !progress(static_cast<double>(step + 1) / s.steps)) break;
   }
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   gl::check_errors("hydraulic erosion");
 
-  hydraulic::State state{read_floats(bed[static_cast<std::size_t>(current)], count),
-                         read_floats(water, count), read_floats(suspended, count),
-                         read_floats(wetness, count)};
-  const std::vector<float> steps = read_floats(control_buffer, 2 + static_cast<std::size_t>(done));
+  hydraulic::State state{bed[static_cast<std::size_t>(current)].read<float>(count), water.read<float>(count),
+                         suspended.read<float>(count), wetness.read<float>(count)};
+  const std::vector<float> steps = control_buffer.read<float>(2 + static_cast<std::size_t>(done));
   for (int k = 0; k < done; ++k) state.elapsed += double{steps[2 + static_cast<std::size_t>(k)]};
   hydraulic::finish(maps, initial, state, s);
 }

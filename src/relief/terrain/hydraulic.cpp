@@ -81,9 +81,9 @@ Settings settings(const TerrainMaps& maps, const ParameterValues& v) {
   const double min_length = std::min(dx, dz);
   s.half_min_length = static_cast<float>(0.5 * min_length);
   s.min_signal = static_cast<float>(0.5 * min_length / v["max_time_step"]);
-  // The fastest mode of the linearised pipe model oscillates at no more than w = sqrt(2 d sum(g w / l) /
-  // area); a wave at this speed crossing half a cell per step keeps w dt <= 1, inside the bound w dt < 2
-  // of the symplectic Euler scheme the flux and depth updates form.
+  // The fastest mode of the linearised pipe model oscillates at no more than omega = sqrt(2 d sum(g w / l)
+  // / area); a wave at this speed crossing half a cell per step keeps omega dt <= 1, inside the bound
+  // omega dt < 2 of the symplectic Euler scheme the flux and depth updates form.
   s.wave_coefficient = static_cast<float>(0.5 * min_length * std::sqrt(2.0 * conductance_sum / area));
   s.inv_two_dx = static_cast<float>(0.5 / dx);
   s.inv_two_dz = static_cast<float>(0.5 / dz);

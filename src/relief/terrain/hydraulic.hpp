@@ -18,7 +18,8 @@ namespace relief::terrain {
 //      by bed friction (Chezy, Cf v² / d, semi-implicit) and scaled so no cell loses more water than it
 //      holds;
 //   3. depth follows the net flux, velocity the flux through the cell; the capacity
-//      C = Kc sin(tilt) |v| min(d, d_max) / d_max sets erosion Ks (C - s) or deposition Kd (s - C);
+//      C = Kc sin(tilt) |v| min(d, d_max) / d_max sets erosion Ks (C - s) or deposition Kd (s - C) per
+//      second, a step taking at most the whole difference (so deposition never exceeds the load);
 //      water evaporates (d *= 1 - Ke dt);
 //   4. suspended sediment leaves along each pipe in proportion to the water that leaves through it.
 // The next step's dt makes the fastest signal (water speed plus the pipes' wave speed) cross at most half
