@@ -693,7 +693,8 @@ TEST(Preset, StagesRoundTripWithTheirParameters) {
   json sparse = written;
   sparse["stages"] = json::array({{{"kind", "stream_power"}}});
   EXPECT_EQ(relief::preset_from_json(sparse).stages.at(0).values["erodibility"],
-            relief::terrain::find_stage_kind("stream_power").parameters[4].default_value);
+            relief::find_parameter(relief::terrain::find_stage_kind("stream_power").parameters, "erodibility")
+                ->default_value);
   json version_2 = relief::to_json(TerrainPreset{});
   version_2["version"] = 2;
   version_2.erase("stages");
@@ -716,7 +717,7 @@ TEST(Preset, BadStagesAreRefusedNamingTheKeyAndRange) {
   EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"diffusion", "a lot"}})),
              "'stages[0].diffusion' must be a number");
   EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"rainfall", 1}})),
-             "unknown preset key 'stages[0].rainfall' (known here: kind, steps, time_step");
+             "unknown preset key 'stages[0].rainfall' (known here: kind, steps, levels, finest_steps, time_step");
   EXPECT_HAS(message_of(with_stage(json::array())), "'stages[0]' must be an object");
   json many = relief::to_json(TerrainPreset{});
   many["stages"] = json::array();

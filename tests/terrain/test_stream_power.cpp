@@ -8,6 +8,7 @@
 
 #include "relief/core/error.hpp"
 #include "relief/core/hash.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/terrain/drainage_network.hpp"
 #include "relief/terrain/stage.hpp"
 #include "relief/terrain/stream_power.hpp"
@@ -36,6 +37,7 @@ Stage stream_power(double m, double n, int steps, double dt) {
   stage.values.set("time_step", dt, "");
   stage.values.set("uplift_from_terrain", 0, "");
   stage.values.set("diffusion", 0, "");
+  stage.values.set("sea_level", -10000, "");  // only the border is base level
   return stage;
 }
 }  // namespace
@@ -139,4 +141,72 @@ TEST(StreamPower, ParametersOutsideTheirRangeAreRefused) {
   EXPECT_THROW(run_stages(tiny, std::span(&stage, 1)), Error);
   TerrainMaps bad{HeightField(8, 8), 1.0, 0.0, {}};
   EXPECT_THROW(run_stages(bad, std::span(&stage, 1)), Error);
+  // Diffusion too strong for explicit substeps on this grid: refused, not blown up.
+  stage.values.set("diffusion", 10, "");
+  stage.values.set("time_step", 1e7, "");
+  TerrainMaps fine{HeightField(8, 8), 1.0, 1.0, {}};
+  try {
+    run_stages(fine, std::span(&stage, 1));
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("lower time_step or diffusion"), std::string::npos) << e.what();
+  }
+}
+
+// Multi-scale: coarse levels first, then the full map. With few steps at full size it ends closer to a
+// long single-scale run than the same few steps alone do.
+TEST(StreamPower, MultiScaleReachesTheLongRunsLandscapeInFewerFineSteps) {
+  noise::FbmParams fbm;  // what the layer stack makes: detail at every scale, most relief at the largest
+  fbm.frequency = 1.0f / 600.0f;
+  fbm.amplitude = 200.0f;
+  const HeightField start = noise::generate_heightmap_cpu(fbm, noise::WorldWindow{0.0, 0.0, 1280.0f}, 129);
+  auto run_with = [&](int levels, int steps, int finest) {
+    Stage stage(stream_power_stage);
+    stage.values.set("levels", levels, "");
+    stage.values.set("steps", steps, "");
+    stage.values.set("finest_steps", finest, "");
+    stage.values.set("time_step", 5000, "");
+    stage.values.set("diffusion", 0.01, "");
+    stage.values.set("sea_level", -10000, "");
+    TerrainMaps maps{start, 10.0, 10.0, {}};
+    run_stages(maps, std::span(&stage, 1));
+    return maps;
+  };
+  const TerrainMaps reference = run_with(1, 400, 1);  // the long run
+  const TerrainMaps short_single = run_with(1, 40, 1);
+  const TerrainMaps multi = run_with(4, 100, 40);  // 100 steps on each coarse level, 40 at full size
+  ASSERT_EQ(multi.height.width(), 129);
+  auto distance = [&](const TerrainMaps& a) {
+    double sum = 0.0;
+    for (std::size_t c = 0; c < a.height.size(); ++c) {
+      const double d = double(a.height.values()[c]) - double(reference.height.values()[c]);
+      sum += d * d;
+    }
+    return std::sqrt(sum / static_cast<double>(a.height.size()));
+  };
+  // Measured: 23.9 m against 29.2 m (the coarse levels still cut somewhat deeper than the full map).
+  EXPECT_LT(distance(multi), 0.9 * distance(short_single))
+      << "multi " << distance(multi) << " m, single " << distance(short_single) << " m from the long run";
+  for (float v : multi.height.values()) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(multi.masks.at("drainage_area").width(), 129);
+}
+
+// Rivers end in the sea: ground at or below sea level is base level, neither cut nor filled, and the
+// land drains into it (the sea basin is not filled up to the map's edge).
+TEST(StreamPower, TheSeaIsBaseLevel) {
+  HeightField start = bumpy(48, 48, 60.0f);
+  for (int j = 10; j < 30; ++j)
+    for (int i = 12; i < 36; ++i) start.at(i, j) = -40.0f - static_cast<float>((i + j) % 5);  // an inland sea
+  Stage stage(stream_power_stage);
+  stage.values.set("steps", 30, "");
+  stage.values.set("sea_level", 0, "");
+  TerrainMaps maps{start, 10.0, 10.0, {}};
+  run_stages(maps, std::span(&stage, 1));
+  for (int j = 10; j < 30; ++j)
+    for (int i = 12; i < 36; ++i) ASSERT_EQ(maps.height.at(i, j), start.at(i, j)) << i << "," << j;
+  // Some land next to the sea drains into it: its drainage reaches the sea's cells' neighbours.
+  float largest_coastal_area = 0.0f;
+  for (int j = 10; j < 30; ++j)
+    largest_coastal_area = std::max(largest_coastal_area, maps.masks["drainage_area"].at(11, j));
+  EXPECT_GT(largest_coastal_area, 300.0f);
 }

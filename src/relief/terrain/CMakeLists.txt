@@ -4,7 +4,11 @@ add_library(relief_terrain
   drainage_network.cpp
   hydraulic.cpp
   stage.cpp
-  stream_power.cpp)
+  stream_power.cpp
+  thermal.cpp
+  drainage.cpp
+  fft.cpp
+  terrain_statistics.cpp)
 add_library(relief::terrain ALIAS relief_terrain)
 target_link_libraries(relief_terrain PUBLIC relief::core relief::noise PRIVATE relief_warnings)
 # The GPU pass repeats the reference's float operations one for one (no fused multiply-adds there either).

@@ -6,11 +6,13 @@
 #include "relief/core/error.hpp"
 #include "relief/terrain/hydraulic.hpp"
 #include "relief/terrain/stream_power.hpp"
+#include "relief/terrain/thermal.hpp"
 
 namespace relief::terrain {
 
 std::span<const StageKind* const> stage_kinds() {
-  static constexpr std::array<const StageKind*, 2> kinds = {&stream_power_stage, &hydraulic_stage};
+  static constexpr std::array<const StageKind*, 3> kinds = {&stream_power_stage, &thermal_stage,
+                                                            &hydraulic_stage};
   return kinds;
 }
 
