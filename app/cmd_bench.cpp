@@ -927,10 +927,8 @@ int run_bench(const BenchOptions& given) {
         generator.generate(input.terrain, input.window, size);
         const HeightField start = generator.read_back();
         // Few steps where a step is slow: the figure is a per-step mean over them.
-        const int steps = kind == &terrain::stream_power_stage ? (size >= 2049   ? 2
-                                                                  : size >= 1025 ? 3
-                                                                                 : 6)
-                                                               : 20;
+        int steps = size >= 2049 ? 3 : size >= 1025 ? 6 : 20;
+        if (kind == &terrain::stream_power_stage) steps = size >= 2049 ? 2 : size >= 1025 ? 3 : 6;
         terrain::Stage stage(*kind);
         stage.values.set("steps", steps, "");
         auto per_step = [&](bool on_gpu) {

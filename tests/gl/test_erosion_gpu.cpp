@@ -57,3 +57,29 @@ TEST_F(GlTest, ThermalStageOnGpuEqualsCpuReference) {
     EXPECT_LE(worst_mask, 1e-4) << steps;
   }
 }
+
+// The runner takes the hydraulic stage's GPU pass too (render/hydraulic_gpu.*, bit-identical to its
+// reference on llvmpipe: tests/gl/test_hydraulic_gpu.cpp), in a pipeline with the other stages.
+TEST_F(GlTest, StageRunnerRunsEveryGpuPassInAPipeline) {
+  render::StageRunnerGpu gpu(shaders());
+  terrain::Stage rain(terrain::find_stage_kind("hydraulic"));
+  rain.values.set("steps", 20, "");
+  terrain::Stage scree(terrain::thermal_stage);
+  scree.values.set("steps", 10, "");
+  ASSERT_TRUE(gpu.has_gpu_pass(*rain.kind));
+  const std::vector<terrain::Stage> stages = {rain, scree};
+  terrain::TerrainMaps cpu{rough(64), 2.0, 2.0, {}}, on_gpu = cpu;
+  terrain::run_stages(cpu, stages);
+  double progress = 0.0;
+  gpu.run(on_gpu, stages, [&](double fraction) {
+    EXPECT_GE(fraction, progress);
+    progress = fraction;
+    return true;
+  });
+  EXPECT_EQ(progress, 1.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < cpu.height.size(); ++k)
+    worst = std::max(worst, double(std::abs(on_gpu.height.values()[k] - cpu.height.values()[k])));
+  EXPECT_LE(worst, 1e-3);
+  for (const auto& [name, mask] : cpu.masks) EXPECT_TRUE(on_gpu.masks.count(name)) << name;
+}

@@ -8,18 +8,20 @@
 
 #include "relief/gl/debug.hpp"
 #include "relief/gl/objects.hpp"
+#include "relief/terrain/hydraulic.hpp"
 #include "relief/terrain/thermal.hpp"
 
 namespace relief::render {
 
 StageRunnerGpu::StageRunnerGpu(const gl::ShaderLibrary& library)
-    : thermal_shed_(library, {{GL_COMPUTE_SHADER, "thermal_shed.comp.glsl"}}),
+    : library_(&library),
+      thermal_shed_(library, {{GL_COMPUTE_SHADER, "thermal_shed.comp.glsl"}}),
       thermal_settle_(library, {{GL_COMPUTE_SHADER, "thermal_settle.comp.glsl"}}) {}
 
 StageRunnerGpu::~StageRunnerGpu() = default;
 
 bool StageRunnerGpu::has_gpu_pass(const terrain::StageKind& kind) const {
-  return &kind == &terrain::thermal_stage;
+  return &kind == &terrain::thermal_stage || &kind == &terrain::hydraulic_stage;
 }
 
 bool StageRunnerGpu::run(terrain::TerrainMaps& maps, std::span<const terrain::Stage> stages,
@@ -34,10 +36,14 @@ bool StageRunnerGpu::run(terrain::TerrainMaps& maps, std::span<const terrain::St
       return !cancelled;
     };
     const terrain::Stage& stage = stages[s];
-    if (stage.kind == &terrain::thermal_stage)
+    if (stage.kind == &terrain::thermal_stage) {
       run_thermal(maps, stage.values, within);
-    else
+    } else if (stage.kind == &terrain::hydraulic_stage) {
+      if (!hydraulic_) hydraulic_ = std::make_unique<HydraulicErosionGpu>(*library_);
+      hydraulic_->run(maps, stage.values, within);
+    } else {
       stage.kind->run(maps, stage.values, within);
+    }
     if (cancelled) return false;
   }
   if (progress) progress(1.0);

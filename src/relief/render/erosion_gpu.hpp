@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "relief/gl/shader.hpp"
+#include "relief/render/hydraulic_gpu.hpp"
 #include "relief/terrain/stage.hpp"
 
 namespace relief::render {
@@ -14,6 +15,8 @@ namespace relief::render {
 class StageRunnerGpu {
  public:
   explicit StageRunnerGpu(const gl::ShaderLibrary& library);
+  StageRunnerGpu(const StageRunnerGpu&) = delete;
+  StageRunnerGpu& operator=(const StageRunnerGpu&) = delete;
   ~StageRunnerGpu();
 
   // True when `kind` has a GPU pass.
@@ -27,8 +30,10 @@ class StageRunnerGpu {
   void run_thermal(terrain::TerrainMaps& maps, const ParameterValues& values,
                    const terrain::StageProgress& progress);
 
+  const gl::ShaderLibrary* library_;
   gl::ReloadableProgram thermal_shed_;
   gl::ReloadableProgram thermal_settle_;
+  std::unique_ptr<HydraulicErosionGpu> hydraulic_;  // made at its first use: three programs to compile
 };
 
 }  // namespace relief::render
