@@ -13,6 +13,7 @@ relief_add_test(test_core LABEL unit SOURCES core/test_core.cpp LIBS relief::cor
 relief_add_test(test_noise LABEL unit SOURCES noise/test_perlin.cpp noise/test_fbm.cpp noise/test_basis.cpp noise/test_fractal.cpp
                 noise/test_derivative.cpp noise/test_periodic.cpp noise/test_layered_terrain.cpp noise/test_spectrum.cpp noise/test_planet.cpp noise/test_precision.cpp LIBS relief::noise)
 relief_add_test(test_gl_heightmap LABEL gl SOURCES gl/test_heightmap_gpu.cpp gl/test_erosion_gpu.cpp LIBS relief::render)
+relief_add_test(test_gl_hydraulic LABEL gl SOURCES gl/test_hydraulic_gpu.cpp LIBS relief::render)
 relief_add_test(test_gl_stream_power LABEL gl SOURCES gl/test_stream_power_gpu.cpp LIBS relief::render)
 relief_add_test(test_io LABEL unit SOURCES io/test_png.cpp io/test_heightmap_file.cpp io/test_input_file.cpp io/test_readers_hostile.cpp LIBS relief::io)
 relief_add_test(test_gl_shader LABEL gl SOURCES gl/test_shader.cpp LIBS relief::gl)
@@ -24,6 +25,7 @@ if(RELIEF_BUILD_VIEWER)
 endif()
 relief_add_test(test_preset LABEL unit SOURCES io/test_preset.cpp LIBS relief::io)
 relief_add_test(test_erosion LABEL unit SOURCES terrain/test_stream_power.cpp terrain/test_thermal.cpp LIBS relief::terrain)
+relief_add_test(test_hydraulic LABEL unit SOURCES terrain/test_hydraulic.cpp LIBS relief::terrain relief::io)
 relief_add_test(test_cli LABEL gl SOURCES
   cli/test_cli.cpp
   cli/test_cli_inputs.cpp
@@ -35,6 +37,16 @@ relief_add_test(test_cli LABEL gl SOURCES
   LIBS relief::io relief::render)
 target_compile_definitions(test_cli PRIVATE RELIEF_BINARY="$<TARGET_FILE:relief>")
 add_dependencies(test_cli relief)
+relief_add_test(test_terrain LABEL unit SOURCES
+  terrain/test_drainage.cpp
+  terrain/test_fft.cpp
+  terrain/test_terrain_statistics.cpp
+  LIBS relief::terrain relief::io)
+relief_add_test(test_cli_analyze LABEL unit SOURCES
+  cli/test_cli_analyze.cpp
+  LIBS relief::io)
+target_compile_definitions(test_cli_analyze PRIVATE RELIEF_BINARY="$<TARGET_FILE:relief>")
+add_dependencies(test_cli_analyze relief)
 relief_add_test(test_vegetation LABEL unit SOURCES vegetation/test_lsystem.cpp vegetation/test_turtle.cpp vegetation/test_placement.cpp LIBS relief::vegetation)
 relief_add_test(test_camera LABEL unit SOURCES render/test_camera.cpp render/test_tessellation_rule.cpp render/test_tile_quadtree.cpp render/test_planet_camera.cpp LIBS relief::render)
 

@@ -26,9 +26,9 @@ std::string write_eroded_preset(const fs::path& folder) {
 }
 }  // namespace
 
-// The exported map is the layer stack's map run through the stages by the library's C++ references
-// (both ran on the GPU: within 1e-4 m), the masks lie beside it and the sidecar names them and where
-// each stage ran.
+// The exported map is the layer stack's map run through the stages (both on the GPU, within 1e-4 m of
+// the library's C++ references), the masks lie beside it and the sidecar names them and where each
+// stage ran.
 TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const std::string preset = write_eroded_preset(work());
   const Result plain =
@@ -85,4 +85,22 @@ TEST_F(Cli, MasksWithoutStagesAndStagesOnAPlanetAreRefused) {
   expect_refused(
       relief({"heightmap", "--preset", preset, "--size", "33", "--masks", "--out", in_work("missing/m.pfm")}),
       {"missing"}, {"eroded.json"});
+}
+
+// `relief stages` prints every stage kind and every parameter from the same descriptions the preset
+// reader uses, with its exact range and default; --markdown as tables.
+TEST_F(Cli, StagesListsEveryKindAndParameterFromItsDescription) {
+  const Result plain = relief({"stages"});
+  ASSERT_EQ(plain.exit_code, 0) << plain;
+  const Result markdown = relief({"stages", "--markdown"});
+  ASSERT_EQ(markdown.exit_code, 0) << markdown;
+  for (const relief::terrain::StageKind* kind : relief::terrain::stage_kinds()) {
+    EXPECT_NE(plain.out.find(std::string(kind->name) + ": "), std::string::npos) << kind->name;
+    EXPECT_NE(markdown.out.find("### `" + std::string(kind->name) + "`"), std::string::npos) << kind->name;
+    for (const relief::ParameterSpec& spec : kind->parameters) {
+      EXPECT_NE(plain.out.find("  " + std::string(spec.key) + " "), std::string::npos) << spec.key;
+      EXPECT_NE(markdown.out.find("| `" + std::string(spec.key) + "` | "), std::string::npos) << spec.key;
+      EXPECT_NE(markdown.out.find(relief::describe_range(spec)), std::string::npos) << spec.key;
+    }
+  }
 }

@@ -8,20 +8,22 @@
 
 #include "relief/gl/debug.hpp"
 #include "relief/gl/objects.hpp"
+#include "relief/terrain/hydraulic.hpp"
 #include "relief/terrain/stream_power.hpp"
 #include "relief/terrain/thermal.hpp"
 
 namespace relief::render {
 
 StageRunnerGpu::StageRunnerGpu(const gl::ShaderLibrary& library)
-    : thermal_shed_(library, {{GL_COMPUTE_SHADER, "thermal_shed.comp.glsl"}}),
-      thermal_settle_(library, {{GL_COMPUTE_SHADER, "thermal_settle.comp.glsl"}}),
-      stream_power_(library) {}
+    : library_(&library),
+      thermal_shed_(library, {{GL_COMPUTE_SHADER, "thermal_shed.comp.glsl"}}),
+      thermal_settle_(library, {{GL_COMPUTE_SHADER, "thermal_settle.comp.glsl"}}) {}
 
 StageRunnerGpu::~StageRunnerGpu() = default;
 
 bool StageRunnerGpu::has_gpu_pass(const terrain::StageKind& kind) const {
-  return &kind == &terrain::thermal_stage || &kind == &terrain::stream_power_stage;
+  return &kind == &terrain::thermal_stage || &kind == &terrain::hydraulic_stage ||
+         &kind == &terrain::stream_power_stage;
 }
 
 bool StageRunnerGpu::run(terrain::TerrainMaps& maps, std::span<const terrain::Stage> stages,
@@ -36,12 +38,17 @@ bool StageRunnerGpu::run(terrain::TerrainMaps& maps, std::span<const terrain::St
       return !cancelled;
     };
     const terrain::Stage& stage = stages[s];
-    if (stage.kind == &terrain::thermal_stage)
+    if (stage.kind == &terrain::thermal_stage) {
       run_thermal(maps, stage.values, within);
-    else if (stage.kind == &terrain::stream_power_stage)
-      stream_power_.run(maps, stage.values, within);
-    else
+    } else if (stage.kind == &terrain::hydraulic_stage) {
+      if (!hydraulic_) hydraulic_ = std::make_unique<HydraulicErosionGpu>(*library_);
+      hydraulic_->run(maps, stage.values, within);
+    } else if (stage.kind == &terrain::stream_power_stage) {
+      if (!stream_power_) stream_power_ = std::make_unique<StreamPowerGpu>(*library_);
+      stream_power_->run(maps, stage.values, within);
+    } else {
       stage.kind->run(maps, stage.values, within);
+    }
     if (cancelled) return false;
   }
   if (progress) progress(1.0);

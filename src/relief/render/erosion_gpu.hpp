@@ -4,17 +4,20 @@
 #include <string_view>
 
 #include "relief/gl/shader.hpp"
+#include "relief/render/hydraulic_gpu.hpp"
 #include "relief/render/stream_power_gpu.hpp"
 #include "relief/terrain/stage.hpp"
 
 namespace relief::render {
 
 // The GPU passes of the terrain pipeline's stages: compute shaders doing the same operations as the
-// stages' C++ references (terrain/*.cpp), so the tests hold GPU = CPU: thermal in float, stream power in
-// double (stream_power_gpu.hpp). A stage without a GPU pass runs on its reference.
+// stages' C++ references (terrain/*.cpp), so the tests hold GPU = CPU (stream power in double, as its
+// reference: stream_power_gpu.hpp). A stage without a GPU pass runs on its reference.
 class StageRunnerGpu {
  public:
   explicit StageRunnerGpu(const gl::ShaderLibrary& library);
+  StageRunnerGpu(const StageRunnerGpu&) = delete;
+  StageRunnerGpu& operator=(const StageRunnerGpu&) = delete;
   ~StageRunnerGpu();
 
   // True when `kind` has a GPU pass.
@@ -28,9 +31,11 @@ class StageRunnerGpu {
   void run_thermal(terrain::TerrainMaps& maps, const ParameterValues& values,
                    const terrain::StageProgress& progress);
 
+  const gl::ShaderLibrary* library_;
   gl::ReloadableProgram thermal_shed_;
   gl::ReloadableProgram thermal_settle_;
-  StreamPowerGpu stream_power_;
+  std::unique_ptr<HydraulicErosionGpu> hydraulic_;  // made at its first use: three programs to compile
+  std::unique_ptr<StreamPowerGpu> stream_power_;    // likewise: ten
 };
 
 }  // namespace relief::render
