@@ -44,11 +44,23 @@ std::vector<char> below(const std::vector<double>& heights, double sea_level) {
 
 // The fill's fixed point W_c = max(h_c, min over neighbours of W_n + rise(W_n)) by a plain priority flood
 // (every cell through the queue in order of its filled height): the order-independent fill the GPU
-// computes. The reference's fill_depressions takes raised cells through a FIFO first (Barnes' "pit"
-// queue), which on exact flats drains them towards the spill cell the queue reached first, not the
-// nearest one; elsewhere the two agree bit for bit.
+// computes (skipped, as the reference's, when every cell drains already). The reference's fill_depressions
+// takes raised cells through a FIFO first (Barnes' "pit" queue), which on exact flats drains them towards the
+// spill cell the queue reached first, not the nearest one; elsewhere the two agree bit for bit.
 std::vector<double> fixed_point_fill(const std::vector<double>& heights, int w, int h,
                                      const std::vector<char>& outlets) {
+  constexpr int dx[8] = {1, -1, 0, 0, 1, -1, 1, -1}, dz[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+  // Like fill_depressions, nothing to do when every cell that is not an outlet has a lower neighbour.
+  bool drains = true;
+  for (int j = 1; j < h - 1 && drains; ++j)
+    for (int i = 1; i < w - 1 && drains; ++i) {
+      const auto c = static_cast<std::size_t>(j * w + i);
+      bool lower = outlets[c] != 0;
+      for (int k = 0; k < 8 && !lower; ++k)
+        lower = heights[static_cast<std::size_t>((j + dz[k]) * w + i + dx[k])] < heights[c];
+      drains = lower;
+    }
+  if (drains) return heights;
   std::vector<double> filled = heights;
   std::vector<char> done(filled.size(), 0);
   using Entry = std::pair<double, std::int32_t>;
@@ -61,7 +73,6 @@ std::vector<double> fixed_point_fill(const std::vector<double>& heights, int w, 
         done[c] = 1;
       }
     }
-  constexpr int dx[8] = {1, -1, 0, 0, 1, -1, 1, -1}, dz[8] = {0, 0, 1, -1, 1, 1, -1, -1};
   while (!open.empty()) {
     const auto [level, c] = open.top();
     open.pop();

@@ -27,6 +27,7 @@ struct CellList {
 };
 static_assert(sizeof(CellList) == 32);
 constexpr std::size_t dispatch_offset = 8;  // of groups, one_y, one_z within a CellList
+constexpr std::size_t closed_offset = 4;    // of the flag: some cell has no lower neighbour
 constexpr std::size_t visits_offset = 32;   // of the visit lists in the control buffer
 // Fill passes (and levels) issued between two looks at whether the work is done: each look waits for
 // the GPU, each pass issued after the end costs an empty dispatch.
@@ -130,6 +131,7 @@ StreamPowerGpu::StreamPowerGpu(const gl::ShaderLibrary& library)
     : fill_init_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_init.comp.glsl"}}),
       fill_warm_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_warm.comp.glsl"}}),
       fill_check_(library, {{GL_COMPUTE_SHADER, "stream_power_fill_check.comp.glsl"}}),
+      drains_(library, {{GL_COMPUTE_SHADER, "stream_power_drains.comp.glsl"}}),
       fill_pass_(library, {{GL_COMPUTE_SHADER, "stream_power_fill.comp.glsl"}}),
       receivers_(library, {{GL_COMPUTE_SHADER, "stream_power_receivers.comp.glsl"}}),
       levels_(library, {{GL_COMPUTE_SHADER, "stream_power_levels.comp.glsl"}}),
@@ -143,6 +145,7 @@ std::vector<const gl::Program*> StreamPowerGpu::all_programs() {
   return {&fill_init_.program(),
           &fill_warm_.program(),
           &fill_check_.program(),
+          &drains_.program(),
           &fill_pass_.program(),
           &receivers_.get(gl::shader_defines({{"DEPOSIT", 0}})),
           &receivers_.get(gl::shader_defines({{"DEPOSIT", 1}})),
@@ -201,6 +204,21 @@ void StreamPowerGpu::phase_done(double& total) {
 
 int StreamPowerGpu::fill(Buffers& b, int previous_levels) {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  // As fill_depressions: nothing to fill when every cell drains already (most steps after the first).
+  clear(b.control, closed_offset, sizeof(std::uint32_t));
+  bind(heights_binding, b.heights);
+  bind(control_binding, b.control);
+  drains_.program().use();
+  glDispatchCompute(static_cast<GLuint>((b.width + 7) / 8), static_cast<GLuint>((b.height + 7) / 8), 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::uint32_t closed = 0;
+  b.control.read_bytes(closed_offset, sizeof(closed), &closed);
+  if (closed == 0) {
+    glCopyNamedBufferSubData(b.heights.id(), b.fill_a.id(), 0, 0,
+                             static_cast<GLsizeiptr>(b.cells * sizeof(double)));
+    bind(fill_a_binding, b.fill_a);
+    return 0;
+  }
   std::array<CellList, fill_batch + 1> fresh{};
   if (previous_levels == 0) {
     // The first pass visits every tile; tiles out of reach of an outlet change nothing and drop out.

@@ -15,9 +15,10 @@ namespace relief::render {
 // The stream-power stage (terrain/stream_power.cpp) as compute passes (stream_power_*.comp.glsl), in
 // double like the reference: its depression fill raises flats by 1e-9 of the height, which a float
 // cannot hold, and the receivers on those flats decide where whole rivers go. Each step:
-//  - the depression fill: Planchon & Darboux's fixed point, unique, so any schedule of updates reaches
-//    it; passes over 8 x 8 tiles (one invocation sweeping each) that the previous pass queued, starting
-//    from the previous step's network, until no tile changes;
+//  - the depression fill, skipped as in the reference when every cell has a lower neighbour: Planchon &
+//    Darboux's fixed point, unique, so any schedule of updates reaches it; passes over 8 x 8 tiles (one
+//    invocation sweeping each) that the previous pass queued, starting from the previous step's
+//    network, until no tile changes;
 //  - D8 receivers on the filled surface, with the reference's slopes and tie order;
 //  - the outlet-first order, one level (receiver steps to an outlet) per pass;
 //  - drainage area as integer cell counts, added to the receivers level by level from the deepest;
@@ -89,6 +90,7 @@ class StreamPowerGpu {
   gl::ReloadableProgram fill_init_;
   gl::ReloadableProgram fill_warm_;
   gl::ReloadableProgram fill_check_;
+  gl::ReloadableProgram drains_;
   gl::ReloadableProgram fill_pass_;
   gl::ProgramVariants receivers_;
   gl::ReloadableProgram levels_;
