@@ -427,3 +427,43 @@ TEST_F(GlTest, StreamPowerGpuCancelsBetweenSteps) {
   for (const char* mask : {"drainage_area", "eroded_depth", "sediment"})
     EXPECT_EQ(compare(on_gpu.masks[mask], cpu.masks[mask]).differ, 0u) << mask;
 }
+
+// A river that snakes through the whole map (walls between its reaches, a gap at alternate ends) is far
+// longer than the map is wide: the outlet-first order then needs more levels than the GPU first makes
+// room for, and grows. Network and a few steps still equal the reference.
+TEST_F(GlTest, StreamPowerGpuFollowsARiverLongerThanTheMap) {
+  const int size = 64;
+  HeightField field(size, size, 500.0f);  // walls
+  int rank = 0;                           // cells from the outlet along the river
+  for (int j = 1; j < size - 1; j += 2) {
+    for (int k = 0; k < size - 2; ++k) {
+      const int i = (j / 2) % 2 == 0 ? 1 + k : size - 2 - k;
+      field.at(i, j) = 0.01f * static_cast<float>(++rank);
+    }
+    if (j + 1 < size - 1)
+      field.at((j / 2) % 2 == 0 ? size - 2 : 1, j + 1) = 0.01f * static_cast<float>(++rank);
+  }
+  field.at(0, 1) = 0.0f;  // the mouth, on the border
+  const std::vector<double> heights = as_double(field);
+  const std::vector<char> sea = below(heights, -1e4);
+  const terrain::DrainageNetwork net = terrain::drainage_network(
+      terrain::fill_depressions(heights, size, size, &sea), size, size, 10.0, 10.0, &sea);
+  render::StreamPowerGpu gpu(shaders());
+  const render::StreamPowerGpu::Network got = gpu.network(heights, size, size, 10.0, 10.0);
+  EXPECT_GT(got.levels, 1500);  // a level a cell but where the river cuts a corner at a gap
+  std::size_t receivers_differ = 0, areas_differ = 0;
+  for (std::size_t c = 0; c < heights.size(); ++c) {
+    receivers_differ += got.receiver[c] != net.receiver[c];
+    areas_differ += static_cast<double>(got.area_cells[c]) * 100.0 != net.area[c];
+  }
+  EXPECT_EQ(receivers_differ, 0u);
+  EXPECT_EQ(areas_differ, 0u);
+
+  terrain::Stage stage = stream_power(Config{1.0, 0.0, false, true, 1}, 5);
+  stage.values.set("sea_level", -1e4, "");
+  terrain::TerrainMaps cpu{field, 10.0, 10.0, {}}, on_gpu = cpu;
+  terrain::run_stages(cpu, std::span(&stage, 1));
+  gpu.run(on_gpu, stage.values, {});
+  EXPECT_GT(compare(cpu.height, field).worst, 0.1);
+  EXPECT_LE(compare(on_gpu.height, cpu.height).worst, 1e-6);
+}

@@ -33,6 +33,7 @@ constexpr std::size_t visits_offset = 32;   // of the visit lists in the control
 // the GPU, each pass issued after the end costs an empty dispatch.
 constexpr int fill_batch = 16;
 constexpr int level_batch = 32;
+constexpr auto level_batch_size = static_cast<std::size_t>(level_batch);
 
 enum Binding : GLuint {
   heights_binding = 0,
@@ -78,8 +79,10 @@ double process_ms() {
 struct StreamPowerGpu::Buffers {
   int width, height;
   std::size_t cells;
-  std::size_t level_capacity;  // a chain can hold every inner cell: one level each, plus the border
-  int tiles_x, tiles_y;        // the fill's 8 x 8 tiles
+  // Levels `levels` has room for. A chain can hold every inner cell, one level each, but rivers reach an
+  // outlet in a few times the map's side: the buffer grows when a step needs more.
+  std::size_t level_capacity;
+  int tiles_x, tiles_y;  // the fill's 8 x 8 tiles
   std::size_t tiles;
   gl::Buffer heights, next_heights, fill_a, fill_b, rate, receiver, area, order, levels, visit_a, visit_b,
       queued, control, area_power, every_tile, donors;
@@ -89,7 +92,7 @@ struct StreamPowerGpu::Buffers {
       : width(w),
         height(h),
         cells(static_cast<std::size_t>(w) * static_cast<std::size_t>(h)),
-        level_capacity(cells + 2),
+        level_capacity(std::min(cells + 2, 4 * static_cast<std::size_t>(w + h) + level_batch_size + 2)),
         tiles_x((w + 7) / 8),
         tiles_y((h + 7) / 8),
         tiles(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y)),
@@ -324,6 +327,19 @@ int StreamPowerGpu::order_levels(Buffers& b, bool deposit) {
   std::size_t count = 0;  // levels: the first empty one
   std::vector<CellList> seen(level_batch + 1);
   while (count == 0) {
+    if (level + level_batch_size + 2 > b.level_capacity && b.level_capacity < b.cells + 2) {
+      const std::size_t capacity =
+          std::min(b.cells + 2, std::max(2 * b.level_capacity, level + level_batch_size + 2));
+      gl::Buffer grown(capacity * sizeof(CellList), nullptr);
+      glMemoryBarrier(GL_ALL_BARRIER_BITS);
+      glCopyNamedBufferSubData(b.levels.id(), grown.id(), 0, 0,
+                               static_cast<GLsizeiptr>(b.level_capacity * sizeof(CellList)));
+      clear(grown, b.level_capacity * sizeof(CellList), (capacity - b.level_capacity) * sizeof(CellList));
+      b.levels = std::move(grown);
+      b.level_capacity = capacity;
+      bind(levels_binding, b.levels);
+      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, b.levels.id());
+    }
     const std::size_t first = level;
     for (int k = 0; k < level_batch && level + 1 < b.level_capacity; ++k, ++level) {
       glProgramUniform1ui(levels.id(), level_location, static_cast<GLuint>(level));
