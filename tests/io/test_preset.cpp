@@ -716,8 +716,9 @@ TEST(Preset, BadStagesAreRefusedNamingTheKeyAndRange) {
              "'stages[0].steps' must be an integer");
   EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"diffusion", "a lot"}})),
              "'stages[0].diffusion' must be a number");
-  EXPECT_HAS(message_of(with_stage({{"kind", "stream_power"}, {"rainfall", 1}})),
-             "unknown preset key 'stages[0].rainfall' (known here: kind, steps, levels, finest_steps, time_step");
+  EXPECT_HAS(
+      message_of(with_stage({{"kind", "stream_power"}, {"rainfall", 1}})),
+      "unknown preset key 'stages[0].rainfall' (known here: kind, steps, levels, finest_steps, time_step");
   EXPECT_HAS(message_of(with_stage(json::array())), "'stages[0]' must be an object");
   json many = relief::to_json(TerrainPreset{});
   many["stages"] = json::array();
