@@ -139,7 +139,7 @@ Source generate(const AnalyzeOptions& options) {
                    spacing, spacing, options.pipeline)
           .height;
   source.spacing = {spacing, spacing};
-  if (preset.shading.water) source.sea_level = preset.shading.sea_level;
+  if (const double sea = world_sea_level(preset); std::isfinite(sea)) source.sea_level = sea;
   source.description = {{"preset", options.generation.preset_path},
                         {"size", preset.heightmap_size},
                         {"extent_m", preset.window.extent},

@@ -932,7 +932,7 @@ int run_bench(const BenchOptions& given) {
         terrain::Stage stage(*kind);
         stage.values.set("steps", steps, "");
         auto per_step = [&](bool on_gpu) {
-          terrain::TerrainMaps maps{start, spacing, spacing, {}};
+          terrain::TerrainMaps maps{start, spacing, spacing, {}, world_sea_level(input)};
           const auto begin = std::chrono::steady_clock::now();
           if (on_gpu) {
             gpu_stages.run(maps, std::span(&stage, 1));
@@ -977,7 +977,7 @@ int run_bench(const BenchOptions& given) {
     const auto begin = std::chrono::steady_clock::now();
     generator.generate(eroded.terrain, eroded.window, eroded.heightmap_size);
     const double spacing = static_cast<double>(eroded.window.extent) / (eroded.heightmap_size - 1);
-    terrain::TerrainMaps maps{generator.read_back(), spacing, spacing, {}};
+    terrain::TerrainMaps maps{generator.read_back(), spacing, spacing, {}, world_sea_level(eroded)};
     gpu_stages.run(maps, eroded.stages);
     const double whole_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();

@@ -54,7 +54,7 @@ class ProgressPrinter {
 terrain::TerrainMaps run_pipeline(const TerrainPreset& preset, HeightField heights, double spacing_x,
                                   double spacing_z, const PipelineOptions& options,
                                   render::StageRunnerGpu* gpu) {
-  terrain::TerrainMaps maps{std::move(heights), spacing_x, spacing_z, {}};
+  terrain::TerrainMaps maps{std::move(heights), spacing_x, spacing_z, {}, world_sea_level(preset)};
   if (options.no_stages || preset.stages.empty()) return maps;
   std::string names;
   for (const terrain::Stage& stage : preset.stages)

@@ -2,6 +2,10 @@
 // --spacing, generated presets, and refusals. No GL: every map here is read or made on the CPU.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "../support/cli_fixture.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/noise/heightmap.hpp"
@@ -209,3 +213,42 @@ TEST_F(Cli, AnalyzeRefusesBadOptionValuesAndCombinations) {
 }
 
 }  // namespace
+
+// Issue 12's realism bar: every eroded shipped preset (presets/*-eroded.json, the four named places at
+// least) has a slope-area concavity in [0.35, 0.60] and under 1 % of its land in closed depressions, by
+// `relief analyze`; its un-eroded original misses the bar. Channels from 2e4 m²: the islands' largest
+// basins drain less than the default 1e5 m².
+TEST_F(Cli, ErodedShippedPresetsMeasureLikeRealTerrainAndTheirOriginalsDoNot) {
+  const fs::path folder = fs::path(RELIEF_SOURCE_DIR) / "presets";
+  std::vector<std::string> eroded;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 12 && name.ends_with("-eroded.json")) eroded.push_back(name.substr(0, name.size() - 12));
+  }
+  std::sort(eroded.begin(), eroded.end());
+  for (const char* place : {"alpine", "canyons", "default", "volcanic-islands"})
+    EXPECT_NE(std::find(eroded.begin(), eroded.end(), place), eroded.end()) << place << "-eroded.json missing";
+  auto measure = [&](const std::string& file) {
+    const Result result = relief({"analyze", "--preset", (folder / file).string(), "--json", "--quiet",
+                                  "--channel-area", "2e4"});
+    EXPECT_EQ(result.exit_code, 0) << file << ": " << result;
+    return result.exit_code == 0 ? json::parse(result.out) : json::object();
+  };
+  for (const std::string& place : eroded) {
+    SCOPED_TRACE(place);
+    const json after = measure(place + "-eroded.json");
+    const json before = measure(place + ".json");
+    if (!after.contains("concavity") || !before.contains("concavity")) continue;
+    const double theta = after["concavity"], depressions = after["depression_fraction"];
+    RecordProperty(place + "_theta_before", std::to_string(before["concavity"].get<double>()));
+    RecordProperty(place + "_theta_after", std::to_string(theta));
+    EXPECT_GE(theta, 0.35);
+    EXPECT_LE(theta, 0.60);
+    EXPECT_LT(depressions, 0.01);
+    EXPECT_GT(after["stages"].get<int>(), 0);
+    const double theta_before = before["concavity"], depressions_before = before["depression_fraction"];
+    EXPECT_TRUE(theta_before < 0.35 || theta_before > 0.60 || depressions_before >= 0.01)
+        << "the un-eroded preset already passes: theta " << theta_before << ", depressions "
+        << depressions_before;
+  }
+}

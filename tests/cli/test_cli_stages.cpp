@@ -39,9 +39,9 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   ASSERT_EQ(eroded.exit_code, 0) << eroded;
   EXPECT_NE(eroded.err.find("stages (stream_power, thermal): 100%"), std::string::npos) << eroded;
 
-  relief::terrain::TerrainMaps maps{
-      relief::io::read_heightmap(in_work("plain.pfm")), 4096.0 / 64, 4096.0 / 64, {}};
   const relief::TerrainPreset loaded = relief::load_preset(preset);
+  relief::terrain::TerrainMaps maps{relief::io::read_heightmap(in_work("plain.pfm")), 4096.0 / 64, 4096.0 / 64,
+                                    {}, relief::world_sea_level(loaded)};
   relief::terrain::run_stages(maps, loaded.stages);
   const relief::HeightField written = relief::io::read_heightmap(in_work("e.pfm"));
   ASSERT_EQ(written.size(), maps.height.size());

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <queue>
 #include <string>
@@ -96,7 +97,15 @@ struct Config {
   bool follow = true;
   bool deposit = true;
   int levels = 1;
+  double sea_level = 0.0;     // the world's (TerrainMaps::sea_level)
+  double slope_limit = 90.0;  // degrees; 90: none
 };
+
+terrain::TerrainMaps maps_of(const HeightField& field, double dx, double dz, double sea_level) {
+  terrain::TerrainMaps maps{field, dx, dz, {}};
+  maps.sea_level = sea_level;
+  return maps;
+}
 
 terrain::Stage stream_power(const Config& config, int steps) {
   terrain::Stage stage(terrain::stream_power_stage);
@@ -108,13 +117,15 @@ terrain::Stage stream_power(const Config& config, int steps) {
   stage.values.set("deposit_in_depressions", config.deposit ? 1 : 0, "");
   stage.values.set("levels", config.levels, "");
   stage.values.set("finest_steps", steps, "");
+  stage.values.set("slope_limit", config.slope_limit, "");
   return stage;
 }
 
 std::string describe(const Config& c, int steps) {
   return "n " + std::to_string(c.n) + ", diffusion " + std::to_string(c.diffusion) +
          ", uplift_from_terrain " + std::to_string(c.follow) + ", deposit " + std::to_string(c.deposit) +
-         ", levels " + std::to_string(c.levels) + ", " + std::to_string(steps) + " steps";
+         ", levels " + std::to_string(c.levels) + ", slope limit " + std::to_string(c.slope_limit) + ", " +
+         std::to_string(steps) + " steps";
 }
 
 struct Difference {
@@ -197,14 +208,14 @@ TEST_F(GlTest, StreamPowerStageOnGpuEqualsReference) {
   const Config configs[] = {
       {1.0, 0.001, true, true, 1}, {1.0, 0.0, false, false, 1}, {2.0, 0.01, true, true, 1},
       {2.0, 0.0, false, false, 1}, {1.0, 0.05, true, true, 1},  {1.5, 0.001, true, true, 1},
-      {1.0, 0.001, true, true, 3},
+      {1.0, 0.001, true, true, 3}, {1.0, 0.0, true, true, 2, 0.0, 35.0}, {2.0, 0.001, true, true, 1, 0.0, 30.0},
   };
   for (const Config& config : configs) {
     for (const int steps : {10, 100}) {
       // n = 1.5 and the multi-scale schedule only add code paths a few steps already cover.
       if ((config.n == 1.5 || config.levels > 1) && steps == 100) continue;
       const terrain::Stage stage = stream_power(config, steps);
-      terrain::TerrainMaps cpu{start, 16.0, 16.0, {}}, on_gpu = cpu;
+      terrain::TerrainMaps cpu = maps_of(start, 16.0, 16.0, config.sea_level), on_gpu = cpu;
       terrain::run_stages(cpu, std::span(&stage, 1));
       ASSERT_TRUE(gpu.has_gpu_pass(*stage.kind));
       gpu.run(on_gpu, std::span(&stage, 1));
@@ -228,11 +239,12 @@ namespace {
 // The reference's step loop (terrain/stream_power.cpp, one level) with the order-independent fill in
 // place of fill_depressions: what the GPU computes where the reference's pit-first fill depends on the
 // order it reaches exact flats.
-HeightField fixed_point_reference(const HeightField& start, double spacing, const terrain::Stage& stage) {
+HeightField fixed_point_reference(const HeightField& start, double spacing, const terrain::Stage& stage,
+                                  double sea_level) {
   const ParameterValues& v = stage.values;
   const int w = start.width(), ht = start.height();
   const double dt = v["time_step"], uplift = v["uplift"], k = v["erodibility"], m = v["area_exponent"],
-               n = v["slope_exponent"], kh = v["diffusion"], sea_level = v["sea_level"];
+               n = v["slope_exponent"], kh = v["diffusion"];
   const bool follow = v["uplift_from_terrain"] != 0.0, deposit = v["deposit_in_depressions"] != 0.0;
   std::vector<double> h = as_double(start);
   const auto [low, high] = std::minmax_element(h.begin(), h.end());
@@ -295,6 +307,15 @@ HeightField fixed_point_reference(const HeightField& start, double spacing, cons
       }
     }
   }
+  // The stage's last act: a border above the land inside it comes down to its inner neighbour.
+  for (int j = 0; j < ht; ++j)
+    for (int i = 0; i < w; ++i) {
+      if (i != 0 && j != 0 && i != w - 1 && j != ht - 1) continue;
+      const auto c = static_cast<std::size_t>(j * w + i);
+      if (h[c] <= sea_level) continue;
+      const auto inner = static_cast<std::size_t>(std::clamp(j, 1, ht - 2) * w + std::clamp(i, 1, w - 2));
+      h[c] = std::min(h[c], h[inner]);
+    }
   HeightField result(w, ht);
   for (std::size_t c = 0; c < h.size(); ++c) result.values()[c] = static_cast<float>(h[c]);
   return result;
@@ -308,13 +329,13 @@ HeightField fixed_point_reference(const HeightField& start, double spacing, cons
 TEST_F(GlTest, StreamPowerWithFlatLakesMatchesTheFixedPointReference) {
   render::StageRunnerGpu gpu(shaders());
   const HeightField start = mountains(256, 16.0);
-  for (const Config& config : {Config{1.0, 0.01, false, true, 1}, Config{2.0, 0.0, false, true, 1}}) {
+  // Without a sea (only the border drains) the n = 1 runs keep more lakes.
+  const double no_sea = -std::numeric_limits<double>::infinity();
+  for (const Config& config : {Config{1.0, 0.01, false, true, 1, no_sea}, Config{2.0, 0.0, false, true, 1}}) {
     for (const int steps : {10, 100}) {
-      terrain::Stage stage = stream_power(config, steps);
-      // Without a sea (only the border drains) the n = 1 runs keep more lakes.
-      if (config.n == 1.0) stage.values.set("sea_level", -1e4, "");
-      const HeightField expected = fixed_point_reference(start, 16.0, stage);
-      terrain::TerrainMaps on_gpu{start, 16.0, 16.0, {}}, pit_first = on_gpu;
+      const terrain::Stage stage = stream_power(config, steps);
+      const HeightField expected = fixed_point_reference(start, 16.0, stage, config.sea_level);
+      terrain::TerrainMaps on_gpu = maps_of(start, 16.0, 16.0, config.sea_level), pit_first = on_gpu;
       gpu.run(on_gpu, std::span(&stage, 1));
       terrain::run_stages(pit_first, std::span(&stage, 1));
       const Difference heights = compare(on_gpu.height, expected);
@@ -333,7 +354,7 @@ TEST_F(GlTest, StreamPowerWithFlatLakesMatchesTheFixedPointReference) {
 TEST_F(GlTest, StreamPowerGpuRerunsAreBitIdentical) {
   render::StageRunnerGpu gpu(shaders());
   const terrain::Stage stage = stream_power(Config{2.0, 0.01, true, true, 1}, 20);
-  terrain::TerrainMaps first{mountains(192, 20.0), 20.0, 20.0, {}}, second = first;
+  terrain::TerrainMaps first = maps_of(mountains(192, 20.0), 20.0, 20.0, 0.0), second = first;
   gpu.run(first, std::span(&stage, 1));
   gpu.run(second, std::span(&stage, 1));
   ASSERT_GT(compare(first.height, mountains(192, 20.0)).worst, 1.0);
@@ -358,8 +379,7 @@ TEST_F(GlTest, StreamPowerGpuDrainsEveryCell) {
   }
   EXPECT_EQ(at_outlets, heights.size());
 
-  terrain::Stage stage = stream_power(Config{}, 5);
-  stage.values.set("sea_level", -1e4, "");
+  const terrain::Stage stage = stream_power(Config{}, 5);
   terrain::TerrainMaps maps{mountains(200, 20.0), 20.0, 25.0, {}};
   gpu.run(maps, stage.values, {});
   const HeightField& area = maps.masks.at("drainage_area");
@@ -392,7 +412,6 @@ TEST_F(GlTest, StreamPowerGpuReachesTheSteadyState) {
     stage.values.set("time_step", 1e5, "");
     stage.values.set("uplift_from_terrain", 0, "");
     stage.values.set("diffusion", 0, "");
-    stage.values.set("sea_level", -1e4, "");
     terrain::TerrainMaps maps{field, 30.0, 40.0, {}};
     gpu.run(maps, stage.values, {});
     const std::vector<double> heights = as_double(maps.height);
@@ -418,7 +437,7 @@ TEST_F(GlTest, StreamPowerGpuReachesTheSteadyState) {
 TEST_F(GlTest, StreamPowerGpuCancelsBetweenSteps) {
   render::StageRunnerGpu gpu(shaders());
   const terrain::Stage stage = stream_power(Config{}, 50);
-  terrain::TerrainMaps cpu{mountains(128, 32.0), 32.0, 32.0, {}}, on_gpu = cpu;
+  terrain::TerrainMaps cpu = maps_of(mountains(128, 32.0), 32.0, 32.0, 0.0), on_gpu = cpu;
   int calls_cpu = 0, calls_gpu = 0;
   EXPECT_FALSE(terrain::run_stages(cpu, std::span(&stage, 1), [&](double) { return ++calls_cpu < 4; }));
   EXPECT_FALSE(gpu.run(on_gpu, std::span(&stage, 1), [&](double) { return ++calls_gpu < 4; }));
@@ -459,8 +478,7 @@ TEST_F(GlTest, StreamPowerGpuFollowsARiverLongerThanTheMap) {
   EXPECT_EQ(receivers_differ, 0u);
   EXPECT_EQ(areas_differ, 0u);
 
-  terrain::Stage stage = stream_power(Config{1.0, 0.0, false, true, 1}, 5);
-  stage.values.set("sea_level", -1e4, "");
+  const terrain::Stage stage = stream_power(Config{1.0, 0.0, false, true, 1}, 5);
   terrain::TerrainMaps cpu{field, 10.0, 10.0, {}}, on_gpu = cpu;
   terrain::run_stages(cpu, std::span(&stage, 1));
   gpu.run(on_gpu, stage.values, {});

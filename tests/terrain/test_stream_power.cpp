@@ -2,9 +2,13 @@
 // itself, the network drains every cell, and the run is reproducible.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <numbers>
 #include <string>
+#include <utility>
 
 #include "relief/core/error.hpp"
 #include "relief/core/hash.hpp"
@@ -36,8 +40,7 @@ Stage stream_power(double m, double n, int steps, double dt) {
   stage.values.set("steps", steps, "");
   stage.values.set("time_step", dt, "");
   stage.values.set("uplift_from_terrain", 0, "");
-  stage.values.set("diffusion", 0, "");
-  stage.values.set("sea_level", -10000, "");  // only the border is base level
+  stage.values.set("diffusion", 0, "");  // the maps have no sea: only the border is base level
   return stage;
 }
 }  // namespace
@@ -167,7 +170,6 @@ TEST(StreamPower, MultiScaleReachesTheLongRunsLandscapeInFewerFineSteps) {
     stage.values.set("finest_steps", finest, "");
     stage.values.set("time_step", 5000, "");
     stage.values.set("diffusion", 0.01, "");
-    stage.values.set("sea_level", -10000, "");
     TerrainMaps maps{start, 10.0, 10.0, {}};
     run_stages(maps, std::span(&stage, 1));
     return maps;
@@ -199,8 +201,8 @@ TEST(StreamPower, TheSeaIsBaseLevel) {
     for (int i = 12; i < 36; ++i) start.at(i, j) = -40.0f - static_cast<float>((i + j) % 5);  // an inland sea
   Stage stage(stream_power_stage);
   stage.values.set("steps", 30, "");
-  stage.values.set("sea_level", 0, "");
   TerrainMaps maps{start, 10.0, 10.0, {}};
+  maps.sea_level = 0.0;
   run_stages(maps, std::span(&stage, 1));
   for (int j = 10; j < 30; ++j)
     for (int i = 12; i < 36; ++i) ASSERT_EQ(maps.height.at(i, j), start.at(i, j)) << i << "," << j;
@@ -209,4 +211,90 @@ TEST(StreamPower, TheSeaIsBaseLevel) {
   for (int j = 10; j < 30; ++j)
     largest_coastal_area = std::max(largest_coastal_area, maps.masks["drainage_area"].at(11, j));
   EXPECT_GT(largest_coastal_area, 300.0f);
+}
+
+// Threshold hillslopes: with a slope limit no cell stands above its receiver by more than the limit
+// allows (to 2 %: a neighbour solved after the cell may end lower than its receiver), while the same run
+// without it leaves slopes far steeper; rivers, far below the limit, are as high with it as without.
+TEST(StreamPower, SlopeLimitCapsHillslopesAndLeavesGentleRiversAlone) {
+  auto run_with = [](double limit_deg) {
+    Stage stage(stream_power_stage);
+    stage.values.set("steps", 40, "");
+    stage.values.set("time_step", 10000, "");
+    stage.values.set("uplift_from_terrain", 0, "");
+    stage.values.set("diffusion", 0, "");
+    stage.values.set("slope_limit", limit_deg, "");
+    TerrainMaps maps{bumpy(64, 64, 300.0f), 10.0, 10.0, {}};
+    run_stages(maps, std::span(&stage, 1));
+    return maps;
+  };
+  const TerrainMaps limited = run_with(30.0), free = run_with(90.0);
+  const double max_slope = std::tan(30.0 * std::numbers::pi / 180.0);
+  auto steepest = [](const TerrainMaps& maps) {
+    const DrainageNetwork net =
+        drainage_network(fill_depressions(maps.height), maps.height.width(), maps.height.height(), 10.0, 10.0);
+    double worst = 0.0;
+    for (std::size_t c = 0; c < net.receiver.size(); ++c) {
+      const auto r = static_cast<std::size_t>(net.receiver[c]);
+      if (r != c)
+        worst = std::max(worst, (double(maps.height.values()[c]) - maps.height.values()[r]) / net.distance[c]);
+    }
+    return worst;
+  };
+  // The cap holds towards the receiver of the solve; a neighbour solved later may end a little lower.
+  EXPECT_LE(steepest(limited), max_slope * 1.02);
+  EXPECT_GT(steepest(free), 2.0 * max_slope);
+  // Rivers (here from 100 cells of drainage) lie well below the limit: on average as high either way.
+  double limited_sum = 0.0, free_sum = 0.0;
+  int rivers = 0;
+  for (std::size_t c = 0; c < free.height.size(); ++c)
+    if (free.masks.at("drainage_area").values()[c] >= 100.0f * 100.0f) {
+      limited_sum += limited.height.values()[c];
+      free_sum += free.height.values()[c];
+      ++rivers;
+    }
+  ASSERT_GT(rivers, 50);
+  RecordProperty("river_mean_height_m_limited", std::to_string(limited_sum / rivers));
+  RecordProperty("river_mean_height_m_free", std::to_string(free_sum / rivers));
+  EXPECT_NEAR(limited_sum / rivers, free_sum / rivers, 0.05 * std::abs(free_sum / rivers) + 0.5);
+}
+
+// The world's sea level must be a height: NaN and +inf are refused, naming the value; -inf is no sea.
+TEST(StreamPower, SeaLevelThatIsNotAHeightIsRefused) {
+  Stage stage(stream_power_stage);
+  stage.values.set("steps", 2, "");
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    TerrainMaps maps{bumpy(16, 16, 50.0f), 10.0, 10.0, {}};
+    maps.sea_level = bad;
+    try {
+      run_stages(maps, std::span(&stage, 1));
+      FAIL() << "accepted " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("sea level"), std::string::npos) << e.what();
+    }
+  }
+  TerrainMaps none{bumpy(16, 16, 50.0f), 10.0, 10.0, {}};
+  EXPECT_TRUE(run_stages(none, std::span(&stage, 1)));
+}
+
+// The border is base level at its generated height; where it stood above the eroded land inside, it
+// comes down to its inner neighbour at the end, so no wall of uneroded heights rims the map.
+TEST(StreamPower, TheBorderDoesNotStandAsAWallAroundTheErodedMap) {
+  HeightField start = bumpy(40, 40, 30.0f);
+  for (int k = 0; k < 40; ++k)
+    for (const auto& [i, j] : {std::pair{k, 0}, std::pair{k, 39}, std::pair{0, k}, std::pair{39, k}})
+      start.at(i, j) = k == 20 ? 0.0f : 500.0f;  // a high rim with one low outlet on each side
+  Stage stage(stream_power_stage);
+  stage.values.set("steps", 20, "");
+  TerrainMaps maps{start, 10.0, 10.0, {}};
+  run_stages(maps, std::span(&stage, 1));
+  int lowered = 0;
+  for (int k = 0; k < 40; ++k) {
+    const int inner = std::clamp(k, 1, 38);
+    EXPECT_LE(maps.height.at(k, 0), maps.height.at(inner, 1)) << k;
+    EXPECT_LE(maps.height.at(0, k), maps.height.at(1, inner)) << k;
+    lowered += maps.height.at(k, 0) < 500.0f;
+  }
+  EXPECT_GT(lowered, 30);
+  EXPECT_EQ(maps.height.at(20, 0), 0.0f);  // an outlet below its neighbour keeps its height
 }

@@ -700,6 +700,11 @@ LodMode parse_lod_mode(std::string_view name) {
   throw Error("unknown level-of-detail mode '" + std::string(name) + "' (known: grid, tess)");
 }
 
+double world_sea_level(const TerrainPreset& preset) {
+  return preset.shading.water ? static_cast<double>(preset.shading.sea_level)
+                              : -std::numeric_limits<double>::infinity();
+}
+
 void validate(const TerrainPreset& preset) {
   // One set of ranges: a round trip through JSON applies exactly the checks a file gets.
   (void)preset_from_json(to_json(preset));

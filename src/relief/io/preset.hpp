@@ -112,6 +112,10 @@ inline constexpr int min_grid_size = 2;
 inline constexpr std::size_t max_stages = 32;
 inline constexpr int max_grid_size = 4096;
 
+// The world's sea for the terrain pipeline and its analysis: the preset's sea level where it draws
+// water, else none (-infinity).
+double world_sea_level(const TerrainPreset& preset);
+
 // Every value checked against its range; throws relief::Error naming the key path, value and range.
 void validate(const TerrainPreset& preset);
 

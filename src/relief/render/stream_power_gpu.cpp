@@ -125,6 +125,8 @@ struct StreamPowerGpu::StepSettings {
   double erodibility_time = 0.0;  // K dt
   double slope_exponent = 1.0;
   std::array<double, 8> distance_power{};
+  std::array<double, 8> max_drop{};  // the slope limit times the distance to neighbour k
+  bool limited = false;              // SLOPE_LIMIT
   int erode_variant = 1;  // SLOPE_EXPONENT: 1, 2, or 0 for any other n
   int substeps = 0;       // diffusion; 0 without
   double sub_k = 0.0, dx2 = 0.0, dz2 = 0.0;
@@ -145,19 +147,21 @@ StreamPowerGpu::StreamPowerGpu(const gl::ShaderLibrary& library)
 StreamPowerGpu::~StreamPowerGpu() = default;
 
 std::vector<const gl::Program*> StreamPowerGpu::all_programs() {
-  return {&fill_init_.program(),
-          &fill_warm_.program(),
-          &fill_check_.program(),
-          &drains_.program(),
-          &fill_pass_.program(),
-          &receivers_.get(gl::shader_defines({{"DEPOSIT", 0}})),
-          &receivers_.get(gl::shader_defines({{"DEPOSIT", 1}})),
-          &levels_.program(),
-          &area_.program(),
-          &diffuse_.program(),
-          &erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", 0}})),
-          &erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", 1}})),
-          &erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", 2}}))};
+  std::vector<const gl::Program*> programs = {&fill_init_.program(),
+                                              &fill_warm_.program(),
+                                              &fill_check_.program(),
+                                              &drains_.program(),
+                                              &fill_pass_.program(),
+                                              &receivers_.get(gl::shader_defines({{"DEPOSIT", 0}})),
+                                              &receivers_.get(gl::shader_defines({{"DEPOSIT", 1}})),
+                                              &levels_.program(),
+                                              &area_.program(),
+                                              &diffuse_.program()};
+  for (int exponent : {0, 1, 2})
+    for (int limit : {0, 1})
+      programs.push_back(
+          &erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", exponent}, {"SLOPE_LIMIT", limit}})));
+  return programs;
 }
 
 StreamPowerGpu::Buffers& StreamPowerGpu::buffers_for(int width, int height) {
@@ -394,8 +398,10 @@ void StreamPowerGpu::erode(Buffers& b, int levels, const StepSettings& s) {
   bind(order_binding, b.order);
   bind(levels_binding, b.levels);
   bind(area_power_binding, b.area_power);
-  const gl::Program& program = erode_.get(gl::shader_defines({{"SLOPE_EXPONENT", s.erode_variant}}));
+  const gl::Program& program = erode_.get(
+      gl::shader_defines({{"SLOPE_EXPONENT", s.erode_variant}, {"SLOPE_LIMIT", s.limited ? 1 : 0}}));
   program.use();
+  if (s.limited) glProgramUniform1dv(program.id(), program.location("u_max_drop"), 8, s.max_drop.data());
   glProgramUniform1d(program.id(), program.location("u_time_step"), s.time_step);
   glProgramUniform1d(program.id(), program.location("u_erodibility_time"), s.erodibility_time);
   glProgramUniform1d(program.id(), program.location("u_slope_exponent"), s.slope_exponent);
@@ -438,114 +444,50 @@ void StreamPowerGpu::diffuse(Buffers& b, const StepSettings& s) {
   }
 }
 
-namespace {
-// The reference's multi-scale schedule and resampling (terrain/stream_power.cpp), on the CPU: they run
-// once a level, not once a step, and in double like the reference, so the levels start from the same
-// heights as there.
-std::vector<double> subsample(const std::vector<double>& fine, int w, int ht, int cw, int cht) {
-  std::vector<double> coarse(static_cast<std::size_t>(cw) * static_cast<std::size_t>(cht));
-  for (int j = 0; j < cht; ++j)
-    for (int i = 0; i < cw; ++i)
-      coarse[static_cast<std::size_t>(j) * static_cast<std::size_t>(cw) + static_cast<std::size_t>(i)] =
-          fine[static_cast<std::size_t>(std::min(2 * j, ht - 1)) * static_cast<std::size_t>(w) +
-               static_cast<std::size_t>(std::min(2 * i, w - 1))];
-  return coarse;
-}
-
-std::vector<double> upsample(const std::vector<double>& coarse, int cw, int cht, int w, int ht) {
-  std::vector<double> fine(static_cast<std::size_t>(w) * static_cast<std::size_t>(ht));
-  auto at = [&](int i, int j) {
-    return coarse[static_cast<std::size_t>(std::min(j, cht - 1)) * static_cast<std::size_t>(cw) +
-                  static_cast<std::size_t>(std::min(i, cw - 1))];
-  };
-  for (int j = 0; j < ht; ++j)
-    for (int i = 0; i < w; ++i) {
-      const int ci = i / 2, cj = j / 2;
-      const double fx = (i % 2) * 0.5, fz = (j % 2) * 0.5;
-      const double top = at(ci, cj) * (1.0 - fx) + at(ci + 1, cj) * fx;
-      const double bottom = at(ci, cj + 1) * (1.0 - fx) + at(ci + 1, cj + 1) * fx;
-      fine[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] =
-          top * (1.0 - fz) + bottom * fz;
-    }
-  return fine;
-}
-
-}  // namespace
-
-struct StreamPowerGpu::Settings {
-  double dt, uplift, k, m, n, kh, sea_level;
-  bool follow, deposit;
-};
-
-namespace {
-std::vector<double> uplift_rates(const std::vector<double>& h0, int w, int ht,
-                                 const StreamPowerGpu::Settings& s) {
-  const auto [low, high] = std::minmax_element(h0.begin(), h0.end());
-  std::vector<double> rate(h0.size(), s.uplift);
-  for (int j = 0; j < ht; ++j)
-    for (int i = 0; i < w; ++i) {
-      const auto c = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
-      if (i == 0 || j == 0 || i == w - 1 || j == ht - 1 || h0[c] <= s.sea_level)
-        rate[c] = 0.0;
-      else if (s.follow && *high > *low)
-        rate[c] = s.uplift * (h0[c] - *low) / (*high - *low);
-    }
-  return rate;
-}
-
-// The reference's refusal of diffusion too strong for its explicit sub-steps, word for word.
-void check_diffusion_substeps(double k, double dt, double dx, double dz) {
-  if (k <= 0.0) return;
-  constexpr double max_substeps = 1024;
-  const double substeps = std::ceil(dt * k * (2.0 / (dx * dx) + 2.0 / (dz * dz)) / 0.5);
-  if (substeps > max_substeps)
-    throw Error("stream_power: diffusion " + format_shortest(k) + " m²/yr over time_step " +
-                format_shortest(dt) + " yr on samples " + format_shortest(dx) + " x " + format_shortest(dz) +
-                " m apart needs " + format_shortest(substeps) + " explicit substeps a step, more than " +
-                format_shortest(max_substeps) + ": lower time_step or diffusion");
-}
-}  // namespace
-
-bool StreamPowerGpu::erode_level(std::vector<double>& h, const std::vector<double>& rate, int w, int ht,
-                                 double dx, double dz, double finest_cell_area, const Settings& settings_,
-                                 int steps, const std::function<bool()>& step_done,
-                                 std::vector<std::uint32_t>& area_cells) {
+std::vector<double> StreamPowerGpu::erode_level(std::vector<double>& h, const terrain::StreamPowerLevel& level,
+                                                const terrain::StreamPowerSettings& settings,
+                                                const std::function<bool()>& step_done) {
+  const int w = level.width, ht = level.height;
+  const double dx = level.dx, dz = level.dz;
   const auto count = static_cast<std::size_t>(w) * static_cast<std::size_t>(ht);
   StepSettings s;
-  s.time_step = settings_.dt;
-  s.erodibility_time = settings_.k * settings_.dt;
-  s.slope_exponent = settings_.n;
-  s.erode_variant = settings_.n == 1.0 ? 1 : settings_.n == 2.0 ? 2 : 0;
-  for (int d = 0; d < 8; ++d)
-    s.distance_power[static_cast<std::size_t>(d)] =
-        std::pow(std::hypot(neighbour_dx[d] * dx, neighbour_dz[d] * dz), settings_.n);
-  if (settings_.kh > 0.0) {
-    const double limit = 0.5 / (settings_.kh * (2.0 / (dx * dx) + 2.0 / (dz * dz)));
-    s.substeps = static_cast<int>(std::ceil(settings_.dt / limit));
-    s.sub_k = settings_.dt / s.substeps * settings_.kh;
-    s.dx2 = dx * dx;
-    s.dz2 = dz * dz;
+  s.time_step = settings.time_step;
+  s.erodibility_time = settings.erodibility * settings.time_step;
+  s.slope_exponent = settings.slope_exponent;
+  s.erode_variant = settings.slope_exponent == 1.0 ? 1 : settings.slope_exponent == 2.0 ? 2 : 0;
+  s.limited = std::isfinite(settings.max_slope);
+  for (int d = 0; d < 8; ++d) {
+    // The reference's distance to a receiver (drainage_network), so the products below are its own.
+    const double distance = std::hypot(neighbour_dx[d] * dx, neighbour_dz[d] * dz);
+    s.distance_power[static_cast<std::size_t>(d)] = std::pow(distance, settings.slope_exponent);
+    s.max_drop[static_cast<std::size_t>(d)] = s.limited ? settings.max_slope * distance : 0.0;
   }
+  const terrain::DiffusionSchedule diffusion =
+      terrain::diffusion_schedule(settings.diffusion, settings.time_step, dx, dz);
+  s.substeps = diffusion.substeps;
+  s.sub_k = diffusion.sub_time * settings.diffusion;
+  s.dx2 = dx * dx;
+  s.dz2 = dz * dz;
   // A drainage area is a whole number of cells, so (A - excess)^m comes from a table the CPU fills with
   // std::pow as the reference evaluates it (its sums of cell areas are exact where dx dz has few
   // mantissa bits). A coarse level counts each cell's own area as one finest cell, like the reference.
-  const double cell_area = dx * dz, own_area_excess = dx * dz - finest_cell_area;
+  const double cell_area = dx * dz;
   std::vector<double> area_power(count + 1, 0.0);
   for (std::size_t c = 1; c <= count; ++c)
-    area_power[c] = std::pow(static_cast<double>(c) * cell_area - own_area_excess, settings_.m);
+    area_power[c] = std::pow(static_cast<double>(c) * cell_area - level.own_area_excess, settings.area_exponent);
 
   Buffers& b = buffers_for(w, ht);
   upload_heights(b, h);
   set_distances(dx, dz);
-  set_sea_level(settings_.sea_level);
-  b.rate.update(0, count * sizeof(double), rate.data());
+  set_sea_level(settings.sea_level);
+  b.rate.update(0, count * sizeof(double), level.uplift_rate->data());
   b.area_power.update(0, area_power.size() * sizeof(double), area_power.data());
   bool any_step = false;
   int levels = 0;  // of the previous step's network: the next fill starts from it
-  for (int step = 0; step < steps; ++step) {
+  for (int step = 0; step < level.steps; ++step) {
     const int passes = fill(b, levels);
     phase_done(timings_.fill);
-    levels = order_levels(b, settings_.deposit);
+    levels = order_levels(b, settings.deposit_in_depressions);
     phase_done(timings_.levels);
     accumulate_area(b, levels);
     phase_done(timings_.area);
@@ -563,86 +505,27 @@ bool StreamPowerGpu::erode_level(std::vector<double>& h, const std::vector<doubl
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   gl::check_errors("stream power erosion");
   h = b.heights.read<double>(count);
-  if (any_step) area_cells = b.area.read<std::uint32_t>(count);
-  return any_step;
+  std::vector<double> area;
+  if (any_step) {
+    const std::vector<std::uint32_t> cells = b.area.read<std::uint32_t>(count);
+    area.resize(count);
+    for (std::size_t c = 0; c < count; ++c) area[c] = static_cast<double>(cells[c]) * cell_area;
+  }
+  return area;
 }
 
 void StreamPowerGpu::run(terrain::TerrainMaps& maps, const ParameterValues& v,
                          const terrain::StageProgress& progress) {
-  terrain::validate(maps);
-  HeightField& field = maps.height;
-  Settings s{};
-  s.dt = v["time_step"];
-  s.uplift = v["uplift"];
-  s.k = v["erodibility"];
-  s.m = v["area_exponent"];
-  s.n = v["slope_exponent"];
-  s.kh = v["diffusion"];
-  s.sea_level = v["sea_level"];
-  s.follow = v["uplift_from_terrain"] != 0.0;
-  s.deposit = v["deposit_in_depressions"] != 0.0;
-  const auto steps = static_cast<int>(v["steps"]);
-  const auto finest_steps = static_cast<int>(v["finest_steps"]);
-  struct Level {
-    std::vector<double> h0;
-    int w, ht;
-    double dx, dz;
-  };
-  check_diffusion_substeps(s.kh, s.dt, maps.spacing_x, maps.spacing_z);
-  std::vector<Level> levels{{std::vector<double>(field.values().begin(), field.values().end()), field.width(),
-                             field.height(), maps.spacing_x, maps.spacing_z}};
-  while (static_cast<int>(levels.size()) < static_cast<int>(v["levels"]) && levels.back().w >= 17 &&
-         levels.back().ht >= 17) {
-    const Level& fine = levels.back();
-    const int cw = (fine.w + 1) / 2, cht = (fine.ht + 1) / 2;
-    levels.push_back({subsample(fine.h0, fine.w, fine.ht, cw, cht), cw, cht, 2.0 * fine.dx, 2.0 * fine.dz});
-  }
-  const auto count = levels.size();
-  const auto steps_of = [&](std::size_t level) { return level == 0 && count > 1 ? finest_steps : steps; };
-  int total_steps = 0, done = 0;
-  for (std::size_t l = 0; l < count; ++l) total_steps += steps_of(l);
-  bool stopped = false;
-  const std::function<bool()> step_done = [&] {
-    ++done;
-    stopped = progress && !progress(static_cast<double>(done) / total_steps);
-    return !stopped;
-  };
   if (timing_) {
     glFinish();
     phase_start_ = process_ms();
   }
-  std::vector<double> h = levels.back().h0;
-  std::vector<std::uint32_t> area_cells;
-  std::size_t area_level = count;  // the level whose network area_cells holds
-  for (std::size_t l = count; l-- > 0;) {
-    const Level& level = levels[l];
-    if (l + 1 < count) {
-      const Level& coarse = levels[l + 1];
-      const std::vector<double> up = upsample(h, coarse.w, coarse.ht, level.w, level.ht);
-      const std::vector<double> base = upsample(coarse.h0, coarse.w, coarse.ht, level.w, level.ht);
-      h.resize(up.size());
-      for (std::size_t c = 0; c < up.size(); ++c) h[c] = up[c] + (level.h0[c] - base[c]);
-    }
-    if (!stopped &&
-        erode_level(h, uplift_rates(level.h0, level.w, level.ht, s), level.w, level.ht, level.dx, level.dz,
-                    maps.spacing_x * maps.spacing_z, s, steps_of(l), step_done, area_cells))
-      area_level = l;
-  }
-  const Level& finest = levels.front();
-  const std::vector<double> rate = uplift_rates(finest.h0, finest.w, finest.ht, s);
-  HeightField area(finest.w, finest.ht), eroded_map(finest.w, finest.ht), sediment_map(finest.w, finest.ht);
-  const double cell_area = finest.dx * finest.dz;
-  for (std::size_t c = 0; c < h.size(); ++c) {
-    field.values()[c] = static_cast<float>(h[c]);
-    const double change = h[c] - (finest.h0[c] + rate[c] * s.dt * done);
-    area.values()[c] = area_level == 0 ? static_cast<float>(static_cast<double>(area_cells[c]) * cell_area)
-                                       : static_cast<float>(cell_area);
-    eroded_map.values()[c] = static_cast<float>(std::max(0.0, -change));
-    sediment_map.values()[c] = static_cast<float>(std::max(0.0, change));
-  }
-  maps.masks["drainage_area"] = std::move(area);
-  maps.masks["eroded_depth"] = std::move(eroded_map);
-  maps.masks["sediment"] = std::move(sediment_map);
+  terrain::run_stream_power(maps, v, progress,
+                            [this](std::vector<double>& h, const terrain::StreamPowerLevel& level,
+                                   const terrain::StreamPowerSettings& settings,
+                                   const std::function<bool()>& step_done) {
+                              return erode_level(h, level, settings, step_done);
+                            });
 }
 
 StreamPowerGpu::Network StreamPowerGpu::network(const std::vector<double>& heights, int width, int height,

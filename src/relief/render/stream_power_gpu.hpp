@@ -9,6 +9,7 @@
 #include "relief/gl/program_variants.hpp"
 #include "relief/gl/shader.hpp"
 #include "relief/terrain/stage.hpp"
+#include "relief/terrain/stream_power.hpp"
 
 namespace relief::render {
 
@@ -29,7 +30,7 @@ namespace relief::render {
 // are bit-identical. The fill is the order-independent one; the reference's priority flood takes
 // raised cells first-in first-out, which on exact flats (ties within its rise) drains them towards the
 // spill cell its queue reached first: there the two can route differently, elsewhere they agree bit for
-// bit. The multi-scale schedule (levels) resamples on the CPU between levels, as the reference does.
+// bit. The multi-scale schedule is the reference's own (terrain::run_stream_power), around these passes.
 class StreamPowerGpu {
  public:
   explicit StreamPowerGpu(const gl::ShaderLibrary& library);
@@ -65,18 +66,16 @@ class StreamPowerGpu {
   const Timings& timings() const { return timings_; }
   void reset_timings() { timings_ = {}; }
 
-  struct Settings;  // the stage's parameters as the reference reads them
-
  private:
   struct Buffers;
   struct StepSettings;
   std::vector<const gl::Program*> all_programs();
   Buffers& buffers_for(int width, int height);
   void set_sea_level(double sea_level);
-  // `steps` steps of one level of the schedule on h; false if none ran (then area_cells is untouched).
-  bool erode_level(std::vector<double>& h, const std::vector<double>& rate, int w, int ht, double dx,
-                   double dz, double finest_cell_area, const Settings& settings, int steps,
-                   const std::function<bool()>& step_done, std::vector<std::uint32_t>& area_cells);
+  // The solver of one level for terrain::run_stream_power: the reference's steps as compute passes.
+  std::vector<double> erode_level(std::vector<double>& h, const terrain::StreamPowerLevel& level,
+                                  const terrain::StreamPowerSettings& settings,
+                                  const std::function<bool()>& step_done);
   void upload_heights(Buffers& b, const std::vector<double>& heights);
   void set_distances(double spacing_x, double spacing_z);
   // From +infinity, or from the previous step's network when it has `previous_levels` levels.

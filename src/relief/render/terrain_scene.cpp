@@ -41,7 +41,7 @@ void TerrainScene::regenerate() {
   masks_.clear();
   if (!preset_.stages.empty()) {
     const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
-    terrain::TerrainMaps maps{generator_.read_back(), spacing, spacing, {}};
+    terrain::TerrainMaps maps{generator_.read_back(), spacing, spacing, {}, world_sea_level(preset_)};
     stage_runner_.run(maps, preset_.stages, stage_progress_);
     generator_.upload(maps.height);
     masks_ = std::move(maps.masks);

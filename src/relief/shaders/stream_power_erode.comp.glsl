@@ -1,7 +1,8 @@
 #version 450 core
 // The implicit stream-power solve (Braun & Willett 2013) for the cells of one level, whose receivers
 // (the level before) are final: the reference's update, in the same double operations. SLOPE_EXPONENT
-// picks the solver at compile time: 1 the closed form, 2 Newton with drop * drop, 0 Newton with pow.
+// picks the solver at compile time: 1 the closed form, 2 Newton with drop * drop, 0 Newton with pow;
+// SLOPE_LIMIT 1 caps the drop to the receiver at the slope limit (threshold hillslopes).
 layout(local_size_x = 64) in;
 #include "stream_power_common.glsl"
 layout(std430, binding = 0) buffer Heights { double heights[]; };
@@ -17,6 +18,9 @@ uniform double u_time_step;
 uniform double u_erodibility_time;  // K dt
 uniform double u_distance_power[8];  // distance to neighbour k to the power n
 uniform double u_slope_exponent;
+#if SLOPE_LIMIT == 1
+uniform double u_max_drop[8];  // tan(slope limit) times the distance to neighbour k
+#endif
 
 #if SLOPE_EXPONENT == 0
 // x^y for x > 0 as exp(y log x), in double: GLSL has no double pow. Both within a few ulps, which the
@@ -86,6 +90,9 @@ void main() {
       }
       x = next;
     }
+#endif
+#if SLOPE_LIMIT == 1
+    x = min(x, base + u_max_drop[direction]);
 #endif
   }
   heights[c] = x;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "relief/core/error.hpp"
 #include "relief/terrain/hydraulic.hpp"
@@ -32,6 +33,9 @@ void validate(const TerrainMaps& maps) {
   for (double spacing : {maps.spacing_x, maps.spacing_z})
     if (!std::isfinite(spacing) || spacing <= 0.0)
       throw Error("sample spacing " + format_shortest(spacing) + " m is not a finite distance above 0");
+  if (std::isnan(maps.sea_level) || maps.sea_level == std::numeric_limits<double>::infinity())
+    throw Error("sea level " + format_shortest(maps.sea_level) +
+                " m is not a height (a finite value, or -inf for no sea)");
   const HeightField& h = maps.height;
   for (int j = 0; j < h.height(); ++j)
     for (int i = 0; i < h.width(); ++i)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <span>
 #include <string>
@@ -14,12 +15,14 @@ namespace relief::terrain {
 
 // What the terrain pipeline works on and produces: the height field (row j = z index, metres), the
 // distance between samples, and named masks of the same size that stages write (drainage area, water
-// depth, deposited sediment...). Later stages may read the masks of earlier ones.
+// depth, deposited sediment...). Later stages may read the masks of earlier ones. The sea level is
+// the world's (a preset's where it draws water): stages that need a base level end their rivers there.
 struct TerrainMaps {
   HeightField height;
   double spacing_x = 1.0;  // metres between neighbouring columns
   double spacing_z = 1.0;  // and rows
   std::map<std::string, HeightField, std::less<>> masks;
+  double sea_level = -std::numeric_limits<double>::infinity();  // metres; none by default
 };
 
 // Called by long stages between steps with the fraction done in [0, 1]; returning false cancels the

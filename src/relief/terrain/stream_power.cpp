@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 #include "relief/core/error.hpp"
@@ -25,7 +27,8 @@ constexpr std::array<ParameterSpec, 12> parameters = {{
     {"uplift", "Uplift", ParameterType::real, 0, 0.1, 5e-4, "m/yr", "Rock uplift rate U.", true},
     {"uplift_from_terrain", "Uplift follows terrain", ParameterType::boolean, 0, 1, 1, "",
      "Scale the uplift by the generated height (0 at the lowest sample, U at the highest), so mountains "
-     "stay where the layers put them."},
+     "stay where the layers put them; uniform uplift instead reaches the steady state whose river "
+     "profiles have the concavity m / n."},
     {"erodibility", "Erodibility", ParameterType::real, 1e-9, 1e-2, 2e-5, "m^(1-2m)/yr",
      "K: how fast water cuts rock for a given drainage area and slope.", true},
     {"area_exponent", "Area exponent", ParameterType::real, 0.1, 2, 0.45, "",
@@ -33,8 +36,10 @@ constexpr std::array<ParameterSpec, 12> parameters = {{
     {"slope_exponent", "Slope exponent", ParameterType::real, 0.5, 4, 1, "", "n in K A^m S^n."},
     {"diffusion", "Diffusion", ParameterType::real, 0, 10, 0.001, "m²/yr",
      "k_h: soil creep rounding ridges and hillslopes.", true},
-    {"sea_level", "Sea level", ParameterType::real, -10000, 10000, 0, "m",
-     "Rivers end in the sea: ground at or below this height is base level, neither eroded nor filled."},
+    {"slope_limit", "Slope limit", ParameterType::real, 5, 90, 90, "deg",
+     "Hillslopes steeper than this towards their river fail (landslides) and the material leaves with "
+     "the water; 90 turns the limit off. 30-40 degrees keeps hillslopes at the angle of real mountain "
+     "slopes while the rivers set their own gradients."},
     {"deposit_in_depressions", "Fill depressions", ParameterType::boolean, 0, 1, 1, "",
      "Fill closed depressions with sediment each step (lakes silt up); otherwise water crosses them and "
      "they stay."},
@@ -42,34 +47,21 @@ constexpr std::array<ParameterSpec, 12> parameters = {{
 
 constexpr std::array<std::string_view, 3> masks = {"drainage_area", "eroded_depth", "sediment"};
 
-// Hillslope diffusion, explicit, in as many sub-steps as stability needs (dt k (2/dx² + 2/dz²) <= 1/2);
-// the border and the sea stay at base level.
 constexpr double max_diffusion_substeps = 1024;
 
-// Explicit diffusion needs dt k (2/dx² + 2/dz²) <= 1/2 per substep; refused beyond max substeps a step
-// (rather than capped, which would blow up), naming the values.
-void check_diffusion_substeps(double k, double dt, double dx, double dz) {
-  if (k <= 0.0) return;
-  const double substeps = std::ceil(dt * k * (2.0 / (dx * dx) + 2.0 / (dz * dz)) / 0.5);
-  if (substeps > max_diffusion_substeps)
-    throw Error("stream_power: diffusion " + format_shortest(k) + " m²/yr over time_step " +
-                format_shortest(dt) + " yr on samples " + format_shortest(dx) + " x " + format_shortest(dz) +
-                " m apart needs " + format_shortest(substeps) + " explicit substeps a step, more than " +
-                format_shortest(max_diffusion_substeps) + ": lower time_step or diffusion");
+std::size_t index_of(int i, int j, int w) {
+  return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
 }
 
 void diffuse(std::vector<double>& h, const std::vector<char>& sea, int w, int ht, double dx, double dz,
-             double k, double dt) {
-  if (k <= 0.0) return;
-  const double limit = 0.5 / (k * (2.0 / (dx * dx) + 2.0 / (dz * dz)));
-  const int substeps = static_cast<int>(std::ceil(dt / limit));  // bounded: check_diffusion_substeps
-  const double sub = dt / substeps;
+             double k, const DiffusionSchedule& schedule) {
+  if (schedule.substeps == 0) return;
+  const double sub = schedule.sub_time;
   std::vector<double> next = h;
-  for (int s = 0; s < substeps; ++s) {
+  for (int s = 0; s < schedule.substeps; ++s) {
     for (int j = 1; j < ht - 1; ++j) {
       for (int i = 1; i < w - 1; ++i) {
-        const auto c =
-            static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
+        const std::size_t c = index_of(i, j, w);
         if (sea[c]) continue;  // base level; both buffers keep its height
         const double lx = (h[c - 1] - 2.0 * h[c] + h[c + 1]) / (dx * dx);
         const double lz =
@@ -82,60 +74,55 @@ void diffuse(std::vector<double>& h, const std::vector<char>& sea, int w, int ht
   }
 }
 
-struct Settings {
-  double dt, uplift, k, m, n, kh, sea_level;
-  bool follow, deposit;
-};
-
 // The uplift rate of each cell: U, or U scaled by the generated height (0 at the lowest, U at the
-// highest sample); none on the border, which is base level.
-std::vector<double> uplift_rates(const std::vector<double>& h0, int w, int ht, const Settings& s) {
+// highest sample); none on the border and the sea, which are base level.
+std::vector<double> uplift_rates(const std::vector<double>& h0, int w, int ht, const StreamPowerSettings& s) {
   const auto [low, high] = std::minmax_element(h0.begin(), h0.end());
   std::vector<double> rate(h0.size(), s.uplift);
   for (int j = 0; j < ht; ++j)
     for (int i = 0; i < w; ++i) {
-      const auto c = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
+      const std::size_t c = index_of(i, j, w);
       if (i == 0 || j == 0 || i == w - 1 || j == ht - 1 || h0[c] <= s.sea_level)
         rate[c] = 0.0;
-      else if (s.follow && *high > *low)
+      else if (s.uplift_from_terrain && *high > *low)
         rate[c] = s.uplift * (h0[c] - *low) / (*high - *low);
     }
   return rate;
 }
 
-// `steps` steps on h (w x ht samples dx by dz metres apart); `step_done` after each, false to stop.
-template <class StepDone>
-DrainageNetwork erode(std::vector<double>& h, const std::vector<double>& rate, int w, int ht, double dx,
-                      double dz, double finest_cell_area, const Settings& s, int steps, StepDone step_done) {
-  // A coarse level's cell holds several finest cells, so even a ridge cell drains its whole area, and
-  // K A^m would cut its hillslopes faster than the full map does. Counting each cell's own area as one
-  // finest cell keeps ridges as the full map sees them; large channels (A >> a cell) are unchanged.
-  const double own_area_excess = dx * dz - finest_cell_area;
+// The reference's solver of one level.
+std::vector<double> erode(std::vector<double>& h, const StreamPowerLevel& level, const StreamPowerSettings& s,
+                          const std::function<bool()>& step_done) {
+  const int w = level.width, ht = level.height;
+  const std::vector<double>& rate = *level.uplift_rate;
+  const DiffusionSchedule schedule = diffusion_schedule(s.diffusion, s.time_step, level.dx, level.dz);
+  const bool limited = std::isfinite(s.max_slope);
   DrainageNetwork net;
   std::vector<char> sea(h.size());
-  for (int step = 0; step < steps; ++step) {
+  for (int step = 0; step < level.steps; ++step) {
     for (std::size_t c = 0; c < h.size(); ++c) sea[c] = h[c] <= s.sea_level ? 1 : 0;
     std::vector<double> filled = fill_depressions(h, w, ht, &sea);
-    if (s.deposit) h = filled;
-    net = drainage_network(filled, w, ht, dx, dz, &sea);
+    if (s.deposit_in_depressions) h = filled;
+    net = drainage_network(filled, w, ht, level.dx, level.dz, &sea);
     // Outlets first: each receiver's new height is known before its donors are solved.
     for (const std::int32_t cell : net.order) {
       const auto c = static_cast<std::size_t>(cell);
       const auto r = static_cast<std::size_t>(net.receiver[c]);
       if (r == c) continue;
-      const double raised = h[c] + rate[c] * s.dt;
-      const double f =
-          s.k * s.dt * std::pow(net.area[c] - own_area_excess, s.m) / std::pow(net.distance[c], s.n);
+      const double raised = h[c] + rate[c] * s.time_step;
+      const double f = s.erodibility * s.time_step * std::pow(net.area[c] - level.own_area_excess, s.area_exponent) /
+                       std::pow(net.distance[c], s.slope_exponent);
       double x = raised;
       if (raised > h[r]) {
-        if (s.n == 1.0) {
+        if (s.slope_exponent == 1.0) {
           x = (raised + f * h[r]) / (1.0 + f);
         } else {
           // x - raised + f (x - h_r)^n = 0 has one root in (h_r, raised]: Newton from above stays there.
+          const double n = s.slope_exponent;
           for (int iteration = 0; iteration < 50; ++iteration) {
             const double drop = x - h[r];
-            const double g = x - raised + f * std::pow(drop, s.n);
-            const double dg = 1.0 + s.n * f * std::pow(drop, s.n - 1.0);
+            const double g = x - raised + f * std::pow(drop, n);
+            const double dg = 1.0 + n * f * std::pow(drop, n - 1.0);
             double next = x - g / dg;
             if (next <= h[r]) next = 0.5 * (x + h[r]);  // n < 1 can overshoot: stay above the receiver
             if (std::abs(next - x) <= 1e-12 * std::max(1.0, std::abs(x))) {
@@ -145,80 +132,103 @@ DrainageNetwork erode(std::vector<double>& h, const std::vector<double>& rate, i
             x = next;
           }
         }
+        if (limited) x = std::min(x, h[r] + s.max_slope * net.distance[c]);
       }
       h[c] = x;
     }
-    diffuse(h, sea, w, ht, dx, dz, s.kh, s.dt);
+    diffuse(h, sea, w, ht, level.dx, level.dz, s.diffusion, schedule);
     if (!step_done()) break;
   }
-  return net;
+  return std::move(net.area);
 }
 
 // Every other sample: the coarse level's sample (i, j) is the fine level's (2i, 2j).
 std::vector<double> subsample(const std::vector<double>& fine, int w, int ht, int cw, int cht) {
   std::vector<double> coarse(static_cast<std::size_t>(cw) * static_cast<std::size_t>(cht));
   for (int j = 0; j < cht; ++j)
-    for (int i = 0; i < cw; ++i)
-      coarse[static_cast<std::size_t>(j) * static_cast<std::size_t>(cw) + static_cast<std::size_t>(i)] =
-          fine[static_cast<std::size_t>(std::min(2 * j, ht - 1)) * static_cast<std::size_t>(w) +
-               static_cast<std::size_t>(std::min(2 * i, w - 1))];
+    for (int i = 0; i < cw; ++i) coarse[index_of(i, j, cw)] = fine[index_of(std::min(2 * i, w - 1), std::min(2 * j, ht - 1), w)];
   return coarse;
 }
 
 // Bilinear, the inverse placement of subsample: fine sample i lies at coarse coordinate i / 2.
 std::vector<double> upsample(const std::vector<double>& coarse, int cw, int cht, int w, int ht) {
   std::vector<double> fine(static_cast<std::size_t>(w) * static_cast<std::size_t>(ht));
-  auto at = [&](int i, int j) {
-    return coarse[static_cast<std::size_t>(std::min(j, cht - 1)) * static_cast<std::size_t>(cw) +
-                  static_cast<std::size_t>(std::min(i, cw - 1))];
-  };
+  auto at = [&](int i, int j) { return coarse[index_of(std::min(i, cw - 1), std::min(j, cht - 1), cw)]; };
   for (int j = 0; j < ht; ++j)
     for (int i = 0; i < w; ++i) {
       const int ci = i / 2, cj = j / 2;
       const double fx = (i % 2) * 0.5, fz = (j % 2) * 0.5;
       const double top = at(ci, cj) * (1.0 - fx) + at(ci + 1, cj) * fx;
       const double bottom = at(ci, cj + 1) * (1.0 - fx) + at(ci + 1, cj + 1) * fx;
-      fine[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] =
-          top * (1.0 - fz) + bottom * fz;
+      fine[index_of(i, j, w)] = top * (1.0 - fz) + bottom * fz;
     }
   return fine;
 }
 
-void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progress) {
-  HeightField& field = maps.height;
-  Settings s{};
-  s.dt = v["time_step"];
+void run(TerrainMaps& maps, const ParameterValues& values, const StageProgress& progress) {
+  run_stream_power(maps, values, progress, erode);
+}
+}  // namespace
+
+StreamPowerSettings stream_power_settings(const ParameterValues& v, double sea_level) {
+  StreamPowerSettings s;
+  s.time_step = v["time_step"];
   s.uplift = v["uplift"];
-  s.k = v["erodibility"];
-  s.m = v["area_exponent"];
-  s.n = v["slope_exponent"];
-  s.kh = v["diffusion"];
-  s.sea_level = v["sea_level"];
-  s.follow = v["uplift_from_terrain"] != 0.0;
-  s.deposit = v["deposit_in_depressions"] != 0.0;
-  const auto steps = static_cast<int>(v["steps"]);
-  const auto finest_steps = static_cast<int>(v["finest_steps"]);
+  s.erodibility = v["erodibility"];
+  s.area_exponent = v["area_exponent"];
+  s.slope_exponent = v["slope_exponent"];
+  s.diffusion = v["diffusion"];
+  const double limit = v["slope_limit"];
+  s.max_slope = limit >= 90.0 ? std::numeric_limits<double>::infinity() : std::tan(limit * (std::numbers::pi / 180.0));
+  s.sea_level = sea_level;
+  s.uplift_from_terrain = v["uplift_from_terrain"] != 0.0;
+  s.deposit_in_depressions = v["deposit_in_depressions"] != 0.0;
+  s.steps = static_cast<int>(v["steps"]);
+  s.levels = static_cast<int>(v["levels"]);
+  s.finest_steps = static_cast<int>(v["finest_steps"]);
+  return s;
+}
+
+DiffusionSchedule diffusion_schedule(double k, double dt, double dx, double dz) {
+  if (k <= 0.0) return {};
+  const double limit = 0.5 / (k * (2.0 / (dx * dx) + 2.0 / (dz * dz)));
+  const double substeps = std::ceil(dt / limit);
+  if (substeps > max_diffusion_substeps)
+    throw Error("stream_power: diffusion " + format_shortest(k) + " m²/yr over time_step " +
+                format_shortest(dt) + " yr on samples " + format_shortest(dx) + " x " + format_shortest(dz) +
+                " m apart needs " + format_shortest(substeps) + " explicit substeps a step, more than " +
+                format_shortest(max_diffusion_substeps) + ": lower time_step or diffusion");
+  DiffusionSchedule schedule;
+  schedule.substeps = static_cast<int>(substeps);
+  schedule.sub_time = dt / schedule.substeps;
+  return schedule;
+}
+
+void run_stream_power(TerrainMaps& maps, const ParameterValues& values, const StageProgress& progress,
+                      const StreamPowerSolver& solver) {
+  validate(maps);
+  HeightField& field = maps.height;
+  const StreamPowerSettings s = stream_power_settings(values, maps.sea_level);
   // The level pyramid of the generated heights, finest first; coarser levels stop at 9 samples a side.
   struct Level {
     std::vector<double> h0;
     int w, ht;
     double dx, dz;
   };
-  check_diffusion_substeps(s.kh, s.dt, maps.spacing_x, maps.spacing_z);
+  diffusion_schedule(s.diffusion, s.time_step, maps.spacing_x, maps.spacing_z);  // refuses before any work
   std::vector<Level> levels{{std::vector<double>(field.values().begin(), field.values().end()), field.width(),
                              field.height(), maps.spacing_x, maps.spacing_z}};
-  while (static_cast<int>(levels.size()) < static_cast<int>(v["levels"]) && levels.back().w >= 17 &&
-         levels.back().ht >= 17) {
+  while (static_cast<int>(levels.size()) < s.levels && levels.back().w >= 17 && levels.back().ht >= 17) {
     const Level& fine = levels.back();
     const int cw = (fine.w + 1) / 2, cht = (fine.ht + 1) / 2;
     levels.push_back({subsample(fine.h0, fine.w, fine.ht, cw, cht), cw, cht, 2.0 * fine.dx, 2.0 * fine.dz});
   }
   const auto count = levels.size();
-  const auto steps_of = [&](std::size_t level) { return level == 0 && count > 1 ? finest_steps : steps; };
+  const auto steps_of = [&](std::size_t level) { return level == 0 && count > 1 ? s.finest_steps : s.steps; };
   int total_steps = 0, done = 0;
   for (std::size_t l = 0; l < count; ++l) total_steps += steps_of(l);
   bool stopped = false;
-  auto step_done = [&] {
+  const std::function<bool()> step_done = [&] {
     ++done;
     stopped = progress && !progress(static_cast<double>(done) / total_steps);
     return !stopped;
@@ -226,7 +236,8 @@ void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progr
   // Solve the coarsest level, then carry its result up: the upsampled erosion plus the detail the layer
   // stack has at the finer level and the coarser one cannot hold.
   std::vector<double> h = levels.back().h0;
-  DrainageNetwork net;
+  std::vector<double> area;  // of the finest level's last step, if it ran one
+  const double finest_cell_area = maps.spacing_x * maps.spacing_z;
   for (std::size_t l = count; l-- > 0;) {
     const Level& level = levels[l];
     if (l + 1 < count) {
@@ -236,28 +247,40 @@ void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progr
       h.resize(up.size());
       for (std::size_t c = 0; c < up.size(); ++c) h[c] = up[c] + (level.h0[c] - base[c]);
     }
-    if (!stopped)
-      net = erode(h, uplift_rates(level.h0, level.w, level.ht, s), level.w, level.ht, level.dx, level.dz,
-                  maps.spacing_x * maps.spacing_z, s, steps_of(l), step_done);
+    if (stopped) continue;
+    const std::vector<double> rate = uplift_rates(level.h0, level.w, level.ht, s);
+    const StreamPowerLevel description{level.w,  level.ht, level.dx, level.dz, level.dx * level.dz - finest_cell_area,
+                                       &rate, steps_of(l)};
+    std::vector<double> level_area = solver(h, description, s, step_done);
+    if (l == 0) area = std::move(level_area);
   }
+  // The border is base level at its generated height; where that stands above the eroded land inside,
+  // it would be a wall around the map: it comes down to its inner neighbour (the sea stays).
+  const Level& top = levels.front();
+  for (int j = 0; j < top.ht; ++j)
+    for (int i = 0; i < top.w; ++i) {
+      if (i != 0 && j != 0 && i != top.w - 1 && j != top.ht - 1) continue;
+      const std::size_t c = index_of(i, j, top.w);
+      if (h[c] <= s.sea_level) continue;
+      const int inner_i = std::clamp(i, 1, top.w - 2), inner_j = std::clamp(j, 1, top.ht - 2);
+      h[c] = std::min(h[c], h[index_of(inner_i, inner_j, top.w)]);
+    }
   // Net change against the start plus its uplift over the whole run: below it rock was removed, above
   // it sediment lies (filled depressions, diffused soil); material moved twice counts once.
   const Level& finest = levels.front();
   const std::vector<double> rate = uplift_rates(finest.h0, finest.w, finest.ht, s);
-  HeightField area(finest.w, finest.ht), eroded_map(finest.w, finest.ht), sediment_map(finest.w, finest.ht);
+  HeightField area_map(finest.w, finest.ht), eroded_map(finest.w, finest.ht), sediment_map(finest.w, finest.ht);
   for (std::size_t c = 0; c < h.size(); ++c) {
     field.values()[c] = static_cast<float>(h[c]);
-    const double change = h[c] - (finest.h0[c] + rate[c] * s.dt * done);
-    area.values()[c] = net.area.size() == h.size() ? static_cast<float>(net.area[c])
-                                                   : static_cast<float>(finest.dx * finest.dz);
+    const double change = h[c] - (finest.h0[c] + rate[c] * s.time_step * done);
+    area_map.values()[c] = area.size() == h.size() ? static_cast<float>(area[c]) : static_cast<float>(finest_cell_area);
     eroded_map.values()[c] = static_cast<float>(std::max(0.0, -change));
     sediment_map.values()[c] = static_cast<float>(std::max(0.0, change));
   }
-  maps.masks["drainage_area"] = std::move(area);
+  maps.masks["drainage_area"] = std::move(area_map);
   maps.masks["eroded_depth"] = std::move(eroded_map);
   maps.masks["sediment"] = std::move(sediment_map);
 }
-}  // namespace
 
 const StageKind stream_power_stage = {
     "stream_power",
