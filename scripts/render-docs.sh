@@ -80,9 +80,9 @@ render "window-far" '{"window": {"origin_x": 100000, "origin_z": -50000, "extent
 render "window-wide" '{"window": {"origin_x": -8192, "origin_z": -8192, "extent": 16384}}'
 
 # Erosion (docs/manual.md "Erosion"): the default terrain at 513², as generated and through the stages.
-echo '{"heightmap_size": 513, "grid_size": 513}' >"$work/erosion-before.json"
-echo '{"heightmap_size": 513, "grid_size": 513, "stages": [{"kind": "stream_power", "levels": 3, "steps": 100,
-  "finest_steps": 40}, {"kind": "thermal", "steps": 50}]}' >"$work/erosion-after.json"
+# Erosion: the alpine preset as generated and eroded (presets/alpine-eroded.json).
+cp presets/alpine.json "$work/erosion-before.json"
+cp presets/alpine-eroded.json "$work/erosion-after.json"
 for name in erosion-before erosion-after; do
   "$relief" render --preset "$work/$name.json" --out "$out/$name.png" --width 640 --height 360 --quiet >/dev/null
   echo "docs: $out/$name.png"

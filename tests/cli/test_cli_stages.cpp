@@ -2,10 +2,15 @@
 // progress and the refusals around them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../support/cli_fixture.hpp"
 #include "relief/io/preset.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/terrain/stage.hpp"
 
 namespace {
@@ -103,4 +108,65 @@ TEST_F(Cli, StagesListsEveryKindAndParameterFromItsDescription) {
       EXPECT_NE(markdown.out.find(relief::describe_range(spec)), std::string::npos) << spec.key;
     }
   }
+}
+
+// `relief sample` runs the preset's stages: a point inside the window reads the eroded map (bilinear
+// between its samples), the same on the CPU reference as run_stages gives; --no-stages reads the layer
+// stack; 3D points sample the layers' 3D noise, which no stage changes; a point outside the window,
+// which the stages never eroded, is refused naming it, with nothing printed.
+TEST_F(Cli, SampleReadsTheErodedMapInsideTheWindow) {
+  relief::TerrainPreset preset = relief::load_preset(write_eroded_preset(work()));
+  preset.heightmap_size = 65;
+  const std::string path = in_work("small.json");
+  relief::save_preset(path, preset);
+  const relief::noise::WorldWindow& window = preset.window;
+  const double spacing = static_cast<double>(window.extent) / 64;
+  relief::terrain::TerrainMaps maps{relief::noise::generate_heightmap_cpu(preset.terrain, window, 65), spacing,
+                                    spacing, {}, relief::world_sea_level(preset)};
+  relief::terrain::run_stages(maps, preset.stages);
+  std::string input;
+  std::vector<double> expected;
+  for (const auto& [i, j] : {std::pair{10, 20}, std::pair{33, 33}, std::pair{50, 7}, std::pair{64, 64}}) {
+    input += std::to_string(window.origin_x + i * spacing) + " " + std::to_string(window.origin_z + j * spacing) +
+             "\n";
+    expected.push_back(maps.height.at(i, j));
+  }
+  // Half-way between two samples: their mean.
+  input += std::to_string(window.origin_x + 20.5 * spacing) + " " + std::to_string(window.origin_z + 30 * spacing) +
+           "\n";
+  expected.push_back(0.5 * (double(maps.height.at(20, 30)) + maps.height.at(21, 30)));
+  input += "100 200 300\n";  // 3D
+  const Result eroded = relief({"sample", "--preset", path, "--quiet"}, input);
+  const Result plain = relief({"sample", "--preset", path, "--no-stages"}, input);
+  ASSERT_EQ(eroded.exit_code, 0) << eroded;
+  ASSERT_EQ(plain.exit_code, 0) << plain;
+  EXPECT_EQ(eroded.err, "");
+  std::istringstream got(eroded.out), layers(plain.out);
+  std::vector<double> values, plain_values;
+  for (double v; got >> v;) values.push_back(v);
+  for (double v; layers >> v;) plain_values.push_back(v);
+  ASSERT_EQ(values.size(), 6u) << eroded.out;
+  ASSERT_EQ(plain_values.size(), 6u) << plain.out;
+  int changed = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_NEAR(values[k], expected[k], 1e-3 + 1e-6 * std::abs(expected[k])) << k;
+    changed += std::abs(values[k] - plain_values[k]) > 0.01;
+  }
+  EXPECT_GE(changed, 3);
+  EXPECT_EQ(values[5], plain_values[5]);  // the 3D point
+  // Through the GPU passes: near the CPU reference's values.
+  const Result gpu = relief({"sample", "--preset", path, "--gpu", "--quiet"}, input);
+  ASSERT_EQ(gpu.exit_code, 0) << gpu;
+  std::istringstream gpu_lines(gpu.out);
+  std::size_t k = 0;
+  for (double v; gpu_lines >> v; ++k)
+    if (k < expected.size()) {
+      EXPECT_NEAR(v, expected[k], 0.01) << k;
+    }
+  EXPECT_EQ(k, 6u);
+
+  const std::string outside = std::to_string(window.origin_x - 1.0) + " 0\n";
+  expect_refused(relief({"sample", "--preset", path, "--quiet"}, "0 0\n" + outside),
+                 {"point 2", "outside the preset's window", "--no-stages"}, {"eroded.json", "small.json"});
+  EXPECT_EQ(relief({"sample", "--preset", path, "--no-stages"}, outside).exit_code, 0);
 }
