@@ -24,7 +24,7 @@ if(RELIEF_BUILD_VIEWER)
   add_dependencies(test_viewer relief)
 endif()
 relief_add_test(test_preset LABEL unit SOURCES io/test_preset.cpp LIBS relief::io)
-relief_add_test(test_erosion LABEL unit SOURCES terrain/test_stream_power.cpp terrain/test_thermal.cpp LIBS relief::terrain)
+relief_add_test(test_erosion LABEL unit SOURCES terrain/test_stream_power.cpp terrain/test_thermal.cpp terrain/test_stage_worker.cpp LIBS relief::terrain)
 relief_add_test(test_hydraulic LABEL unit SOURCES terrain/test_hydraulic.cpp LIBS relief::terrain relief::io)
 relief_add_test(test_cli LABEL gl SOURCES
   cli/test_cli.cpp

@@ -46,4 +46,15 @@ class Grid {
 
 using HeightField = Grid<float>;
 
+// A grid holding `values` (row-major, width * height of them), each converted to T.
+template <class T, class U>
+Grid<T> grid_of(int width, int height, const std::vector<U>& values) {
+  Grid<T> grid(width, height);
+  if (values.size() != grid.size())
+    throw Error(std::to_string(values.size()) + " values do not fill a " + std::to_string(width) + "x" +
+                std::to_string(height) + " grid");
+  for (std::size_t c = 0; c < values.size(); ++c) grid.values()[c] = static_cast<T>(values[c]);
+  return grid;
+}
+
 }  // namespace relief

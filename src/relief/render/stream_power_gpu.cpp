@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
@@ -520,12 +521,20 @@ void StreamPowerGpu::run(terrain::TerrainMaps& maps, const ParameterValues& v,
     glFinish();
     phase_start_ = process_ms();
   }
-  terrain::run_stream_power(maps, v, progress,
-                            [this](std::vector<double>& h, const terrain::StreamPowerLevel& level,
-                                   const terrain::StreamPowerSettings& settings,
-                                   const std::function<bool()>& step_done) {
-                              return erode_level(h, level, settings, step_done);
-                            });
+  // The heights stay on the GPU within a level: the watch, which expects each step's, is not called.
+  auto watch = std::exchange(maps.watch, {});
+  try {
+    terrain::run_stream_power(maps, v, progress,
+                              [this](std::vector<double>& h, const terrain::StreamPowerLevel& level,
+                                     const terrain::StreamPowerSettings& settings,
+                                     const std::function<bool()>& step_done) {
+                                return erode_level(h, level, settings, step_done);
+                              });
+  } catch (...) {
+    maps.watch = std::move(watch);
+    throw;
+  }
+  maps.watch = std::move(watch);
 }
 
 StreamPowerGpu::Network StreamPowerGpu::network(const std::vector<double>& heights, int width, int height,

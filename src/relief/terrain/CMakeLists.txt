@@ -4,6 +4,7 @@ add_library(relief_terrain
   drainage_network.cpp
   hydraulic.cpp
   stage.cpp
+  stage_worker.cpp
   stream_power.cpp
   thermal.cpp
   drainage.cpp

@@ -297,6 +297,7 @@ Totals run(TerrainMaps& maps, const ParameterValues& values, const StageProgress
     totals.simulated_time += double{dt};
     state.elapsed += double{dt};
     ++totals.steps;
+    if (maps.watch) maps.watch([&] { return grid_of<float>(w, h, state.bed); });
     if (progress && !progress(static_cast<double>(step + 1) / s.steps)) break;
   }
   for (std::size_t c = 0; c < count; ++c) {

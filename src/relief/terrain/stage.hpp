@@ -23,6 +23,10 @@ struct TerrainMaps {
   double spacing_z = 1.0;  // and rows
   std::map<std::string, HeightField, std::less<>> masks;
   double sea_level = -std::numeric_limits<double>::infinity();  // metres; none by default
+  // Optional: the stages' C++ references call it after each step with a reader of the heights reached so
+  // far (full size; valid during the call, copying only when called), so a viewer can draw erosion as it
+  // happens. The GPU passes do not call it.
+  std::function<void(const std::function<HeightField()>& heights_so_far)> watch = {};
 };
 
 // Called by long stages between steps with the fraction done in [0, 1]; returning false cancels the

@@ -227,26 +227,37 @@ void run_stream_power(TerrainMaps& maps, const ParameterValues& values, const St
   const auto steps_of = [&](std::size_t level) { return level == 0 && count > 1 ? s.finest_steps : s.steps; };
   int total_steps = 0, done = 0;
   for (std::size_t l = 0; l < count; ++l) total_steps += steps_of(l);
+  // Level l's heights carried up to level l - 1: the upsampled erosion plus the detail the layer stack
+  // has at the finer level and the coarser one cannot hold.
+  const auto carry_up = [&](const std::vector<double>& coarse_h, std::size_t l) {
+    const Level& coarse = levels[l];
+    const Level& fine = levels[l - 1];
+    std::vector<double> up = upsample(coarse_h, coarse.w, coarse.ht, fine.w, fine.ht);
+    const std::vector<double> base = upsample(coarse.h0, coarse.w, coarse.ht, fine.w, fine.ht);
+    for (std::size_t c = 0; c < up.size(); ++c) up[c] += fine.h0[c] - base[c];
+    return up;
+  };
+  std::vector<double> h = levels.back().h0;
+  std::size_t current = count - 1;  // the level h belongs to
   bool stopped = false;
   const std::function<bool()> step_done = [&] {
     ++done;
+    if (maps.watch)
+      maps.watch([&] {
+        std::vector<double> full = h;
+        for (std::size_t l = current; l > 0; --l) full = carry_up(full, l);
+        return grid_of<float>(levels.front().w, levels.front().ht, full);
+      });
     stopped = progress && !progress(static_cast<double>(done) / total_steps);
     return !stopped;
   };
-  // Solve the coarsest level, then carry its result up: the upsampled erosion plus the detail the layer
-  // stack has at the finer level and the coarser one cannot hold.
-  std::vector<double> h = levels.back().h0;
+  // Solve the coarsest level, then carry its result up level by level.
   std::vector<double> area;  // of the finest level's last step, if it ran one
   const double finest_cell_area = maps.spacing_x * maps.spacing_z;
   for (std::size_t l = count; l-- > 0;) {
     const Level& level = levels[l];
-    if (l + 1 < count) {
-      const Level& coarse = levels[l + 1];
-      const std::vector<double> up = upsample(h, coarse.w, coarse.ht, level.w, level.ht);
-      const std::vector<double> base = upsample(coarse.h0, coarse.w, coarse.ht, level.w, level.ht);
-      h.resize(up.size());
-      for (std::size_t c = 0; c < up.size(); ++c) h[c] = up[c] + (level.h0[c] - base[c]);
-    }
+    if (l + 1 < count) h = carry_up(h, l + 1);
+    current = l;
     if (stopped) continue;
     const std::vector<double> rate = uplift_rates(level.h0, level.w, level.ht, s);
     const StreamPowerLevel description{level.w,  level.ht, level.dx, level.dz, level.dx * level.dz - finest_cell_area,

@@ -30,6 +30,7 @@ void run(TerrainMaps& maps, const ParameterValues& v, const StageProgress& progr
   for (int step = 0; step < steps; ++step) {
     thermal_step(h, shed, w, ht, static_cast<float>(maps.spacing_x), static_cast<float>(maps.spacing_z),
                  tangent, rate);
+    if (maps.watch) maps.watch([&] { return grid_of<float>(w, ht, h); });
     if (progress && !progress(static_cast<double>(step + 1) / steps)) break;
   }
   HeightField talus(w, ht);
