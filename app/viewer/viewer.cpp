@@ -258,6 +258,26 @@ bool edit_parameters(ParameterValues& values) {
   return committed;
 }
 
+// The live run of the stages: progress, speed, and its controls.
+void stage_controls(terrain::StageWorker& worker, render::TerrainScene& scene) {
+  const terrain::StageWorker::Status status = worker.status();
+  if (!status.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", status.error.c_str());
+  char text[128];
+  std::snprintf(text, sizeof text, "%s %.0f %%, %ld steps, %.1f ms a step",
+                status.running ? (status.paused ? "paused" : "eroding") : "done", status.fraction * 100.0,
+                status.steps, status.ms_per_step);
+  ImGui::ProgressBar(static_cast<float>(status.fraction), ImVec2(-1.0f, 0.0f), text);
+  // The same buttons in the same places whatever the state, so none moves under the mouse.
+  ImGui::BeginDisabled(!status.running);
+  if (ImGui::Button(status.paused ? "resume" : "pause")) worker.pause(!status.paused);
+  ImGui::SameLine();
+  if (ImGui::Button("stop")) worker.cancel();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("run again")) scene.rerun_stages();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Erode the layer stack's map again from the start");
+}
+
 void edit_stages(ViewerState& state, TerrainPreset& preset) {
   if (!state.stages_draft_valid || (!ImGui::IsAnyItemActive() && state.stages_draft != preset.stages)) {
     state.stages_draft = preset.stages;
@@ -295,7 +315,7 @@ void edit_stages(ViewerState& state, TerrainPreset& preset) {
   if (commit) preset.stages = draft;  // the scene erodes again when it next takes the preset
 }
 
-void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl::ContextInfo& info,
+void draw_panel(ViewerState& state, render::TerrainScene& scene, const gl::ContextInfo& info,
                 const std::string& shader_error) {
   TerrainPreset& p = state.edited;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
@@ -309,7 +329,11 @@ void draw_panel(ViewerState& state, const render::TerrainScene& scene, const gl:
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
 
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state, p.terrain);
-  if (!state.infinite && !state.planet_camera && ImGui::CollapsingHeader("Erosion")) edit_stages(state, p);
+  if (!state.infinite && !state.planet_camera && ImGui::CollapsingHeader("Erosion")) {
+    if (terrain::StageWorker* worker = scene.stage_worker(); worker && !scene.preset().stages.empty())
+      stage_controls(*worker, scene);
+    edit_stages(state, p);
+  }
   if (state.infinite) ImGui::TextWrapped("%s", state.tile_info.c_str());
   if (!state.infinite && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::DragScalar("origin x (m)", ImGuiDataType_Double, &p.window.origin_x, 10.0f);
@@ -432,7 +456,8 @@ int run_viewer(const ViewerOptions& options) {
       options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
   gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
   GLFWwindow* window = context.window();
-  render::TerrainScene scene(shaders, options.preset);
+  // The window's stages erode live, on a worker thread, so the window never waits for them.
+  render::TerrainScene scene(shaders, options.preset, {}, !options.infinite && !options.planet);
   std::unique_ptr<render::EndlessTerrain> endless;
   // The planet: its tiles made a few per frame (coarse first, so the whole planet shows at once and
   // detail arrives), and a camera in double that is an orbit camera far out and a fly camera near the
@@ -543,6 +568,10 @@ int run_viewer(const ViewerOptions& options) {
   auto last = std::chrono::steady_clock::now();
   std::string shader_error;
   double shader_check_seconds = 0.0;
+  int erosion_tenth_drawn = -1;
+  // --frames counts the frames drawn once live erosion has finished, so a scripted screenshot shows the
+  // eroded terrain.
+  int counted_frames = 0;
   for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
@@ -578,6 +607,19 @@ int run_viewer(const ViewerOptions& options) {
       state.status = error.what();
       state.edited = scene.preset();
     }
+    if (scene.update()) {
+      // Erosion reached the drawn map: said at each tenth, and the trees stand on the final ground.
+      const terrain::StageWorker::Status status = scene.stage_worker()->status();
+      const int tenth = status.running ? static_cast<int>(status.fraction * 10.0) : 10;
+      if (tenth != erosion_tenth_drawn) {
+        std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n", status.fraction * 100.0,
+                    status.steps, status.ms_per_step);
+        std::fflush(stdout);
+        erosion_tenth_drawn = tenth;
+      }
+      if (!status.running) state.trees.changed = true;
+    }
+    const bool eroding = scene.stage_worker() && scene.stage_worker()->status().running;
 
     int width = 0, height = 0;
     glfwGetFramebufferSize(window, &width, &height);
@@ -668,7 +710,8 @@ int run_viewer(const ViewerOptions& options) {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
+    if (!eroding) ++counted_frames;
+    const bool last_frame = options.frames > 0 && counted_frames >= options.frames;
     if (last_frame && !options.screenshot.empty() && width > 0 && height > 0) {
       save_screenshot(state, options.screenshot, width, height);  // the whole window, panel included
     }

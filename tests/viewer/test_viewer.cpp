@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../support/temp_folder.hpp"
 #include "relief/io/png.hpp"
@@ -112,4 +114,60 @@ TEST(Viewer, GrowsTreesOnTheTerrain) {
                               "/species --samples 1 --width 160 --height 90 --frames 3 > " +
                               (temp.path / "log3").string() + " 2>&1";
   EXPECT_EQ(std::system(endless.c_str()), 0);
+}
+
+// The window's stages erode live: the viewer draws the heights as the worker reaches them (it says so at
+// each tenth of the run), stays responsive meanwhile, and counts --frames once erosion has finished, so
+// the screenshot shows the eroded terrain, not the layer stack it started from.
+TEST(Viewer, ErodesLiveAndShowsTheFinishedTerrain) {
+  const TempFolder temp("relief-viewer-erosion");
+  std::ifstream source(std::string(RELIEF_SOURCE_DIR) + "/presets/alpine-eroded.json");
+  std::string text((std::istreambuf_iterator<char>(source)), std::istreambuf_iterator<char>());
+  // A smaller map with more steps: a run of a second or two, several publishing intervals long.
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"heightmap_size\": 1024", "\"heightmap_size\": 257"},
+                                 {"\"grid_size\": 1024", "\"grid_size\": 257"},
+                                 {"\"steps\": 100", "\"steps\": 400"},
+                                 {"\"finest_steps\": 30", "\"finest_steps\": 100"}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const fs::path preset = temp.path / "eroding.json";
+  std::ofstream(preset) << text;
+  const std::string plain_preset = (temp.path / "plain.json").string();
+  {
+    std::string plain = text;
+    const auto stages = plain.find("\"stages\": [");
+    ASSERT_NE(stages, std::string::npos);
+    plain.replace(stages, plain.find(']', stages) - stages + 1, "\"stages\": []");
+    std::ofstream(plain_preset) << plain;
+  }
+  auto view = [&](const std::string& preset_path, const fs::path& shot, const fs::path& log_path) {
+    const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
+                                " view --samples 1 --width 800 --height 450 --frames 2 --screenshot " +
+                                shot.string() + " --preset " + preset_path + " > " + log_path.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log_file(log_path);
+    std::string log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(status, 0) << "viewer failed:\n" << log;
+    return log;
+  };
+  const std::string log = view(preset.string(), temp.path / "eroded.png", temp.path / "log");
+  std::vector<double> drawn_at;
+  for (std::size_t at = log.find("erosion: drew the heights at "); at != std::string::npos;
+       at = log.find("erosion: drew the heights at ", at + 1))
+    drawn_at.push_back(std::stod(log.substr(at + 29)));
+  ASSERT_FALSE(drawn_at.empty()) << log;
+  EXPECT_EQ(drawn_at.back(), 100.0) << log;
+  EXPECT_GE(drawn_at.size(), 3u) << "too few heights drawn while eroding:\n" << log;
+  EXPECT_TRUE(std::is_sorted(drawn_at.begin(), drawn_at.end())) << log;
+  view(plain_preset, temp.path / "plain.png", temp.path / "log-plain");
+  const relief::ImageRgba8 eroded = relief::io::read_png_rgba8(temp.path / "eroded.png");
+  const relief::ImageRgba8 plain = relief::io::read_png_rgba8(temp.path / "plain.png");
+  ASSERT_EQ(eroded.width, plain.width);
+  int differ = 0;
+  for (int y = 0; y < eroded.height; y += 2)
+    for (int x = 420; x < eroded.width; x += 2)  // right of the panel
+      differ += std::abs(int(eroded.pixel(x, y)[1]) - int(plain.pixel(x, y)[1])) > 8;
+  EXPECT_GT(differ, 500) << "the screenshot does not show the eroded terrain";
 }

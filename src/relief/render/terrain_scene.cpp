@@ -15,11 +15,12 @@ bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
 }  // namespace
 
 TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
-                           terrain::StageProgress stage_progress)
+                           terrain::StageProgress stage_progress, bool live_stages)
     : preset_(preset),
       generator_(library),
       stage_runner_(library),
       stage_progress_(std::move(stage_progress)),
+      live_stages_(live_stages),
       renderer_(library, preset.grid_size) {
   validate(preset_);
   regenerate();
@@ -39,7 +40,11 @@ void TerrainScene::regenerate() {
   generator_.generate(preset_.terrain, preset_.window, preset_.heightmap_size);
   generation_timer_.end();
   masks_.clear();
-  if (!preset_.stages.empty()) {
+  if (live_stages_) {
+    worker_.stop();
+    layer_heights_ = preset_.stages.empty() ? HeightField() : generator_.read_back();
+    rerun_stages();
+  } else if (!preset_.stages.empty()) {
     const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
     terrain::TerrainMaps maps{generator_.read_back(), spacing, spacing, {}, world_sea_level(preset_)};
     stage_runner_.run(maps, preset_.stages, stage_progress_);
@@ -47,6 +52,25 @@ void TerrainScene::regenerate() {
     masks_ = std::move(maps.masks);
   }
   ++generation_count_;
+}
+
+void TerrainScene::rerun_stages() {
+  if (!live_stages_ || preset_.stages.empty() || layer_heights_.empty()) return;
+  const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
+  masks_.clear();
+  generator_.upload(layer_heights_);
+  worker_.start(terrain::TerrainMaps{layer_heights_, spacing, spacing, {}, world_sea_level(preset_)},
+                preset_.stages);
+}
+
+bool TerrainScene::update() {
+  if (!live_stages_) return false;
+  std::optional<HeightField> heights = worker_.take_heights();
+  // Heights of another size belong to a run that a regeneration at another size has replaced.
+  const bool fits = heights && heights->width() == preset_.heightmap_size && heights->height() == preset_.heightmap_size;
+  if (fits) generator_.upload(*heights);
+  if (auto masks = worker_.take_masks()) masks_ = std::move(*masks);
+  return fits;
 }
 
 bool TerrainScene::reload_shaders() {

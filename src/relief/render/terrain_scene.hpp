@@ -7,6 +7,7 @@
 #include "relief/render/erosion_gpu.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/terrain_renderer.hpp"
+#include "relief/terrain/stage_worker.hpp"
 
 namespace relief::render {
 
@@ -17,12 +18,23 @@ namespace relief::render {
 class TerrainScene {
  public:
   // `stage_progress` hears how the preset's stages advance, here and in every later regeneration.
+  // With `live_stages` (the viewer) a regeneration draws the layer stack at once and runs the stages on
+  // their C++ references in a worker thread, the drawn map following the heights they reach (update());
+  // without, the stages run to the end, on their GPU passes, before the scene is drawn again.
   TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
-               terrain::StageProgress stage_progress = {});
+               terrain::StageProgress stage_progress = {}, bool live_stages = false);
 
   // Takes new settings; regenerates the height map only if layers, stages, window or size differ.
   void set_preset(const TerrainPreset& preset);
   const TerrainPreset& preset() const { return preset_; }
+
+  // Live stages: takes the worker's newest heights (and its masks once it has finished) into the drawn
+  // map; call once a frame on the GL thread. True when the drawn map changed.
+  bool update();
+  // The worker of live stages (null without): status, pause, cancel.
+  terrain::StageWorker* stage_worker() { return live_stages_ ? &worker_ : nullptr; }
+  // Live stages: runs them again from the layer stack's map.
+  void rerun_stages();
 
   void draw(const Camera& camera, float aspect, const TerrainRenderer::View& view = {});
   bool reload_shaders();
@@ -44,6 +56,9 @@ class TerrainScene {
   StageRunnerGpu stage_runner_;
   terrain::StageProgress stage_progress_;
   std::map<std::string, HeightField, std::less<>> masks_;
+  bool live_stages_ = false;
+  HeightField layer_heights_;  // live: the layer stack's map, where each run of the stages starts
+  terrain::StageWorker worker_;
   TerrainRenderer renderer_;
   gl::GpuTimer generation_timer_;
   int generation_count_ = 0;

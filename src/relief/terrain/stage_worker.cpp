@@ -82,6 +82,14 @@ void StageWorker::cancel() {
   resume_.notify_all();
 }
 
+void StageWorker::stop() {
+  cancel();
+  join();
+  const std::lock_guard lock(mutex_);
+  heights_.reset();
+  masks_.reset();
+}
+
 StageWorker::Status StageWorker::status() const {
   const std::lock_guard lock(mutex_);
   return status_;

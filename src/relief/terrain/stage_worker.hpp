@@ -29,6 +29,8 @@ class StageWorker {
   void pause(bool paused);
   // Stops at the end of the current step; the heights reached so far stay the last taken ones.
   void cancel();
+  // Cancels, waits for the thread, and drops what the run published but was not taken.
+  void stop();
 
   struct Status {
     bool running = false;  // started and not finished, cancelled or failed
