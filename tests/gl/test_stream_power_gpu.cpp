@@ -45,9 +45,10 @@ std::vector<char> below(const std::vector<double>& heights, double sea_level) {
 
 // The fill's fixed point W_c = max(h_c, min over neighbours of W_n + rise(W_n)) by a plain priority flood
 // (every cell through the queue in order of its filled height): the order-independent fill the GPU
-// computes (skipped, as the reference's, when every cell drains already). The reference's fill_depressions
-// takes raised cells through a FIFO first (Barnes' "pit" queue), which on exact flats drains them towards the
-// spill cell the queue reached first, not the nearest one; elsewhere the two agree bit for bit.
+// computes (skipped, as the reference's, when every cell drains already). Written here apart from the
+// reference's fill_depressions, which must reach the same heights: it once took raised cells through a
+// FIFO first (Barnes' "pit" queue), which on exact flats drained them towards the spill cell its queue
+// reached first, and the tests below caught the difference.
 std::vector<double> fixed_point_fill(const std::vector<double>& heights, int w, int h,
                                      const std::vector<char>& outlets) {
   constexpr int dx[8] = {1, -1, 0, 0, 1, -1, 1, -1}, dz[8] = {0, 0, 1, -1, 1, 1, -1, -1};
@@ -170,8 +171,7 @@ TEST_F(GlTest, StreamPowerNetworkOnGpuEqualsReference) {
 
 // On terraced ground (heights rounded to whole metres), full of exact flats and equal slopes, the GPU
 // fill is the order-independent fixed point bit for bit, and receivers and areas follow it with the
-// reference's slopes and tie order. (The reference's pit-first priority flood differs there on the flats;
-// RecordProperty says on how many cells.)
+// reference's slopes and tie order; the reference's fill_depressions reaches the same heights.
 TEST_F(GlTest, StreamPowerFillOnFlatsIsTheFixedPoint) {
   render::StreamPowerGpu gpu(shaders());
   std::vector<double> heights = as_double(mountains(256, 16.0));
@@ -180,20 +180,20 @@ TEST_F(GlTest, StreamPowerFillOnFlatsIsTheFixedPoint) {
   const std::vector<double> filled = fixed_point_fill(heights, 256, 256, sea);
   const terrain::DrainageNetwork net = terrain::drainage_network(filled, 256, 256, 16.0, 16.0, &sea);
   const render::StreamPowerGpu::Network got = gpu.network(heights, 256, 256, 16.0, 16.0, 0.0);
-  const std::vector<double> pit_first = terrain::fill_depressions(heights, 256, 256, &sea);
+  const std::vector<double> reference = terrain::fill_depressions(heights, 256, 256, &sea);
   std::size_t flat = 0, filled_differ = 0, receivers_differ = 0, areas_differ = 0, reference_differs = 0;
   for (std::size_t c = 0; c < heights.size(); ++c) {
     flat += filled[c] != heights[c];
     filled_differ += got.filled[c] != filled[c];
     receivers_differ += got.receiver[c] != net.receiver[c];
     areas_differ += static_cast<double>(got.area_cells[c]) * 256.0 != net.area[c];
-    reference_differs += pit_first[c] != filled[c];
+    reference_differs += reference[c] != filled[c];
   }
   EXPECT_GT(flat, 2000u);
   EXPECT_EQ(filled_differ, 0u);
   EXPECT_EQ(receivers_differ, 0u);
   EXPECT_EQ(areas_differ, 0u);
-  RecordProperty("cells_where_pit_first_fill_differs", std::to_string(reference_differs));
+  EXPECT_EQ(reference_differs, 0u);
 }
 
 // The stage at 256² after 10 and 100 steps: GPU = CPU within 1e-6 m (measured: bit-identical), masks
@@ -208,7 +208,7 @@ TEST_F(GlTest, StreamPowerStageOnGpuEqualsReference) {
   const Config configs[] = {
       {1.0, 0.001, true, true, 1}, {1.0, 0.0, false, false, 1}, {2.0, 0.01, true, true, 1},
       {2.0, 0.0, false, false, 1}, {1.0, 0.05, true, true, 1},  {1.5, 0.001, true, true, 1},
-      {1.0, 0.001, true, true, 3}, {1.0, 0.0, true, true, 2, 0.0, 35.0}, {2.0, 0.001, true, true, 1, 0.0, 30.0},
+      {1.0, 0.001, true, true, 3}, {1.0, 0.0, false, true, 2, 0.0, 35.0}, {2.0, 0.001, true, true, 1, 0.0, 30.0},
   };
   for (const Config& config : configs) {
     for (const int steps : {10, 100}) {
@@ -323,9 +323,9 @@ HeightField fixed_point_reference(const HeightField& start, double spacing, cons
 }  // namespace
 
 // Uniform uplift with deposition: the filled lakes stay flat to within the fill's rise from step to
-// step, and there the reference's pit-first fill routes by the order its queue reaches the flats. The
-// GPU equals the reference's loop with the order-independent fill bit for bit (within 1e-6 m) after 10
-// and 100 steps; RecordProperty shows how far the pit-first reference ends from both.
+// step, where a fill that depends on the order it reaches flats would route differently. The GPU and the
+// stage's reference both equal this test's own step loop with the fixed-point fill, within 1e-6 m,
+// after 10 and 100 steps.
 TEST_F(GlTest, StreamPowerWithFlatLakesMatchesTheFixedPointReference) {
   render::StageRunnerGpu gpu(shaders());
   const HeightField start = mountains(256, 16.0);
@@ -335,16 +335,15 @@ TEST_F(GlTest, StreamPowerWithFlatLakesMatchesTheFixedPointReference) {
     for (const int steps : {10, 100}) {
       const terrain::Stage stage = stream_power(config, steps);
       const HeightField expected = fixed_point_reference(start, 16.0, stage, config.sea_level);
-      terrain::TerrainMaps on_gpu = maps_of(start, 16.0, 16.0, config.sea_level), pit_first = on_gpu;
+      terrain::TerrainMaps on_gpu = maps_of(start, 16.0, 16.0, config.sea_level), reference = on_gpu;
       gpu.run(on_gpu, std::span(&stage, 1));
-      terrain::run_stages(pit_first, std::span(&stage, 1));
+      terrain::run_stages(reference, std::span(&stage, 1));
       const Difference heights = compare(on_gpu.height, expected);
       EXPECT_GT(compare(expected, start).worst, 1.0) << describe(config, steps);
       EXPECT_LE(heights.worst, 1e-6) << describe(config, steps) << ": " << heights.differ
                                      << " samples differ";
       RecordProperty("max_abs_error_m " + describe(config, steps), std::to_string(heights.worst));
-      RecordProperty("pit_first_reference_max_abs_difference_m " + describe(config, steps),
-                     std::to_string(compare(pit_first.height, expected).worst));
+      EXPECT_LE(compare(reference.height, expected).worst, 1e-6) << describe(config, steps);
     }
   }
 }

@@ -27,10 +27,9 @@ namespace relief::render {
 //    each cell once its receiver is final, with the reference's double operations;
 //  - the diffusion sub-steps.
 // No pass depends on the order cells run in (gathers, integer atomics, Jacobi between tiles), so reruns
-// are bit-identical. The fill is the order-independent one; the reference's priority flood takes
-// raised cells first-in first-out, which on exact flats (ties within its rise) drains them towards the
-// spill cell its queue reached first: there the two can route differently, elsewhere they agree bit for
-// bit. The multi-scale schedule is the reference's own (terrain::run_stream_power), around these passes.
+// are bit-identical. The fill's fixed point is the one the reference's priority flood reaches (it takes
+// every cell, raised ones too, in order of its filled height), so the two agree on exact flats as well.
+// The multi-scale schedule is the reference's own (terrain::run_stream_power), around these passes.
 class StreamPowerGpu {
  public:
   explicit StreamPowerGpu(const gl::ShaderLibrary& library);

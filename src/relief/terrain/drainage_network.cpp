@@ -62,7 +62,6 @@ std::vector<double> fill_depressions(const std::vector<double>& heights, int w, 
   std::vector<double> filled = heights;
   std::vector<char> done(filled.size(), 0);
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  std::queue<std::int32_t> pit;  // cells raised to their spill height: processed before the open queue
   auto cell = [w](int i, int j) { return static_cast<std::int32_t>(j * w + i); };
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
@@ -71,15 +70,13 @@ std::vector<double> fill_depressions(const std::vector<double>& heights, int w, 
         open.push({filled[static_cast<std::size_t>(cell(i, j))], cell(i, j)});
         done[static_cast<std::size_t>(cell(i, j))] = 1;
       }
-  while (!open.empty() || !pit.empty()) {
-    std::int32_t c = 0;
-    if (!pit.empty()) {
-      c = pit.front();
-      pit.pop();
-    } else {
-      c = open.top().cell;
-      open.pop();
-    }
+  // Raised cells go into the same queue as the rest (no first-in first-out "pit" queue): cells then
+  // leave it in the order of their filled heights, each takes its height from its lowest neighbour, and
+  // the result is the unique fixed point W(c) = max(h(c), min over neighbours of W(n) + rise) whatever
+  // order ties leave in. The GPU's fill, which updates cells in any order, reaches the same heights.
+  while (!open.empty()) {
+    const std::int32_t c = open.top().cell;
+    open.pop();
     const int ci = c % w, cj = c / w;
     const double level = filled[static_cast<std::size_t>(c)];
     for (int k = 0; k < 8; ++k) {
@@ -89,12 +86,8 @@ std::vector<double> fill_depressions(const std::vector<double>& heights, int w, 
       if (done[n]) continue;
       done[n] = 1;
       const double spill = level + rise_above(level);
-      if (filled[n] <= spill) {
-        filled[n] = spill;
-        pit.push(static_cast<std::int32_t>(n));
-      } else {
-        open.push({filled[n], static_cast<std::int32_t>(n)});
-      }
+      if (filled[n] <= spill) filled[n] = spill;
+      open.push({filled[n], static_cast<std::int32_t>(n)});
     }
   }
   return filled;
