@@ -49,6 +49,7 @@ struct BenchOptions {
   int grid_size = 0;  // 0: the preset's
   std::string shader_dir;
   std::string species_dir = "species";
+  std::string eroded_preset = "presets/alpine-eroded.json";
   std::string compare;           // a baseline file (an earlier --json run) to compare the figures with
   double max_regression = 1.25;  // --compare fails a figure worse than this ratio
   std::string write_baseline;    // where to write this run's report as a baseline
@@ -963,28 +964,37 @@ int run_bench(const BenchOptions& given) {
           log("%-26s %6d %8d %12s %12.2f\n", kind->name.data(), size, steps, "-", cpu_ms);
       }
     }
-    // A whole eroded map: the default preset at 1025² (129² quick) through a multi-scale stream-power
-    // schedule and a thermal pass, as a user's eroded preset would run.
-    TerrainPreset eroded;
-    eroded.heightmap_size = options.quick ? 129 : 1025;
-    terrain::Stage fluvial(terrain::stream_power_stage);
-    fluvial.values.set("levels", 4, "");
-    fluvial.values.set("steps", 100, "");
-    fluvial.values.set("finest_steps", options.quick ? 5 : 20, "");
-    terrain::Stage scree(terrain::thermal_stage);
-    scree.values.set("steps", 50, "");
-    eroded.stages = {fluvial, scree};
-    const auto begin = std::chrono::steady_clock::now();
-    generator.generate(eroded.terrain, eroded.window, eroded.heightmap_size);
-    const double spacing = static_cast<double>(eroded.window.extent) / (eroded.heightmap_size - 1);
-    terrain::TerrainMaps maps{generator.read_back(), spacing, spacing, {}, world_sea_level(eroded)};
-    gpu_stages.run(maps, eroded.stages);
-    const double whole_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-    time_figure("erosion.preset." + std::to_string(eroded.heightmap_size) + ".ms", whole_ms);
-    report["erosion_preset"] = {{"size", eroded.heightmap_size}, {"ms", whole_ms}};
-    log("%-26s %6d %8s %12.0f ms (stream power: levels 4, 100 coarse + %d fine steps; thermal 50 steps)\n",
-        "eroded default preset", eroded.heightmap_size, "-", whole_ms, options.quick ? 5 : 20);
+    // A whole eroded map: a shipped eroded preset (129² quick), generated and eroded through the GPU
+    // passes and through the C++ references, as `relief heightmap` and `relief analyze --preset` make it.
+    if (!std::filesystem::is_regular_file(options.eroded_preset)) {
+      report["erosion_preset"] = {{"skipped", "no preset '" + options.eroded_preset + "' (give --eroded-preset)"}};
+      log("%-26s skipped: no preset '%s' (give --eroded-preset)\n", "eroded preset", options.eroded_preset.c_str());
+    } else {
+      TerrainPreset eroded = load_preset(options.eroded_preset);
+      if (options.quick) eroded.heightmap_size = 129;
+      const double spacing = static_cast<double>(eroded.window.extent) / (eroded.heightmap_size - 1);
+      const auto gpu_begin = std::chrono::steady_clock::now();
+      generator.generate(eroded.terrain, eroded.window, eroded.heightmap_size);
+      terrain::TerrainMaps on_gpu{generator.read_back(), spacing, spacing, {}, world_sea_level(eroded)};
+      gpu_stages.run(on_gpu, eroded.stages);
+      const double gpu_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - gpu_begin).count();
+      const auto cpu_begin = std::chrono::steady_clock::now();
+      terrain::TerrainMaps on_cpu{noise::generate_heightmap_cpu(eroded.terrain, eroded.window, eroded.heightmap_size),
+                                  spacing, spacing, {}, world_sea_level(eroded)};
+      terrain::run_stages(on_cpu, eroded.stages);
+      const double cpu_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_begin).count();
+      const std::string key = "erosion.preset." + std::to_string(eroded.heightmap_size) + ".";
+      time_figure(key + "gpu.ms", gpu_ms);
+      time_figure(key + "cpu.ms", cpu_ms);
+      report["erosion_preset"] = {{"preset", options.eroded_preset},
+                                  {"size", eroded.heightmap_size},
+                                  {"gpu_ms", gpu_ms},
+                                  {"cpu_ms", cpu_ms}};
+      log("%-26s %6d %8s %12.0f %12.0f   (%s, generation included)\n", "eroded preset", eroded.heightmap_size,
+          "-", gpu_ms, cpu_ms, options.eroded_preset.c_str());
+    }
   }
 
   TerrainPreset preset;
@@ -1045,6 +1055,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
                    "Run one part: heightmap, basis, erosion, frame, flight, planet or trees")
       ->check(CLI::IsMember({"heightmap", "basis", "erosion", "frame", "flight", "planet", "trees"}));
   command->add_option("--species", options->species_dir, "trees: folder of .lsys grammars (default species)");
+  command->add_option("--eroded-preset", options->eroded_preset,
+                      "erosion: the eroded preset timed whole (default presets/alpine-eroded.json)");
   command->add_option("--grid-size", options->grid_size, "Grid vertices per side for the frame benchmark");
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder instead of the embedded ones");

@@ -30,7 +30,8 @@ nlohmann::json time_figure(const std::string& key, double ms) {
 
 TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
   const Result result =
-      relief({"bench", "--quick", "--json", "--species", std::string(RELIEF_SOURCE_DIR) + "/species"});
+      relief({"bench", "--quick", "--json", "--species", std::string(RELIEF_SOURCE_DIR) + "/species",
+              "--eroded-preset", std::string(RELIEF_SOURCE_DIR) + "/presets/alpine-eroded.json"});
   ASSERT_EQ(result.exit_code, 0) << result;
   nlohmann::json report;
   ASSERT_NO_THROW(report = nlohmann::json::parse(result.out)) << result;
@@ -79,7 +80,8 @@ TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
   for (const relief::terrain::StageKind* kind : relief::terrain::stage_kinds())
     EXPECT_TRUE(keys.contains("erosion." + std::string(kind->name) + ".129.cpu.step.ms")) << kind->name;
   EXPECT_TRUE(keys.contains("erosion.thermal.129.gpu.step.ms"));
-  EXPECT_TRUE(keys.contains("erosion.preset.129.ms"));
+  EXPECT_TRUE(keys.contains("erosion.preset.129.gpu.ms"));
+  EXPECT_TRUE(keys.contains("erosion.preset.129.cpu.ms"));
   EXPECT_TRUE(keys.contains("frame.320x180.tess.msaa1.ms"));
   for (const nlohmann::json& row : report.at("basis"))
     for (const auto& [name, value] : row.items())
