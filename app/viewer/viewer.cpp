@@ -332,6 +332,16 @@ void draw_panel(ViewerState& state, render::TerrainScene& scene, const gl::Conte
   if (!state.infinite && !state.planet_camera && ImGui::CollapsingHeader("Erosion")) {
     if (terrain::StageWorker* worker = scene.stage_worker(); worker && !scene.preset().stages.empty())
       stage_controls(*worker, scene);
+    // The masks the stages made, over the ground: what erosion did where.
+    const std::string shown = scene.shown_mask().empty() ? "none" : scene.shown_mask();
+    if (ImGui::BeginCombo("show mask", shown.c_str())) {
+      if (ImGui::Selectable("none", scene.shown_mask().empty())) scene.show_mask("");
+      for (const auto& [name, mask] : scene.masks())
+        if (ImGui::Selectable(name.c_str(), name == scene.shown_mask())) scene.show_mask(name);
+      ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Colour the ground by a mask of the last finished run: blue least, red most");
     edit_stages(state, p);
   }
   if (state.infinite) ImGui::TextWrapped("%s", state.tile_info.c_str());

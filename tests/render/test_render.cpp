@@ -14,6 +14,7 @@
 #include "relief/noise/heightmap.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "relief/terrain/heightfield_ops.hpp"
+#include "relief/terrain/stream_power.hpp"
 
 using namespace relief;
 
@@ -187,6 +188,38 @@ TEST_F(GlTest, RegeneratesOnlyWhenGenerationChanges) {
   preset.terrain.layers[0].noise.seed += 1;
   scene.set_preset(preset);
   EXPECT_EQ(scene.generation_count(), 2);
+}
+
+// The mask view: the stages' drainage area over the ground changes the picture where the land is (a
+// ramp of its log), and taking it away, or naming a mask the stages did not make, gives back the plain
+// render bit for bit.
+TEST_F(GlTest, MaskOverlayColoursTheGroundAndGoesAway) {
+  TerrainPreset preset = small_preset();
+  terrain::Stage fluvial(terrain::stream_power_stage);
+  fluvial.values.set("steps", 5, "");
+  preset.stages = {fluvial};
+  render::TerrainScene scene(shaders(), preset);
+  ASSERT_TRUE(scene.masks().count("drainage_area"));
+  const render::Camera camera = render::orbit_camera(preset.camera, preset.window);
+  const ImageRgba8 plain = render::render_image(scene, camera, 160, 90, 1);
+  scene.show_mask("drainage_area");
+  EXPECT_EQ(scene.shown_mask(), "drainage_area");
+  const ImageRgba8 shown = render::render_image(scene, camera, 160, 90, 1);
+  int changed = 0, bluer = 0;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x) {
+      const std::uint8_t *a = plain.pixel(x, y), *b = shown.pixel(x, y);
+      changed += std::abs(int(a[0]) - int(b[0])) + std::abs(int(a[1]) - int(b[1])) +
+                     std::abs(int(a[2]) - int(b[2])) > 30;
+      bluer += int(b[2]) - int(b[1]) > int(a[2]) - int(a[1]) + 20;  // hillslopes drain little: blue
+    }
+  EXPECT_GT(changed, plain.width * plain.height / 8);
+  EXPECT_GT(bluer, plain.width * plain.height / 20);
+  for (const char* none : {"", "no_such_mask"}) {
+    scene.show_mask(none);
+    const ImageRgba8 again = render::render_image(scene, camera, 160, 90, 1);
+    EXPECT_EQ(again.pixels, plain.pixels) << "'" << none << "'";
+  }
 }
 
 // Golden images: tests/golden/<name>.png with tolerances in tests/golden/tolerances.json. Rendering

@@ -27,6 +27,18 @@ std::string tess_defines(const TerrainRenderer::View& view) {
          gl::shader_defines(
              {{"RELIEF_SHOW_LEVELS", view.show_levels ? 1 : 0}, {"RELIEF_CULL", view.cull ? 1 : 0}});
 }
+
+// RELIEF_MASK_OVERLAY: 0 none, 1 a linear ramp, 2 a ramp of log10.
+std::string mask_defines(const TerrainRenderer::MaskOverlay& mask) {
+  return gl::shader_defines(
+      {{"RELIEF_MASK_OVERLAY", !mask.texture ? 0 : mask.logarithmic ? 2 : 1}});
+}
+
+void set_mask_uniforms(const gl::Program& program, const TerrainRenderer::MaskOverlay& mask) {
+  if (!mask.texture) return;
+  mask.texture->bind(4);
+  program.set("u_mask_range", glm::vec2(mask.low, mask.high));
+}
 }  // namespace
 
 TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size)
@@ -175,8 +187,9 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
 }
 
 void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view_projection) {
-  const gl::Program& terrain = tess_programs_->get(tess_defines(frame.view));
+  const gl::Program& terrain = tess_programs_->get(tess_defines(frame.view) + mask_defines(frame.mask));
   set_common_uniforms(terrain, frame);
+  set_mask_uniforms(terrain, frame.mask);
   set_ground_uniforms(terrain, frame.shading);
   terrain.set("u_view_projection", view_projection);
   set_tessellation_uniforms(terrain, view_projection, frame.camera.fov_deg, frame.lod.target_edge_px,
@@ -261,8 +274,10 @@ void TerrainRenderer::draw(const Frame& frame) {
   if (tessellated) {
     draw_tessellated(frame, view_projection);
   } else {
-    const gl::Program& terrain = terrain_programs_.get(ground_defines(frame.view.wireframe));
+    const gl::Program& terrain =
+        terrain_programs_.get(ground_defines(frame.view.wireframe) + mask_defines(frame.mask));
     set_common_uniforms(terrain, frame);
+    set_mask_uniforms(terrain, frame.mask);
     set_ground_uniforms(terrain, frame.shading);
     terrain.set("u_view_projection", view_projection);
     terrain.use();

@@ -36,6 +36,14 @@ class TerrainRenderer {
     bool count_triangles = false;  // count what the terrain draw produced (a query that waits)
   };
 
+  // A mask of the terrain pipeline drawn over the ground (the viewer's mask view): a colour ramp from
+  // `low` to `high`, of log10 of the values when logarithmic (drainage area spans decades).
+  struct MaskOverlay {
+    const gl::Texture* texture = nullptr;  // R32F, the height map's size; none: no overlay
+    float low = 0.0f, high = 1.0f;
+    bool logarithmic = false;
+  };
+
   struct Frame {
     const gl::Texture* heightmap = nullptr;
     int heightmap_generation = 0;  // changes when the height map's contents change
@@ -45,6 +53,7 @@ class TerrainRenderer {
     Camera camera;
     float aspect = 16.0f / 9.0f;
     View view;
+    MaskOverlay mask;
   };
   // Draws into the framebuffer and viewport currently bound.
   void draw(const Frame& frame);

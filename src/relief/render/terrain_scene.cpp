@@ -1,6 +1,9 @@
 #include "relief/render/terrain_scene.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 #include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
@@ -52,13 +55,17 @@ void TerrainScene::regenerate() {
     masks_ = std::move(maps.masks);
   }
   ++generation_count_;
+  ++heights_version_;
+  mask_stale_ = true;
 }
 
 void TerrainScene::rerun_stages() {
   if (!live_stages_ || preset_.stages.empty() || layer_heights_.empty()) return;
   const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
   masks_.clear();
+  mask_stale_ = true;
   generator_.upload(layer_heights_);
+  ++heights_version_;
   worker_.start(terrain::TerrainMaps{layer_heights_, spacing, spacing, {}, world_sea_level(preset_)},
                 preset_.stages);
 }
@@ -68,9 +75,21 @@ bool TerrainScene::update() {
   std::optional<HeightField> heights = worker_.take_heights();
   // Heights of another size belong to a run that a regeneration at another size has replaced.
   const bool fits = heights && heights->width() == preset_.heightmap_size && heights->height() == preset_.heightmap_size;
-  if (fits) generator_.upload(*heights);
-  if (auto masks = worker_.take_masks()) masks_ = std::move(*masks);
+  if (fits) {
+    generator_.upload(*heights);
+    ++heights_version_;
+  }
+  if (auto masks = worker_.take_masks()) {
+    masks_ = std::move(*masks);
+    mask_stale_ = true;
+  }
   return fits;
+}
+
+void TerrainScene::show_mask(std::string_view name) {
+  if (name == shown_mask_) return;
+  shown_mask_ = std::string(name);
+  mask_stale_ = true;
 }
 
 bool TerrainScene::reload_shaders() {
@@ -90,7 +109,35 @@ void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRendere
   if (generation >= 0.0) last_generation_ms_ = generation;
   TerrainRenderer::Frame frame;
   frame.heightmap = &generator_.texture();
-  frame.heightmap_generation = generation_count_;
+  frame.heightmap_generation = heights_version_;
+  if (mask_stale_) {
+    mask_stale_ = false;
+    mask_overlay_ = {};
+    const auto mask = masks_.find(shown_mask_);
+    if (mask != masks_.end()) {
+      const HeightField& values = mask->second;
+      float low = values.values().empty() ? 0.0f : values.values()[0], high = low,
+            least_positive = std::numeric_limits<float>::max();
+      for (float v : values.values()) {
+        low = std::min(low, v);
+        high = std::max(high, v);
+        if (v > 0.0f) least_positive = std::min(least_positive, v);
+      }
+      gl::TextureDesc desc;
+      desc.internal_format = GL_R32F;
+      desc.width = values.width();
+      desc.height = values.height();
+      if (!mask_texture_ || mask_texture_->width() != desc.width || mask_texture_->height() != desc.height)
+        mask_texture_.emplace(desc);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      mask_texture_->upload(GL_RED, GL_FLOAT, values.data());
+      mask_overlay_.texture = &*mask_texture_;
+      mask_overlay_.logarithmic = low >= 0.0f && high > 1000.0f * least_positive;
+      mask_overlay_.low = mask_overlay_.logarithmic ? std::log10(least_positive) : low;
+      mask_overlay_.high = mask_overlay_.logarithmic ? std::log10(high) : high;
+    }
+  }
+  frame.mask = mask_overlay_;
   frame.lod = preset_.lod;
   frame.window = preset_.window;
   frame.shading = preset_.shading;

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <optional>
+#include <string>
+#include <string_view>
+
 #include "relief/core/image.hpp"
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
@@ -44,6 +48,10 @@ class TerrainScene {
   HeightmapGenerator& generator() { return generator_; }
   // The masks the stages made of the current height map (empty without stages).
   const std::map<std::string, HeightField, std::less<>>& masks() const { return masks_; }
+  // Draws the mask named `name` over the ground as a colour ramp from its least to its largest value
+  // (of log10 where they span more than three decades); empty, or a mask the stages did not make: none.
+  void show_mask(std::string_view name);
+  const std::string& shown_mask() const { return shown_mask_; }
   TerrainRenderer& renderer() { return renderer_; }
   int generation_count() const { return generation_count_; }
   double last_generation_ms() const { return last_generation_ms_; }
@@ -56,6 +64,11 @@ class TerrainScene {
   StageRunnerGpu stage_runner_;
   terrain::StageProgress stage_progress_;
   std::map<std::string, HeightField, std::less<>> masks_;
+  std::string shown_mask_;
+  std::optional<gl::Texture> mask_texture_;  // of shown_mask_, made when first drawn
+  TerrainRenderer::MaskOverlay mask_overlay_;
+  bool mask_stale_ = true;
+  int heights_version_ = 0;  // changes with every new height map, live erosion's included
   bool live_stages_ = false;
   HeightField layer_heights_;  // live: the layer stack's map, where each run of the stages starts
   terrain::StageWorker worker_;

@@ -13,6 +13,18 @@ uniform float u_max_level;
 // RELIEF_SHOW_LEVELS 1: colour by level, blue (1) through green to red (the maximum).
 #endif
 
+#if RELIEF_MASK_OVERLAY
+// A mask of the terrain pipeline over the ground: 0 at u_mask_range.x, 1 at .y (both log10 with
+// RELIEF_MASK_OVERLAY 2), dark blue through cyan and yellow to red.
+layout(binding = 4) uniform sampler2D u_mask;
+uniform vec2 u_mask_range;
+vec3 mask_ramp(float t) {
+  vec3 low = mix(vec3(0.05, 0.1, 0.45), vec3(0.1, 0.8, 0.9), clamp(t * 2.0, 0.0, 1.0));
+  vec3 high = mix(vec3(0.95, 0.9, 0.2), vec3(0.85, 0.1, 0.05), clamp(t * 2.0 - 1.0, 0.0, 1.0));
+  return t < 0.5 ? low : high;
+}
+#endif
+
 vec3 terrain_normal(vec2 uv) {
   vec2 size = vec2(textureSize(u_heightmap, 0));
   vec2 texel = 1.0 / size;
@@ -31,6 +43,14 @@ void main() {
   // Colour bands follow the unexaggerated height, so the height scale changes relief, not vegetation.
   float height = v_world.y / max(u_height_scale, 1e-6);
   vec3 albedo = ground_colour(height, normal.y);
+#if RELIEF_MASK_OVERLAY
+  float mask = texture(u_mask, uv).r;
+#if RELIEF_MASK_OVERLAY == 2
+  mask = log(max(mask, 1e-30)) * 0.43429448;  // log10
+#endif
+  float t = clamp((mask - u_mask_range.x) / max(u_mask_range.y - u_mask_range.x, 1e-30), 0.0, 1.0);
+  albedo = mix(albedo, mask_ramp(t), 0.85);
+#endif
   float diffuse;
   vec3 lit = lit_ground(albedo, normal, diffuse);
 #ifdef RELIEF_TESSELLATED
