@@ -967,8 +967,10 @@ int run_bench(const BenchOptions& given) {
     // A whole eroded map: a shipped eroded preset (129² quick), generated and eroded through the GPU
     // passes and through the C++ references, as `relief heightmap` and `relief analyze --preset` make it.
     if (!std::filesystem::is_regular_file(options.eroded_preset)) {
-      report["erosion_preset"] = {{"skipped", "no preset '" + options.eroded_preset + "' (give --eroded-preset)"}};
-      log("%-26s skipped: no preset '%s' (give --eroded-preset)\n", "eroded preset", options.eroded_preset.c_str());
+      report["erosion_preset"] = {
+          {"skipped", "no preset '" + options.eroded_preset + "' (give --eroded-preset)"}};
+      log("%-26s skipped: no preset '%s' (give --eroded-preset)\n", "eroded preset",
+          options.eroded_preset.c_str());
     } else {
       TerrainPreset eroded = load_preset(options.eroded_preset);
       if (options.quick) eroded.heightmap_size = 129;
@@ -980,8 +982,12 @@ int run_bench(const BenchOptions& given) {
       const double gpu_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - gpu_begin).count();
       const auto cpu_begin = std::chrono::steady_clock::now();
-      terrain::TerrainMaps on_cpu{noise::generate_heightmap_cpu(eroded.terrain, eroded.window, eroded.heightmap_size),
-                                  spacing, spacing, {}, world_sea_level(eroded)};
+      terrain::TerrainMaps on_cpu{
+          noise::generate_heightmap_cpu(eroded.terrain, eroded.window, eroded.heightmap_size),
+          spacing,
+          spacing,
+          {},
+          world_sea_level(eroded)};
       terrain::run_stages(on_cpu, eroded.stages);
       const double cpu_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_begin).count();

@@ -13,8 +13,8 @@
 #include "generation_options.hpp"
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
-#include "relief/noise/layered_terrain.hpp"
 #include "relief/noise/heightmap.hpp"
+#include "relief/noise/layered_terrain.hpp"
 #include "relief/render/erosion_gpu.hpp"
 #include "relief/render/gpu_sampler.hpp"
 #include "relief/render/heightmap_generator.hpp"
@@ -84,8 +84,8 @@ void check_inside_window(const std::vector<render::SamplePoint>& points, const n
     const render::SamplePoint& p = points[k];
     if (p.dimensions != 2) continue;
     if (p.x < x0 || p.x > x0 + extent || p.y < z0 || p.y > z0 + extent)
-      throw Error("point " + std::to_string(k + 1) + " (" + format_shortest(p.x) + ", " + format_shortest(p.y) +
-                  ") lies outside the preset's window [" + format_shortest(x0) + ", " +
+      throw Error("point " + std::to_string(k + 1) + " (" + format_shortest(p.x) + ", " +
+                  format_shortest(p.y) + ") lies outside the preset's window [" + format_shortest(x0) + ", " +
                   format_shortest(x0 + extent) + "] x [" + format_shortest(z0) + ", " +
                   format_shortest(z0 + extent) +
                   "], the only ground its stages erode; add --no-stages to sample the layer stack there");
@@ -110,7 +110,8 @@ int run_sample(const SampleOptions& options) {
       render::HeightmapGenerator generator(shaders);
       generator.generate(preset.terrain, preset.window, preset.heightmap_size);
       render::StageRunnerGpu stage_runner(shaders);
-      eroded = run_pipeline(preset, generator.read_back(), spacing, spacing, options.pipeline, &stage_runner).height;
+      eroded = run_pipeline(preset, generator.read_back(), spacing, spacing, options.pipeline, &stage_runner)
+                   .height;
     }
   } else {
     const noise::TerrainEvaluator fbm(preset.terrain);
@@ -119,9 +120,11 @@ int run_sample(const SampleOptions& options) {
       values.push_back(p.dimensions == 2 ? fbm.at(p.x, p.y) : fbm.at(p.x, p.y, p.z));
     }
     if (staged)
-      eroded = run_pipeline(preset, noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size),
-                            spacing, spacing, options.pipeline)
-                   .height;
+      eroded =
+          run_pipeline(preset,
+                       noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size),
+                       spacing, spacing, options.pipeline)
+              .height;
   }
   // 3D points sample the layers' 3D noise, which no stage changes.
   if (eroded) {

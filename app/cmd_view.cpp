@@ -90,9 +90,10 @@ void add_view_command(CLI::App& app, Runner& run) {
   command->add_flag("--trees", options->trees, "Grow trees and boulders on the terrain (the Trees section)");
   command->add_option("--species", options->species_dir,
                       "Folder of .lsys grammars for the trees (default species)");
-  command->add_option("--frames", options->frames,
-                      "Quit after this many frames (0: run until closed); counted once the preset's stages have "
-                      "finished eroding");
+  command->add_option(
+      "--frames", options->frames,
+      "Quit after this many frames (0: run until closed); counted once the preset's stages have "
+      "finished eroding");
   command->add_option("--screenshot", options->screenshot, "Save a PNG of the last frame before quitting");
   command->callback([&run, options] {
     run = [options]() -> int {

@@ -622,8 +622,8 @@ int run_viewer(const ViewerOptions& options) {
       const terrain::StageWorker::Status status = scene.stage_worker()->status();
       const int tenth = status.running ? static_cast<int>(status.fraction * 10.0) : 10;
       if (tenth != erosion_tenth_drawn) {
-        std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n", status.fraction * 100.0,
-                    status.steps, status.ms_per_step);
+        std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n",
+                    status.fraction * 100.0, status.steps, status.ms_per_step);
         std::fflush(stdout);
         erosion_tenth_drawn = tenth;
       }

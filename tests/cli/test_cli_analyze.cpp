@@ -223,14 +223,16 @@ TEST_F(Cli, ErodedShippedPresetsMeasureLikeRealTerrainAndTheirOriginalsDoNot) {
   std::vector<std::string> eroded;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().filename().string();
-    if (name.size() > 12 && name.ends_with("-eroded.json")) eroded.push_back(name.substr(0, name.size() - 12));
+    if (name.size() > 12 && name.ends_with("-eroded.json"))
+      eroded.push_back(name.substr(0, name.size() - 12));
   }
   std::sort(eroded.begin(), eroded.end());
   for (const char* place : {"alpine", "canyons", "default", "volcanic-islands"})
-    EXPECT_NE(std::find(eroded.begin(), eroded.end(), place), eroded.end()) << place << "-eroded.json missing";
+    EXPECT_NE(std::find(eroded.begin(), eroded.end(), place), eroded.end())
+        << place << "-eroded.json missing";
   auto measure = [&](const std::string& file) {
-    const Result result = relief({"analyze", "--preset", (folder / file).string(), "--json", "--quiet",
-                                  "--channel-area", "2e4"});
+    const Result result = relief(
+        {"analyze", "--preset", (folder / file).string(), "--json", "--quiet", "--channel-area", "2e4"});
     EXPECT_EQ(result.exit_code, 0) << file << ": " << result;
     return result.exit_code == 0 ? json::parse(result.out) : json::object();
   };

@@ -45,8 +45,11 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   EXPECT_NE(eroded.err.find("stages (stream_power, thermal): 100%"), std::string::npos) << eroded;
 
   const relief::TerrainPreset loaded = relief::load_preset(preset);
-  relief::terrain::TerrainMaps maps{relief::io::read_heightmap(in_work("plain.pfm")), 4096.0 / 64, 4096.0 / 64,
-                                    {}, relief::world_sea_level(loaded)};
+  relief::terrain::TerrainMaps maps{relief::io::read_heightmap(in_work("plain.pfm")),
+                                    4096.0 / 64,
+                                    4096.0 / 64,
+                                    {},
+                                    relief::world_sea_level(loaded)};
   relief::terrain::run_stages(maps, loaded.stages);
   const relief::HeightField written = relief::io::read_heightmap(in_work("e.pfm"));
   ASSERT_EQ(written.size(), maps.height.size());
@@ -121,19 +124,22 @@ TEST_F(Cli, SampleReadsTheErodedMapInsideTheWindow) {
   relief::save_preset(path, preset);
   const relief::noise::WorldWindow& window = preset.window;
   const double spacing = static_cast<double>(window.extent) / 64;
-  relief::terrain::TerrainMaps maps{relief::noise::generate_heightmap_cpu(preset.terrain, window, 65), spacing,
-                                    spacing, {}, relief::world_sea_level(preset)};
+  relief::terrain::TerrainMaps maps{relief::noise::generate_heightmap_cpu(preset.terrain, window, 65),
+                                    spacing,
+                                    spacing,
+                                    {},
+                                    relief::world_sea_level(preset)};
   relief::terrain::run_stages(maps, preset.stages);
   std::string input;
   std::vector<double> expected;
   for (const auto& [i, j] : {std::pair{10, 20}, std::pair{33, 33}, std::pair{50, 7}, std::pair{64, 64}}) {
-    input += std::to_string(window.origin_x + i * spacing) + " " + std::to_string(window.origin_z + j * spacing) +
-             "\n";
+    input += std::to_string(window.origin_x + i * spacing) + " " +
+             std::to_string(window.origin_z + j * spacing) + "\n";
     expected.push_back(maps.height.at(i, j));
   }
   // Half-way between two samples: their mean.
-  input += std::to_string(window.origin_x + 20.5 * spacing) + " " + std::to_string(window.origin_z + 30 * spacing) +
-           "\n";
+  input += std::to_string(window.origin_x + 20.5 * spacing) + " " +
+           std::to_string(window.origin_z + 30 * spacing) + "\n";
   expected.push_back(0.5 * (double(maps.height.at(20, 30)) + maps.height.at(21, 30)));
   input += "100 200 300\n";  // 3D
   const Result eroded = relief({"sample", "--preset", path, "--quiet"}, input);

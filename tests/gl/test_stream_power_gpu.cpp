@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <string>
 #include <vector>
@@ -206,9 +206,15 @@ TEST_F(GlTest, StreamPowerStageOnGpuEqualsReference) {
   const HeightField start = mountains(256, 16.0);
   // Diffusion 0.05 m²/yr needs 4 explicit sub-steps a step on this grid, the others one.
   const Config configs[] = {
-      {1.0, 0.001, true, true, 1}, {1.0, 0.0, false, false, 1}, {2.0, 0.01, true, true, 1},
-      {2.0, 0.0, false, false, 1}, {1.0, 0.05, true, true, 1},  {1.5, 0.001, true, true, 1},
-      {1.0, 0.001, true, true, 3}, {1.0, 0.0, false, true, 2, 0.0, 35.0}, {2.0, 0.001, true, true, 1, 0.0, 30.0},
+      {1.0, 0.001, true, true, 1},
+      {1.0, 0.0, false, false, 1},
+      {2.0, 0.01, true, true, 1},
+      {2.0, 0.0, false, false, 1},
+      {1.0, 0.05, true, true, 1},
+      {1.5, 0.001, true, true, 1},
+      {1.0, 0.001, true, true, 3},
+      {1.0, 0.0, false, true, 2, 0.0, 35.0},
+      {2.0, 0.001, true, true, 1, 0.0, 30.0},
   };
   for (const Config& config : configs) {
     for (const int steps : {10, 100}) {

@@ -210,7 +210,8 @@ TEST_F(GlTest, MaskOverlayColoursTheGroundAndGoesAway) {
     for (int x = 0; x < plain.width; ++x) {
       const std::uint8_t *a = plain.pixel(x, y), *b = shown.pixel(x, y);
       changed += std::abs(int(a[0]) - int(b[0])) + std::abs(int(a[1]) - int(b[1])) +
-                     std::abs(int(a[2]) - int(b[2])) > 30;
+                     std::abs(int(a[2]) - int(b[2])) >
+                 30;
       bluer += int(b[2]) - int(b[1]) > int(a[2]) - int(a[1]) + 20;  // hillslopes drain little: blue
     }
   EXPECT_GT(changed, plain.width * plain.height / 8);

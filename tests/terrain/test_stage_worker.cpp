@@ -75,8 +75,8 @@ TEST(StageWorker, RunsTheStagesAndPublishesHeightsOnTheWay) {
   EXPECT_EQ(status.steps, 160);
   EXPECT_EQ(status.fraction, 1.0);
   EXPECT_GT(status.ms_per_step, 0.0);
-  ASSERT_GE(seen.size(), 3u) << "the run should last several publish intervals: "
-                             << status.ms_per_step * 160 << " ms";
+  ASSERT_GE(seen.size(), 3u) << "the run should last several publish intervals: " << status.ms_per_step * 160
+                             << " ms";
   EXPECT_TRUE(same(seen.back(), expected.height));
   int between = 0;
   for (std::size_t k = 0; k + 1 < seen.size(); ++k)

@@ -231,13 +231,14 @@ TEST(StreamPower, SlopeLimitCapsHillslopesAndLeavesGentleRiversAlone) {
   const TerrainMaps limited = run_with(30.0), free = run_with(90.0);
   const double max_slope = std::tan(30.0 * std::numbers::pi / 180.0);
   auto steepest = [](const TerrainMaps& maps) {
-    const DrainageNetwork net =
-        drainage_network(fill_depressions(maps.height), maps.height.width(), maps.height.height(), 10.0, 10.0);
+    const DrainageNetwork net = drainage_network(fill_depressions(maps.height), maps.height.width(),
+                                                 maps.height.height(), 10.0, 10.0);
     double worst = 0.0;
     for (std::size_t c = 0; c < net.receiver.size(); ++c) {
       const auto r = static_cast<std::size_t>(net.receiver[c]);
       if (r != c)
-        worst = std::max(worst, (double(maps.height.values()[c]) - maps.height.values()[r]) / net.distance[c]);
+        worst =
+            std::max(worst, (double(maps.height.values()[c]) - maps.height.values()[r]) / net.distance[c]);
     }
     return worst;
   };

@@ -124,10 +124,11 @@ TEST(Viewer, ErodesLiveAndShowsTheFinishedTerrain) {
   std::ifstream source(std::string(RELIEF_SOURCE_DIR) + "/presets/alpine-eroded.json");
   std::string text((std::istreambuf_iterator<char>(source)), std::istreambuf_iterator<char>());
   // A smaller map with more steps: a run of a second or two, several publishing intervals long.
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"heightmap_size\": 1024", "\"heightmap_size\": 257"},
-                                 {"\"grid_size\": 1024", "\"grid_size\": 257"},
-                                 {"\"steps\": 100", "\"steps\": 400"},
-                                 {"\"finest_steps\": 30", "\"finest_steps\": 100"}}) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\"heightmap_size\": 1024", "\"heightmap_size\": 257"},
+        {"\"grid_size\": 1024", "\"grid_size\": 257"},
+        {"\"steps\": 100", "\"steps\": 400"},
+        {"\"finest_steps\": 30", "\"finest_steps\": 100"}}) {
     const auto at = text.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
@@ -145,7 +146,8 @@ TEST(Viewer, ErodesLiveAndShowsTheFinishedTerrain) {
   auto view = [&](const std::string& preset_path, const fs::path& shot, const fs::path& log_path) {
     const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RELIEF_BINARY) +
                                 " view --samples 1 --width 800 --height 450 --frames 2 --screenshot " +
-                                shot.string() + " --preset " + preset_path + " > " + log_path.string() + " 2>&1";
+                                shot.string() + " --preset " + preset_path + " > " + log_path.string() +
+                                " 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream log_file(log_path);
     std::string log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());

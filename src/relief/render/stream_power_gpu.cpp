@@ -128,8 +128,8 @@ struct StreamPowerGpu::StepSettings {
   std::array<double, 8> distance_power{};
   std::array<double, 8> max_drop{};  // the slope limit times the distance to neighbour k
   bool limited = false;              // SLOPE_LIMIT
-  int erode_variant = 1;  // SLOPE_EXPONENT: 1, 2, or 0 for any other n
-  int substeps = 0;       // diffusion; 0 without
+  int erode_variant = 1;             // SLOPE_EXPONENT: 1, 2, or 0 for any other n
+  int substeps = 0;                  // diffusion; 0 without
   double sub_k = 0.0, dx2 = 0.0, dz2 = 0.0;
 };
 
@@ -445,7 +445,8 @@ void StreamPowerGpu::diffuse(Buffers& b, const StepSettings& s) {
   }
 }
 
-std::vector<double> StreamPowerGpu::erode_level(std::vector<double>& h, const terrain::StreamPowerLevel& level,
+std::vector<double> StreamPowerGpu::erode_level(std::vector<double>& h,
+                                                const terrain::StreamPowerLevel& level,
                                                 const terrain::StreamPowerSettings& settings,
                                                 const std::function<bool()>& step_done) {
   const int w = level.width, ht = level.height;
@@ -475,7 +476,8 @@ std::vector<double> StreamPowerGpu::erode_level(std::vector<double>& h, const te
   const double cell_area = dx * dz;
   std::vector<double> area_power(count + 1, 0.0);
   for (std::size_t c = 1; c <= count; ++c)
-    area_power[c] = std::pow(static_cast<double>(c) * cell_area - level.own_area_excess, settings.area_exponent);
+    area_power[c] =
+        std::pow(static_cast<double>(c) * cell_area - level.own_area_excess, settings.area_exponent);
 
   Buffers& b = buffers_for(w, ht);
   upload_heights(b, h);
@@ -524,12 +526,12 @@ void StreamPowerGpu::run(terrain::TerrainMaps& maps, const ParameterValues& v,
   // The heights stay on the GPU within a level: the watch, which expects each step's, is not called.
   auto watch = std::exchange(maps.watch, {});
   try {
-    terrain::run_stream_power(maps, v, progress,
-                              [this](std::vector<double>& h, const terrain::StreamPowerLevel& level,
-                                     const terrain::StreamPowerSettings& settings,
-                                     const std::function<bool()>& step_done) {
-                                return erode_level(h, level, settings, step_done);
-                              });
+    terrain::run_stream_power(
+        maps, v, progress,
+        [this](std::vector<double>& h, const terrain::StreamPowerLevel& level,
+               const terrain::StreamPowerSettings& settings, const std::function<bool()>& step_done) {
+          return erode_level(h, level, settings, step_done);
+        });
   } catch (...) {
     maps.watch = std::move(watch);
     throw;

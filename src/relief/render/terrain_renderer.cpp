@@ -30,8 +30,7 @@ std::string tess_defines(const TerrainRenderer::View& view) {
 
 // RELIEF_MASK_OVERLAY: 0 none, 1 a linear ramp, 2 a ramp of log10.
 std::string mask_defines(const TerrainRenderer::MaskOverlay& mask) {
-  return gl::shader_defines(
-      {{"RELIEF_MASK_OVERLAY", !mask.texture ? 0 : mask.logarithmic ? 2 : 1}});
+  return gl::shader_defines({{"RELIEF_MASK_OVERLAY", !mask.texture ? 0 : mask.logarithmic ? 2 : 1}});
 }
 
 void set_mask_uniforms(const gl::Program& program, const TerrainRenderer::MaskOverlay& mask) {

@@ -74,7 +74,8 @@ bool TerrainScene::update() {
   if (!live_stages_) return false;
   std::optional<HeightField> heights = worker_.take_heights();
   // Heights of another size belong to a run that a regeneration at another size has replaced.
-  const bool fits = heights && heights->width() == preset_.heightmap_size && heights->height() == preset_.heightmap_size;
+  const bool fits =
+      heights && heights->width() == preset_.heightmap_size && heights->height() == preset_.heightmap_size;
   if (fits) {
     generator_.upload(*heights);
     ++heights_version_;

@@ -110,7 +110,8 @@ std::vector<double> erode(std::vector<double>& h, const StreamPowerLevel& level,
       const auto r = static_cast<std::size_t>(net.receiver[c]);
       if (r == c) continue;
       const double raised = h[c] + rate[c] * s.time_step;
-      const double f = s.erodibility * s.time_step * std::pow(net.area[c] - level.own_area_excess, s.area_exponent) /
+      const double f = s.erodibility * s.time_step *
+                       std::pow(net.area[c] - level.own_area_excess, s.area_exponent) /
                        std::pow(net.distance[c], s.slope_exponent);
       double x = raised;
       if (raised > h[r]) {
@@ -146,7 +147,8 @@ std::vector<double> erode(std::vector<double>& h, const StreamPowerLevel& level,
 std::vector<double> subsample(const std::vector<double>& fine, int w, int ht, int cw, int cht) {
   std::vector<double> coarse(static_cast<std::size_t>(cw) * static_cast<std::size_t>(cht));
   for (int j = 0; j < cht; ++j)
-    for (int i = 0; i < cw; ++i) coarse[index_of(i, j, cw)] = fine[index_of(std::min(2 * i, w - 1), std::min(2 * j, ht - 1), w)];
+    for (int i = 0; i < cw; ++i)
+      coarse[index_of(i, j, cw)] = fine[index_of(std::min(2 * i, w - 1), std::min(2 * j, ht - 1), w)];
   return coarse;
 }
 
@@ -179,7 +181,8 @@ StreamPowerSettings stream_power_settings(const ParameterValues& v, double sea_l
   s.slope_exponent = v["slope_exponent"];
   s.diffusion = v["diffusion"];
   const double limit = v["slope_limit"];
-  s.max_slope = limit >= 90.0 ? std::numeric_limits<double>::infinity() : std::tan(limit * (std::numbers::pi / 180.0));
+  s.max_slope =
+      limit >= 90.0 ? std::numeric_limits<double>::infinity() : std::tan(limit * (std::numbers::pi / 180.0));
   s.sea_level = sea_level;
   s.uplift_from_terrain = v["uplift_from_terrain"] != 0.0;
   s.deposit_in_depressions = v["deposit_in_depressions"] != 0.0;
@@ -260,8 +263,8 @@ void run_stream_power(TerrainMaps& maps, const ParameterValues& values, const St
     current = l;
     if (stopped) continue;
     const std::vector<double> rate = uplift_rates(level.h0, level.w, level.ht, s);
-    const StreamPowerLevel description{level.w,  level.ht, level.dx, level.dz, level.dx * level.dz - finest_cell_area,
-                                       &rate, steps_of(l)};
+    const StreamPowerLevel description{
+        level.w, level.ht, level.dx, level.dz, level.dx * level.dz - finest_cell_area, &rate, steps_of(l)};
     std::vector<double> level_area = solver(h, description, s, step_done);
     if (l == 0) area = std::move(level_area);
   }
@@ -280,11 +283,13 @@ void run_stream_power(TerrainMaps& maps, const ParameterValues& values, const St
   // it sediment lies (filled depressions, diffused soil); material moved twice counts once.
   const Level& finest = levels.front();
   const std::vector<double> rate = uplift_rates(finest.h0, finest.w, finest.ht, s);
-  HeightField area_map(finest.w, finest.ht), eroded_map(finest.w, finest.ht), sediment_map(finest.w, finest.ht);
+  HeightField area_map(finest.w, finest.ht), eroded_map(finest.w, finest.ht),
+      sediment_map(finest.w, finest.ht);
   for (std::size_t c = 0; c < h.size(); ++c) {
     field.values()[c] = static_cast<float>(h[c]);
     const double change = h[c] - (finest.h0[c] + rate[c] * s.time_step * done);
-    area_map.values()[c] = area.size() == h.size() ? static_cast<float>(area[c]) : static_cast<float>(finest_cell_area);
+    area_map.values()[c] =
+        area.size() == h.size() ? static_cast<float>(area[c]) : static_cast<float>(finest_cell_area);
     eroded_map.values()[c] = static_cast<float>(std::max(0.0, -change));
     sediment_map.values()[c] = static_cast<float>(std::max(0.0, change));
   }
