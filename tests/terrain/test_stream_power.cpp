@@ -299,3 +299,30 @@ TEST(StreamPower, TheBorderDoesNotStandAsAWallAroundTheErodedMap) {
   EXPECT_GT(lowered, 30);
   EXPECT_EQ(maps.height.at(20, 0), 0.0f);  // an outlet below its neighbour keeps its height
 }
+
+// 10,000 steps (on each level) at 24² with every parameter at an end of its range: all at the minimum,
+// all at the maximum, alternating both ways. Each run either ends with finite heights and masks (no
+// negative area or depth) or is refused before it starts, naming the diffusion it cannot run.
+TEST(StreamPower, TenThousandStepsAtTheEndsOfEveryRangeStayFiniteOrAreRefused) {
+  const auto specs = stream_power_stage.parameters;
+  for (const std::uint32_t pattern : {0u, 0xffffffffu, 0x55555555u, 0xaaaaaaaau}) {
+    Stage stage(stream_power_stage);
+    for (std::size_t k = 0; k < specs.size(); ++k)
+      stage.values.set(k, (pattern >> k) & 1u ? specs[k].max : specs[k].min, "");
+    stage.values.set("steps", 10000, "");
+    stage.values.set("finest_steps", 10000, "");
+    TerrainMaps maps{bumpy(24, 24, 300.0f), 10.0, 10.0, {}};
+    maps.sea_level = 20.0;
+    try {
+      run_stages(maps, std::span(&stage, 1));
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("lower time_step or diffusion"), std::string::npos)
+          << "pattern " << pattern << ": " << e.what();
+      continue;
+    }
+    for (float v : maps.height.values()) ASSERT_TRUE(std::isfinite(v)) << "pattern " << pattern;
+    for (const auto& [name, mask] : maps.masks)
+      for (float v : mask.values())
+        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << name << ", pattern " << pattern;
+  }
+}

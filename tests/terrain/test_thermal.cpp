@@ -121,3 +121,23 @@ TEST(Thermal, RerunsAreBitIdentical) {
   for (std::size_t k = 0; k < a.height.size(); ++k)
     ASSERT_EQ(a.height.values()[k], b.height.values()[k]) << k;
 }
+
+// 10,000 steps at 32² with the talus angle and the rate at each end of their ranges: heights and the
+// talus mask stay finite, the mask at least 0, and the material is still all there.
+TEST(Thermal, TenThousandStepsAtTheEndsOfEveryRangeStayFinite) {
+  for (const double angle : {5.0, 80.0})
+    for (const double rate : {0.01, 1.0}) {
+      Stage stage = thermal(10000, angle);
+      stage.values.set("rate", rate, "");
+      TerrainMaps maps{cone(32, 1.0f), 1.0, 1.0, {}};
+      double before = 0.0, after = 0.0;
+      for (float v : maps.height.values()) before += v;
+      run_stages(maps, std::span(&stage, 1));
+      for (float v : maps.height.values()) {
+        ASSERT_TRUE(std::isfinite(v)) << angle << " deg, rate " << rate;
+        after += v;
+      }
+      for (float v : maps.masks.at("talus").values()) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f);
+      EXPECT_NEAR(after, before, 1e-3 * before) << angle << " deg, rate " << rate;
+    }
+}
