@@ -54,6 +54,12 @@ int main(int argc, char** argv) {
   relief::app::add_stages_command(app, run);
   relief::app::add_analyze_command(app, run);
   relief::app::refuse_malformed_option_values(app);
+  // Parse errors read like every other refusal, and exit with one code (2, a usage error) rather than
+  // CLI11's own per kind of mistake.
+  app.failure_message([](const CLI::App*, const CLI::Error& error) {
+    return "relief: error: " + std::string(error.what()) + "\nRun with --help for more information.\n";
+  });
+  constexpr int usage_error = 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -71,9 +77,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "relief: error: unknown %s '%s' (subcommands: %s)\n",
                    word.starts_with('-') ? "option" : "subcommand", word.c_str(), known.c_str());
       std::fprintf(stderr, "Run with --help for more information.\n");
-      return error.get_exit_code();
+      return usage_error;
     }
-    return with_standard_output_checked(app.exit(error));
+    // --help and --version end here too, with 0.
+    return with_standard_output_checked(app.exit(error) == 0 ? 0 : usage_error);
   }
   if (verbose) relief::log::set_level(relief::log::Level::debug);
   try {

@@ -65,6 +65,23 @@ TEST_F(Cli, UnknownOptionIsNamed) {
   expect_refused(relief({"heightmap", "--out", in_work("h.png"), "--bogus-option", "3"}), {"--bogus-option"});
 }
 
+// Mistakes CLI11 finds read like the command's own refusals: "relief: error:" first, exit 2 (a usage
+// error) whatever the kind, and --help still exits 0.
+TEST_F(Cli, ParseErrorsSayReliefErrorAndExitTwo) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"heightmap", "--out", in_work("h.png"), "--bogus-option", "3"},
+        std::vector<std::string>{"heightmap", "--size"}, std::vector<std::string>{"rendr"},
+        std::vector<std::string>{}, std::vector<std::string>{"render", "--width", "12", "13"}}) {
+    const Result result = relief(args);
+    EXPECT_EQ(result.exit_code, 2) << result;
+    EXPECT_EQ(result.err.rfind("relief: error: ", 0), 0u) << result;
+    EXPECT_EQ(result.out, "") << result;
+  }
+  const Result help = relief({"heightmap", "--help"});
+  EXPECT_EQ(help.exit_code, 0) << help;
+  EXPECT_NE(help.out.find("--size"), std::string::npos);
+}
+
 // --- render ------------------------------------------------------------------------------------------
 
 TEST_F(Cli, RenderWritesNonBlankPngOfRequestedSize) {
