@@ -192,6 +192,11 @@ bool write_stage(png_structp png, png_infop info, const Header* header, const st
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_IHDR(png, info, header->width, header->height, header->bit_depth, header->color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // One filter (each row against the row above) and zlib level 3 instead of libpng's trial of all five
+  // filters a row at level 6: a 1024² 16-bit height map is written in 0.07 s less (0.33 -> 0.25 s for
+  // the whole `relief heightmap --size 1024`) for a file 2.8 % larger; still lossless.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_level(png, 3);
   png_write_info(png, info);
   // One row at a time because png_write_row takes const rows, so no row-pointer array has to cast away const.
   for (png_uint_32 y = 0; y < header->height; ++y) png_write_row(png, pixels + y * header->row_bytes);
