@@ -46,7 +46,7 @@ void TerrainScene::regenerate() {
   if (live_stages_) {
     worker_.stop();
     layer_heights_ = preset_.stages.empty() ? HeightField() : generator_.read_back();
-    rerun_stages();
+    start_stages();  // the texture holds the layer stack's map already
   } else if (!preset_.stages.empty()) {
     const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
     terrain::TerrainMaps maps{generator_.read_back(), spacing, spacing, {}, world_sea_level(preset_)};
@@ -61,11 +61,16 @@ void TerrainScene::regenerate() {
 
 void TerrainScene::rerun_stages() {
   if (!live_stages_ || preset_.stages.empty() || layer_heights_.empty()) return;
+  generator_.upload(layer_heights_);
+  ++heights_version_;
+  start_stages();
+}
+
+void TerrainScene::start_stages() {
+  if (preset_.stages.empty() || layer_heights_.empty()) return;
   const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
   masks_.clear();
   mask_stale_ = true;
-  generator_.upload(layer_heights_);
-  ++heights_version_;
   worker_.start(terrain::TerrainMaps{layer_heights_, spacing, spacing, {}, world_sea_level(preset_)},
                 preset_.stages);
 }

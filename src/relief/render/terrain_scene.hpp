@@ -58,6 +58,7 @@ class TerrainScene {
 
  private:
   void regenerate();
+  void start_stages();  // live: the worker on layer_heights_
 
   TerrainPreset preset_;
   HeightmapGenerator generator_;
