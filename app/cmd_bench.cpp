@@ -33,7 +33,6 @@
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "relief/terrain/stream_power.hpp"
-#include "relief/terrain/thermal.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
 #include "relief/vegetation/tree_mesh.hpp"
