@@ -11,6 +11,11 @@ option(RELIEF_BUILD_TESTS "Build the test suite" ON)
 option(RELIEF_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer" ON)
 option(RELIEF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
+# Reproducible floats on every compiler and target: no fusing of a product and a sum into one FMA (GCC
+# fuses by default in C++ wherever the target has FMA, as the SIMD kernels' targets do), so the scalar
+# reference, the SIMD path and the GPU shaders round the same operations the same way.
+add_compile_options(-ffp-contract=off)
+
 # Warnings apply to our targets only, through this interface library.
 add_library(relief_warnings INTERFACE)
 target_compile_options(relief_warnings INTERFACE
@@ -33,6 +38,7 @@ find_package(glm REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(hwy 1.0 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

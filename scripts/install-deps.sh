@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   libglm-dev libimgui-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libhwy-dev
   xvfb xauth
   clang-14 libclang-rt-14-dev llvm-14
 )

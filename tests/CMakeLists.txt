@@ -12,6 +12,7 @@ endfunction()
 relief_add_test(test_core LABEL unit SOURCES core/test_core.cpp LIBS relief::core)
 relief_add_test(test_noise LABEL unit SOURCES noise/test_perlin.cpp noise/test_fbm.cpp noise/test_basis.cpp noise/test_fractal.cpp
                 noise/test_derivative.cpp noise/test_periodic.cpp noise/test_layered_terrain.cpp noise/test_spectrum.cpp noise/test_planet.cpp noise/test_precision.cpp LIBS relief::noise)
+relief_add_test(test_noise_simd LABEL unit SOURCES noise/test_terrain_batch.cpp LIBS relief::noise)
 relief_add_test(test_gl_heightmap LABEL gl SOURCES gl/test_heightmap_gpu.cpp gl/test_erosion_gpu.cpp LIBS relief::render)
 relief_add_test(test_gl_hydraulic LABEL gl SOURCES gl/test_hydraulic_gpu.cpp LIBS relief::render)
 relief_add_test(test_gl_stream_power LABEL gl SOURCES gl/test_stream_power_gpu.cpp LIBS relief::render)

@@ -6,6 +6,7 @@ add_library(relief_noise
   layered_terrain.cpp
   planet.cpp
   solid_texture.cpp
+  terrain_batch.cpp
   heightmap.cpp)
 add_library(relief::noise ALIAS relief_noise)
-target_link_libraries(relief_noise PUBLIC relief::core PRIVATE relief_warnings)
+target_link_libraries(relief_noise PUBLIC relief::core PRIVATE relief_warnings hwy::hwy Threads::Threads)

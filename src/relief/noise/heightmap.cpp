@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <vector>
 
 #include "relief/core/error.hpp"
+#include "relief/noise/terrain_batch.hpp"
 
 namespace relief::noise {
 
@@ -47,28 +49,57 @@ MapAnchor map_anchor(double origin_x, double origin_z) {
 }
 
 namespace {
-// Row j of the map at the z offset `z(j)` from the anchor, sample i at the x offset `x(i)`, on all
-// hardware threads.
+// Row j of the map at the z offset `z(j)` from the anchor, sample i at the x offset `x(i)`, rows dealt
+// round-robin to the threads (neighbouring rows cost alike, so the threads finish together).
 template <class X, class Z>
-HeightField evaluate_rows(const LayeredTerrain& terrain, const MapAnchor& anchor, int size, X x, Z z) {
-  const TerrainEvaluator evaluator(terrain);
+HeightField evaluate_rows(const LayeredTerrain& terrain, const MapAnchor& anchor, int size, X x, Z z,
+                          const CpuGeneration& how) {
+  const TerrainBatch batch(terrain);
+  const TerrainEvaluator& evaluator = batch.evaluator();
   const TerrainEvaluator::Anchors anchors = evaluator.anchor(anchor.x, anchor.z);
+  std::vector<float> xs(static_cast<std::size_t>(size));
+  for (int i = 0; i < size; ++i) xs[static_cast<std::size_t>(i)] = x(i);
   HeightField heights(size, size);
-  const int thread_count = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 64);
+  const int hardware = static_cast<int>(std::thread::hardware_concurrency());
+  const int thread_count = std::clamp(how.threads > 0 ? how.threads : hardware, 1, std::min(64, size));
+  std::vector<HeightExtremes> extremes(static_cast<std::size_t>(thread_count),
+                                       {std::numeric_limits<float>::infinity(),
+                                        -std::numeric_limits<float>::infinity()});
   auto rows = [&](int first_row) {
+    HeightExtremes& range = extremes[static_cast<std::size_t>(first_row)];
     for (int j = first_row; j < size; j += thread_count) {
+      float* row = &heights.at(0, j);
       const float row_z = z(j);
-      for (int i = 0; i < size; ++i) heights.at(i, j) = evaluator.at(anchors, x(i), row_z);
+      if (how.kernel == CpuKernel::simd) {
+        batch.row(anchors, xs.data(), row_z, xs.size(), row);
+      } else {
+        for (int i = 0; i < size; ++i) row[i] = evaluator.at(anchors, xs[static_cast<std::size_t>(i)], row_z);
+      }
+      if (how.extremes == nullptr) continue;
+      for (int i = 0; i < size; ++i) {
+        range.min = std::min(range.min, row[i]);
+        range.max = std::max(range.max, row[i]);
+      }
     }
   };
-  std::vector<std::jthread> workers;
-  for (int t = 1; t < thread_count; ++t) workers.emplace_back(rows, t);
-  rows(0);
+  {
+    std::vector<std::jthread> workers;
+    for (int t = 1; t < thread_count; ++t) workers.emplace_back(rows, t);
+    rows(0);
+  }
+  if (how.extremes != nullptr) {
+    *how.extremes = extremes.front();
+    for (const HeightExtremes& range : extremes) {
+      how.extremes->min = std::min(how.extremes->min, range.min);
+      how.extremes->max = std::max(how.extremes->max, range.max);
+    }
+  }
   return heights;
 }
 }  // namespace
 
-HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size) {
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size,
+                                   const CpuGeneration& how) {
   validate(terrain);
   validate(window);
   validate_heightmap_size(size);
@@ -76,17 +107,18 @@ HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWin
   return evaluate_rows(
       terrain, anchor, size,
       [&](int i) { return sample_coordinate(anchor.offset_x, window.extent, i, size); },
-      [&](int j) { return sample_coordinate(anchor.offset_z, window.extent, j, size); });
+      [&](int j) { return sample_coordinate(anchor.offset_z, window.extent, j, size); }, how);
 }
 
-HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const SampleGrid& grid) {
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const SampleGrid& grid,
+                                   const CpuGeneration& how) {
   validate(terrain);
   validate(grid);
   const MapAnchor anchor = map_anchor(grid.origin_x, grid.origin_z);
   return evaluate_rows(
       terrain, anchor, grid.size,
       [&](int i) { return anchor.offset_x + static_cast<float>(i) * grid.spacing; },
-      [&](int j) { return anchor.offset_z + static_cast<float>(j) * grid.spacing; });
+      [&](int j) { return anchor.offset_z + static_cast<float>(j) * grid.spacing; }, how);
 }
 
 }  // namespace relief::noise

@@ -56,8 +56,26 @@ struct MapAnchor {
 };
 MapAnchor map_anchor(double origin_x, double origin_z);
 
-// The CPU reference height map, on all hardware threads. A plain FbmParams is the one-layer terrain.
-HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size);
-HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const SampleGrid& grid);
+// Which CPU code computes a map: the SIMD batch (terrain_batch.hpp), or the scalar reference point by
+// point. Both give the same floats, bit for bit; the reference exists to prove it.
+enum class CpuKernel { simd, reference };
+
+// The smallest and largest height of a map, as the batch finds them while it writes the rows.
+struct HeightExtremes {
+  float min = 0.0f, max = 0.0f;
+};
+
+// The height map on the CPU, rows shared among `threads` threads (0: all hardware threads; the result
+// does not depend on the count). A plain FbmParams is the one-layer terrain. `extremes`, when given,
+// receives the map's min and max.
+struct CpuGeneration {
+  CpuKernel kernel = CpuKernel::simd;
+  int threads = 0;
+  HeightExtremes* extremes = nullptr;
+};
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size,
+                                   const CpuGeneration& how = {});
+HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const SampleGrid& grid,
+                                   const CpuGeneration& how = {});
 
 }  // namespace relief::noise
