@@ -101,7 +101,9 @@ struct Window {
   double anchor_x, anchor_z;
   float first_x, spacing;
 };
-constexpr Window windows[] = {{0.0, 0.0, -700.0f, 3.37f}, {0.0, 0.0, 0.0f, 0.5f}, {-3.0e6, 5.12e6, 13.0f, 7.9f}};
+// The last spaces samples wider than the cells of fine octaves: lanes then fall in cells far apart.
+constexpr Window windows[] = {
+    {0.0, 0.0, -700.0f, 3.37f}, {0.0, 0.0, 0.0f, 0.5f}, {-3.0e6, 5.12e6, 13.0f, 7.9f}, {4096.0, -8192.0, -5000.0f, 97.0f}};
 
 std::uint32_t bits(float v) {
   return std::bit_cast<std::uint32_t>(v);

@@ -169,6 +169,27 @@ HWY_INLINE void decode_gradient(VI word, VF& gx, VF& gy) {
   gy = to_float(code - hn::ShiftLeft<2>(x));
 }
 
+// The cell words of cells (X, Y). Neighbouring samples of a row mostly share one lattice row and a
+// few cells (an octave's cells are usually larger than the sample spacing): then the words are one
+// load of consecutive cells and a permutation of lanes, much cheaper than a gather (measured: the
+// gather was a third of a Perlin octave on AVX-512).
+HWY_INLINE VI cell_words(const BatchTables& tables, VI X, VI Y) {
+  constexpr int stride = BatchTables::cell_row_stride;
+  const std::int32_t* words = tables.cell_codes.data();
+  const VI low = splat_int(255);
+  if constexpr (hn::MaxLanes(df) > 1) {
+    const int first_x = hn::GetLane(X), first_y = hn::GetLane(Y);
+    const VI delta = X - splat_int(first_x);
+    const auto within = hn::And(hn::RebindMask(di, hn::BitCast(du, delta) < hn::Set(du, static_cast<std::uint32_t>(hn::Lanes(df)))),
+                                Y == splat_int(first_y));
+    if (hn::AllTrue(di, within)) {
+      const VI run = hn::LoadU(di, words + (first_y & 255) * stride + (first_x & 255));
+      return hn::TableLookupLanes(run, hn::IndicesFromVec(di, delta));
+    }
+  }
+  return gather(words, hn::And(Y, low) * splat_int(stride) + hn::And(X, low));
+}
+
 template <bool WithDerivative>
 HWY_INLINE Sample2 perlin2(const BatchTables& tables, const Point2& p, int period) {
   const VF fx = hn::Floor(p.x), fy = hn::Floor(p.y);
@@ -177,7 +198,7 @@ HWY_INLINE Sample2 perlin2(const BatchTables& tables, const Point2& p, int perio
   const VF u = fade(x), v = fade(y);
   VF gx00, gy00, gx10, gy10, gx01, gy01, gx11, gy11;
   if (period == 0) {
-    const VI word = gather(tables.cell_codes.data(), cell_index(X, Y));
+    const VI word = cell_words(tables, X, Y);
     decode_gradient<0>(word, gx00, gy00);
     decode_gradient<1>(word, gx10, gy10);
     decode_gradient<2>(word, gx01, gy01);
@@ -867,13 +888,16 @@ BatchTables make_batch_tables(std::uint32_t seed) {
   BatchTables batch;
   batch.perm.assign(tables.perm.begin(), tables.perm.end());
   const std::vector<std::int8_t> codes = cell_gradient_codes(tables);
-  batch.cell_codes.resize(256 * 256);
+  batch.cell_codes.resize(256 * static_cast<std::size_t>(BatchTables::cell_row_stride));
   batch.corner_codes.resize(256 * 256);
-  for (std::size_t cell = 0; cell < batch.cell_codes.size(); ++cell) {
+  for (std::size_t cell = 0; cell < 256 * 256; ++cell) {
     std::uint32_t word = 0;
     for (std::size_t corner = 0; corner < 4; ++corner)
       word |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(codes[cell * 4 + corner])) << (8 * corner);
-    batch.cell_codes[cell] = static_cast<std::int32_t>(word);
+    const std::size_t x = cell % 256, y = cell / 256;
+    const auto stride = static_cast<std::size_t>(BatchTables::cell_row_stride);
+    for (std::size_t column = x; column < stride; column += 256)
+      batch.cell_codes[y * stride + column] = static_cast<std::int32_t>(word);
     batch.corner_codes[cell] = codes[cell * 4];  // corner (x, y) of cell (x, y)
   }
   return batch;

@@ -14,8 +14,12 @@ namespace relief::noise {
 struct BatchTables {
   // perm[i], i in [0, 512): the permutation repeated (perlin3's three-level hash).
   std::vector<std::int32_t> perm;
-  // One word per lattice cell (y * 256 + x): the gradient codes (gradient_code_2d) of its corners
-  // (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1) in bytes 0..3, as cell_gradient_codes packs them.
+  // One word per lattice cell (x, y) at y * cell_row_stride + x: the gradient codes (gradient_code_2d)
+  // of its corners (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1) in bytes 0..3, as
+  // cell_gradient_codes packs them. Each row of 256 cells continues with copies of its first
+  // cell_row_stride - 256, so that a vector of consecutive cells starting anywhere in a row is one
+  // unaligned load, whatever the wrap.
+  static constexpr int cell_row_stride = 256 + 64;
   std::vector<std::int32_t> cell_codes;
   // One word per lattice corner: its own code, for periodic octaves whose corners wrap one by one.
   std::vector<std::int32_t> corner_codes;
