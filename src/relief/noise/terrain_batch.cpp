@@ -91,6 +91,13 @@ HWY_INLINE VU lattice_hash(std::uint32_t key, VI x, VI y) {
   const VU k = hn::Set(du, key);
   return hash_u32(hash_combine(hash_combine(k, hn::BitCast(du, x)), hn::BitCast(du, y)));
 }
+// lattice_hash(key, x, y) in two steps, so that corners sharing x share the first.
+HWY_INLINE VU lattice_column(std::uint32_t key, VI x) {
+  return hash_combine(hn::Set(du, key), hn::BitCast(du, x));
+}
+HWY_INLINE VU lattice_hash_in_column(VU column, VI y) {
+  return hash_u32(hash_combine(column, hn::BitCast(du, y)));
+}
 HWY_INLINE VU lattice_hash(std::uint32_t key, VI x, VI y, VI z) {
   return hash_u32(hash_combine(lattice_hash(key, x, y), hn::BitCast(du, z)));
 }
@@ -299,10 +306,11 @@ HWY_INLINE Sample2 value2(std::uint32_t key, const Point2& p, int period) {
   const VF u = fade(tx), v = fade(ty);
   const VI one = splat_int(1);
   const VI X0 = wrap(X, period), X1 = wrap(X + one, period), Y0 = wrap(Y, period), Y1 = wrap(Y + one, period);
-  const VF v00 = hash_to_signed_float(lattice_hash(key, X0, Y0));
-  const VF v10 = hash_to_signed_float(lattice_hash(key, X1, Y0));
-  const VF v01 = hash_to_signed_float(lattice_hash(key, X0, Y1));
-  const VF v11 = hash_to_signed_float(lattice_hash(key, X1, Y1));
+  const VU column0 = lattice_column(key, X0), column1 = lattice_column(key, X1);
+  const VF v00 = hash_to_signed_float(lattice_hash_in_column(column0, Y0));
+  const VF v10 = hash_to_signed_float(lattice_hash_in_column(column1, Y0));
+  const VF v01 = hash_to_signed_float(lattice_hash_in_column(column0, Y1));
+  const VF v11 = hash_to_signed_float(lattice_hash_in_column(column1, Y1));
   const VF near = lerp(u, v00, v10), far = lerp(u, v01, v11);
   return {lerp(v, near, far), fade_derivative(tx) * lerp(v, v10 - v00, v11 - v01),
           fade_derivative(ty) * (far - near)};
@@ -331,12 +339,31 @@ HWY_INLINE Sample3 value3(std::uint32_t key, const Point3& p, int period) {
 
 // ---- Simplex (basis.cpp) ----
 
-// The gradient tables of basis.cpp, read by hash.
-alignas(64) constexpr float simplex_gradient2_x[8] = {1, -1, 1, -1, 1, -1, 0, 0};
-alignas(64) constexpr float simplex_gradient2_y[8] = {1, 1, -1, -1, 0, 0, 1, -1};
-alignas(64) constexpr float gradient3_x[16] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
-alignas(64) constexpr float gradient3_y[16] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};
-alignas(64) constexpr float gradient3_z[16] = {0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1};
+// The gradient tables of basis.cpp, read by hash; padded with zeros to 64 entries so that a vector
+// of any width loads whole.
+alignas(64) constexpr float simplex_gradient2_x[64] = {1, -1, 1, -1, 1, -1, 0, 0};
+alignas(64) constexpr float simplex_gradient2_y[64] = {1, 1, -1, -1, 0, 0, 1, -1};
+alignas(64) constexpr float gradient3_x[64] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
+alignas(64) constexpr float gradient3_y[64] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};
+alignas(64) constexpr float gradient3_z[64] = {0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1};
+
+// table[index] for index in [0, Entries): a permutation of lanes when the table fits one or two
+// vectors (a gather costs several times as much), else a gather.
+template <std::size_t Entries>
+HWY_INLINE VF lookup(const float* table, VI index) {
+  constexpr std::size_t lanes = hn::MaxLanes(df);
+  if constexpr (lanes >= Entries) {
+    return hn::TableLookupLanes(hn::Load(df, table), hn::IndicesFromVec(df, index));
+  } else if constexpr (2 * lanes >= Entries && lanes >= 4) {
+    const auto indices = hn::IndicesFromVec(df, hn::And(index, splat_int(static_cast<int>(lanes) - 1)));
+    const VF low = hn::TableLookupLanes(hn::Load(df, table), indices);
+    const VF high = hn::TableLookupLanes(hn::Load(df, table + lanes), indices);
+    return hn::IfThenElse(hn::RebindMask(df, hn::And(index, splat_int(static_cast<int>(lanes))) != hn::Zero(di)),
+                          high, low);
+  } else {
+    return hn::GatherIndex(df, table, index);
+  }
+}
 
 // add_simplex_corner: added only where r > 0 (a select, not a sum with zero, which would turn -0 to +0).
 template <bool WithDerivative>
@@ -391,7 +418,7 @@ HWY_INLINE Sample2 simplex2(std::uint32_t key, const Point2& p) {
   auto corner = [&](VF cx, VF cy, VI ci, VI cj) {
     const VF r = splat(0.5f) - cx * cx - cy * cy;
     const VI index = hn::BitCast(di, hn::And(lattice_hash(key, ci, cj), hn::Set(du, 7U)));
-    const VF g[2] = {hn::GatherIndex(df, simplex_gradient2_x, index), hn::GatherIndex(df, simplex_gradient2_y, index)};
+    const VF g[2] = {lookup<8>(simplex_gradient2_x, index), lookup<8>(simplex_gradient2_y, index)};
     const VF d[2] = {cx, cy};
     add_simplex_corner<WithDerivative>(sum, r, g, d);
   };
@@ -425,8 +452,8 @@ HWY_INLINE Sample3 simplex3(std::uint32_t key, const Point3& p) {
   auto corner = [&](VF cx, VF cy, VF cz, VI ci, VI cj, VI ck) {
     const VF r = splat(0.5f) - cx * cx - cy * cy - cz * cz;
     const VI index = hn::BitCast(di, hn::And(lattice_hash(key, ci, cj, ck), hn::Set(du, 15U)));
-    const VF g[3] = {hn::GatherIndex(df, gradient3_x, index), hn::GatherIndex(df, gradient3_y, index),
-                     hn::GatherIndex(df, gradient3_z, index)};
+    const VF g[3] = {lookup<16>(gradient3_x, index), lookup<16>(gradient3_y, index),
+                     lookup<16>(gradient3_z, index)};
     const VF d[3] = {cx, cy, cz};
     add_simplex_corner<WithDerivative>(sum, r, g, d);
   };
@@ -494,15 +521,19 @@ HWY_INLINE VF cellular2(std::uint32_t key, const CellularParams& params, const P
   const VI X = p.cell_x + to_int(fx), Y = p.cell_y + to_int(fy);
   const VF px = p.x - fx, py = p.y - fy;
   VF f1 = splat(1e30f), f2 = splat(1e30f);
+  VU columns[3];
+  for (int dx = -1; dx <= 1; ++dx) columns[dx + 1] = lattice_column(key, wrap(X + splat_int(dx), period));
   for (int dy = -1; dy <= 1; ++dy) {
     const VI cy = wrap(Y + splat_int(dy), period);
     for (int dx = -1; dx <= 1; ++dx) {
-      const VU h = lattice_hash(key, wrap(X + splat_int(dx), period), cy);
+      const VU h = lattice_hash_in_column(columns[dx + 1], cy);
       const VF ox = splat(static_cast<float>(dx)) + feature_offset(h, params.jitter) - px;
       const VF oy = splat(static_cast<float>(dy)) + feature_offset(hash_u32(h), params.jitter) - py;
       const VF d = cell_distance(params.distance, ox, oy);
-      f2 = ref_min(f2, ref_max(f1, d));
-      f1 = ref_min(f1, d);
+      // Distances are >= +0 and never NaN for finite points: minps / maxps pick the same bits as
+      // std::min / std::max there, in one operation instead of two.
+      f2 = hn::Min(f2, hn::Max(f1, d));
+      f1 = hn::Min(f1, d);
     }
   }
   return cellular_result(params, f1, f2);
@@ -513,19 +544,27 @@ HWY_INLINE VF cellular3(std::uint32_t key, const CellularParams& params, const P
   const VI X = p.cell_x + to_int(fx), Y = p.cell_y + to_int(fy), Z = p.cell_z + to_int(fz);
   const VF px = p.x - fx, py = p.y - fy, pz = p.z - fz;
   VF f1 = splat(1e30f), f2 = splat(1e30f);
+  // lattice_hash(key, x, y, z) = hash_u32(hash_combine(lattice_hash(key, x, y), z)): the nine (x, y)
+  // hashes first, shared by the three layers in z.
+  VU columns[3];
+  for (int dx = -1; dx <= 1; ++dx) columns[dx + 1] = lattice_column(key, wrap(X + splat_int(dx), period));
+  VU planar[3][3];
+  for (int dy = -1; dy <= 1; ++dy) {
+    const VI cy = wrap(Y + splat_int(dy), period);
+    for (int dx = -1; dx <= 1; ++dx) planar[dy + 1][dx + 1] = lattice_hash_in_column(columns[dx + 1], cy);
+  }
   for (int dz = -1; dz <= 1; ++dz) {
-    const VI cz = wrap(Z + splat_int(dz), period);
+    const VU cz = hn::BitCast(du, wrap(Z + splat_int(dz), period));
     for (int dy = -1; dy <= 1; ++dy) {
-      const VI cy = wrap(Y + splat_int(dy), period);
       for (int dx = -1; dx <= 1; ++dx) {
-        const VU h = lattice_hash(key, wrap(X + splat_int(dx), period), cy, cz);
+        const VU h = hash_u32(hash_combine(planar[dy + 1][dx + 1], cz));
         const VU h2 = hash_u32(h);
         const VF ox = splat(static_cast<float>(dx)) + feature_offset(h, params.jitter) - px;
         const VF oy = splat(static_cast<float>(dy)) + feature_offset(h2, params.jitter) - py;
         const VF oz = splat(static_cast<float>(dz)) + feature_offset(hash_u32(h2), params.jitter) - pz;
         const VF d = cell_distance(params.distance, ox, oy, oz);
-        f2 = ref_min(f2, ref_max(f1, d));
-        f1 = ref_min(f1, d);
+        f2 = hn::Min(f2, hn::Max(f1, d));
+        f1 = hn::Min(f1, d);
       }
     }
   }
