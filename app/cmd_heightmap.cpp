@@ -10,6 +10,7 @@
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
 #include "relief/io/heightmap_file.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "terrain_pipeline.hpp"
@@ -29,6 +30,7 @@ struct HeightmapOptions {
   std::optional<std::string> height_range;
   std::string encoding = "linear";
   PipelineOptions pipeline;
+  PathOptions path;
   bool masks = false;
 };
 
@@ -176,6 +178,8 @@ int run_heightmap(const HeightmapOptions& options) {
       throw Error(
           "the preset's stages erode a flat window and a --planet map has none: add --no-stages to "
           "export the planet's layers");
+    if (options.path.path == "gpu")
+      throw Error("--path gpu: a --planet map is made by the CPU reference alone; leave --path out");
     return run_planet_heightmap(options, preset, file_options);
   }
   if (options.face) throw Error("--face picks a cube face of a --planet map; add --planet");
@@ -188,26 +192,39 @@ int run_heightmap(const HeightmapOptions& options) {
   validate(preset);
   file_options.sample_spacing_m = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
 
-  gl::HeadlessContext context;
-  gl::require_image_size(gl::query_render_limits(), options.size ? "--size" : "heightmap_size",
-                         preset.heightmap_size, gl::ImageAxis::width);
-  gl::ShaderLibrary shaders;
-  render::HeightmapGenerator generator(shaders);
-  generator.generate(preset.terrain, preset.window, preset.heightmap_size);
-  render::StageRunnerGpu stage_runner(shaders);
+  // The CPU path needs no GL at all: no context, no shader compilation (most of a small map's time on
+  // llvmpipe).
+  const PathOptions::Choice generation_path = options.path.resolve();
+  std::optional<gl::HeadlessContext> context;
+  std::optional<gl::ShaderLibrary> shaders;
+  std::optional<render::StageRunnerGpu> stage_runner;
+  HeightField layer_heights;
+  if (generation_path.path == GenerationPath::gpu) {
+    context.emplace();
+    gl::require_image_size(gl::query_render_limits(), options.size ? "--size" : "heightmap_size",
+                           preset.heightmap_size, gl::ImageAxis::width);
+    shaders.emplace();
+    render::HeightmapGenerator generator(*shaders);
+    generator.generate(preset.terrain, preset.window, preset.heightmap_size);
+    layer_heights = generator.read_back();
+    stage_runner.emplace(*shaders);
+  } else {
+    layer_heights = noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size);
+  }
+  render::StageRunnerGpu* gpu_stages = stage_runner ? &*stage_runner : nullptr;
   const terrain::TerrainMaps maps =
-      run_pipeline(preset, generator.read_back(), file_options.sample_spacing_m,
-                   file_options.sample_spacing_m, options.pipeline, &stage_runner);
+      run_pipeline(preset, std::move(layer_heights), file_options.sample_spacing_m,
+                   file_options.sample_spacing_m, options.pipeline, gpu_stages);
   const HeightField& heights = maps.height;
 
   nlohmann::json parameters = to_json(preset);
   parameters.erase("camera");
   parameters.erase("shading");
   parameters.erase("grid_size");
-  parameters["generator"] = {
-      {"path", "gpu"}, {"renderer", context.info().renderer}, {"gl_version", context.info().version}};
+  parameters["generator"] = describe(generation_path, context ? context->info().renderer : std::string());
+  if (context) parameters["generator"]["gl_version"] = context->info().version;
   if (options.pipeline.no_stages) parameters["stages"] = nlohmann::json::array();
-  parameters["stages_ran"] = describe_pipeline(preset, options.pipeline, &stage_runner);
+  parameters["stages_ran"] = describe_pipeline(preset, options.pipeline, gpu_stages);
   if (options.masks) {
     // Each mask is a height map of its own (its values in the mask's unit), named in the main sidecar.
     nlohmann::json mask_files = nlohmann::json::object();
@@ -232,9 +249,10 @@ int run_heightmap(const HeightmapOptions& options) {
 void add_heightmap_command(CLI::App& app, Runner& run) {
   auto options = std::make_shared<HeightmapOptions>();
   CLI::App* command = app.add_subcommand("heightmap",
-                                         "Generate the height map of a world window on the GPU and export it "
-                                         "(.png 16-bit, .r16/.raw, .pfm, .tif, .exr)");
+                                         "Generate the height map of a world window (GPU or SIMD CPU path) "
+                                         "and export it (.png 16-bit, .r16/.raw, .pfm, .tif, .exr)");
   options->generation.add_to(*command);
+  options->path.add_to(*command);
   command->add_option("--out", options->out, "Output file; the format follows the extension")->required();
   command->add_option("--size", options->size, "Samples per side [2, 16384]");
   command->add_option("--origin", options->origin, "World x,z of the first sample, metres");

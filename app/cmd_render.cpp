@@ -33,6 +33,7 @@ struct RenderOptions {
   GenerationOptions generation;
   LodOptions lod;
   PipelineOptions pipeline;
+  PathOptions path;
   std::string out;
   int width = 1280;
   int height = 720;
@@ -222,6 +223,9 @@ int run_render(const RenderOptions& options) {
                  "relief: note: the preset's stages erode the window's height map; %s tiles are the layer "
                  "stack alone (--no-stages says so and silences this)\n",
                  options.planet ? "--planet" : "--infinite");
+  if ((options.planet || options.infinite) && options.path.path == "cpu")
+    throw Error(std::string("--path cpu: the ") + (options.planet ? "--planet" : "--infinite") +
+                " tiles are generated on the GPU; leave --path out");
   if (options.planet) return run_planet_render(options, preset);
   if (options.infinite) return run_infinite_render(options, preset);
   if (options.camera_pos.empty() != options.look_at.empty())
@@ -237,7 +241,8 @@ int run_render(const RenderOptions& options) {
                          preset.heightmap_size, gl::ImageAxis::width);
   gl::ShaderLibrary shaders;
   const terrain::StageProgress progress = stage_progress_for(preset, options.pipeline);
-  render::TerrainScene scene(shaders, preset, progress);
+  const PathOptions::Choice path = options.path.resolve(context.info().renderer);
+  render::TerrainScene scene(shaders, preset, progress, false, path.path == GenerationPath::cpu);
   const render::Camera camera =
       options.camera_pos.empty()
           ? render::orbit_camera(preset.camera, preset.window)
@@ -267,6 +272,7 @@ void add_render_command(CLI::App& app, Runner& run) {
   CLI::App* command = app.add_subcommand("render", "Render the terrain headless to a PNG file");
   options->generation.add_to(*command);
   options->pipeline.add_to(*command);
+  options->path.add_to(*command);
   command->add_option("--out", options->out, "Output PNG file")->required();
   options->lod.add_to(*command);
   command->add_option("--width", options->width, "Image width in pixels [1, 16384]");

@@ -27,8 +27,7 @@ namespace {
 struct SampleOptions {
   GenerationOptions generation;
   PipelineOptions pipeline;
-  bool cpu = false;
-  bool gpu = false;
+  PathOptions path;
 };
 
 // All input is read and checked before anything is printed: a bad line fails the run with no output.
@@ -101,7 +100,7 @@ int run_sample(const SampleOptions& options) {
   std::vector<float> values;
   std::optional<HeightField> eroded;
   const double spacing = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
-  if (options.gpu) {
+  if (options.path.resolve().path == GenerationPath::gpu) {
     gl::HeadlessContext context;
     gl::ShaderLibrary shaders;
     render::GpuSampler sampler(shaders);
@@ -114,6 +113,7 @@ int run_sample(const SampleOptions& options) {
                    .height;
     }
   } else {
+    // Points are evaluated one by one on the C++ reference: each has its own anchor, and they are few.
     const noise::TerrainEvaluator fbm(preset.terrain);
     values.reserve(points.size());
     for (const render::SamplePoint& p : points) {
@@ -152,11 +152,7 @@ void add_sample_command(CLI::App& app, Runner& run) {
                                          "stages, the eroded height inside its window");
   options->generation.add_to(*command);
   options->pipeline.add_to(*command);
-  auto* cpu = command->add_flag("--cpu", options->cpu, "Evaluate with the C++ reference (default)");
-  command
-      ->add_flag("--gpu", options->gpu,
-                 "Evaluate in a compute shader with the same GLSL noise as the height map")
-      ->excludes(cpu);
+  options->path.add_to(*command);
   command->callback([&run, options] { run = [options] { return run_sample(*options); }; });
 }
 

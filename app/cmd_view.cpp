@@ -31,6 +31,7 @@ struct ViewOptions {
   double radius = 6371000.0;
   bool trees = false;
   std::string species_dir = "species";
+  PathOptions path;
 };
 
 void require_folder(const std::string& option, const std::string& path) {
@@ -42,6 +43,9 @@ void require_folder(const std::string& option, const std::string& path) {
 // Everything the options say is checked here, before a window is opened: a mistake is named even where
 // no display can be reached, and never after the user waited for the window.
 void validate(const ViewOptions& options, const TerrainPreset& preset) {
+  if ((options.planet || options.infinite) && options.path.path == "cpu")
+    throw Error(std::string("--path cpu: the ") + (options.planet ? "--planet" : "--infinite") +
+                " tiles are generated on the GPU; leave --path out");
   if (options.planet && options.infinite)
     throw Error("--planet and --infinite are two different worlds: pick one");
   constexpr int max_window_size = 16384;
@@ -74,6 +78,7 @@ void add_view_command(CLI::App& app, Runner& run) {
   CLI::App* command = app.add_subcommand("view", "Open the interactive viewer");
   options->generation.add_to(*command);
   options->lod.add_to(*command);
+  options->path.add_to(*command);
   command->add_option("--shader-dir", options->shader_dir,
                       "Load shaders from this folder and reload them when they change (src/relief/shaders)");
   command->add_option("--width", options->width, "Window width");
@@ -116,6 +121,7 @@ void add_view_command(CLI::App& app, Runner& run) {
       viewer.planet_terrain = options->generation.planet_terrain(viewer.preset);
       viewer.trees = options->trees;
       viewer.species_dir = options->species_dir;
+      viewer.path = options->path;
       return run_viewer(viewer);
 #else
       throw Error("this relief was built without the viewer (RELIEF_BUILD_VIEWER=OFF)");

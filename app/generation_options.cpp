@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <thread>
 
 #include "relief/core/error.hpp"
+#include "relief/gl/context.hpp"
+#include "relief/noise/terrain_batch.hpp"
 #include "relief/render/planet_terrain.hpp"
 
 namespace relief::app {
@@ -64,6 +67,40 @@ noise::LayeredTerrain GenerationOptions::planet_terrain(const TerrainPreset& res
   noise::LayeredTerrain terrain = render::default_planet_terrain();
   override_first_layer(terrain);
   return terrain;
+}
+
+void PathOptions::add_to(CLI::App& command) {
+  command
+      .add_option("--path", path,
+                  "Where the height map is generated: gpu, cpu (SIMD, bit for bit the C++ reference) or auto "
+                  "(default): the CPU where the GPU is a software renderer such as llvmpipe, else the GPU")
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+}
+
+PathOptions::Choice PathOptions::resolve() const {
+  if (path == "gpu") return {GenerationPath::gpu, "--path gpu"};
+  if (path == "cpu") return {GenerationPath::cpu, "--path cpu"};
+  if (gl::hardware_gpu_listed()) return {GenerationPath::gpu, "auto: EGL lists a hardware GPU"};
+  return {GenerationPath::cpu, "auto: EGL lists no hardware GPU, only a software renderer"};
+}
+
+PathOptions::Choice PathOptions::resolve(std::string_view renderer) const {
+  if (path == "gpu") return {GenerationPath::gpu, "--path gpu"};
+  if (path == "cpu") return {GenerationPath::cpu, "--path cpu"};
+  if (gl::is_software_renderer(renderer))
+    return {GenerationPath::cpu, "auto: the GL renderer '" + std::string(renderer) + "' is software"};
+  return {GenerationPath::gpu, "auto: the GL renderer '" + std::string(renderer) + "' is a GPU"};
+}
+
+nlohmann::json describe(const PathOptions::Choice& choice, std::string_view renderer) {
+  nlohmann::json generator = {{"path", choice.path == GenerationPath::cpu ? "cpu" : "gpu"},
+                              {"chosen_by", choice.reason}};
+  if (choice.path == GenerationPath::cpu) {
+    generator["simd_target"] = noise::simd_target_name(noise::simd_target());
+    generator["cpu_threads"] = std::thread::hardware_concurrency();
+  }
+  if (!renderer.empty()) generator["renderer"] = std::string(renderer);
+  return generator;
 }
 
 void LodOptions::add_to(CLI::App& command) {

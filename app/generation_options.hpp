@@ -52,6 +52,28 @@ struct LodOptions {
   void apply(TerrainPreset& preset) const;
 };
 
+// Where a command generates the layer stack's height map (--path): the GPU's fragment-shader pass or
+// the CPU's SIMD path (bit for bit the C++ reference; the GPU agrees within 1e-4 of the amplitude). auto, the default, takes the CPU where the GPU is
+// a software renderer (llvmpipe shades on the same cores, several times slower than the SIMD path) and
+// the GPU otherwise. A preset's stages follow: GPU passes with the GPU, C++ references with the CPU.
+enum class GenerationPath { gpu, cpu };
+
+struct PathOptions {
+  std::string path = "auto";
+
+  void add_to(CLI::App& command);
+  struct Choice {
+    GenerationPath path;
+    std::string reason;  // for the sidecar: "--path cpu", "auto: ..."
+  };
+  // For commands that need no GL on the CPU path: auto asks EGL whether it lists a hardware GPU.
+  Choice resolve() const;
+  // For commands that make a context anyway: auto reads its renderer.
+  Choice resolve(std::string_view renderer) const;
+};
+// The sidecar's "generator" object: path, why, and the SIMD target or the renderer.
+nlohmann::json describe(const PathOptions::Choice& choice, std::string_view renderer = {});
+
 // Puts one check in front of every option that takes a value, on `app` and all its subcommands: an empty
 // value is refused ("--size: empty value"), and a number must be written in decimal and fit its type
 // ("--seed: '4294967296' is not a whole number in [0, 4294967295]", "--octaves: 'nan' is not a finite

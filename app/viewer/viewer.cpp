@@ -467,7 +467,9 @@ int run_viewer(const ViewerOptions& options) {
   gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
   GLFWwindow* window = context.window();
   // The window's stages erode live, on a worker thread, so the window never waits for them.
-  render::TerrainScene scene(shaders, options.preset, {}, !options.infinite && !options.planet);
+  const PathOptions::Choice path = options.path.resolve(context.info().renderer);
+  render::TerrainScene scene(shaders, options.preset, {}, !options.infinite && !options.planet,
+                             path.path == GenerationPath::cpu);
   std::unique_ptr<render::EndlessTerrain> endless;
   // The planet: its tiles made a few per frame (coarse first, so the whole planet shows at once and
   // detail arrives), and a camera in double that is an orbit camera far out and a fly camera near the

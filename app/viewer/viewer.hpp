@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "generation_options.hpp"
 #include "relief/io/preset.hpp"
 
 namespace relief::app {
@@ -22,6 +23,7 @@ struct ViewerOptions {
   noise::LayeredTerrain planet_terrain;
   bool trees = false;                   // start with the forest grown (the Trees section toggles it)
   std::string species_dir = "species";  // .lsys grammars of the forest
+  PathOptions path;                     // where the window's height map is generated
 };
 
 int run_viewer(const ViewerOptions& options);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,6 +23,7 @@
 #include "relief/io/heightmap_file.hpp"
 #include "relief/io/png.hpp"
 #include "relief/noise/fbm.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/noise/permutation.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/planet_terrain.hpp"
@@ -254,6 +256,56 @@ TEST_F(Cli, HeightmapWindowGoesToSidecar) {
   const std::string default_window = in_work("default.pfm");
   ASSERT_EQ(relief({"heightmap", "--size", "32", "--out", default_window}).exit_code, 0);
   EXPECT_NE(heights_of(out), heights_of(default_window));
+}
+
+// --path: the CPU path writes the C++ reference's floats exactly, the GPU path agrees with them within
+// its tolerance, auto takes one of the two and says which (and why) in the sidecar.
+TEST_F(Cli, HeightmapPathsAgreeAndTheSidecarSaysWhichRan) {
+  const std::vector<std::string> window = {"--size", "97", "--origin", "-3000.5,12000", "--extent", "2500"};
+  std::map<std::string, std::vector<float>> heights;
+  std::map<std::string, nlohmann::json> generators;
+  for (const std::string path : {"cpu", "gpu", "auto"}) {
+    const std::string out = in_work(path + ".pfm");
+    std::vector<std::string> args = {"heightmap", "--path", path, "--out", out};
+    args.insert(args.end(), window.begin(), window.end());
+    const Result result = relief(args);
+    ASSERT_EQ(result.exit_code, 0) << result;
+    heights[path] = heights_of(out);
+    generators[path] = nlohmann::json::parse(read_text(out + ".json")).at("parameters").at("generator");
+  }
+  EXPECT_EQ(generators["cpu"].at("path"), "cpu");
+  EXPECT_EQ(generators["cpu"].at("chosen_by"), "--path cpu");
+  EXPECT_FALSE(generators["cpu"].at("simd_target").get<std::string>().empty());
+  EXPECT_EQ(generators["gpu"].at("path"), "gpu");
+  EXPECT_FALSE(generators["gpu"].at("renderer").get<std::string>().empty());
+  const std::string chosen = generators["auto"].at("path");
+  EXPECT_EQ(generators["auto"].at("chosen_by").get<std::string>().rfind("auto: ", 0), 0u) << generators["auto"];
+  EXPECT_EQ(heights["auto"], heights[chosen]);
+
+  const relief::noise::WorldWindow world{-3000.5, 12000.0, 2500.0f};
+  const relief::HeightField reference = relief::noise::generate_heightmap_cpu(
+      relief::noise::FbmParams{}, world, 97, {relief::noise::CpuKernel::reference, 1});
+  ASSERT_EQ(heights["cpu"].size(), reference.size());
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    ASSERT_EQ(heights["cpu"][k], reference.values()[k]) << "sample " << k;
+    ASSERT_NEAR(heights["gpu"][k], reference.values()[k], 1e-4 * relief::noise::FbmParams{}.amplitude)
+        << "sample " << k;
+  }
+}
+
+// The CPU path makes no GL context: a headless platform that cannot exist stops only the GPU path.
+TEST_F(Cli, HeightmapCpuPathNeedsNoGl) {
+  ::setenv("RELIEF_EGL_PLATFORM", "none-such", 1);
+  const Result cpu = relief({"heightmap", "--size", "33", "--path", "cpu", "--out", in_work("c.png")});
+  EXPECT_EQ(cpu.exit_code, 0) << cpu;
+  EXPECT_EQ(files_in(work()).size(), 2u);  // the map and its sidecar
+  for (const auto& file : files_in(work())) fs::remove(fs::path(work()) / file);
+  const Result gpu = relief({"heightmap", "--size", "33", "--path", "gpu", "--out", in_work("g.png")});
+  ::unsetenv("RELIEF_EGL_PLATFORM");
+  expect_refused(gpu, {"RELIEF_EGL_PLATFORM", "none-such"});
+  expect_refused(relief({"heightmap", "--path", "fpga", "--out", in_work("f.png")}), {"--path", "fpga"});
+  expect_refused(relief({"heightmap", "--planet", "--path", "gpu", "--out", in_work("p.png")}),
+                 {"--path gpu", "--planet"});
 }
 
 // The planet export: an equirectangular 2:1 map of the whole sphere (or one cube face), its projection
@@ -627,7 +679,7 @@ std::vector<float> reference(const relief::noise::FbmParams& params, const Sampl
 
 TEST_F(Cli, SampleCpuEqualsTheReference) {
   const SampleInput input = sample_input();
-  const std::vector<std::vector<std::string>> commands = {{"sample"}, {"sample", "--cpu"}};
+  const std::vector<std::vector<std::string>> commands = {{"sample"}, {"sample", "--path", "cpu"}};
   for (const std::vector<std::string>& args : commands) {
     const Result result = relief(args, input.text);
     ASSERT_EQ(result.exit_code, 0) << result;
@@ -643,8 +695,8 @@ TEST_F(Cli, SampleCpuEqualsTheReference) {
 
 TEST_F(Cli, SampleGpuAgreesWithCpu) {
   const SampleInput input = sample_input();
-  const Result cpu = relief({"sample", "--cpu"}, input.text);
-  const Result gpu = relief({"sample", "--gpu"}, input.text);
+  const Result cpu = relief({"sample", "--path", "cpu"}, input.text);
+  const Result gpu = relief({"sample", "--path", "gpu"}, input.text);
   ASSERT_EQ(cpu.exit_code, 0) << cpu;
   ASSERT_EQ(gpu.exit_code, 0) << gpu;
   const std::vector<float> a = parse_floats(cpu.out), b = parse_floats(gpu.out);
@@ -684,9 +736,10 @@ TEST_F(Cli, SampleEmptyInputPrintsNothing) {
 }
 
 TEST_F(Cli, SampleRefusesBadTokenNamingTheLine) {
-  for (const char* flag : {"--cpu", "--gpu"}) {
-    SCOPED_TRACE(flag);
-    expect_refused(relief({"sample", flag}, "1 2\n# fine\n3 4\n5 oops\n6 7\n"), {"input line 4", "'oops'"});
+  for (const char* path : {"cpu", "gpu"}) {
+    SCOPED_TRACE(path);
+    expect_refused(relief({"sample", "--path", path}, "1 2\n# fine\n3 4\n5 oops\n6 7\n"),
+                   {"input line 4", "'oops'"});
   }
 }
 
@@ -702,8 +755,8 @@ TEST_F(Cli, SampleRefusesOneNumber) {
   expect_refused(relief({"sample"}, "17\n"), {"input line 1", "1 numbers"});
 }
 
-TEST_F(Cli, SampleRefusesCpuWithGpu) {
-  expect_refused(relief({"sample", "--cpu", "--gpu"}, "1 2\n"), {"--cpu", "--gpu"});
+TEST_F(Cli, SampleRefusesAnUnknownPath) {
+  expect_refused(relief({"sample", "--path", "fast"}, "1 2\n"), {"--path", "fast"});
 }
 
 }  // namespace

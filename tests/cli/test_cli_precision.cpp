@@ -32,8 +32,7 @@ TEST_F(Cli, SampleFarFromTheOriginChangesEveryCentimetre) {
     input += std::to_string(1e6 + 0.01 * k) + " " + std::to_string(1e6 + 0.007 * k) + "\n";
   }
   for (bool gpu : {false, true}) {
-    std::vector<std::string> args{"sample"};
-    if (gpu) args.emplace_back("--gpu");
+    const std::vector<std::string> args{"sample", "--path", gpu ? "gpu" : "cpu"};
     const Result result = relief(args, input);
     ASSERT_EQ(result.exit_code, 0) << result;
     const std::vector<float> values = parse_floats(result.out);

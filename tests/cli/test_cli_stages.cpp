@@ -31,16 +31,16 @@ std::string write_eroded_preset(const fs::path& folder) {
 }
 }  // namespace
 
-// The exported map is the layer stack's map run through the stages (both on the GPU, within 1e-4 m of
-// the library's C++ references), the masks lie beside it and the sidecar names them and where each
-// stage ran.
+// The exported map is the layer stack's map run through the stages (--path gpu: both on the GPU, within
+// 1e-4 m of the library's C++ references; --path cpu: those references exactly), the masks lie beside
+// it and the sidecar names them and where each stage ran.
 TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const std::string preset = write_eroded_preset(work());
   const Result plain =
       relief({"heightmap", "--preset", preset, "--size", "65", "--no-stages", "--out", in_work("plain.pfm")});
   ASSERT_EQ(plain.exit_code, 0) << plain;
   const Result eroded =
-      relief({"heightmap", "--preset", preset, "--size", "65", "--masks", "--out", in_work("e.pfm")});
+      relief({"heightmap", "--preset", preset, "--size", "65", "--masks", "--path", "gpu", "--out", in_work("e.pfm")});
   ASSERT_EQ(eroded.exit_code, 0) << eroded;
   EXPECT_NE(eroded.err.find("stages (stream_power, thermal): 100%"), std::string::npos) << eroded;
 
@@ -72,6 +72,19 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
     for (std::size_t k = 0; k < values.size(); ++k)
       ASSERT_EQ(values.values()[k], expected.values()[k]) << mask;
   }
+  // The CPU path: the layer stack's map and the stages' references, exactly.
+  const Result cpu = relief({"heightmap", "--preset", preset, "--size", "65", "--path", "cpu", "--out", in_work("c.pfm")});
+  ASSERT_EQ(cpu.exit_code, 0) << cpu;
+  relief::terrain::TerrainMaps cpu_maps{
+      relief::noise::generate_heightmap_cpu(loaded.terrain, loaded.window, 65, {relief::noise::CpuKernel::reference}),
+      4096.0 / 64, 4096.0 / 64, {}, relief::world_sea_level(loaded)};
+  relief::terrain::run_stages(cpu_maps, loaded.stages);
+  const relief::HeightField cpu_written = relief::io::read_heightmap(in_work("c.pfm"));
+  for (std::size_t k = 0; k < cpu_written.size(); ++k)
+    ASSERT_EQ(cpu_written.values()[k], cpu_maps.height.values()[k]) << k;
+  EXPECT_EQ(nlohmann::json::parse(read_text(in_work("c.pfm") + ".json")).at("parameters").at("stages_ran"),
+            nlohmann::json::parse(
+                R"([{"kind": "stream_power", "path": "cpu"}, {"kind": "thermal", "path": "cpu"}])"));
   // --quiet: no progress.
   const Result quiet =
       relief({"heightmap", "--preset", preset, "--size", "33", "--quiet", "--out", in_work("q.pfm")});
@@ -161,7 +174,7 @@ TEST_F(Cli, SampleReadsTheErodedMapInsideTheWindow) {
   EXPECT_GE(changed, 3);
   EXPECT_EQ(values[5], plain_values[5]);  // the 3D point
   // Through the GPU passes: near the CPU reference's values.
-  const Result gpu = relief({"sample", "--preset", path, "--gpu", "--quiet"}, input);
+  const Result gpu = relief({"sample", "--preset", path, "--path", "gpu", "--quiet"}, input);
   ASSERT_EQ(gpu.exit_code, 0) << gpu;
   std::istringstream gpu_lines(gpu.out);
   std::size_t k = 0;

@@ -158,6 +158,24 @@ void require_renderbuffer_size(const RenderLimits& limits, const std::string& na
   require_image_size(limits, name, value, axis);
 }
 
+bool hardware_gpu_listed() {
+  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!has_extension(client, "EGL_EXT_device_enumeration")) return false;
+  EGLint count = 0;
+  if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return false;
+  std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+  eglQueryDevicesEXT(count, devices.data(), &count);
+  for (EGLDeviceEXT device : devices)
+    if (!has_extension(eglQueryDeviceStringEXT(device, EGL_EXTENSIONS), "EGL_MESA_device_software")) return true;
+  return false;
+}
+
+bool is_software_renderer(std::string_view renderer) {
+  for (std::string_view name : {"llvmpipe", "softpipe", "SwiftShader", "swrast", "Software Rasterizer"})
+    if (renderer.find(name) != std::string_view::npos) return true;
+  return false;
+}
+
 HeadlessContext::HeadlessContext() {
   previous_display_ = eglGetCurrentDisplay();
   previous_context_ = eglGetCurrentContext();

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 struct GLFWwindow;
 
@@ -25,6 +26,13 @@ class Context {
   void finish_setup(const std::string& platform);
   ContextInfo info_;
 };
+
+// Whether EGL lists a hardware device (one without EGL_MESA_device_software), asked without making a
+// display or context (about 10 ms on llvmpipe, against ~0.1 s for a context): how the commands that
+// need no GL for their CPU path decide --path auto.
+bool hardware_gpu_listed();
+// Whether a context's GL_RENDERER names a software rasteriser (llvmpipe, softpipe, SwiftShader, ...).
+bool is_software_renderer(std::string_view renderer);
 
 // Headless: no window, no display. Tries the EGL device platform (a GPU driver), then Mesa's surfaceless
 // platform (llvmpipe). RELIEF_EGL_PLATFORM=device|surfaceless forces one.

@@ -1,6 +1,7 @@
 #include "relief/render/terrain_scene.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
@@ -18,12 +19,13 @@ bool same_generation(const TerrainPreset& a, const TerrainPreset& b) {
 }  // namespace
 
 TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
-                           terrain::StageProgress stage_progress, bool live_stages)
+                           terrain::StageProgress stage_progress, bool live_stages, bool cpu_generation)
     : preset_(preset),
       generator_(library),
       stage_runner_(library),
       stage_progress_(std::move(stage_progress)),
       live_stages_(live_stages),
+      cpu_generation_(cpu_generation),
       renderer_(library, preset.grid_size) {
   validate(preset_);
   regenerate();
@@ -39,18 +41,33 @@ void TerrainScene::set_preset(const TerrainPreset& preset) {
 }
 
 void TerrainScene::regenerate() {
-  generation_timer_.begin();
-  generator_.generate(preset_.terrain, preset_.window, preset_.heightmap_size);
-  generation_timer_.end();
+  HeightField cpu_heights;
+  if (cpu_generation_) {
+    if (live_stages_) worker_.stop();  // its thread may be reading the old map's tables
+    const auto start = std::chrono::steady_clock::now();
+    cpu_heights = noise::generate_heightmap_cpu(preset_.terrain, preset_.window, preset_.heightmap_size);
+    last_generation_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    generator_.upload(cpu_heights);
+  } else {
+    generation_timer_.begin();
+    generator_.generate(preset_.terrain, preset_.window, preset_.heightmap_size);
+    generation_timer_.end();
+  }
+  auto layer_map = [&] { return cpu_generation_ ? std::move(cpu_heights) : generator_.read_back(); };
   masks_.clear();
   if (live_stages_) {
     worker_.stop();
-    layer_heights_ = preset_.stages.empty() ? HeightField() : generator_.read_back();
+    layer_heights_ = preset_.stages.empty() ? HeightField() : layer_map();
     start_stages();  // the texture holds the layer stack's map already
   } else if (!preset_.stages.empty()) {
     const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
-    terrain::TerrainMaps maps{generator_.read_back(), spacing, spacing, {}, world_sea_level(preset_)};
-    stage_runner_.run(maps, preset_.stages, stage_progress_);
+    terrain::TerrainMaps maps{layer_map(), spacing, spacing, {}, world_sea_level(preset_)};
+    if (cpu_generation_) {
+      terrain::run_stages(maps, preset_.stages, stage_progress_);
+    } else {
+      stage_runner_.run(maps, preset_.stages, stage_progress_);
+    }
     generator_.upload(maps.height);
     masks_ = std::move(maps.masks);
   }
@@ -111,7 +128,7 @@ std::string TerrainScene::shader_error() const {
 }
 
 void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRenderer::View& view) {
-  const double generation = generation_timer_.last_ms();
+  const double generation = cpu_generation_ ? -1.0 : generation_timer_.last_ms();
   if (generation >= 0.0) last_generation_ms_ = generation;
   TerrainRenderer::Frame frame;
   frame.heightmap = &generator_.texture();

@@ -25,8 +25,11 @@ class TerrainScene {
   // With `live_stages` (the viewer) a regeneration draws the layer stack at once and runs the stages on
   // their C++ references in a worker thread, the drawn map following the heights they reach (update());
   // without, the stages run to the end, on their GPU passes, before the scene is drawn again.
+  // With `cpu_generation` the layer stack's map comes from the CPU's SIMD path
+  // (noise::generate_heightmap_cpu, the same floats) and is uploaded, and the stages run on their C++
+  // references: the faster choice where the GPU is a software renderer.
   TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
-               terrain::StageProgress stage_progress = {}, bool live_stages = false);
+               terrain::StageProgress stage_progress = {}, bool live_stages = false, bool cpu_generation = false);
 
   // Takes new settings; regenerates the height map only if layers, stages, window or size differ.
   void set_preset(const TerrainPreset& preset);
@@ -54,7 +57,9 @@ class TerrainScene {
   const std::string& shown_mask() const { return shown_mask_; }
   TerrainRenderer& renderer() { return renderer_; }
   int generation_count() const { return generation_count_; }
+  // The last generation of the layer stack's map: GPU time of its passes, or the CPU's wall time.
   double last_generation_ms() const { return last_generation_ms_; }
+  bool cpu_generation() const { return cpu_generation_; }
 
  private:
   void regenerate();
@@ -71,6 +76,7 @@ class TerrainScene {
   bool mask_stale_ = true;
   int heights_version_ = 0;  // changes with every new height map, live erosion's included
   bool live_stages_ = false;
+  bool cpu_generation_ = false;
   HeightField layer_heights_;  // live: the layer stack's map, where each run of the stages starts
   terrain::StageWorker worker_;
   TerrainRenderer renderer_;
