@@ -24,6 +24,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/noise/heightmap.hpp"
+#include "relief/noise/terrain_batch.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/erosion_gpu.hpp"
@@ -279,12 +280,13 @@ Timing time_gpu_heightmap(render::HeightmapGenerator& generator, const noise::Fb
   return {median(wall), median(gpu), runs};
 }
 
-double time_cpu_heightmap(const noise::FbmParams& params, int size, int runs) {
+double time_cpu_heightmap(const noise::FbmParams& params, int size, int runs,
+                          const noise::CpuGeneration& how = {}) {
   std::vector<double> wall;
-  (void)noise::generate_heightmap_cpu(params, {}, std::min(size, 256));  // warm-up: tables, threads
+  (void)noise::generate_heightmap_cpu(params, {}, std::min(size, 256), how);  // warm-up: tables, threads
   for (int r = 0; r < runs; ++r) {
     const auto start = Clock::now();
-    const HeightField heights = noise::generate_heightmap_cpu(params, {}, size);
+    const HeightField heights = noise::generate_heightmap_cpu(params, {}, size, how);
     wall.push_back(elapsed_ms(start));
     if (heights.empty()) break;
   }
@@ -320,6 +322,23 @@ constexpr PublishedFigure published_noise_rates[] = {
     {"FastNoise2 2D Simplex (AVX2), 1 thread", 466.0, "FastNoise2 README, Intel 7820X at 4.9 GHz"},
     {"FastNoise2 2D Cellular (AVX2), 1 thread", 194.0, "FastNoise2 README, Intel 7820X at 4.9 GHz"},
 };
+
+// Peers' times for the workload of heightmap.cpu.1024.8oct (8-octave Perlin fBm over 1024², wall ms),
+// measured outside this program side by side on one of these machines and recorded in the field notes
+// (shared/reference/field-notes.md, 2026-12-15). Not measured by this run: the bench prints Relief's
+// ratio to each.
+struct PublishedTime {
+  const char* key;
+  const char* name;
+  int threads;
+  double ms;
+};
+constexpr PublishedTime published_perlin_1024_8oct_ms[] = {
+    {"fastnoise2", "FastNoise2 1.1.1 (AVX-512)", 1, 6.8},
+    {"fastnoise2", "FastNoise2 1.1.1 (AVX-512)", 2, 4.4},
+    {"fastnoiselite", "FastNoiseLite", 1, 73.9},
+    {"fastnoiselite", "FastNoiseLite", 2, 41.0}};
+constexpr const char* published_perlin_source = "field notes: measured side by side on these machines, 2026-12-15";
 
 Timing time_frames(render::TerrainScene& scene, int width, int height, int samples, int frames) {
   render::OffscreenTarget target(width, height, samples);
@@ -552,21 +571,67 @@ int run_bench(const BenchOptions& given) {
           samples / (t.wall_ms * 1e3));
     }
   }
+  const std::string simd = noise::simd_target_name(noise::simd_target());
+  report["cpu_simd_target"] = simd;
+  const std::string simd_label = "height map, CPU " + simd;
   for (int size : heightmaps ? sizes : std::vector<int>{}) {
     for (int octaves : octave_counts) {
       noise::FbmParams params;
       params.octaves = static_cast<float>(octaves);
-      const int runs = size >= 4096 ? 1 : 3;
+      const int runs = size >= 4096 ? 3 : 9;
       const double ms = time_cpu_heightmap(params, size, runs);
       const double samples = double(size) * double(size);
       report["heightmap_cpu"].push_back({{"size", size},
                                          {"octaves", octaves},
                                          {"median_ms", ms},
                                          {"runs", runs},
+                                         {"simd_target", simd},
+                                         {"threads", std::thread::hardware_concurrency()},
                                          {"msamples_per_s", samples / (ms * 1e3)}});
       time_figure("heightmap.cpu." + std::to_string(size) + "." + std::to_string(octaves) + "oct.ms", ms);
-      log("%-26s %6d %8d %12.2f %12s %12.1f\n", "height map, CPU reference", size, octaves, ms, "-",
+      log("%-26s %6d %8d %12.2f %12s %12.1f\n", simd_label.c_str(), size, octaves, ms, "-",
           samples / (ms * 1e3));
+    }
+  }
+  // One thread, and the scalar reference the SIMD path equals bit for bit, at the first size: the
+  // workload the peers' published times are for.
+  if (heightmaps) {
+    const int size = sizes.front();
+    noise::FbmParams params;
+    params.octaves = 8.0f;
+    const double samples = double(size) * double(size);
+    const double one_thread = time_cpu_heightmap(params, size, 9, {noise::CpuKernel::simd, 1});
+    const double reference = time_cpu_heightmap(params, size, 3, {noise::CpuKernel::reference});
+    const double all_threads = time_cpu_heightmap(params, size, 9);
+    const std::string key = std::to_string(size) + ".8oct";
+    time_figure("heightmap.cpu.1thread." + key + ".ms", one_thread);
+    time_figure("heightmap.cpu_reference." + key + ".ms", reference);
+    log("%-26s %6d %8d %12.2f %12s %12.1f\n", (simd_label + ", 1 thread").c_str(), size, 8, one_thread, "-",
+        samples / (one_thread * 1e3));
+    log("%-26s %6d %8d %12.2f %12s %12.1f\n", "height map, CPU scalar ref.", size, 8, reference, "-",
+        samples / (reference * 1e3));
+    report["heightmap_cpu_detail"] = {{"size", size},
+                                      {"octaves", 8},
+                                      {"simd_one_thread_ms", one_thread},
+                                      {"simd_all_threads_ms", all_threads},
+                                      {"scalar_reference_ms", reference}};
+    if (size == 1024) {
+      log("\nPeers on the same workload, published (%s), not measured by this run:\n", published_perlin_source);
+      for (const PublishedTime& peer : published_perlin_1024_8oct_ms) {
+        const double ours = peer.threads == 1 ? one_thread : all_threads;
+        const double ratio = peer.ms / ours;  // > 1: Relief is faster
+        figures.push_back({"ratio.cpu_vs_" + std::string(peer.key) + "." + std::to_string(peer.threads) + "thread." + key,
+                           ratio, "x", false});
+        report["published_not_measured_times"].push_back({{"name", peer.name},
+                                                          {"threads", peer.threads},
+                                                          {"ms", peer.ms},
+                                                          {"source", published_perlin_source},
+                                                          {"relief_ms", ours},
+                                                          {"peer_ms_over_relief_ms", ratio}});
+        log("  %-30s %d thread%s %7.1f ms   Relief CPU %7.2f ms   ratio %.2f\n", peer.name, peer.threads,
+            peer.threads == 1 ? " " : "s", peer.ms, ours, ratio);
+      }
+      log("\n");
     }
   }
 

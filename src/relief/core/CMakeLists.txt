@@ -3,6 +3,7 @@ add_library(relief_core
   parameter.cpp
   input_file.cpp
   mesh.cpp
+  large_allocator.cpp
   log.cpp)
 add_library(relief::core ALIAS relief_core)
 target_include_directories(relief_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

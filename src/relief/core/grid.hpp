@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "relief/core/error.hpp"
+#include "relief/core/large_allocator.hpp"
 
 namespace relief {
 
@@ -41,7 +42,7 @@ class Grid {
 
   int width_ = 0;
   int height_ = 0;
-  std::vector<T> data_;
+  std::vector<T, LargeAllocator<T>> data_;
 };
 
 using HeightField = Grid<float>;
