@@ -125,8 +125,9 @@ TEST_F(Cli, BenchWriteBaselineThenCompareWithIt) {
   EXPECT_EQ(saved.at("options"), (nlohmann::json{{"quick", true}, {"only", "heightmap"}, {"grid_size", 0}}));
   std::set<std::string> keys;
   for (const nlohmann::json& figure : saved.at("figures")) keys.insert(figure.at("key").get<std::string>());
-  const std::set<std::string> expected = {"heightmap.gpu.256.1oct.ms", "heightmap.gpu.256.8oct.ms",
-                                          "heightmap.cpu.256.1oct.ms", "heightmap.cpu.256.8oct.ms"};
+  const std::set<std::string> expected = {
+      "heightmap.gpu.256.1oct.ms",         "heightmap.gpu.256.8oct.ms",           "heightmap.cpu.256.1oct.ms",
+      "heightmap.cpu.256.8oct.ms",         "heightmap.cpu.1thread.256.8oct.ms", "heightmap.cpu_reference.256.8oct.ms"};
   EXPECT_EQ(keys, expected);
 
   // No --quick, no --only: the comparison runs the baseline's parts. The threshold is generous: the
@@ -141,7 +142,7 @@ TEST_F(Cli, BenchWriteBaselineThenCompareWithIt) {
   EXPECT_TRUE(comparison.at("regressed").empty()) << comparison;
   EXPECT_TRUE(comparison.at("missing_now").empty()) << comparison;
   EXPECT_TRUE(comparison.at("missing_from_baseline").empty()) << comparison;
-  ASSERT_EQ(comparison.at("figures").size(), 4u);
+  ASSERT_EQ(comparison.at("figures").size(), expected.size());
   for (const nlohmann::json& row : comparison.at("figures")) {
     const double ratio = row.at("now").get<double>() / row.at("baseline").get<double>();
     EXPECT_NEAR(row.at("ratio").get<double>(), ratio, 1e-9 * ratio) << row;

@@ -139,4 +139,18 @@ std::vector<std::int8_t> cell_gradient_codes(const NoiseTables& tables) {
   return codes;
 }
 
+std::vector<std::uint32_t> cell_gradient_fields(const NoiseTables& tables) {
+  const std::vector<std::int8_t> codes = cell_gradient_codes(tables);
+  std::vector<std::uint32_t> fields(codes.size() / 4, 0);
+  for (std::size_t cell = 0; cell < fields.size(); ++cell) {
+    for (unsigned corner = 0; corner < 4; ++corner) {
+      const int code = codes[cell * 4 + corner];
+      const int gx = (code + 1) >> 2, gy = code - 4 * gx;
+      const unsigned bits = (static_cast<unsigned>(gx) & 3U) | ((static_cast<unsigned>(gy) & 3U) << 2);
+      fields[cell] |= bits << (4 * corner);
+    }
+  }
+  return fields;
+}
+
 }  // namespace relief::noise

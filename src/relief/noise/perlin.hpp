@@ -82,6 +82,11 @@ int gradient_code_2d(int hash);
 // per cell, so a noise evaluation needs a single texture fetch per octave.
 std::vector<std::int8_t> cell_gradient_codes(const NoiseTables& tables);
 
+// The same gradients for the GPU's storage buffer, one word per cell (y * 256 + x): corner k's gx in
+// bits 4k..4k+1 and gy in bits 4k+2..4k+3, each a two-bit two's complement number, so that a shader
+// gets each component with one signed bit-field extraction.
+std::vector<std::uint32_t> cell_gradient_fields(const NoiseTables& tables);
+
 // Largest |perlin3| over all inputs (a published bound for improved noise); perlin2 stays below it.
 inline constexpr double perlin3_bound = 1.0363539;
 

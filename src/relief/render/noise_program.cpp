@@ -25,14 +25,14 @@ gl::TextureDesc table_desc(int width, int height, GLenum format = GL_R8UI) {
 }  // namespace
 
 NoiseTextures::NoiseTextures(std::uint32_t seed)
-    : seed_(seed), cell_gradients_(table_desc(256, 256, GL_RGBA8I)), perm_(table_desc(512, 1)) {
-  const noise::NoiseTables& tables = noise::noise_tables(seed);
-  cell_gradients_.upload(GL_RGBA_INTEGER, GL_BYTE, noise::cell_gradient_codes(tables).data());
-  perm_.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, tables.perm.data());
+    : seed_(seed),
+      cell_gradients_(std::span<const std::uint32_t>(noise::cell_gradient_fields(noise::noise_tables(seed)))),
+      perm_(table_desc(512, 1)) {
+  perm_.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, noise::noise_tables(seed).perm.data());
 }
 
 void NoiseTextures::bind() const {
-  cell_gradients_.bind(0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, cell_gradients_.id());
   perm_.bind(1);
 }
 

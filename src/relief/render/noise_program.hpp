@@ -16,8 +16,8 @@
 
 namespace relief::render {
 
-// The lookup tables of one seed as textures (units 0 and 1, as noise.glsl declares them): the gradient
-// codes of each cell's four corners for 2D noise, the permutation for 3D noise.
+// The lookup tables of one seed as noise.glsl declares them: the gradient codes of each cell's four
+// corners for 2D noise (storage buffer 7), the permutation for 3D noise (texture unit 1).
 class NoiseTextures {
  public:
   explicit NoiseTextures(std::uint32_t seed);
@@ -26,7 +26,7 @@ class NoiseTextures {
 
  private:
   std::uint32_t seed_;
-  gl::Texture cell_gradients_;
+  gl::Buffer cell_gradients_;
   gl::Texture perm_;
 };
 

@@ -2,9 +2,12 @@
 // same gradients, same order of operations in float; tests/gl/test_heightmap_gpu.cpp holds them equal.
 // Tables are made on the CPU by make_noise_tables() and bound by render/noise_uniforms.cpp.
 
-// For the z = 0 slice: per lattice cell (x, y) the gradient codes (noise::gradient_code_2d) of its corners
-// (x, y), (x+1, y), (x, y+1), (x+1, y+1); 256 x 256 RGBA8I, made by noise::cell_gradient_codes.
-layout(binding = 0) uniform isampler2D u_cell_gradients;
+// For the z = 0 slice: per lattice cell (x, y), at y * 256 + x, the gradients of its corners (x, y),
+// (x+1, y), (x, y+1), (x+1, y+1) as two-bit fields of one word (noise::cell_gradient_fields). A storage
+// buffer, not a texture: llvmpipe reads a buffer word in a fraction of a texel fetch's instructions (no
+// format conversion, no wrap), and a signed field extraction is the whole decoding (measured on
+// llvmpipe, 1024² 8-octave fBm: 18.0 ms with an RGBA8I texture of codes, 15.3 with the buffer).
+layout(std430, binding = 7) readonly buffer ReliefCellGradients { int relief_cell_gradients[]; };
 // The permutation repeated twice, 512 x 1 R8UI, for 3D noise.
 layout(binding = 1) uniform usampler2D u_perm;
 
@@ -81,28 +84,30 @@ float relief_grad(uint hash, float x, float y, float z) {
   return ((h & 1u) == 0u ? u : -u) + ((h & 2u) == 0u ? v : -v);
 }
 
-// The gradient codes of the four corners of a cell: one fetch of the cell's texel, or with a period four
-// fetches of the wrapped corners' own texels (their first code is their corner's).
-ivec4 relief_corner_codes(ivec2 cell) {
+// The gradients (gx, gy) of the four corners of a cell: one word of the cell, or with a period the
+// first corner's fields of each wrapped corner's own word.
+int relief_cell_word(ivec2 cell) { return relief_cell_gradients[((cell.y & 255) << 8) | (cell.x & 255)]; }
+void relief_corner_gradients(ivec2 cell, out vec4 gx, out vec4 gy) {
 #if RELIEF_PERIODIC
   ivec2 c0 = relief_wrap(cell), c1 = relief_wrap(cell + 1);
-  return ivec4(texelFetch(u_cell_gradients, c0 & 255, 0).x, texelFetch(u_cell_gradients, ivec2(c1.x, c0.y) & 255, 0).x,
-               texelFetch(u_cell_gradients, ivec2(c0.x, c1.y) & 255, 0).x, texelFetch(u_cell_gradients, c1 & 255, 0).x);
+  ivec4 words = ivec4(relief_cell_word(c0), relief_cell_word(ivec2(c1.x, c0.y)), relief_cell_word(ivec2(c0.x, c1.y)),
+                      relief_cell_word(c1));
+  gx = vec4((words << 30) >> 30);
+  gy = vec4((words << 28) >> 30);
 #else
-  return texelFetch(u_cell_gradients, cell & 255, 0);
+  ivec4 word = ivec4(relief_cell_word(cell));
+  gx = vec4((word << ivec4(30, 26, 22, 18)) >> 30);
+  gy = vec4((word << ivec4(28, 24, 20, 16)) >> 30);
 #endif
 }
 
-// The z = 0 slice of improved noise, equal to noise::perlin2. The corner gradients arrive as codes
-// gx * 4 + gy, decoded without branches.
+// The z = 0 slice of improved noise, equal to noise::perlin2.
 // Every basis takes its point as a lattice cell `base` plus a small offset `p` (noise::LatticePoint2).
 float relief_perlin2(ivec2 base, vec2 p) {
   vec2 cell = floor(p);
   vec2 f = p - cell;
-  ivec4 code = relief_corner_codes(base + ivec2(cell));
-  ivec4 gx_int = (code + 1) >> 2;
-  vec4 gx = vec4(gx_int);
-  vec4 gy = vec4(code - 4 * gx_int);
+  vec4 gx, gy;
+  relief_corner_gradients(base + ivec2(cell), gx, gy);
   float u = relief_fade(f.x);
   float v = relief_fade(f.y);
   float x1 = f.x - 1.0, y1 = f.y - 1.0;
@@ -117,10 +122,8 @@ float relief_perlin2(ivec2 base, vec2 p) {
 vec3 relief_perlin2_derivative(ivec2 base, vec2 p) {
   vec2 cell = floor(p);
   vec2 f = p - cell;
-  ivec4 code = relief_corner_codes(base + ivec2(cell));
-  ivec4 gx_int = (code + 1) >> 2;
-  vec4 gx = vec4(gx_int);
-  vec4 gy = vec4(code - 4 * gx_int);
+  vec4 gx, gy;
+  relief_corner_gradients(base + ivec2(cell), gx, gy);
   float u = relief_fade(f.x);
   float v = relief_fade(f.y);
   float x1 = f.x - 1.0, y1 = f.y - 1.0;
