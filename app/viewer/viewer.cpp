@@ -25,6 +25,7 @@
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/io/png.hpp"
+#include "relief/noise/terrain_batch.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
@@ -323,7 +324,15 @@ void draw_panel(ViewerState& state, render::TerrainScene& scene, const gl::Conte
   ImGui::Begin("Relief");
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);  // room for the longest label
   ImGui::Text("%.2f ms frame, %.2f ms GPU", state.frame_ms, state.gpu_ms);
-  ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(), scene.generation_count());
+  if (scene.cpu_generation()) {
+    static const std::string target = noise::simd_target_name(noise::simd_target());
+    ImGui::Text("height map: %.2f ms CPU %s, %d generated", scene.last_generation_ms(), target.c_str(),
+                scene.generation_count());
+  } else {
+    ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(), scene.generation_count());
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
   ImGui::TextWrapped("%s", info.renderer.c_str());
   // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
