@@ -631,7 +631,7 @@ int run_bench(const BenchOptions& given) {
         log("  %-30s %d thread%s %7.1f ms   Relief CPU %7.2f ms   ratio %.2f\n", peer.name, peer.threads,
             peer.threads == 1 ? " " : "s", peer.ms, ours, ratio);
       }
-      log("\n");
+      log("%s", "\n");
     }
   }
 

@@ -251,3 +251,36 @@ TEST_F(GlTest, DefaultSceneMatchesGoldenImage) {
   EXPECT_LE(difference.max, tolerances[name]["max"].get<int>());
   EXPECT_LE(difference.mean, tolerances[name]["mean"].get<double>());
 }
+
+// The CPU path of a scene (--path cpu): the drawn map is the C++ reference's map, bit for bit, through
+// the stages' C++ references; and it draws the same picture as the GPU path within the GPU's tolerance.
+TEST_F(GlTest, SceneOnTheCpuPathDrawsTheReferenceMap) {
+  TerrainPreset preset = small_preset();
+  preset.stages = {terrain::Stage(terrain::find_stage_kind("thermal"))};
+  render::TerrainScene cpu_scene(shaders(), preset, {}, false, true);
+  EXPECT_TRUE(cpu_scene.cpu_generation());
+  const HeightField drawn = cpu_scene.generator().read_back();
+  const double spacing = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
+  terrain::TerrainMaps maps{noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size,
+                                                          {noise::CpuKernel::reference, 1}),
+                            spacing, spacing, {}, world_sea_level(preset)};
+  const HeightField layer_stack = maps.height;
+  terrain::run_stages(maps, preset.stages);
+  ASSERT_EQ(drawn.size(), maps.height.size());
+  int eroded = 0;
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    ASSERT_EQ(drawn.values()[k], maps.height.values()[k]) << k;
+    eroded += drawn.values()[k] != layer_stack.values()[k];
+  }
+  EXPECT_GT(eroded, 100) << "the stages ran";
+  EXPECT_FALSE(cpu_scene.masks().empty());
+  EXPECT_GE(cpu_scene.last_generation_ms(), 0.0);
+
+  render::TerrainScene gpu_scene(shaders(), preset);
+  EXPECT_FALSE(gpu_scene.cpu_generation());
+  const render::Camera camera = render::orbit_camera(preset.camera, preset.window);
+  const ImageRgba8 on_cpu = render::render_image(cpu_scene, camera, 160, 90);
+  const ImageRgba8 on_gpu = render::render_image(gpu_scene, camera, 160, 90);
+  const ImageDifference difference = compare_images(on_cpu, on_gpu);
+  EXPECT_LE(difference.max, 8) << "pixels differ by more than the GPU's height tolerance explains";
+}
