@@ -207,7 +207,8 @@ int run_heightmap(const HeightmapOptions& options) {
     render::HeightmapGenerator generator(*shaders);
     generator.generate(preset.terrain, preset.window, preset.heightmap_size);
     layer_heights = generator.read_back();
-    stage_runner.emplace(*shaders);
+    // Its programs are compiled only where stages will run.
+    if (!preset.stages.empty() && !options.pipeline.no_stages) stage_runner.emplace(*shaders);
   } else {
     layer_heights = noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size);
   }

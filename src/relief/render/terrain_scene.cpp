@@ -22,7 +22,7 @@ TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset
                            terrain::StageProgress stage_progress, bool live_stages, bool cpu_generation)
     : preset_(preset),
       generator_(library),
-      stage_runner_(library),
+      library_(&library),
       stage_progress_(std::move(stage_progress)),
       live_stages_(live_stages),
       cpu_generation_(cpu_generation),
@@ -66,7 +66,8 @@ void TerrainScene::regenerate() {
     if (cpu_generation_) {
       terrain::run_stages(maps, preset_.stages, stage_progress_);
     } else {
-      stage_runner_.run(maps, preset_.stages, stage_progress_);
+      if (!stage_runner_) stage_runner_.emplace(*library_);
+      stage_runner_->run(maps, preset_.stages, stage_progress_);
     }
     generator_.upload(maps.height);
     masks_ = std::move(maps.masks);

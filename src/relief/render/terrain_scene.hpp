@@ -67,7 +67,8 @@ class TerrainScene {
 
   TerrainPreset preset_;
   HeightmapGenerator generator_;
-  StageRunnerGpu stage_runner_;
+  const gl::ShaderLibrary* library_;
+  std::optional<StageRunnerGpu> stage_runner_;  // made at the first GPU run of stages: its programs cost
   terrain::StageProgress stage_progress_;
   std::map<std::string, HeightField, std::less<>> masks_;
   std::string shown_mask_;
