@@ -774,6 +774,21 @@ int run_bench(const BenchOptions& given) {
         "frames over 2x the median\n",
         "endless: flight", width, height, flight_frames, generated, middle, p95, worst, worst / middle,
         static_cast<int>(slow));
+    // The same first fill with the tiles made on the CPU's SIMD path and uploaded (--path cpu).
+    render::EndlessSettings cpu_settings = settings;
+    cpu_settings.cpu_generation = true;
+    render::EndlessTerrain cpu_endless(shaders, cpu_settings);
+    start = Clock::now();
+    cpu_endless.update(terrain, 0.0, 0.0, true);
+    gl::finish();
+    const double cpu_fill_ms = elapsed_ms(start);
+    const std::size_t cpu_filled = std::max<std::size_t>(cpu_endless.generated_last_update(), 1);
+    report["flight"]["cpu_fill_ms"] = cpu_fill_ms;
+    report["flight"]["cpu_ms_per_tile"] = cpu_fill_ms / static_cast<double>(cpu_filled);
+    time_figure(flight_key + "fill.per_tile.cpu.ms", cpu_fill_ms / static_cast<double>(cpu_filled));
+    log("%-26s %zu tiles in %.1f ms (%.2f ms per tile), tiles made on the CPU (%s) and uploaded\n",
+        "endless: first fill, CPU", cpu_filled, cpu_fill_ms, cpu_fill_ms / static_cast<double>(cpu_filled),
+        simd.c_str());
   }
 
   if (options.only.empty() || options.only == "planet") {

@@ -152,6 +152,7 @@ int run_infinite_render(const RenderOptions& options, const TerrainPreset& prese
   gl::ShaderLibrary shaders;
   render::EndlessSettings settings;
   settings.target_edge_px = preset.lod.target_edge_px;
+  settings.cpu_generation = options.path.resolve(context.info().renderer).path == GenerationPath::cpu;
   render::EndlessTerrain terrain(shaders, settings);
   terrain.update(preset.terrain, eye.x, eye.z, true);
   std::unique_ptr<render::Forest> forest;
@@ -223,9 +224,8 @@ int run_render(const RenderOptions& options) {
                  "relief: note: the preset's stages erode the window's height map; %s tiles are the layer "
                  "stack alone (--no-stages says so and silences this)\n",
                  options.planet ? "--planet" : "--infinite");
-  if ((options.planet || options.infinite) && options.path.path == "cpu")
-    throw Error(std::string("--path cpu: the ") + (options.planet ? "--planet" : "--infinite") +
-                " tiles are generated on the GPU; leave --path out");
+  if (options.planet && options.path.path == "cpu")
+    throw Error("--path cpu: the --planet tiles are generated on the GPU; leave --path out");
   if (options.planet) return run_planet_render(options, preset);
   if (options.infinite) return run_infinite_render(options, preset);
   if (options.camera_pos.empty() != options.look_at.empty())

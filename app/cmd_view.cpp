@@ -43,9 +43,8 @@ void require_folder(const std::string& option, const std::string& path) {
 // Everything the options say is checked here, before a window is opened: a mistake is named even where
 // no display can be reached, and never after the user waited for the window.
 void validate(const ViewOptions& options, const TerrainPreset& preset) {
-  if ((options.planet || options.infinite) && options.path.path == "cpu")
-    throw Error(std::string("--path cpu: the ") + (options.planet ? "--planet" : "--infinite") +
-                " tiles are generated on the GPU; leave --path out");
+  if (options.planet && options.path.path == "cpu")
+    throw Error("--path cpu: the --planet tiles are generated on the GPU; leave --path out");
   if (options.planet && options.infinite)
     throw Error("--planet and --infinite are two different worlds: pick one");
   constexpr int max_window_size = 16384;

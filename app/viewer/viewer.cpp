@@ -497,6 +497,7 @@ int run_viewer(const ViewerOptions& options) {
   if (options.infinite) {
     render::EndlessSettings settings;
     settings.target_edge_px = options.preset.lod.target_edge_px;
+    settings.cpu_generation = path.path == GenerationPath::cpu;
     endless = std::make_unique<render::EndlessTerrain>(shaders, settings);
   }
 

@@ -6,6 +6,7 @@
 
 #include "../gl/gl_test_environment.hpp"
 #include "image_compare.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/render/endless_terrain.hpp"
 
 using namespace relief;
@@ -161,5 +162,38 @@ TEST_F(GlTest, HeightmapExportOfATileWindowEqualsTheTile) {
     const HeightField exported = generator.read_back();
     for (int j = 0; j < 129; ++j)
       for (int i = 0; i < 129; ++i) ASSERT_EQ(exported.at(i, j), tile.at(i + 1, j + 1)) << i << "," << j;
+  }
+}
+
+// With cpu_generation (--path cpu) every tile is the C++ reference's grid bit for bit (the SIMD path
+// uploaded), and the same tile from the GPU pass agrees within the GPU's tolerance.
+TEST_F(GlTest, EndlessTilesMadeOnTheCpuAreTheReferenceGrids) {
+  noise::FbmParams params;
+  params.seed = 11;
+  const noise::LayeredTerrain terrain(params);
+  render::EndlessSettings settings;
+  settings.capacity = 64;
+  settings.cpu_generation = true;
+  settings.noise_origin_x = 2.0 * settings.layout.tile_size(settings.layout.levels - 1);
+  render::EndlessTerrain cpu(shaders(), settings);
+  cpu.update(terrain, 300.0, -200.0, true);
+  ASSERT_GT(cpu.drawn().size(), 4u);
+  settings.cpu_generation = false;
+  render::EndlessTerrain gpu(shaders(), settings);
+  gpu.update(terrain, 300.0, -200.0, true);
+  int checked = 0;
+  for (const render::TileKey& key : cpu.drawn()) {
+    const double size = settings.layout.tile_size(key.level), spacing = size / (settings.tile_samples - 1);
+    const noise::SampleGrid grid{double(key.x) * size - spacing + settings.noise_origin_x,
+                                 double(key.z) * size - spacing + settings.noise_origin_z, float(spacing),
+                                 settings.tile_samples + 2};
+    const HeightField reference = noise::generate_heightmap_cpu(terrain, grid, {noise::CpuKernel::reference, 1});
+    const HeightField on_cpu = cpu.read_tile(key), on_gpu = gpu.read_tile(key);
+    ASSERT_EQ(on_cpu.size(), reference.size());
+    for (std::size_t k = 0; k < reference.size(); ++k) {
+      ASSERT_EQ(on_cpu.values()[k], reference.values()[k]) << "tile " << key.level << "/" << key.x << "/" << key.z;
+      ASSERT_NEAR(on_gpu.values()[k], reference.values()[k], 1e-4 * params.amplitude);
+    }
+    if (++checked == 6) break;
   }
 }

@@ -1,5 +1,7 @@
 #include "relief/render/endless_terrain.hpp"
 
+#include "relief/noise/heightmap.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -57,7 +59,11 @@ void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, 
       grid.origin_z = static_cast<double>(key.z) * size - spacing + settings_.noise_origin_z;
       grid.spacing = static_cast<float>(spacing);
       grid.size = settings_.tile_samples + 2;
-      generator_.generate(*terrain_, grid);
+      if (settings_.cpu_generation) {
+        generator_.upload(noise::generate_heightmap_cpu(*terrain_, grid));
+      } else {
+        generator_.generate(*terrain_, grid);
+      }
       tiles_.store(generator_.texture(), slot);
       cache_.mark_ready(key);
       ++generated_last_update_;

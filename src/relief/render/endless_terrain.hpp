@@ -32,6 +32,9 @@ struct EndlessSettings {
   // the terrain seen from there (the test of far-from-origin rendering relies on it).
   double noise_origin_x = 0.0;
   double noise_origin_z = 0.0;
+  // Tiles made by the CPU's SIMD path (noise::generate_heightmap_cpu, bit for bit the C++ reference)
+  // and uploaded, instead of the GPU pass: the faster choice where the GPU is a software renderer.
+  bool cpu_generation = false;
 };
 
 // An endless terrain around the camera: the tiles of a quadtree (tile_quadtree.hpp), each generated on
