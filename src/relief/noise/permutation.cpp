@@ -1,11 +1,9 @@
 #include "relief/noise/permutation.hpp"
 
-#include <map>
-#include <memory>
-#include <mutex>
 #include <utility>
 
 #include "relief/core/hash.hpp"
+#include "relief/core/seed_cache.hpp"
 #include "relief/noise/perlin.hpp"
 
 namespace relief::noise {
@@ -55,12 +53,7 @@ NoiseTables make_noise_tables(std::uint32_t seed) {
 }
 
 const NoiseTables& noise_tables(std::uint32_t seed) {
-  static std::mutex mutex;
-  static std::map<std::uint32_t, std::unique_ptr<NoiseTables>> cache;
-  std::lock_guard lock(mutex);
-  auto& slot = cache[seed];
-  if (!slot) slot = std::make_unique<NoiseTables>(make_noise_tables(seed));
-  return *slot;
+  return per_seed<NoiseTables>(seed, make_noise_tables);
 }
 
 }  // namespace relief::noise

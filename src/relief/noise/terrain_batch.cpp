@@ -366,31 +366,21 @@ HWY_INLINE VF lookup(const float* table, VI index) {
 }
 
 // add_simplex_corner: added only where r > 0 (a select, not a sum with zero, which would turn -0 to +0).
-template <bool WithDerivative>
-HWY_INLINE void add_simplex_corner(Sample2& sum, VF r, const VF* g, const VF* d) {
+// `Sample` is Sample2 or Sample3, its components after the value in order.
+template <bool WithDerivative, int Dimensions, class Sample>
+HWY_INLINE void add_simplex_corner(Sample& sum, VF r, const VF* g, const VF* d) {
   const auto inside = r > hn::Zero(df);
-  const VF gd = g[0] * d[0] + g[1] * d[1];
+  VF gd = g[0] * d[0] + g[1] * d[1];
+  if constexpr (Dimensions == 3) gd = gd + g[2] * d[2];
   const VF r2 = r * r;
   const VF r4 = r2 * r2;
   sum.value = hn::IfThenElse(inside, sum.value + r4 * gd, sum.value);
   if constexpr (WithDerivative) {
     const VF k = splat(-8.0f) * r2 * r * gd;
-    sum.dx = hn::IfThenElse(inside, sum.dx + (r4 * g[0] + k * d[0]), sum.dx);
-    sum.dy = hn::IfThenElse(inside, sum.dy + (r4 * g[1] + k * d[1]), sum.dy);
-  }
-}
-template <bool WithDerivative>
-HWY_INLINE void add_simplex_corner(Sample3& sum, VF r, const VF* g, const VF* d) {
-  const auto inside = r > hn::Zero(df);
-  const VF gd = g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
-  const VF r2 = r * r;
-  const VF r4 = r2 * r2;
-  sum.value = hn::IfThenElse(inside, sum.value + r4 * gd, sum.value);
-  if constexpr (WithDerivative) {
-    const VF k = splat(-8.0f) * r2 * r * gd;
-    sum.dx = hn::IfThenElse(inside, sum.dx + (r4 * g[0] + k * d[0]), sum.dx);
-    sum.dy = hn::IfThenElse(inside, sum.dy + (r4 * g[1] + k * d[1]), sum.dy);
-    sum.dz = hn::IfThenElse(inside, sum.dz + (r4 * g[2] + k * d[2]), sum.dz);
+    VF* slopes[3] = {&sum.dx, &sum.dy, nullptr};
+    if constexpr (Dimensions == 3) slopes[2] = &sum.dz;
+    for (int a = 0; a < Dimensions; ++a)
+      *slopes[a] = hn::IfThenElse(inside, *slopes[a] + (r4 * g[a] + k * d[a]), *slopes[a]);
   }
 }
 
@@ -420,7 +410,7 @@ HWY_INLINE Sample2 simplex2(std::uint32_t key, const Point2& p) {
     const VI index = hn::BitCast(di, hn::And(lattice_hash(key, ci, cj), hn::Set(du, 7U)));
     const VF g[2] = {lookup<8>(simplex_gradient2_x, index), lookup<8>(simplex_gradient2_y, index)};
     const VF d[2] = {cx, cy};
-    add_simplex_corner<WithDerivative>(sum, r, g, d);
+    add_simplex_corner<WithDerivative, 2>(sum, r, g, d);
   };
   const VI i1_int = select01_int(first_x);
   corner(x0, y0, i, j);
@@ -455,7 +445,7 @@ HWY_INLINE Sample3 simplex3(std::uint32_t key, const Point3& p) {
     const VF g[3] = {lookup<16>(gradient3_x, index), lookup<16>(gradient3_y, index),
                      lookup<16>(gradient3_z, index)};
     const VF d[3] = {cx, cy, cz};
-    add_simplex_corner<WithDerivative>(sum, r, g, d);
+    add_simplex_corner<WithDerivative, 3>(sum, r, g, d);
   };
   auto offset = [&](VF value, VF step, float times) { return value - step + splat(times * unskew); };
   const VF one = splat(1.0f);
@@ -909,10 +899,7 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 
-#include <map>
-#include <memory>
-#include <mutex>
-
+#include "relief/core/seed_cache.hpp"
 #include "relief/noise/perlin.hpp"
 
 namespace relief::noise {
@@ -943,12 +930,7 @@ BatchTables make_batch_tables(std::uint32_t seed) {
 }
 
 const BatchTables& batch_tables(std::uint32_t seed) {
-  static std::mutex mutex;
-  static std::map<std::uint32_t, std::unique_ptr<BatchTables>> cache;
-  std::lock_guard lock(mutex);
-  auto& slot = cache[seed];
-  if (!slot) slot = std::make_unique<BatchTables>(make_batch_tables(seed));
-  return *slot;
+  return per_seed<BatchTables>(seed, make_batch_tables);
 }
 
 BatchFbm batch_fbm(const FbmParams& params) {
