@@ -10,6 +10,8 @@ option(RELIEF_WERROR "Treat warnings as errors" OFF)
 option(RELIEF_BUILD_TESTS "Build the test suite" ON)
 option(RELIEF_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer" ON)
 option(RELIEF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
+option(RELIEF_SIMD_ALL_TARGETS
+       "Compile the SIMD noise for every instruction set the compiler can target (OFF: the baseline alone, for builds that never dispatch, such as the fuzzers')" ON)
 
 # Reproducible floats on every compiler and target: no fusing of a product and a sum into one FMA (GCC
 # fuses by default in C++ wherever the target has FMA, as the SIMD kernels' targets do), so the scalar

@@ -161,7 +161,12 @@ TEST(TerrainBatch, ThisMachineRunsSeveralTargets) {
   std::string names;
   for (std::int64_t t : targets) names += simd_target_name(t) + " ";
   // x86-64 always has SSSE3-or-better and a one-lane fallback; a second target proves dispatch varies.
-  EXPECT_GE(targets.size(), 2U) << names;
+  // A build of the baseline alone (RELIEF_SIMD_ALL_TARGETS=OFF) has exactly one.
+  if (simd_compiled_every_target()) {
+    EXPECT_GE(targets.size(), 2U) << names;
+  } else {
+    EXPECT_EQ(targets.size(), 1U) << names;
+  }
   EXPECT_EQ(simd_target(), targets.front()) << "dispatch picks the best target: " << names;
   const TargetGuard guard;
   force_simd_target(targets.back());

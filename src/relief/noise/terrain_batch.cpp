@@ -4,11 +4,9 @@
 // Where the reference branches per point (simplex corners, std::min), the twin computes both sides and
 // selects, taking care that the selection also keeps the sign of a zero (std::max is not maxps).
 
-// Every target this compiler can build (SSSE3 and SSE4 too, and the portable EMU128), not only the
-// best few: the tests run each of them against the scalar reference.
-#ifndef HWY_COMPILE_ALL_ATTAINABLE
-#define HWY_COMPILE_ALL_ATTAINABLE
-#endif
+// Which targets are compiled is the build's choice (RELIEF_SIMD_ALL_TARGETS in CMakeLists.txt): by
+// default every one this compiler can build, not only the best few, since the tests run each of them
+// against the scalar reference.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "relief/noise/terrain_batch.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -992,6 +990,14 @@ std::vector<std::int64_t> simd_targets() {
   for (int bit = 0; bit < 64; ++bit)  // lower bits are the better targets
     if ((available >> bit & 1U) != 0) targets.push_back(static_cast<std::int64_t>(std::uint64_t{1} << bit));
   return targets;
+}
+
+bool simd_compiled_every_target() {
+#if defined(HWY_COMPILE_ALL_ATTAINABLE)
+  return true;
+#else
+  return false;
+#endif
 }
 
 std::string simd_target_name(std::int64_t target) {

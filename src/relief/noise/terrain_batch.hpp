@@ -43,6 +43,9 @@ class TerrainBatch {
 // name of one ("AVX3", "AVX2", "SSE4", ...).
 std::vector<std::int64_t> simd_targets();
 std::string simd_target_name(std::int64_t target);
+// Whether this build compiled every target the compiler can build (RELIEF_SIMD_ALL_TARGETS) or the
+// baseline alone.
+bool simd_compiled_every_target();
 // The target the batch functions dispatch to now.
 std::int64_t simd_target();
 // Restricts dispatch to `target` (one of simd_targets()); 0 lifts the restriction. For tests and the
