@@ -194,13 +194,19 @@ int run_heightmap(const HeightmapOptions& options) {
 
   // The CPU path needs no GL at all: no context, no shader compilation (most of a small map's time on
   // llvmpipe).
-  const PathOptions::Choice generation_path = options.path.resolve();
+  PathOptions::Choice generation_path = options.path.resolve();
   std::optional<gl::HeadlessContext> context;
   std::optional<gl::ShaderLibrary> shaders;
   std::optional<render::StageRunnerGpu> stage_runner;
   HeightField layer_heights;
+  if (generation_path.path == GenerationPath::gpu) context.emplace();
+  if (context && options.path.path == "auto" && gl::is_software_renderer(context->info().renderer)) {
+    // EGL listed a hardware device, but the context we got runs on a software renderer (a driver that
+    // failed to load falls back to Mesa's surfaceless platform): auto's rule still applies.
+    generation_path = options.path.resolve(context->info().renderer);
+    context.reset();
+  }
   if (generation_path.path == GenerationPath::gpu) {
-    context.emplace();
     gl::require_image_size(gl::query_render_limits(), options.size ? "--size" : "heightmap_size",
                            preset.heightmap_size, gl::ImageAxis::width);
     shaders.emplace();
