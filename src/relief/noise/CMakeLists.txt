@@ -17,3 +17,8 @@ if(RELIEF_SIMD_ALL_TARGETS)
 else()
   set_source_files_properties(terrain_batch.cpp PROPERTIES COMPILE_DEFINITIONS HWY_COMPILE_ONLY_STATIC)
 endif()
+# No fuzzer reaches the SIMD kernels, and clang's sanitised, coverage-instrumented optimiser took about
+# ten minutes on them (3 s unoptimised): the fuzz build compiles them for linking only.
+if(RELIEF_BUILD_FUZZERS)
+  set_source_files_properties(terrain_batch.cpp PROPERTIES COMPILE_OPTIONS -O0)
+endif()
