@@ -24,8 +24,8 @@
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
 #include "relief/noise/heightmap.hpp"
-#include "relief/noise/terrain_batch.hpp"
 #include "relief/noise/planet.hpp"
+#include "relief/noise/terrain_batch.hpp"
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/erosion_gpu.hpp"
 #include "relief/render/forest.hpp"
@@ -338,7 +338,8 @@ constexpr PublishedTime published_perlin_1024_8oct_ms[] = {
     {"fastnoise2", "FastNoise2 1.1.1 (AVX-512)", 2, 4.4},
     {"fastnoiselite", "FastNoiseLite", 1, 73.9},
     {"fastnoiselite", "FastNoiseLite", 2, 41.0}};
-constexpr const char* published_perlin_source = "field notes: measured side by side on these machines, 2026-12-15";
+constexpr const char* published_perlin_source =
+    "field notes: measured side by side on these machines, 2026-12-15";
 
 Timing time_frames(render::TerrainScene& scene, int width, int height, int samples, int frames) {
   render::OffscreenTarget target(width, height, samples);
@@ -616,12 +617,14 @@ int run_bench(const BenchOptions& given) {
                                       {"simd_all_threads_ms", all_threads},
                                       {"scalar_reference_ms", reference}};
     if (size == 1024) {
-      log("\nPeers on the same workload, published (%s), not measured by this run:\n", published_perlin_source);
+      log("\nPeers on the same workload, published (%s), not measured by this run:\n",
+          published_perlin_source);
       for (const PublishedTime& peer : published_perlin_1024_8oct_ms) {
         const double ours = peer.threads == 1 ? one_thread : all_threads;
         const double ratio = peer.ms / ours;  // > 1: Relief is faster
-        figures.push_back({"ratio.cpu_vs_" + std::string(peer.key) + "." + std::to_string(peer.threads) + "thread." + key,
-                           ratio, "x", false});
+        figures.push_back(
+            {"ratio.cpu_vs_" + std::string(peer.key) + "." + std::to_string(peer.threads) + "thread." + key,
+             ratio, "x", false});
         report["published_not_measured_times"].push_back({{"name", peer.name},
                                                           {"threads", peer.threads},
                                                           {"ms", peer.ms},

@@ -53,9 +53,10 @@ struct LodOptions {
 };
 
 // Where a command generates the layer stack's height map (--path): the GPU's fragment-shader pass or
-// the CPU's SIMD path (bit for bit the C++ reference; the GPU agrees within 1e-4 of the amplitude). auto, the default, takes the CPU where the GPU is
-// a software renderer (llvmpipe shades on the same cores, several times slower than the SIMD path) and
-// the GPU otherwise. A preset's stages follow: GPU passes with the GPU, C++ references with the CPU.
+// the CPU's SIMD path (bit for bit the C++ reference; the GPU agrees within 1e-4 of the amplitude). auto, the
+// default, takes the CPU where the GPU is a software renderer (llvmpipe shades on the same cores, several
+// times slower than the SIMD path) and the GPU otherwise. A preset's stages follow: GPU passes with the GPU,
+// C++ references with the CPU.
 enum class GenerationPath { gpu, cpu };
 
 struct PathOptions {

@@ -329,10 +329,12 @@ void draw_panel(ViewerState& state, render::TerrainScene& scene, const gl::Conte
     ImGui::Text("height map: %.2f ms CPU %s, %d generated", scene.last_generation_ms(), target.c_str(),
                 scene.generation_count());
   } else {
-    ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(), scene.generation_count());
+    ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(),
+                scene.generation_count());
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
+    ImGui::SetTooltip(
+        "--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
   ImGui::TextWrapped("%s", info.renderer.c_str());
   // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
   if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -279,7 +279,8 @@ TEST_F(Cli, HeightmapPathsAgreeAndTheSidecarSaysWhichRan) {
   EXPECT_EQ(generators["gpu"].at("path"), "gpu");
   EXPECT_FALSE(generators["gpu"].at("renderer").get<std::string>().empty());
   const std::string chosen = generators["auto"].at("path");
-  EXPECT_EQ(generators["auto"].at("chosen_by").get<std::string>().rfind("auto: ", 0), 0u) << generators["auto"];
+  EXPECT_EQ(generators["auto"].at("chosen_by").get<std::string>().rfind("auto: ", 0), 0u)
+      << generators["auto"];
   EXPECT_EQ(heights["auto"], heights[chosen]);
 
   const relief::noise::WorldWindow world{-3000.5, 12000.0, 2500.0f};

@@ -126,8 +126,9 @@ TEST_F(Cli, BenchWriteBaselineThenCompareWithIt) {
   std::set<std::string> keys;
   for (const nlohmann::json& figure : saved.at("figures")) keys.insert(figure.at("key").get<std::string>());
   const std::set<std::string> expected = {
-      "heightmap.gpu.256.1oct.ms",         "heightmap.gpu.256.8oct.ms",           "heightmap.cpu.256.1oct.ms",
-      "heightmap.cpu.256.8oct.ms",         "heightmap.cpu.1thread.256.8oct.ms", "heightmap.cpu_reference.256.8oct.ms"};
+      "heightmap.gpu.256.1oct.ms",         "heightmap.gpu.256.8oct.ms",
+      "heightmap.cpu.256.1oct.ms",         "heightmap.cpu.256.8oct.ms",
+      "heightmap.cpu.1thread.256.8oct.ms", "heightmap.cpu_reference.256.8oct.ms"};
   EXPECT_EQ(keys, expected);
 
   // No --quick, no --only: the comparison runs the baseline's parts. The threshold is generous: the

@@ -39,8 +39,8 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
   const Result plain =
       relief({"heightmap", "--preset", preset, "--size", "65", "--no-stages", "--out", in_work("plain.pfm")});
   ASSERT_EQ(plain.exit_code, 0) << plain;
-  const Result eroded =
-      relief({"heightmap", "--preset", preset, "--size", "65", "--masks", "--path", "gpu", "--out", in_work("e.pfm")});
+  const Result eroded = relief({"heightmap", "--preset", preset, "--size", "65", "--masks", "--path", "gpu",
+                                "--out", in_work("e.pfm")});
   ASSERT_EQ(eroded.exit_code, 0) << eroded;
   EXPECT_NE(eroded.err.find("stages (stream_power, thermal): 100%"), std::string::npos) << eroded;
 
@@ -73,11 +73,16 @@ TEST_F(Cli, HeightmapRunsThePresetStagesAndWritesTheirMasks) {
       ASSERT_EQ(values.values()[k], expected.values()[k]) << mask;
   }
   // The CPU path: the layer stack's map and the stages' references, exactly.
-  const Result cpu = relief({"heightmap", "--preset", preset, "--size", "65", "--path", "cpu", "--out", in_work("c.pfm")});
+  const Result cpu =
+      relief({"heightmap", "--preset", preset, "--size", "65", "--path", "cpu", "--out", in_work("c.pfm")});
   ASSERT_EQ(cpu.exit_code, 0) << cpu;
   relief::terrain::TerrainMaps cpu_maps{
-      relief::noise::generate_heightmap_cpu(loaded.terrain, loaded.window, 65, {relief::noise::CpuKernel::reference}),
-      4096.0 / 64, 4096.0 / 64, {}, relief::world_sea_level(loaded)};
+      relief::noise::generate_heightmap_cpu(loaded.terrain, loaded.window, 65,
+                                            {relief::noise::CpuKernel::reference}),
+      4096.0 / 64,
+      4096.0 / 64,
+      {},
+      relief::world_sea_level(loaded)};
   relief::terrain::run_stages(cpu_maps, loaded.stages);
   const relief::HeightField cpu_written = relief::io::read_heightmap(in_work("c.pfm"));
   for (std::size_t k = 0; k < cpu_written.size(); ++k)

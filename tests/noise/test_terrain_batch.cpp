@@ -40,7 +40,7 @@ FbmParams base_params(Basis basis, Fractal fractal) {
 std::vector<Case> cases() {
   std::vector<Case> result;
   const Basis bases[] = {Basis::perlin, Basis::value, Basis::simplex, Basis::worley};
-  const Fractal fractals[] = {Fractal::fbm,    Fractal::turbulence, Fractal::ridged, Fractal::hybrid,
+  const Fractal fractals[] = {Fractal::fbm,    Fractal::turbulence, Fractal::ridged,     Fractal::hybrid,
                               Fractal::hetero, Fractal::warp,       Fractal::derivative, Fractal::none};
   for (Basis basis : bases) {
     for (Fractal fractal : fractals) {
@@ -64,7 +64,8 @@ std::vector<Case> cases() {
     }
   }
   for (CellularReturn r : {CellularReturn::f1, CellularReturn::f2, CellularReturn::f2_minus_f1}) {
-    for (CellularDistance d : {CellularDistance::euclidean, CellularDistance::manhattan, CellularDistance::chebyshev}) {
+    for (CellularDistance d :
+         {CellularDistance::euclidean, CellularDistance::manhattan, CellularDistance::chebyshev}) {
       FbmParams p = base_params(Basis::worley, Fractal::fbm);
       p.cellular = {r, d, 0.7f};
       result.push_back({"worley/" + std::string(to_string(r)) + "/" + std::string(to_string(d)), p});
@@ -102,8 +103,10 @@ struct Window {
   float first_x, spacing;
 };
 // The last spaces samples wider than the cells of fine octaves: lanes then fall in cells far apart.
-constexpr Window windows[] = {
-    {0.0, 0.0, -700.0f, 3.37f}, {0.0, 0.0, 0.0f, 0.5f}, {-3.0e6, 5.12e6, 13.0f, 7.9f}, {4096.0, -8192.0, -5000.0f, 97.0f}};
+constexpr Window windows[] = {{0.0, 0.0, -700.0f, 3.37f},
+                              {0.0, 0.0, 0.0f, 0.5f},
+                              {-3.0e6, 5.12e6, 13.0f, 7.9f},
+                              {4096.0, -8192.0, -5000.0f, 97.0f}};
 
 std::uint32_t bits(float v) {
   return std::bit_cast<std::uint32_t>(v);
@@ -125,8 +128,8 @@ void expect_rows_equal_reference(const Case& c) {
         for (std::size_t i = 0; i < width; ++i) {
           const float expected = reference.at(anchors, xs[i], z);
           ASSERT_EQ(bits(out[i]), bits(expected))
-              << c.name << " at (" << xs[i] << ", " << z << ") from anchor " << w.anchor_x << "," << w.anchor_z
-              << " width " << width << ": simd " << out[i] << ", reference " << expected;
+              << c.name << " at (" << xs[i] << ", " << z << ") from anchor " << w.anchor_x << ","
+              << w.anchor_z << " width " << width << ": simd " << out[i] << ", reference " << expected;
         }
       }
     }
@@ -200,10 +203,12 @@ TEST(TerrainBatch, HeightmapsEqualTheReferenceAndDoNotDependOnTheThreadCount) {
   const HeightField reference = generate_heightmap_cpu(terrain, window, size, {CpuKernel::reference, 1});
   for (int threads : {1, 2, 3, 7}) {
     HeightExtremes extremes;
-    const HeightField simd = generate_heightmap_cpu(terrain, window, size, {CpuKernel::simd, threads, &extremes});
+    const HeightField simd =
+        generate_heightmap_cpu(terrain, window, size, {CpuKernel::simd, threads, &extremes});
     float low = reference.values()[0], high = low;
     for (std::size_t k = 0; k < reference.size(); ++k) {
-      ASSERT_EQ(bits(simd.values()[k]), bits(reference.values()[k])) << "sample " << k << ", " << threads << " threads";
+      ASSERT_EQ(bits(simd.values()[k]), bits(reference.values()[k]))
+          << "sample " << k << ", " << threads << " threads";
       low = std::min(low, reference.values()[k]);
       high = std::max(high, reference.values()[k]);
     }

@@ -187,11 +187,13 @@ TEST_F(GlTest, EndlessTilesMadeOnTheCpuAreTheReferenceGrids) {
     const noise::SampleGrid grid{double(key.x) * size - spacing + settings.noise_origin_x,
                                  double(key.z) * size - spacing + settings.noise_origin_z, float(spacing),
                                  settings.tile_samples + 2};
-    const HeightField reference = noise::generate_heightmap_cpu(terrain, grid, {noise::CpuKernel::reference, 1});
+    const HeightField reference =
+        noise::generate_heightmap_cpu(terrain, grid, {noise::CpuKernel::reference, 1});
     const HeightField on_cpu = cpu.read_tile(key), on_gpu = gpu.read_tile(key);
     ASSERT_EQ(on_cpu.size(), reference.size());
     for (std::size_t k = 0; k < reference.size(); ++k) {
-      ASSERT_EQ(on_cpu.values()[k], reference.values()[k]) << "tile " << key.level << "/" << key.x << "/" << key.z;
+      ASSERT_EQ(on_cpu.values()[k], reference.values()[k])
+          << "tile " << key.level << "/" << key.x << "/" << key.z;
       ASSERT_NEAR(on_gpu.values()[k], reference.values()[k], 1e-4 * params.amplitude);
     }
     if (++checked == 6) break;

@@ -261,9 +261,13 @@ TEST_F(GlTest, SceneOnTheCpuPathDrawsTheReferenceMap) {
   EXPECT_TRUE(cpu_scene.cpu_generation());
   const HeightField drawn = cpu_scene.generator().read_back();
   const double spacing = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
-  terrain::TerrainMaps maps{noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size,
-                                                          {noise::CpuKernel::reference, 1}),
-                            spacing, spacing, {}, world_sea_level(preset)};
+  terrain::TerrainMaps maps{
+      noise::generate_heightmap_cpu(preset.terrain, preset.window, preset.heightmap_size,
+                                    {noise::CpuKernel::reference, 1}),
+      spacing,
+      spacing,
+      {},
+      world_sea_level(preset)};
   const HeightField layer_stack = maps.height;
   terrain::run_stages(maps, preset.stages);
   ASSERT_EQ(drawn.size(), maps.height.size());

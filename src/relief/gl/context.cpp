@@ -166,7 +166,8 @@ bool hardware_gpu_listed() {
   std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
   eglQueryDevicesEXT(count, devices.data(), &count);
   for (EGLDeviceEXT device : devices)
-    if (!has_extension(eglQueryDeviceStringEXT(device, EGL_EXTENSIONS), "EGL_MESA_device_software")) return true;
+    if (!has_extension(eglQueryDeviceStringEXT(device, EGL_EXTENSIONS), "EGL_MESA_device_software"))
+      return true;
   return false;
 }
 

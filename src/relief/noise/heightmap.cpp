@@ -62,9 +62,9 @@ HeightField evaluate_rows(const LayeredTerrain& terrain, const MapAnchor& anchor
   HeightField heights(size, size);
   const int hardware = static_cast<int>(std::thread::hardware_concurrency());
   const int thread_count = std::clamp(how.threads > 0 ? how.threads : hardware, 1, std::min(64, size));
-  std::vector<HeightExtremes> extremes(static_cast<std::size_t>(thread_count),
-                                       {std::numeric_limits<float>::infinity(),
-                                        -std::numeric_limits<float>::infinity()});
+  std::vector<HeightExtremes> extremes(
+      static_cast<std::size_t>(thread_count),
+      {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()});
   auto rows = [&](int first_row) {
     HeightExtremes& range = extremes[static_cast<std::size_t>(first_row)];
     for (int j = first_row; j < size; j += thread_count) {

@@ -9,6 +9,8 @@
 // against the scalar reference.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "relief/noise/terrain_batch.cpp"
+#include "relief/noise/terrain_batch.hpp"
+
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
@@ -17,7 +19,6 @@
 #include <cstring>
 #include <limits>
 
-#include "relief/noise/terrain_batch.hpp"
 #include "relief/noise/terrain_batch_plan.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -185,8 +186,9 @@ HWY_INLINE VI cell_words(const BatchTables& tables, VI X, VI Y) {
   if constexpr (hn::MaxLanes(df) > 1) {
     const int first_x = hn::GetLane(X), first_y = hn::GetLane(Y);
     const VI delta = X - splat_int(first_x);
-    const auto within = hn::And(hn::RebindMask(di, hn::BitCast(du, delta) < hn::Set(du, static_cast<std::uint32_t>(hn::Lanes(df)))),
-                                Y == splat_int(first_y));
+    const auto within = hn::And(
+        hn::RebindMask(di, hn::BitCast(du, delta) < hn::Set(du, static_cast<std::uint32_t>(hn::Lanes(df)))),
+        Y == splat_int(first_y));
     if (hn::AllTrue(di, within)) {
       const VI run = hn::LoadU(di, words + (first_y & 255) * stride + (first_x & 255));
       return hn::TableLookupLanes(run, hn::IndicesFromVec(di, delta));
@@ -210,7 +212,8 @@ HWY_INLINE Sample2 perlin2(const BatchTables& tables, const Point2& p, int perio
     decode_gradient<3>(word, gx11, gy11);
   } else {
     const VI one = splat_int(1);
-    const VI X0 = wrap(X, period), X1 = wrap(X + one, period), Y0 = wrap(Y, period), Y1 = wrap(Y + one, period);
+    const VI X0 = wrap(X, period), X1 = wrap(X + one, period), Y0 = wrap(Y, period),
+             Y1 = wrap(Y + one, period);
     const std::int32_t* codes = tables.corner_codes.data();
     decode_gradient<0>(gather(codes, cell_index(X0, Y0)), gx00, gy00);
     decode_gradient<0>(gather(codes, cell_index(X1, Y0)), gx10, gy10);
@@ -287,8 +290,9 @@ HWY_INLINE Sample3 perlin3(const BatchTables& tables, const Point3& p, int perio
       return lerp(w, lerp(v, lerp(u, g[0], g[1]), lerp(u, g[2], g[3])),
                   lerp(v, lerp(u, g[4], g[5]), lerp(u, g[6], g[7])));
     };
-    s.dx = fade_derivative(x) * lerp(w, lerp(v, n[1] - n[0], n[3] - n[2]), lerp(v, n[5] - n[4], n[7] - n[6])) +
-           blend(gx);
+    s.dx =
+        fade_derivative(x) * lerp(w, lerp(v, n[1] - n[0], n[3] - n[2]), lerp(v, n[5] - n[4], n[7] - n[6])) +
+        blend(gx);
     s.dy = fade_derivative(y) * lerp(w, x10 - x00, x11 - x01) + blend(gy);
     s.dz = fade_derivative(z) * (far - near) + blend(gz);
   }
@@ -323,7 +327,9 @@ HWY_INLINE Sample3 value3(std::uint32_t key, const Point3& p, int period) {
   const VI xs[2] = {wrap(X, period), wrap(X + one, period)};
   const VI ys[2] = {wrap(Y, period), wrap(Y + one, period)};
   const VI zs[2] = {wrap(Z, period), wrap(Z + one, period)};
-  auto at = [&](int dx, int dy, int dz) { return hash_to_signed_float(lattice_hash(key, xs[dx], ys[dy], zs[dz])); };
+  auto at = [&](int dx, int dy, int dz) {
+    return hash_to_signed_float(lattice_hash(key, xs[dx], ys[dy], zs[dz]));
+  };
   const VF c000 = at(0, 0, 0), c100 = at(1, 0, 0), c010 = at(0, 1, 0), c110 = at(1, 1, 0);
   const VF c001 = at(0, 0, 1), c101 = at(1, 0, 1), c011 = at(0, 1, 1), c111 = at(1, 1, 1);
   const VF x00 = lerp(u, c000, c100), x10 = lerp(u, c010, c110);
@@ -356,8 +362,8 @@ HWY_INLINE VF lookup(const float* table, VI index) {
     const auto indices = hn::IndicesFromVec(df, hn::And(index, splat_int(static_cast<int>(lanes) - 1)));
     const VF low = hn::TableLookupLanes(hn::Load(df, table), indices);
     const VF high = hn::TableLookupLanes(hn::Load(df, table + lanes), indices);
-    return hn::IfThenElse(hn::RebindMask(df, hn::And(index, splat_int(static_cast<int>(lanes))) != hn::Zero(di)),
-                          high, low);
+    return hn::IfThenElse(
+        hn::RebindMask(df, hn::And(index, splat_int(static_cast<int>(lanes))) != hn::Zero(di)), high, low);
   } else {
     return hn::GatherIndex(df, table, index);
   }
@@ -698,7 +704,8 @@ HWY_INLINE VF fbm2(const BatchFbm& f, const NoiseAnchor& anchor, VF dx, VF dz) {
   const VF lacunarity = splat(f.lacunarity);
   if (f.fractal == Fractal::warp) {
     const VF s = splat(f.warp_strength);
-    const VF qx = octave_sum(f, anchor, px, pz), qz = octave_sum(f, anchor, px + splat(warp_a[0]), pz + splat(warp_a[1]));
+    const VF qx = octave_sum(f, anchor, px, pz),
+             qz = octave_sum(f, anchor, px + splat(warp_a[0]), pz + splat(warp_a[1]));
     VF wx = px + s * qx, wz = pz + s * qz;
     if (f.warp_levels == 2) {
       const VF rx = octave_sum(f, anchor, wx + splat(warp_b[0]), wz + splat(warp_b[1]));
@@ -717,7 +724,8 @@ HWY_INLINE VF fbm2(const BatchFbm& f, const NoiseAnchor& anchor, VF dx, VF dz) {
       slope_x = slope_x + n.dx;
       slope_z = slope_z + n.dy;
       const float fade_in = k == f.count - 1 ? f.last_weight : 1.0f;
-      sum = sum + splat(weight) * n.value / (splat(1.0f) + (slope_x * slope_x + slope_z * slope_z)) * splat(fade_in);
+      sum = sum + splat(weight) * n.value / (splat(1.0f) + (slope_x * slope_x + slope_z * slope_z)) *
+                      splat(fade_in);
       px = px * lacunarity;
       pz = pz * lacunarity;
     }
@@ -738,13 +746,18 @@ HWY_INLINE VF fbm3(const BatchFbm& f, const NoiseAnchor& anchor, VF dx, VF dy, V
   if (f.fractal == Fractal::warp) {
     const VF s = splat(f.warp_strength);
     const VF qx = octave_sum(f, anchor, px, py, pz);
-    const VF qy = octave_sum(f, anchor, shifted(px, warp_a[0]), shifted(py, warp_a[1]), shifted(pz, warp_a[2]));
-    const VF qz = octave_sum(f, anchor, shifted(px, warp_b[0]), shifted(py, warp_b[1]), shifted(pz, warp_b[2]));
+    const VF qy =
+        octave_sum(f, anchor, shifted(px, warp_a[0]), shifted(py, warp_a[1]), shifted(pz, warp_a[2]));
+    const VF qz =
+        octave_sum(f, anchor, shifted(px, warp_b[0]), shifted(py, warp_b[1]), shifted(pz, warp_b[2]));
     VF wx = px + s * qx, wy = py + s * qy, wz = pz + s * qz;
     if (f.warp_levels == 2) {
-      const VF rx = octave_sum(f, anchor, shifted(wx, warp_c[0]), shifted(wy, warp_c[1]), shifted(wz, warp_c[2]));
-      const VF ry = octave_sum(f, anchor, shifted(wx, warp_a[2]), shifted(wy, warp_b[0]), shifted(wz, warp_c[1]));
-      const VF rz = octave_sum(f, anchor, shifted(wx, warp_b[1]), shifted(wy, warp_c[0]), shifted(wz, warp_a[0]));
+      const VF rx =
+          octave_sum(f, anchor, shifted(wx, warp_c[0]), shifted(wy, warp_c[1]), shifted(wz, warp_c[2]));
+      const VF ry =
+          octave_sum(f, anchor, shifted(wx, warp_a[2]), shifted(wy, warp_b[0]), shifted(wz, warp_c[1]));
+      const VF rz =
+          octave_sum(f, anchor, shifted(wx, warp_b[1]), shifted(wy, warp_c[0]), shifted(wz, warp_a[0]));
       wx = px + s * rx;
       wy = py + s * ry;
       wz = pz + s * rz;
@@ -806,7 +819,8 @@ HWY_INLINE VF apply_shape(const LayerShape& shape, float amplitude, VF value) {
   }
   v = v * splat(shape.scale) + splat(shape.offset);
   constexpr float unbounded = std::numeric_limits<float>::max();
-  return ref_clamp(v, splat(shape.clamp_low.value_or(-unbounded)), splat(shape.clamp_high.value_or(unbounded)));
+  return ref_clamp(v, splat(shape.clamp_low.value_or(-unbounded)),
+                   splat(shape.clamp_high.value_or(unbounded)));
 }
 
 HWY_INLINE VF blend_layer(LayerBlend blend, VF below, VF layer, VF mask) {
@@ -835,8 +849,9 @@ HWY_INLINE VF layer_stack(const TerrainBatch::Plan& plan, Noise noise) {
       height = value;
       continue;
     }
-    const VF mask =
-        layer.has_mask ? apply_shape(layer.mask_shape, layer.mask.amplitude, noise(layer.mask, i, true)) : hn::Zero(df);
+    const VF mask = layer.has_mask
+                        ? apply_shape(layer.mask_shape, layer.mask.amplitude, noise(layer.mask, i, true))
+                        : hn::Zero(df);
     height = blend_layer(layer.blend, height, value, mask);
   }
   return height;

@@ -1,7 +1,5 @@
 #include "relief/render/endless_terrain.hpp"
 
-#include "relief/noise/heightmap.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -10,6 +8,7 @@
 
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/tessellation_lod.hpp"
 

@@ -29,7 +29,8 @@ class TerrainScene {
   // (noise::generate_heightmap_cpu, the same floats) and is uploaded, and the stages run on their C++
   // references: the faster choice where the GPU is a software renderer.
   TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
-               terrain::StageProgress stage_progress = {}, bool live_stages = false, bool cpu_generation = false);
+               terrain::StageProgress stage_progress = {}, bool live_stages = false,
+               bool cpu_generation = false);
 
   // Takes new settings; regenerates the height map only if layers, stages, window or size differ.
   void set_preset(const TerrainPreset& preset);
