@@ -43,7 +43,6 @@ void TerrainScene::set_preset(const TerrainPreset& preset) {
 void TerrainScene::regenerate() {
   HeightField cpu_heights;
   if (cpu_generation_) {
-    if (live_stages_) worker_.stop();  // its thread may be reading the old map's tables
     const auto start = std::chrono::steady_clock::now();
     cpu_heights = noise::generate_heightmap_cpu(preset_.terrain, preset_.window, preset_.heightmap_size);
     last_generation_ms_ =
