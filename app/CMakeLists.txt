@@ -24,8 +24,21 @@ if(RELIEF_BUILD_VIEWER)
   # ImGui 1.86's GL loader indexes past a function-pointer array by design; UBSan stops on it. Not our
   # code, so the sanitizer is off for these two files only.
   target_compile_options(relief_imgui_backends PRIVATE -fno-sanitize=undefined)
-  target_sources(relief PRIVATE viewer/viewer.cpp viewer/camera_controller.cpp viewer/planet_controller.cpp)
-  target_link_libraries(relief PRIVATE relief_imgui_backends glfw)
+  # The viewer's parts that the tests reach without a window (controllers, history, presets, files).
+  add_library(relief_viewer STATIC
+    viewer/camera_controller.cpp
+    viewer/planet_controller.cpp
+    viewer/input.cpp
+    viewer/edit_history.cpp
+    viewer/preset_library.cpp
+    viewer/folder_listing.cpp
+    viewer/file_dialog.cpp
+    viewer/panel_widgets.cpp)
+  target_include_directories(relief_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(relief_viewer PUBLIC relief::render relief::io relief_imgui_backends glfw PRIVATE relief_warnings)
+  target_sources(relief PRIVATE viewer/viewer.cpp)
+  target_link_libraries(relief PRIVATE relief_viewer relief_imgui_backends glfw)
+  target_compile_definitions(relief PRIVATE RELIEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_definitions(relief PRIVATE RELIEF_HAS_VIEWER=1)
 endif()
 # `relief bench` records the commit of the checkout it was built from (git describe, at run time).

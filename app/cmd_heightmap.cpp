@@ -34,13 +34,6 @@ struct HeightmapOptions {
   bool masks = false;
 };
 
-// Where mask NAME of `out` goes: "map.png" -> "map.drainage_area.png", same format family.
-std::filesystem::path mask_path(const std::filesystem::path& out, const std::string& name) {
-  std::filesystem::path path = out;
-  path.replace_filename(out.stem().string() + "." + name + out.extension().string());
-  return path;
-}
-
 // How the 16-bit codes encode heights (--height-range, --encoding), checked before any terrain is made.
 io::HeightmapExportOptions export_options_for(const HeightmapOptions& options, io::HeightmapFormat format) {
   io::HeightmapExportOptions file_options;
@@ -169,7 +162,7 @@ int run_heightmap(const HeightmapOptions& options) {
     std::vector<std::filesystem::path> mask_files;
     for (const terrain::Stage& stage : preset.stages)
       for (std::string_view name : stage.kind->masks)
-        for (const auto& file : io::heightmap_files(mask_path(out, std::string(name))))
+        for (const auto& file : io::heightmap_files(io::mask_file_path(out, std::string(name))))
           mask_files.push_back(file);
     require_output_destinations(mask_files);
   }
@@ -235,7 +228,7 @@ int run_heightmap(const HeightmapOptions& options) {
   if (options.masks) {
     // Each mask is a height map of its own (its values in the mask's unit), named in the main sidecar.
     nlohmann::json mask_files = nlohmann::json::object();
-    for (const auto& [name, mask] : maps.masks) mask_files[name] = mask_path(out, name).filename().string();
+    for (const auto& [name, mask] : maps.masks) mask_files[name] = io::mask_file_path(out, name).filename().string();
     parameters["masks"] = mask_files;
   }
   io::export_heightmap(out, heights, parameters, file_options);
@@ -244,7 +237,7 @@ int run_heightmap(const HeightmapOptions& options) {
   if (options.masks) {
     io::HeightmapExportOptions mask_options;  // each mask over its own range: they are not heights
     for (const auto& [name, mask] : maps.masks) {
-      const std::filesystem::path path = mask_path(out, name);
+      const std::filesystem::path path = io::mask_file_path(out, name);
       io::export_heightmap(path, mask, {{"mask", name}, {"of", out.filename().string()}}, mask_options);
       std::printf("%s\n%s.json\n", path.string().c_str(), path.string().c_str());
     }

@@ -23,6 +23,8 @@ if(RELIEF_BUILD_VIEWER)
   relief_add_test(test_viewer LABEL gl SOURCES viewer/test_viewer.cpp LIBS relief::io)
   target_compile_definitions(test_viewer PRIVATE RELIEF_BINARY="$<TARGET_FILE:relief>")
   add_dependencies(test_viewer relief)
+  relief_add_test(test_viewer_logic LABEL unit SOURCES viewer/test_viewer_logic.cpp viewer/test_file_dialog.cpp
+                  LIBS relief_viewer)
 endif()
 relief_add_test(test_preset LABEL unit SOURCES io/test_preset.cpp LIBS relief::io)
 relief_add_test(test_erosion LABEL unit SOURCES terrain/test_stream_power.cpp terrain/test_thermal.cpp terrain/test_stage_worker.cpp LIBS relief::terrain)

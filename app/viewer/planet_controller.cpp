@@ -1,8 +1,5 @@
 #include "viewer/planet_controller.hpp"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -23,29 +20,34 @@ void PlanetController::home(const glm::vec3& sun) {
   camera_.place(latitude, longitude, 1.4 * radius_, 75.0 * degree);
 }
 
-void PlanetController::scroll(double amount) {
-  camera_.set_altitude(camera_.altitude() * std::pow(0.8, amount));
+double PlanetController::fly_speed() const {
+  return std::max(camera_.altitude(), 5.0) * speed_factor_;
 }
 
-void PlanetController::update(GLFWwindow* window, float seconds, bool ui_wants_mouse,
-                              bool ui_wants_keyboard) {
-  int width = 1, height = 1;
-  glfwGetWindowSize(window, &width, &height);
-  const MouseDrag drag = drag_.update(window, ui_wants_mouse);
-  if (drag.left) {
-    // The ground under the cursor follows it: a pixel is about altitude / pixels-per-radian metres.
-    const double metres_per_pixel = camera_.altitude() / (0.5 * height / std::tan(25.0 * degree));
-    camera_.move(drag.dy * metres_per_pixel, -drag.dx * metres_per_pixel);
-  } else if (drag.right) {
-    camera_.turn(drag.dx * 0.2 * degree, -drag.dy * 0.2 * degree);
+void PlanetController::update(const InputFrame& input) {
+  const double seconds = std::clamp(static_cast<double>(input.seconds), 0.0, double{max_step_seconds});
+  const double dx = input.cursor_delta.x, dy = input.cursor_delta.y;
+  flying_ = input.held[InputFrame::right];
+  if (flying_) {
+    camera_.turn(dx * 0.2 * degree, -dy * 0.2 * degree);
+    if (input.scroll != 0.0)
+      speed_factor_ = std::clamp(speed_factor_ * std::pow(1.25, input.scroll), 0.01, 20.0);
+    const FlyKeys keys = fly_keys(input);
+    const double speed = fly_speed() * (keys.fast ? 4.0 : 1.0) * seconds;
+    camera_.move(keys.forward * speed, keys.right * speed);
+    if (keys.up != 0.0)
+      camera_.set_altitude(camera_.altitude() *
+                           std::exp(keys.up * speed_factor_ * (keys.fast ? 4.0 : 1.0) * seconds));
+    return;
   }
-  if (ui_wants_keyboard) return;
-  const FlyKeys keys = read_fly_keys(window);
-  const double fast = keys.fast ? 4.0 : 1.0;
-  const double speed = std::max(camera_.altitude(), 5.0) * 0.8 * fast * static_cast<double>(seconds);
-  camera_.move(keys.forward * speed, keys.right * speed);
-  if (keys.up != 0.0)
-    camera_.set_altitude(camera_.altitude() * std::exp(keys.up * 0.8 * fast * static_cast<double>(seconds)));
+  if (input.held[InputFrame::left]) {
+    // The ground under the cursor follows it: a pixel is about altitude / pixels-per-radian metres.
+    const double metres_per_pixel =
+        camera_.altitude() / (0.5 * std::max(input.window_size.y, 1) / std::tan(0.5 * view_fov_deg * degree));
+    // Dragging right moves the camera west (left), so the ground under the cursor goes right with it.
+    camera_.move(dy * metres_per_pixel, dx * metres_per_pixel);
+  }
+  if (input.scroll != 0.0) camera_.set_altitude(camera_.altitude() * std::pow(0.8, input.scroll));
 }
 
 }  // namespace relief::app

@@ -12,18 +12,21 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <deque>
+#include <filesystem>
 #include <glm/trigonometric.hpp>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
 #include "relief/core/error.hpp"
-#include "relief/core/hash.hpp"
 #include "relief/core/log.hpp"
 #include "relief/gl/context.hpp"
 #include "relief/gl/debug.hpp"
+#include "relief/io/heightmap_file.hpp"
 #include "relief/io/png.hpp"
 #include "relief/noise/terrain_batch.hpp"
 #include "relief/render/endless_terrain.hpp"
@@ -34,17 +37,31 @@
 #include "relief/terrain/stage.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
+#include "terrain_pipeline.hpp"
 #include "viewer/camera_controller.hpp"
+#include "viewer/edit_history.hpp"
+#include "viewer/file_dialog.hpp"
+#include "viewer/input.hpp"
+#include "viewer/panel_widgets.hpp"
 #include "viewer/planet_controller.hpp"
+#include "viewer/preset_library.hpp"
 
 namespace relief::app {
 
 namespace {
 
+constexpr float status_bar_height = 26.0f;
+constexpr float min_panel_width = 300.0f;
+// An edit held still this long while its widget is still held is generated (a slider paused on).
+constexpr double pause_before_preview_seconds = 0.3;
+
+// What a file dialog was opened for; one dialog serves them all, one at a time.
+enum class DialogPurpose { none, open_preset, save_preset, export_heightmap, export_render };
+
 struct ViewerState {
   TerrainPreset edited;  // what the panel shows; handed to the scene when it validates
+  std::optional<EditHistory> history;
   CameraController camera;
-  PlanetController* planet_camera = nullptr;  // set in planet mode, which drives it instead
   // The Trees section: rules edited here, the forest placed again when they or the terrain change.
   struct Trees {
     bool enabled = false;
@@ -55,23 +72,34 @@ struct ViewerState {
   } trees;
   bool wireframe = false;
   bool show_levels = false;  // tess: colour by tessellation level
-  bool screenshot_requested = false;
-  bool frame_requested = false;
-  std::array<char, 512> preset_path{};
+  bool panel_visible = true;
+  float panel_width = 410.0f;
+  bool preview_while_dragging = true;
   std::size_t selected_layer = 0;  // in the layer list of the panel
-  // The Erosion section edits a copy of the stages; it reaches `edited` (and the scene, which then erodes
-  // again) when a widget is let go, not at every step of a drag.
-  std::vector<terrain::Stage> stages_draft;
-  bool stages_draft_valid = false;
-  bool infinite = false;  // the endless terrain: no window; tile figures instead
-  std::string tile_info;
-  std::string status;  // last message for the panel (saved file, load error, ...)
-  double frame_ms = 0.0;
-  double gpu_ms = 0.0;
+  StagesDraft stages_draft;
+  std::string mode_info;  // endless and planet: where the camera is, tiles
+  std::string status;     // the last message (saved file, load error, ...), in the status bar
+  std::filesystem::path preset_file;  // where Save writes; empty: not saved yet
+  std::filesystem::path confirmed_file;  // overwriting it was agreed to (or it was written) this session
+  // Edits still being dragged: the preset last handed to the scene, and when `edited` last changed.
+  TerrainPreset last_edited;
+  double last_change_time = 0.0;
+  FileDialog dialog;
+  DialogPurpose dialog_purpose = DialogPurpose::none;
+  int render_width = 1920, render_height = 1080;
+  bool export_masks = true;
+  bool confirm_defaults = false, confirm_replace = false, confirm_quit = false;
+  std::deque<double> frame_ms;  // the last frames, for the median
+  double last_frame_ms = 0.0;
+  double gpu_ms = -1.0;
+  std::size_t triangles = 0;
 };
 
-ViewerState* state_of(GLFWwindow* window) {
-  return static_cast<ViewerState*>(glfwGetWindowUserPointer(window));
+double median_of(const std::deque<double>& values) {
+  if (values.empty()) return 0.0;
+  std::vector<double> sorted(values.begin(), values.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  return sorted[sorted.size() / 2];
 }
 
 std::string timestamped_name() {
@@ -81,392 +109,97 @@ std::string timestamped_name() {
   return buffer;
 }
 
-void edit_noise(noise::FbmParams& n) {
-  const char* bases[] = {"perlin", "value", "simplex", "worley"};  // noise::Basis order
-  int basis = static_cast<int>(n.basis);
-  if (ImGui::Combo("noise", &basis, bases, IM_ARRAYSIZE(bases))) n.basis = static_cast<noise::Basis>(basis);
-  const char* fractals[] = {"fbm",    "turbulence", "ridged",     "hybrid",
-                            "hetero", "warp",       "derivative", "none"};  // noise::Fractal order
-  int fractal = static_cast<int>(n.fractal);
-  if (ImGui::Combo("fractal", &fractal, fractals, IM_ARRAYSIZE(fractals)))
-    n.fractal = static_cast<noise::Fractal>(fractal);
-  if (n.fractal == noise::Fractal::ridged || n.fractal == noise::Fractal::hybrid ||
-      n.fractal == noise::Fractal::hetero) {
-    ImGui::SliderFloat("ridge offset", &n.ridge_offset, 0.0f, 4.0f);
-  }
-  if (n.fractal == noise::Fractal::ridged) ImGui::SliderFloat("ridge gain", &n.ridge_gain, 0.0f, 8.0f);
-  if (n.fractal == noise::Fractal::warp) {
-    ImGui::SliderFloat("warp strength", &n.warp_strength, 0.0f, 16.0f);
-    ImGui::SliderInt("warp levels", &n.warp_levels, 1, 2);
-    ImGui::SliderInt("warp octaves", &n.warp_octaves, 1, noise::FbmLimits::max_octaves);
-  }
-  if (n.basis == noise::Basis::worley) {
-    const char* results[] = {"f1", "f2", "f2-f1"};  // noise::CellularReturn order
-    const char* distances[] = {"euclidean", "manhattan", "chebyshev"};
-    int result = static_cast<int>(n.cellular.result), distance = static_cast<int>(n.cellular.distance);
-    if (ImGui::Combo("worley return", &result, results, 3))
-      n.cellular.result = static_cast<noise::CellularReturn>(result);
-    if (ImGui::Combo("worley distance", &distance, distances, 3))
-      n.cellular.distance = static_cast<noise::CellularDistance>(distance);
-    ImGui::SliderFloat("jitter", &n.cellular.jitter, 0.0f, 1.0f);
-  }
-  if (n.fractal != noise::Fractal::none) {
-    ImGui::SliderFloat("octaves", &n.octaves, noise::FbmLimits::min_octaves,
-                       static_cast<float>(noise::FbmLimits::max_octaves), "%.2f");
-    ImGui::SliderFloat("lacunarity", &n.lacunarity, 1.0f, 4.0f);
-    ImGui::SliderFloat("gain", &n.gain, 0.0f, 1.0f);
-  }
-  ImGui::SliderFloat("frequency", &n.frequency, noise::FbmLimits::min_frequency, 1e-1f, "%.3g",
-                     ImGuiSliderFlags_Logarithmic);
-  ImGui::SliderFloat("amplitude (m)", &n.amplitude, 0.0f, 3000.0f);
-  ImGui::SliderFloat("offset (m)", &n.offset, -1000.0f, 1000.0f);
-  ImGui::SliderInt("period (cells)", &n.period, 0, 64);
-  int seed = static_cast<int>(n.seed);
-  if (ImGui::InputInt("seed", &seed)) n.seed = static_cast<std::uint32_t>(seed);
-  ImGui::SameLine();
-  if (ImGui::Button("randomize")) {
-    const auto ticks =
-        static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
-    n.seed = hash_combine(n.seed, ticks);
-  }
-}
-
-void edit_optional(const char* label, std::optional<float>& value, float fallback) {
-  bool on = value.has_value();
-  if (ImGui::Checkbox(label, &on)) value = on ? std::optional<float>(value.value_or(fallback)) : std::nullopt;
-  if (value) {
-    ImGui::SameLine();
-    ImGui::PushID(label);
-    ImGui::DragFloat("##value", &*value, 1.0f);
-    ImGui::PopID();
-  }
-}
-
-void edit_shape(noise::LayerShape& shape) {
-  ImGui::Checkbox("absolute", &shape.absolute);
-  ImGui::SameLine();
-  ImGui::Checkbox("invert", &shape.invert);
-  ImGui::SliderFloat("power", &shape.power, noise::LayerShapeLimits::min_power, 4.0f, "%.2f");
-  ImGui::SliderFloat("terrace step (m)", &shape.terrace_step, 0.0f, 200.0f);
-  if (shape.terrace_step > 0.0f)
-    ImGui::SliderFloat("terrace sharpness", &shape.terrace_sharpness, 0.0f,
-                       noise::LayerShapeLimits::max_terrace_sharpness);
-  ImGui::SliderFloat("scale", &shape.scale, -4.0f, 4.0f);
-  ImGui::SliderFloat("shift (m)", &shape.offset, -1000.0f, 1000.0f);
-  edit_optional("clamp low", shape.clamp_low, 0.0f);
-  edit_optional("clamp high", shape.clamp_high, 500.0f);
-}
-
-std::string layer_title(const noise::TerrainLayer& layer, std::size_t index) {
-  std::string title = std::to_string(index + 1) + ": " + std::string(noise::to_string(layer.noise.basis)) +
-                      " " + std::string(noise::to_string(layer.noise.fractal));
-  if (index > 0) title += " (" + std::string(noise::to_string(layer.blend)) + ")";
-  return title;
-}
-
-// The layer list: select, add, remove, reorder; then the selected layer's blend, noise, shape and mask.
-void edit_layers(ViewerState& state, noise::LayeredTerrain& terrain) {
-  auto& layers = terrain.layers;
-  state.selected_layer = std::min(state.selected_layer, layers.size() - 1);
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    ImGui::PushID(static_cast<int>(i));
-    if (ImGui::Selectable(layer_title(layers[i], i).c_str(), state.selected_layer == i))
-      state.selected_layer = i;
-    ImGui::PopID();
-  }
-  std::size_t& selected = state.selected_layer;
-  if (layers.size() < noise::LayeredTerrain::max_layers && ImGui::Button("add")) {
-    noise::TerrainLayer added;
-    added.noise.amplitude = 100.0f;
-    added.noise.seed = static_cast<std::uint32_t>(layers.size());
-    layers.insert(layers.begin() + static_cast<std::ptrdiff_t>(selected) + 1, added);
-    ++selected;
-  }
-  ImGui::SameLine();
-  if (layers.size() > 1 && ImGui::Button("remove")) {
-    layers.erase(layers.begin() + static_cast<std::ptrdiff_t>(selected));
-    selected = std::min(selected, layers.size() - 1);
-  }
-  ImGui::SameLine();
-  if (selected > 0 && ImGui::Button("up")) {
-    std::swap(layers[selected], layers[selected - 1]);
-    --selected;
-  }
-  ImGui::SameLine();
-  if (selected + 1 < layers.size() && ImGui::Button("down")) {
-    std::swap(layers[selected], layers[selected + 1]);
-    ++selected;
-  }
-  noise::TerrainLayer& layer = layers[selected];
-  ImGui::PushID(static_cast<int>(selected));
-  ImGui::Separator();
-  if (selected > 0) {
-    const char* blends[] = {"add", "multiply", "max", "min", "mask"};  // noise::LayerBlend order
-    int blend = static_cast<int>(layer.blend);
-    if (ImGui::Combo("blend", &blend, blends, IM_ARRAYSIZE(blends))) {
-      layer.blend = static_cast<noise::LayerBlend>(blend);
-      if (layer.blend == noise::LayerBlend::mask && layer.mask_noise == noise::FbmParams{}) {
-        layer.mask_noise.amplitude = 0.5f;  // a mask in about [0, 1] to start from
-        layer.mask_noise.offset = 0.5f;
-        layer.mask_noise.octaves = 3.0f;
-      }
-    }
+// "1.23 km" from 1230 m, "340 m" below a kilometre.
+std::string distance_text(double metres) {
+  char text[48];
+  if (std::abs(metres) >= 1000.0) {
+    std::snprintf(text, sizeof text, "%.2f km", metres / 1000.0);
   } else {
-    ImGui::TextDisabled("the first layer sets the height");
+    std::snprintf(text, sizeof text, "%.0f m", metres);
   }
-  edit_noise(layer.noise);
-  if (ImGui::TreeNode("shape")) {
-    edit_shape(layer.shape);
-    ImGui::TreePop();
-  }
-  if (selected > 0 && layer.blend == noise::LayerBlend::mask && ImGui::TreeNode("mask (factor in [0, 1])")) {
-    ImGui::PushID("mask");
-    edit_noise(layer.mask_noise);
-    edit_shape(layer.mask_shape);
-    ImGui::PopID();
-    ImGui::TreePop();
-  }
-  ImGui::PopID();
+  return text;
 }
 
-// One widget per parameter, from its description (core/parameter.hpp): the same ranges, units and help
-// texts the preset reader checks against. Returns true when the user let go of an edited widget.
-bool edit_parameters(ParameterValues& values) {
-  bool committed = false;
-  for (std::size_t i = 0; i < values.specs().size(); ++i) {
-    const ParameterSpec& spec = values.specs()[i];
-    const std::string label(spec.label);
-    // The unit goes into the value's text, so labels stay short enough for the panel.
-    const std::string unit = spec.unit.empty() ? "" : " " + std::string(spec.unit);
-    double value = values.value(i);
-    bool changed = false;
-    if (spec.type == ParameterType::boolean) {
-      bool flag = value != 0.0;
-      changed = ImGui::Checkbox(label.c_str(), &flag);
-      value = flag ? 1.0 : 0.0;
-      committed |= changed;
-    } else {
-      const double low = spec.min, high = spec.max;
-      const std::string format = std::string(spec.type == ParameterType::integer ? "%.0f" : "%.4g") + unit;
-      changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &value, &low, &high, format.c_str(),
-                                    spec.logarithmic && low > 0.0 ? ImGuiSliderFlags_Logarithmic : 0);
-      if (spec.type == ParameterType::integer) value = std::round(value);
-      committed |= ImGui::IsItemDeactivatedAfterEdit();
-    }
-    if (ImGui::IsItemHovered() && !spec.help.empty()) ImGui::SetTooltip("%s", std::string(spec.help).c_str());
-    if (changed) values.set(i, std::clamp(value, spec.min, spec.max), spec.key);
-  }
-  return committed;
+// "45.123 N, 7.456 E".
+std::string latitude_longitude_text(double latitude_rad, double longitude_rad) {
+  double latitude = glm::degrees(latitude_rad), longitude = glm::degrees(longitude_rad);
+  longitude = std::remainder(longitude, 360.0);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f %c, %.3f %c", std::abs(latitude), latitude >= 0.0 ? 'N' : 'S',
+                std::abs(longitude), longitude >= 0.0 ? 'E' : 'W');
+  return text;
 }
 
-// The live run of the stages: progress, speed, and its controls.
-void stage_controls(terrain::StageWorker& worker, render::TerrainScene& scene) {
-  const terrain::StageWorker::Status status = worker.status();
-  if (!status.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", status.error.c_str());
-  char text[128];
-  std::snprintf(text, sizeof text, "%s %.0f %%, %ld steps, %.1f ms a step",
-                status.running ? (status.paused ? "paused" : "eroding") : "done", status.fraction * 100.0,
-                status.steps, status.ms_per_step);
-  ImGui::ProgressBar(static_cast<float>(status.fraction), ImVec2(-1.0f, 0.0f), text);
-  // The same buttons in the same places whatever the state, so none moves under the mouse.
-  ImGui::BeginDisabled(!status.running);
-  if (ImGui::Button(status.paused ? "resume" : "pause")) worker.pause(!status.paused);
-  ImGui::SameLine();
-  if (ImGui::Button("stop")) worker.cancel();
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (ImGui::Button("run again")) scene.rerun_stages();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Erode the layer stack's map again from the start");
+std::filesystem::path shipped_preset_folder() {
+  if (std::filesystem::is_directory("presets")) return "presets";
+  return std::filesystem::path(RELIEF_SOURCE_DIR) / "presets";
 }
 
-void edit_stages(ViewerState& state, TerrainPreset& preset) {
-  if (!state.stages_draft_valid || (!ImGui::IsAnyItemActive() && state.stages_draft != preset.stages)) {
-    state.stages_draft = preset.stages;
-    state.stages_draft_valid = true;
-  }
-  std::vector<terrain::Stage>& draft = state.stages_draft;
-  bool commit = false;
-  std::optional<std::size_t> removed;
-  for (std::size_t s = 0; s < draft.size(); ++s) {
-    ImGui::PushID(static_cast<int>(s));
-    const std::string title = std::to_string(s + 1) + ". " + std::string(draft[s].kind->name);
-    if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
-      ImGui::TextWrapped("%s", std::string(draft[s].kind->help).c_str());
-      commit |= edit_parameters(draft[s].values);
-      if (ImGui::SmallButton("remove")) removed = s;
-      ImGui::TreePop();
+// The heights the scene draws, with the same sidecar the CLI writes (the view's settings left out).
+void export_heightmap(ViewerState& state, render::TerrainScene& scene, const std::filesystem::path& out,
+                      const PathOptions::Choice& path, const std::string& renderer) {
+  const TerrainPreset& preset = scene.preset();
+  io::HeightmapExportOptions options;
+  options.sample_spacing_m = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
+  nlohmann::json parameters = to_json(preset);
+  for (const char* key : {"camera", "shading", "grid_size"}) parameters.erase(key);
+  parameters["generator"] = describe(path, path.path == GenerationPath::gpu ? renderer : std::string());
+  parameters["generator"]["exported_from"] = "viewer";
+  nlohmann::json stages = describe_pipeline(preset, {}, nullptr);
+  const terrain::StageWorker* worker = scene.stage_worker();
+  const bool eroding = worker && worker->status().running;
+  if (eroding) parameters["stages_finished_fraction"] = worker->status().fraction;
+  parameters["stages_ran"] = stages;
+  const bool with_masks = state.export_masks && !scene.masks().empty();
+  std::vector<std::filesystem::path> files = io::heightmap_files(out);
+  if (with_masks) {
+    nlohmann::json mask_files = nlohmann::json::object();
+    for (const auto& [name, mask] : scene.masks()) {
+      mask_files[name] = io::mask_file_path(out, name).filename().string();
+      for (const auto& file : io::heightmap_files(io::mask_file_path(out, name))) files.push_back(file);
     }
-    ImGui::PopID();
+    parameters["masks"] = mask_files;
   }
-  if (removed) {
-    draft.erase(draft.begin() + static_cast<std::ptrdiff_t>(*removed));
-    commit = true;
+  io::export_heightmap(out, scene.drawn_heights(), parameters, options);
+  if (with_masks) {
+    for (const auto& [name, mask] : scene.masks())
+      io::export_heightmap(io::mask_file_path(out, name), mask, {{"mask", name}, {"of", out.filename().string()}});
   }
-  if (draft.size() < max_stages && ImGui::BeginCombo("add stage", "choose...")) {
-    for (const terrain::StageKind* kind : terrain::stage_kinds()) {
-      if (ImGui::Selectable(std::string(kind->name).c_str())) {
-        draft.emplace_back(*kind);
-        commit = true;
-      }
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(kind->help).c_str());
-    }
-    ImGui::EndCombo();
-  }
-  if (draft.empty()) ImGui::TextDisabled("no stages: the layer stack alone");
-  if (commit) preset.stages = draft;  // the scene erodes again when it next takes the preset
+  state.status = "exported " + out.string() + " and its sidecar" +
+                 (with_masks ? " with " + std::to_string(scene.masks().size()) + " masks" : std::string()) +
+                 (eroding ? " (erosion still running: the heights reached so far)" : "");
+  log::info(state.status);
 }
 
-void draw_panel(ViewerState& state, render::TerrainScene& scene, const gl::ContextInfo& info,
-                const std::string& shader_error) {
-  TerrainPreset& p = state.edited;
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(400, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Relief");
-  ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);  // room for the longest label
-  ImGui::Text("%.2f ms frame, %.2f ms GPU", state.frame_ms, state.gpu_ms);
-  if (scene.cpu_generation()) {
-    static const std::string target = noise::simd_target_name(noise::simd_target());
-    ImGui::Text("height map: %.2f ms CPU %s, %d generated", scene.last_generation_ms(), target.c_str(),
-                scene.generation_count());
-  } else {
-    ImGui::Text("height map: %.2f ms GPU, %d generated", scene.last_generation_ms(),
-                scene.generation_count());
-  }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
-  ImGui::TextWrapped("%s", info.renderer.c_str());
-  // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
-  if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
-
-  if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state, p.terrain);
-  if (!state.infinite && !state.planet_camera && ImGui::CollapsingHeader("Erosion")) {
-    if (terrain::StageWorker* worker = scene.stage_worker(); worker && !scene.preset().stages.empty())
-      stage_controls(*worker, scene);
-    // The masks the stages made, over the ground: what erosion did where.
-    const std::string shown = scene.shown_mask().empty() ? "none" : scene.shown_mask();
-    if (ImGui::BeginCombo("show mask", shown.c_str())) {
-      if (ImGui::Selectable("none", scene.shown_mask().empty())) scene.show_mask("");
-      for (const auto& [name, mask] : scene.masks())
-        if (ImGui::Selectable(name.c_str(), name == scene.shown_mask())) scene.show_mask(name);
-      ImGui::EndCombo();
-    }
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("Colour the ground by a mask of the last finished run: blue least, red most");
-    edit_stages(state, p);
-  }
-  if (state.infinite) ImGui::TextWrapped("%s", state.tile_info.c_str());
-  if (!state.infinite && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::DragScalar("origin x (m)", ImGuiDataType_Double, &p.window.origin_x, 10.0f);
-    ImGui::DragScalar("origin z (m)", ImGuiDataType_Double, &p.window.origin_z, 10.0f);
-    ImGui::DragFloat("extent (m)", &p.window.extent, 10.0f, 10.0f, 1e6f);
-    const int sizes[] = {256, 512, 1024, 2048, 4096};
-    const char* size_names[] = {"256", "512", "1024", "2048", "4096"};
-    int size_index = 2;
-    for (int i = 0; i < 5; ++i)
-      if (sizes[i] == p.heightmap_size) size_index = i;
-    if (ImGui::Combo("height map", &size_index, size_names, 5)) p.heightmap_size = sizes[size_index];
-    int grid_index = 2;
-    for (int i = 0; i < 5; ++i)
-      if (sizes[i] == p.grid_size) grid_index = i;
-    if (ImGui::Combo("grid", &grid_index, size_names, 5)) p.grid_size = sizes[grid_index];
-  }
-  if (!state.planet_camera && ImGui::CollapsingHeader("Trees")) {
-    ViewerState::Trees& t = state.trees;
-    t.changed |= ImGui::Checkbox("grow trees and boulders", &t.enabled);
-    for (std::size_t k = 0; k < t.rules.species.size(); ++k) {
-      vegetation::SpeciesRule& rule = t.rules.species[k];
-      ImGui::PushID(static_cast<int>(k));
-      if (ImGui::TreeNode(rule.species.c_str())) {
-        float values[4] = {static_cast<float>(rule.min_altitude), static_cast<float>(rule.max_altitude),
-                           static_cast<float>(rule.max_slope_deg), static_cast<float>(rule.density)};
-        bool edited = ImGui::DragFloat("lowest (m)", &values[0], 1.0f, -1000.0f, values[1]);
-        edited |= ImGui::DragFloat("highest (m)", &values[1], 1.0f, values[0], 9000.0f);
-        edited |= ImGui::SliderFloat("max slope", &values[2], 0.0f, 90.0f, "%.0f deg");
-        edited |= ImGui::SliderFloat("per hectare", &values[3], 0.0f, 400.0f, "%.1f");
-        if (edited) {
-          rule.min_altitude = values[0];
-          rule.max_altitude = values[1];
-          rule.max_slope_deg = values[2];
-          rule.density = values[3];
-          t.changed = true;
-        }
-        ImGui::TreePop();
-      }
-      ImGui::PopID();
-    }
-    float spacing = static_cast<float>(t.rules.spacing), boulders = static_cast<float>(t.boulder_density);
-    if (ImGui::SliderFloat("spacing (m)", &spacing, 0.5f, 30.0f, "%.1f")) {
-      t.rules.spacing = spacing;
-      t.changed = true;
-    }
-    if (ImGui::SliderFloat("boulders / ha", &boulders, 0.0f, 100.0f, "%.1f")) {
-      t.boulder_density = boulders;
-      t.changed = true;
-    }
-    if (!t.info.empty()) ImGui::TextWrapped("%s", t.info.c_str());
-  }
-  if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::SliderFloat("sun azimuth", &p.shading.sun_azimuth_deg, 0.0f, 360.0f);
-    ImGui::SliderFloat("sun elevation", &p.shading.sun_elevation_deg, -10.0f, 90.0f);
-    ImGui::SliderFloat("ambient", &p.shading.ambient, 0.0f, 1.0f);
-    ImGui::SliderFloat("height scale", &p.shading.height_scale, 0.0f, 5.0f);
-    ImGui::SliderFloat("sea level (m)", &p.shading.sea_level, -500.0f, 500.0f);
-    ImGui::Checkbox("water", &p.shading.water);
-    ImGui::SliderFloat("beach (m)", &p.shading.beach_height, 0.0f, 100.0f);
-    ImGui::SliderFloat("rock line (m)", &p.shading.rock_height, 0.0f, 2000.0f);
-    ImGui::SliderFloat("snow line (m)", &p.shading.snow_height, 0.0f, 3000.0f);
-    ImGui::SliderFloat("rock slope", &p.shading.rock_slope_deg, 0.0f, 90.0f, "%.0f deg");
-    ImGui::SliderFloat("fog", &p.shading.fog_density, 0.0f, 10.0f);
-    ImGui::SliderFloat("field of view", &state.camera.fov_deg, 10.0f, 120.0f, "%.0f deg");
-    ImGui::Checkbox("wireframe", &state.wireframe);
-    const char* lod_modes[] = {"grid", "tess"};  // LodMode order
-    int lod = static_cast<int>(p.lod.mode);
-    if (ImGui::Combo("level of detail", &lod, lod_modes, 2)) p.lod.mode = static_cast<LodMode>(lod);
-    if (p.lod.mode == LodMode::tess) {
-      ImGui::SliderFloat("target edge (px)", &p.lod.target_edge_px, 1.0f, 32.0f);
-      ImGui::SliderInt("patches", &p.lod.patches, 4, 128);
-      ImGui::Checkbox("show tessellation levels", &state.show_levels);
-    }
-  }
-  if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::InputText("file", state.preset_path.data(), state.preset_path.size());
-    if (ImGui::Button("save")) {
-      try {
-        save_preset(state.preset_path.data(), p);
-        state.status = std::string("saved ") + state.preset_path.data();
-      } catch (const Error& error) {
-        state.status = error.what();
-      }
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("load")) {
-      try {
-        p = load_preset(state.preset_path.data());
-        state.camera.frame(p.camera, p.window);
-        state.status = std::string("loaded ") + state.preset_path.data();
-      } catch (const Error& error) {
-        state.status = error.what();
-      }
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("defaults")) p = TerrainPreset{};
-  }
-  ImGui::TextDisabled("drag: orbit  right drag: look  WASD/QE: fly  wheel: zoom  F: frame  F12: screenshot");
-  if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
-  ImGui::PopItemWidth();
-  ImGui::End();
-}
-
-void save_screenshot(ViewerState& state, const std::string& path, int width, int height) {
+void save_screenshot(ViewerState& state, const std::string& path, int x, int y, int width, int height) {
   try {
-    io::write_png_rgba8(path, render::read_framebuffer(width, height));
+    io::write_png_rgba8(path, render::read_framebuffer(x, y, width, height));
     state.status = "saved " + path;
     log::info("screenshot saved to " + path);
   } catch (const Error& error) {
     state.status = error.what();
     log::error(error.what());
   }
+}
+
+// A yes/no question in a modal popup; returns true on the frame the user says yes.
+bool confirm(const char* id, bool& asked, const std::string& question, const char* yes, const char* no) {
+  if (asked) {
+    ImGui::OpenPopup(id);
+    asked = false;
+  }
+  bool answer = false;
+  if (ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(question.c_str());
+    if (ImGui::Button(yes) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+      answer = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(no) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  return answer;
 }
 
 }  // namespace
@@ -477,10 +210,12 @@ int run_viewer(const ViewerOptions& options) {
       options.shader_dir.empty() ? gl::ShaderLibrary() : gl::ShaderLibrary(options.shader_dir);
   gl::WindowContext context({options.width, options.height, "Relief", true, options.samples});
   GLFWwindow* window = context.window();
-  // The window's stages erode live, on a worker thread, so the window never waits for them.
+  const bool software = gl::is_software_renderer(context.info().renderer);
+  // The window's stages erode live, on a worker thread, and its maps are made in the background, so the
+  // window never waits for them.
   const PathOptions::Choice path = options.path.resolve(context.info().renderer);
-  render::TerrainScene scene(shaders, options.preset, {}, !options.infinite && !options.planet,
-                             path.path == GenerationPath::cpu);
+  const bool window_mode = !options.infinite && !options.planet;
+  render::TerrainScene scene(shaders, options.preset, {}, window_mode, path.path == GenerationPath::cpu);
   std::unique_ptr<render::EndlessTerrain> endless;
   // The planet: its tiles made a few per frame (coarse first, so the whole planet shows at once and
   // detail arrives), and a camera in double that is an orbit camera far out and a fly camera near the
@@ -505,12 +240,14 @@ int run_viewer(const ViewerOptions& options) {
 
   ViewerState state;
   state.edited = options.preset;
+  state.last_edited = options.preset;
+  state.preset_file = options.preset_path;
+  const PresetLibrary library(shipped_preset_folder(), default_user_preset_folder());
   // Trees: the species are grown once (when first asked for); their placement follows the panel.
   std::unique_ptr<render::Forest> forest;
   std::vector<vegetation::LSystem> species;
   int placed_generation = -1;
   state.trees.enabled = options.trees;
-  // The species grown once, when trees are first asked for; the rules start from the preset's.
   auto ensure_forest = [&] {
     if (!state.trees.enabled || planet) return false;
     if (forest) return true;
@@ -531,36 +268,53 @@ int run_viewer(const ViewerOptions& options) {
   };
   // Over the preset's window: placed again when the rules or the terrain change.
   auto grow_forest = [&] {
-    if (state.infinite || !ensure_forest()) return;
+    if (!window_mode || !ensure_forest()) return;
     if (!state.trees.changed && placed_generation == scene.generation_count()) return;
     const TerrainPreset& preset = scene.preset();
-    const HeightField heights = scene.generator().read_back();
-    const vegetation::Ground ground(heights, preset.window);
+    const vegetation::Ground ground(scene.drawn_heights(), preset.window);
     const auto& w = preset.window;
     forest->set_trees(vegetation::place_trees(ground, state.trees.rules, w.origin_x, w.origin_z, w.extent));
     forest->set_boulders(vegetation::place_trees(ground, boulder_rules(), w.origin_x, w.origin_z, w.extent));
     placed_generation = scene.generation_count();
     state.trees.changed = false;
   };
-  // Over the endless terrain: per tile, a few tiles a frame.
-  render::EndlessForest endless_forest;
+  render::EndlessForest endless_forest;  // over the endless terrain: per tile, a few tiles a frame
   if (planet) {
     planet_camera = std::make_unique<PlanetController>(options.radius, [&](const glm::dvec3& direction) {
       return planet->surface_height(direction, state.edited.shading);
     });
   }
-  state.infinite = options.infinite || options.planet;  // no window to edit in either
-  // The orbit controller works in a window's units: for the planet, a window two radii wide around the
-  // centre, so the camera starts 2.4 radii out and zooms out to 40.
   auto frame_camera = [&](const TerrainPreset& preset) {
     if (planet_camera) return planet_camera->home(render::sun_direction(preset.shading));
     state.camera.frame(preset.camera, preset.window);
   };
   frame_camera(options.preset);
   if (planet) state.edited.terrain = planet->planet().terrain;
-  const std::string initial_path = options.preset_path.empty() ? "preset.json" : options.preset_path;
-  std::snprintf(state.preset_path.data(), state.preset_path.size(), "%s", initial_path.c_str());
-  glfwSetWindowUserPointer(window, &state);
+  state.last_edited = state.edited;
+  state.history.emplace(state.edited);
+
+  // What the camera stands on: the drawn map in the window, the noise itself over the endless terrain
+  // (tiles are that noise, sampled), nothing in planet mode (PlanetCamera keeps its own altitude).
+  std::optional<noise::TerrainEvaluator> endless_ground;
+  noise::LayeredTerrain endless_ground_terrain;
+  const GroundQuery ground = [&](float x, float z) -> std::optional<float> {
+    if (window_mode) {
+      // Beyond the window's edge the edge's height: flying out and down must not pass under the terrain.
+      const noise::WorldWindow& w = scene.preset().window;
+      const double extent = static_cast<double>(w.extent);
+      return scene.surface_height(std::clamp(static_cast<double>(x), w.origin_x, w.origin_x + extent),
+                                  std::clamp(static_cast<double>(z), w.origin_z, w.origin_z + extent));
+    }
+    if (!endless) return std::nullopt;
+    if (!endless_ground || !(endless_ground_terrain == state.edited.terrain)) {
+      endless_ground.emplace(state.edited.terrain);
+      endless_ground_terrain = state.edited.terrain;
+    }
+    const double wx = origin.x + static_cast<double>(x), wz = origin.z + static_cast<double>(z);
+    const ShadingSettings& s = state.edited.shading;
+    const float height = endless_ground->at(wx, wz) * s.height_scale;
+    return s.water ? std::max(height, s.sea_level * s.height_scale) : height;
+  };
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -568,179 +322,683 @@ int run_viewer(const ViewerOptions& options) {
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 450 core");
-  // Installed after ImGui so its callbacks chain to ours through the ones it saved.
-  state.planet_camera = planet_camera.get();
-  glfwSetScrollCallback(window, [](GLFWwindow* w, double x, double y) {
-    ImGui_ImplGlfw_ScrollCallback(w, x, y);
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    ViewerState* s = state_of(w);
-    if (s->planet_camera) {
-      s->planet_camera->scroll(y);
-    } else {
-      s->camera.scroll(y);
-    }
-  });
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
-    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
-    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
-    if (key == GLFW_KEY_F12) state_of(w)->screenshot_requested = true;
-    if (key == GLFW_KEY_F) state_of(w)->frame_requested = true;
-    if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
-  });
+  InputQueue input(window);  // after ImGui: its callbacks chain to ImGui's
 
   gl::GpuTimer frame_timer;
   auto last = std::chrono::steady_clock::now();
+  const auto started = last;
   std::string shader_error;
   double shader_check_seconds = 0.0;
   int erosion_tenth_drawn = -1;
-  // --frames counts the frames drawn once live erosion has finished, so a scripted screenshot shows the
-  // eroded terrain.
+  bool generation_said = false;
+  const bool trace = std::getenv("RELIEF_VIEWER_TRACE") != nullptr;
+  // --frames counts the frames drawn once live erosion and generation have finished, so a scripted
+  // screenshot shows the finished terrain.
   int counted_frames = 0;
-  for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+  for (int frame = 0;; ++frame) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
     const float seconds = std::chrono::duration<float>(now - last).count();
+    const double clock = std::chrono::duration<double>(now - started).count();
     last = now;
-    state.frame_ms = 0.9 * state.frame_ms + 0.1 * static_cast<double>(seconds) * 1000.0;
+    state.last_frame_ms = static_cast<double>(seconds) * 1000.0;
+    state.frame_ms.push_back(state.last_frame_ms);
+    if (state.frame_ms.size() > 120) state.frame_ms.pop_front();
 
     shader_check_seconds += static_cast<double>(seconds);
     if (shaders.on_disk() && shader_check_seconds > 0.25) {
       shader_check_seconds = 0.0;
-      scene.reload_shaders();
-      shader_error = scene.shader_error();
+      if (planet) {
+        planet->reload_shaders();
+        shader_error = planet->shader_error();
+      } else if (endless) {
+        endless->reload_shaders();
+        shader_error = endless->shader_error();
+      } else {
+        scene.reload_shaders();
+        shader_error = scene.shader_error();
+      }
     }
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    input.feed_imgui();
     ImGui::NewFrame();
-    draw_panel(state, scene, context.info(), shader_error);
-    if (planet_camera) {
-      planet_camera->update(window, seconds, ImGui::GetIO().WantCaptureMouse,
-                            ImGui::GetIO().WantCaptureKeyboard);
-    } else {
-      state.camera.update(window, seconds, ImGui::GetIO().WantCaptureMouse,
-                          ImGui::GetIO().WantCaptureKeyboard);
+    int window_width = 1, window_height = 1, width = 0, height = 0;
+    glfwGetWindowSize(window, &window_width, &window_height);
+    glfwGetFramebufferSize(window, &width, &height);
+    InputFrame in = input.take(seconds);
+
+    // Keys: shortcuts, never while a text field has the keyboard.
+    const bool ctrl = in.key(GLFW_KEY_LEFT_CONTROL) || in.key(GLFW_KEY_RIGHT_CONTROL);
+    const bool shift = in.key(GLFW_KEY_LEFT_SHIFT) || in.key(GLFW_KEY_RIGHT_SHIFT);
+    auto pressed = [&](int key) {
+      return !in.ui_wants_keyboard && in.keys_pressed[static_cast<std::size_t>(key)];
+    };
+    const bool dialog_open = state.dialog.is_open || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+    bool undo = false, redo = false, save = false, open = false, screenshot = false;
+    if (!dialog_open) {
+      if (pressed(GLFW_KEY_TAB) && !ctrl) state.panel_visible = !state.panel_visible;
+      if (pressed(GLFW_KEY_F) && !ctrl && !in.held[InputFrame::right]) frame_camera(state.edited);
+      screenshot = pressed(GLFW_KEY_F12);
+      undo = ctrl && !shift && pressed(GLFW_KEY_Z);
+      redo = ctrl && ((shift && pressed(GLFW_KEY_Z)) || pressed(GLFW_KEY_Y));
+      save = ctrl && pressed(GLFW_KEY_S);
+      open = ctrl && pressed(GLFW_KEY_O);
+      if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
-    if (state.frame_requested) {
-      frame_camera(state.edited);
-      state.frame_requested = false;
+    if (glfwWindowShouldClose(window) && options.frames == 0) {
+      // Unsaved changes are asked about; a scripted run (--frames) just ends.
+      if (state.history->dirty()) {
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        state.confirm_quit = true;
+      } else {
+        break;
+      }
+    }
+
+    // The 3D view: the window right of the panel and above the status bar (pixels, y down).
+    const float panel = state.panel_visible ? std::clamp(state.panel_width, min_panel_width,
+                                                         std::max(min_panel_width, static_cast<float>(window_width) * 0.6f))
+                                            : 0.0f;
+    const float view_left = std::min(panel, static_cast<float>(window_width - 1));
+    const glm::ivec2 view_size(std::max(1, window_width - static_cast<int>(view_left)),
+                               std::max(1, window_height - static_cast<int>(status_bar_height)));
+
+    // The panel: a sidebar on the left, the full height above the status bar; it cannot leave the window.
+    TerrainPreset& p = state.edited;
+    if (state.panel_visible) {
+      ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f), ImGuiCond_Always);
+      ImGui::SetNextWindowSize(ImVec2(panel, static_cast<float>(window_height) - status_bar_height),
+                               ImGuiCond_Always);
+      ImGui::Begin("Relief", nullptr,
+                   ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove |
+                       ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+      if (ImGui::BeginMenuBar()) {
+        if (ImGui::BeginMenu("File")) {
+          if (ImGui::BeginMenu("Open preset")) {
+            bool shipped_header = false, own_header = false;
+            for (const PresetEntry& entry : library.list()) {
+              if (entry.shipped && !shipped_header) {
+                ImGui::TextDisabled("shipped with Relief");
+                shipped_header = true;
+              }
+              if (!entry.shipped && !own_header) {
+                ImGui::Separator();
+                ImGui::TextDisabled("yours (%s)", library.user_folder().string().c_str());
+                own_header = true;
+              }
+              if (ImGui::MenuItem(entry.name.c_str())) {
+                try {
+                  p = load_preset(entry.path);
+                  state.preset_file = entry.path;
+                  state.confirmed_file.clear();
+                  frame_camera(p);
+                  state.history->record(p, "open " + entry.name);
+                  state.history->mark_saved();
+                  state.status = "opened " + entry.path.string();
+                } catch (const Error& error) {
+                  state.status = error.what();
+                }
+              }
+            }
+            ImGui::EndMenu();
+          }
+          open |= ImGui::MenuItem("Open file...", "Ctrl+O");
+          save |= ImGui::MenuItem("Save", "Ctrl+S");
+          if (ImGui::MenuItem("Save as...")) {
+            state.dialog_purpose = DialogPurpose::save_preset;
+            open_file_dialog(state.dialog, {FileDialogMode::save, "Save preset", library.user_folder(), {".json"},
+                                            state.preset_file.empty() ? "preset.json"
+                                                                      : state.preset_file.filename().string(),
+                                            {{"my presets", library.user_folder()}}});
+          }
+          ImGui::Separator();
+          if (ImGui::MenuItem("Export height map...", nullptr, false, window_mode)) {
+            state.dialog_purpose = DialogPurpose::export_heightmap;
+            open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map", {},
+                                            {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, p.name + ".png", {}});
+          }
+          if (ImGui::MenuItem("Export render...")) {
+            state.dialog_purpose = DialogPurpose::export_render;
+            open_file_dialog(state.dialog,
+                             {FileDialogMode::save, "Export render", {}, {".png"}, p.name + "-render.png", {}});
+          }
+          ImGui::Separator();
+          if (ImGui::MenuItem("Reset to defaults...")) state.confirm_defaults = true;
+          if (ImGui::MenuItem("Quit", "Esc")) glfwSetWindowShouldClose(window, GLFW_TRUE);
+          ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("Edit")) {
+          const std::string undo_text = "Undo " + state.history->undo_label();
+          const std::string redo_text = "Redo " + state.history->redo_label();
+          undo |= ImGui::MenuItem(undo_text.c_str(), "Ctrl+Z", false, state.history->can_undo());
+          redo |= ImGui::MenuItem(redo_text.c_str(), "Ctrl+Shift+Z", false, state.history->can_redo());
+          ImGui::Separator();
+          ImGui::MenuItem("Preview resolution while dragging", nullptr, &state.preview_while_dragging);
+          tooltip("While a slider is held, make a 257 x 257 map to show; the full size once it is let go");
+          ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("View")) {
+          if (ImGui::MenuItem("Hide panel", "Tab")) state.panel_visible = false;
+          if (ImGui::MenuItem("Frame terrain", "F")) frame_camera(p);
+          screenshot |= ImGui::MenuItem("Screenshot", "F12");
+          ImGui::MenuItem("Wireframe", nullptr, &state.wireframe);
+          ImGui::EndMenu();
+        }
+        ImGui::EndMenuBar();
+      }
+      ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);  // room for the longest label
+      // The preset's name, with * while it differs from its file.
+      const std::string file = state.preset_file.empty() ? std::string("untitled") : state.preset_file.filename().string();
+      ImGui::Text("%s%s", file.c_str(), state.history->dirty() ? " *" : "");
+      if (library.is_shipped(state.preset_file))
+        tooltip("A preset shipped with Relief: Save writes a copy into your preset folder");
+      // One line of fixed height for the map's state, whatever it is, so nothing below moves.
+      const render::TerrainScene::GenerationStatus generation = scene.generation_status();
+      if (generation.running) {
+        char text[96];
+        std::snprintf(text, sizeof text, "generating %d x %d: %.0f %%", generation.size, generation.size,
+                      generation.fraction * 100.0);
+        ImGui::ProgressBar(static_cast<float>(generation.fraction), ImVec2(-ImGui::GetFontSize() * 5.0f, 0.0f), text);
+        ImGui::SameLine();
+        if (ImGui::Button("cancel")) {
+          scene.cancel_generation();
+          p = scene.preset();
+          state.last_edited = p;
+          state.history->record(p, "cancel generation");
+        }
+      } else if (window_mode && !(p == scene.preset())) {
+        ImGui::ProgressBar(0.0f, ImVec2(-1.0f, 0.0f), "change pending: let go to generate");
+      } else if (window_mode) {
+        char text[96];
+        std::snprintf(text, sizeof text, "map %d x %d made in %.0f ms on the %s", scene.preset().heightmap_size,
+                      scene.preset().heightmap_size, scene.last_generation_ms(),
+                      scene.cpu_generation() ? "CPU" : "GPU");
+        ImGui::ProgressBar(1.0f, ImVec2(-1.0f, 0.0f), text);
+        tooltip("--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
+      } else {
+        ImGui::TextWrapped("%s", state.mode_info.c_str());
+      }
+      // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
+      if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
+
+      if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state.selected_layer, p.terrain);
+      if (window_mode && ImGui::CollapsingHeader("Erosion")) {
+        if (terrain::StageWorker* worker = scene.stage_worker(); worker && !scene.preset().stages.empty())
+          stage_controls(*worker, scene);
+        // The masks the stages made, over the ground: what erosion did where.
+        const std::string shown = scene.shown_mask().empty() ? "none" : scene.shown_mask();
+        if (ImGui::BeginCombo("show mask", shown.c_str())) {
+          if (ImGui::Selectable("none", scene.shown_mask().empty())) scene.show_mask("");
+          for (const auto& [name, mask] : scene.masks())
+            if (ImGui::Selectable(name.c_str(), name == scene.shown_mask())) scene.show_mask(name);
+          ImGui::EndCombo();
+        }
+        tooltip("Colour the ground by a mask of the last finished run: blue least, red most");
+        edit_stages(state.stages_draft, p);
+      }
+      if (window_mode && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::DragScalar("origin x (m)", ImGuiDataType_Double, &p.window.origin_x, 10.0f);
+        tooltip("World x of the window's first sample, metres");
+        ImGui::DragScalar("origin z (m)", ImGuiDataType_Double, &p.window.origin_z, 10.0f);
+        tooltip("World z of the window's first sample, metres");
+        ImGui::DragFloat("extent (m)", &p.window.extent, 10.0f, 10.0f, 1e6f);
+        tooltip("Metres from the first sample to the last [10, 1e6]");
+        const int sizes[] = {257, 513, 1025, 2049, 4097, 256, 512, 1024, 2048, 4096};
+        const char* size_names[] = {"257", "513", "1025", "2049", "4097", "256", "512", "1024", "2048", "4096"};
+        auto size_combo = [&](const char* label, int& value, const char* help) {
+          int index = -1;
+          for (int i = 0; i < 10; ++i)
+            if (sizes[i] == value) index = i;
+          const std::string current = std::to_string(value);
+          if (ImGui::BeginCombo(label, current.c_str())) {
+            for (int i = 0; i < 10; ++i)
+              if (ImGui::Selectable(size_names[i], i == index)) value = sizes[i];
+            ImGui::EndCombo();
+          }
+          tooltip(help);
+        };
+        size_combo("height map", p.heightmap_size, "Samples per side of the generated map (2^k + 1 keeps the spacing exact)");
+        size_combo("grid", p.grid_size, "Vertices per side of the drawn grid (grid mode)");
+      }
+      if (!planet && ImGui::CollapsingHeader("Trees")) {
+        ViewerState::Trees& t = state.trees;
+        t.changed |= ImGui::Checkbox("grow trees and boulders", &t.enabled);
+        for (std::size_t k = 0; k < t.rules.species.size(); ++k) {
+          vegetation::SpeciesRule& rule = t.rules.species[k];
+          ImGui::PushID(static_cast<int>(k));
+          if (ImGui::TreeNode(rule.species.c_str())) {
+            float values[4] = {static_cast<float>(rule.min_altitude), static_cast<float>(rule.max_altitude),
+                               static_cast<float>(rule.max_slope_deg), static_cast<float>(rule.density)};
+            bool edited = ImGui::DragFloat("lowest (m)", &values[0], 1.0f, -1000.0f, values[1]);
+            edited |= ImGui::DragFloat("highest (m)", &values[1], 1.0f, values[0], 9000.0f);
+            edited |= ImGui::SliderFloat("max slope", &values[2], 0.0f, 90.0f, "%.0f deg");
+            edited |= ImGui::SliderFloat("per hectare", &values[3], 0.0f, 400.0f, "%.1f");
+            if (edited) {
+              rule.min_altitude = values[0];
+              rule.max_altitude = values[1];
+              rule.max_slope_deg = values[2];
+              rule.density = values[3];
+              t.changed = true;
+            }
+            ImGui::TreePop();
+          }
+          ImGui::PopID();
+        }
+        float spacing = static_cast<float>(t.rules.spacing), boulders = static_cast<float>(t.boulder_density);
+        if (ImGui::SliderFloat("spacing (m)", &spacing, 0.5f, 30.0f, "%.1f")) {
+          t.rules.spacing = spacing;
+          t.changed = true;
+        }
+        tooltip("Least distance between two trees, metres");
+        if (ImGui::SliderFloat("boulders / ha", &boulders, 0.0f, 100.0f, "%.1f")) {
+          t.boulder_density = boulders;
+          t.changed = true;
+        }
+        if (!t.info.empty()) ImGui::TextWrapped("%s", t.info.c_str());
+      }
+      if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
+        edit_shading(p.shading);
+        ImGui::SliderFloat("field of view", &state.camera.fov_deg, 10.0f, 120.0f, "%.0f deg");
+        tooltip("Vertical field of view of the camera, degrees");
+        ImGui::Checkbox("wireframe", &state.wireframe);
+        const char* lod_modes[] = {"grid", "tess"};  // LodMode order
+        int lod = static_cast<int>(p.lod.mode);
+        if (ImGui::Combo("level of detail", &lod, lod_modes, 2)) p.lod.mode = static_cast<LodMode>(lod);
+        tooltip("grid: the regular grid of grid x grid vertices (the reference); tess: patches tessellated by "
+                "their size on screen");
+        if (p.lod.mode == LodMode::tess) {
+          ImGui::SliderFloat("target edge (px)", &p.lod.target_edge_px, 1.0f, 32.0f);
+          tooltip("Tess: the length in pixels a triangle edge aims at; smaller is finer and slower");
+          ImGui::SliderInt("patches", &p.lod.patches, 4, 128);
+          tooltip("Tess: patches per side of the window");
+          ImGui::Checkbox("show tessellation levels", &state.show_levels);
+        }
+      }
+      ImGui::Separator();
+      ImGui::TextWrapped(
+          "Left drag: orbit. Middle drag: pan. Wheel: zoom. Right button held: fly (mouse looks, WASD/QE move, "
+          "Shift faster, wheel sets the speed). Double click: orbit there. F: frame. Tab: panel. F12: "
+          "screenshot. Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
+      ImGui::PopItemWidth();
+      ImGui::End();
+    }
+
+    // Dialogs and questions.
+    if (open) {
+      state.dialog_purpose = DialogPurpose::open_preset;
+      open_file_dialog(state.dialog, {FileDialogMode::open, "Open preset", library.shipped_folder(), {".json"}, "",
+                                      {{"shipped presets", library.shipped_folder()},
+                                       {"my presets", library.user_folder()}}});
+    }
+    auto write_preset = [&](const std::filesystem::path& file) {
+      try {
+        std::error_code ignored;
+        if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ignored);
+        save_preset(file, p);
+        state.preset_file = file;
+        state.confirmed_file = file;
+        state.history->mark_saved();
+        state.status = "saved " + file.string();
+        log::info(state.status);
+      } catch (const Error& error) {
+        state.status = error.what();
+      }
+    };
+    if (save) {
+      if (state.preset_file.empty()) {
+        state.dialog_purpose = DialogPurpose::save_preset;
+        open_file_dialog(state.dialog, {FileDialogMode::save, "Save preset", library.user_folder(), {".json"},
+                                        "preset.json", {{"my presets", library.user_folder()}}});
+      } else {
+        // A shipped preset is never overwritten: its copy goes to the user's folder.
+        const std::filesystem::path target = library.save_target(state.preset_file);
+        std::error_code error;
+        if (target != state.confirmed_file && std::filesystem::exists(target, error)) {
+          state.confirm_replace = true;
+          state.preset_file = target;
+        } else {
+          write_preset(target);
+        }
+      }
+    }
+    if (confirm("Replace?", state.confirm_replace,
+                "Replace " + state.preset_file.string() + "?\nIts settings will be lost.", "Replace", "Keep"))
+      write_preset(state.preset_file);
+    if (confirm("Reset?", state.confirm_defaults,
+                "Reset every setting to the defaults?\n(Ctrl+Z takes it back.)", "Reset", "Keep")) {
+      p = TerrainPreset{};
+      state.history->record(p, "defaults");
+    }
+    if (confirm("Quit?", state.confirm_quit, "Quit without saving the changes to " +
+                (state.preset_file.empty() ? std::string("this preset") : state.preset_file.string()) + "?",
+                "Quit", "Stay"))
+      break;
+    if (state.dialog_purpose == DialogPurpose::export_render && state.dialog.is_open) {
+      ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(window_height) - 90.0f), ImGuiCond_Always);
+      ImGui::Begin("Render size", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+      ImGui::InputInt("width", &state.render_width);
+      ImGui::InputInt("height", &state.render_height);
+      state.render_width = std::clamp(state.render_width, 16, 8192);
+      state.render_height = std::clamp(state.render_height, 16, 8192);
+      ImGui::End();
+    }
+    if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(state.dialog)) {
+      try {
+        switch (state.dialog_purpose) {
+          case DialogPurpose::open_preset:
+            p = load_preset(*chosen);
+            state.preset_file = *chosen;
+            state.confirmed_file.clear();
+            frame_camera(p);
+            state.history->record(p, "open " + chosen->filename().string());
+            state.history->mark_saved();
+            state.status = "opened " + chosen->string();
+            break;
+          case DialogPurpose::save_preset:
+            // The dialog asked about replacing; a shipped preset still goes to the user's folder.
+            write_preset(library.save_target(*chosen));
+            break;
+          case DialogPurpose::export_heightmap:
+            export_heightmap(state, scene, *chosen, path, context.info().renderer);
+            break;
+          case DialogPurpose::export_render: {
+            const render::Camera view = state.camera.camera();
+            ImageRgba8 image;
+            if (window_mode) {
+              image = render::render_image(scene, view, state.render_width, state.render_height, 4,
+                                           {state.wireframe, state.show_levels},
+                                           forest && state.trees.enabled ? forest.get() : nullptr);
+            } else if (endless) {
+              render::EndlessTerrain::Frame f;
+              f.camera = view;
+              f.eye = origin + glm::dvec3(view.position);
+              f.shading = p.shading;
+              f.fog_distance = p.window.extent;
+              image = render::render_endless_image(*endless, f, state.render_width, state.render_height, 4);
+            } else {
+              render::PlanetTerrain::Frame f =
+                  render::planet_frame(planet_camera->camera(), static_cast<float>(PlanetController::view_fov_deg));
+              f.shading = p.shading;
+              image = render::render_planet_terrain_image(*planet, f, state.render_width, state.render_height, 4);
+            }
+            io::write_png_rgba8(*chosen, image);
+            state.status = "rendered " + chosen->string();
+            log::info(state.status);
+            break;
+          }
+          case DialogPurpose::none:
+            break;
+        }
+      } catch (const Error& error) {
+        state.status = error.what();
+        log::error(error.what());
+      }
+    }
+
+    // Undo and redo: the panel shows the step, the scene follows it as for any edit.
+    if (undo && state.history->can_undo()) {
+      const std::string what = state.history->undo_label();
+      p = state.history->undo();
+      state.status = "undid " + what;
+    }
+    if (redo && state.history->can_redo()) {
+      p = state.history->redo();
+      state.status = "redid " + state.history->undo_label();
+    }
+
+    // The camera, over the 3D view only; dialogs keep the mouse and keys.
+    InputFrame view_input = in;
+    view_input.cursor -= glm::dvec2(view_left, 0.0);
+    view_input.window_size = view_size;
+    if (dialog_open) {
+      view_input = InputFrame{};
+      view_input.seconds = in.seconds;
+    }
+    if (planet_camera) {
+      planet_camera->update(view_input);
+    } else {
+      state.camera.update(view_input, ground);
+      if (view_input.double_clicked && !view_input.ui_wants_mouse) {
+        const render::Camera view = state.camera.camera();
+        const glm::vec3 ray = ray_through_pixel(view, view_input.cursor, view_size);
+        if (const auto hit = ray_ground_hit(view.position, ray, view.far_plane, ground)) {
+          state.camera.orbit_around(*hit);
+          state.status = "orbiting around " + distance_text(static_cast<double>(hit->x) + origin.x) + ", " +
+                         distance_text(static_cast<double>(hit->z) + origin.z);
+        }
+      }
+    }
+
+    // Edits reach the scene when let go, or after a pause while still held; a held slider shows a preview
+    // map at 257 x 257 when the option is on, then the full size once let go.
+    const bool editing = ImGui::IsAnyItemActive();
+    if (!(p == state.last_edited)) {
+      state.last_edited = p;
+      state.last_change_time = clock;
+    }
+    if (!editing && !dialog_open) {
+      const std::string what = describe_change(state.history->current(), p);
+      state.history->record(p, what);
+    }
+    TerrainPreset handed = p;
+    if (editing && window_mode) {
+      const bool paused = clock - state.last_change_time > pause_before_preview_seconds;
+      if (!paused) {
+        handed = scene.preset();
+        // Settings that need no new map (shading) follow the slider at once.
+        handed.shading = p.shading;
+        handed.lod = p.lod;
+        handed.grid_size = p.grid_size;
+        handed.camera = p.camera;
+      } else if (state.preview_while_dragging && !(p.terrain == scene.preset().terrain && p.window == scene.preset().window)) {
+        handed.heightmap_size = std::min(p.heightmap_size, 257);
+      }
     }
     try {
-      scene.set_preset(state.edited);  // regenerates only when a generation parameter changed
+      scene.set_preset(handed);  // regenerates only when a generation parameter changed
     } catch (const Error& error) {
       state.status = error.what();
-      state.edited = scene.preset();
+      p = scene.preset();
+      state.last_edited = p;
     }
     if (scene.update()) {
       // Erosion reached the drawn map: said at each tenth, and the trees stand on the final ground.
       const terrain::StageWorker::Status status = scene.stage_worker()->status();
-      const int tenth = status.running ? static_cast<int>(status.fraction * 10.0) : 10;
-      if (tenth != erosion_tenth_drawn) {
-        std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n",
-                    status.fraction * 100.0, status.steps, status.ms_per_step);
-        std::fflush(stdout);
-        erosion_tenth_drawn = tenth;
+      if (!scene.preset().stages.empty()) {
+        const int tenth = status.running ? static_cast<int>(status.fraction * 10.0) : 10;
+        if (tenth != erosion_tenth_drawn) {
+          std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n", status.fraction * 100.0,
+                      status.steps, status.ms_per_step);
+          std::fflush(stdout);
+          erosion_tenth_drawn = tenth;
+        }
       }
       if (!status.running) state.trees.changed = true;
     }
+    const bool generating = scene.generation_status().running;
+    if (generating) {
+      generation_said = false;
+    } else if (!generation_said && scene.generation_count() > 1) {
+      std::printf("generation: %d x %d map drawn (%.1f ms)\n", scene.preset().heightmap_size,
+                  scene.preset().heightmap_size, scene.last_generation_ms());
+      std::fflush(stdout);
+      generation_said = true;
+    }
     const bool eroding = scene.stage_worker() && scene.stage_worker()->status().running;
 
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window, &width, &height);
+    // The status bar: one line at the bottom, outside the panel, so messages move nothing.
+    {
+      ImGui::SetNextWindowPos(ImVec2(0.0f, static_cast<float>(window_height) - status_bar_height), ImGuiCond_Always);
+      ImGui::SetNextWindowSize(ImVec2(static_cast<float>(window_width), status_bar_height), ImGuiCond_Always);
+      ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f, 4.0f));
+      ImGui::Begin("status", nullptr,
+                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus);
+      std::string line;
+      char text[160];
+      std::snprintf(text, sizeof text, "%.1f ms (median %.1f)", state.last_frame_ms, median_of(state.frame_ms));
+      line += text;
+      // A GPU timer on a software renderer measures the CPU's rasteriser through a driver's queries; it
+      // is shown only on hardware.
+      if (!software && state.gpu_ms >= 0.0) {
+        std::snprintf(text, sizeof text, ", GPU %.1f ms", state.gpu_ms);
+        line += text;
+      }
+      std::snprintf(text, sizeof text, " | %.2f M triangles", static_cast<double>(state.triangles) / 1e6);
+      line += text;
+      if (planet_camera) {
+        const render::PlanetCamera& view = planet_camera->camera();
+        line += " | " + latitude_longitude_text(view.latitude(), view.longitude()) + ", " +
+                distance_text(view.altitude()) + " above the ground";
+        std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", planet->drawn_tiles(), planet->pending_tiles());
+        line += text;
+        if (planet_camera->flying()) line += " | flying " + distance_text(planet_camera->fly_speed()) + "/s";
+      } else {
+        const glm::vec3 eye = state.camera.camera().position;
+        const float scale = std::max(p.shading.height_scale, 1e-6f);
+        line += " | eye " + distance_text((eye.y) / scale) + " above sea level";
+        if (const auto above = state.camera.height_above_ground()) line += ", " + distance_text(*above / scale) + " above the ground";
+        if (endless) {
+          std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", endless->drawn_tiles(),
+                        endless->pending_tiles());
+          line += text;
+        }
+        if (state.camera.flying()) line += " | flying " + distance_text(state.camera.fly_speed()) + "/s";
+      }
+      if (!state.status.empty()) line += " | " + state.status;
+      ImGui::TextUnformatted(line.c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", line.c_str());
+      ImGui::End();
+      ImGui::PopStyleVar();
+    }
+
+    // The 3D view.
+    const int framebuffer_scale = std::max(1, width / std::max(window_width, 1));
+    const int view_x = static_cast<int>(view_left) * framebuffer_scale;
+    const int view_y = static_cast<int>(status_bar_height) * framebuffer_scale;
+    const int view_w = view_size.x * framebuffer_scale, view_h = view_size.y * framebuffer_scale;
     if (width > 0 && height > 0) {
       gl::bind_window_framebuffer(width, height);
-      frame_timer.begin();
+      glDisable(GL_SCISSOR_TEST);
+      glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      const float aspect = static_cast<float>(view_w) / static_cast<float>(view_h);
+      // Updates (tile generation) first: they draw into framebuffers of their own.
       if (planet) {
-        if (!(state.edited.terrain == planet->planet().terrain)) {
+        if (!(p.terrain == planet->planet().terrain)) {
           try {
             noise::PlanetParams changed = planet->planet();
-            changed.terrain = state.edited.terrain;
+            changed.terrain = p.terrain;
             planet->set_planet(changed);
           } catch (const Error& error) {
             state.status = error.what();
           }
         }
-        const render::PlanetCamera& view = planet_camera->camera();
-        render::PlanetTerrain::Frame view_frame = render::planet_frame(view, state.edited.camera.fov_deg);
-        view_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
-        view_frame.shading = state.edited.shading;
-        view_frame.wireframe = state.wireframe;
-        planet->update(view_frame.eye);
-        planet->draw(view_frame);
-        char info[256];
-        std::snprintf(info, sizeof info,
-                      "planet: %.3f, %.3f degrees, %.1f m above the ground; %zu tiles drawn, %zu in memory "
-                      "(%.1f MiB), %zu generated",
-                      glm::degrees(view.latitude()), glm::degrees(view.longitude()), view.altitude(),
-                      planet->drawn_tiles(), planet->resident_tiles(),
-                      static_cast<double>(planet->memory_bytes()) / 1048576.0,
-                      planet->generated_last_update());
-        state.tile_info = info;
+        planet->update(planet_camera->camera().eye());
       } else if (endless) {
         // Keep the controller's floats within a few km of its origin; the world position is double.
         const glm::vec3 local = state.camera.camera().position;
         if (std::abs(local.x) > 2048.0f || std::abs(local.z) > 2048.0f) {
-          const glm::vec3 shift(local.x, 0.0f, local.z);
-          state.camera.shift(shift);
-          origin += glm::dvec3(shift);
+          const glm::vec3 moved(local.x, 0.0f, local.z);
+          state.camera.shift(moved);
+          origin += glm::dvec3(moved);
         }
-        render::EndlessTerrain::Frame view_frame;
-        view_frame.camera = state.camera.camera();
-        view_frame.eye = origin + glm::dvec3(view_frame.camera.position);
-        view_frame.aspect = static_cast<float>(width) / static_cast<float>(height);
-        view_frame.shading = state.edited.shading;
-        view_frame.fog_distance = state.edited.window.extent;
-        view_frame.view.wireframe = state.wireframe;
-        view_frame.view.show_levels = state.show_levels;
-        endless->update(state.edited.terrain, view_frame.eye.x, view_frame.eye.z, frame == 0);
-        endless->draw(view_frame);
+        const glm::dvec3 eye = origin + glm::dvec3(state.camera.camera().position);
+        endless->update(p.terrain, eye.x, eye.z, frame == 0);
         if (ensure_forest()) {
           if (state.trees.changed) {
             endless_forest = render::EndlessForest();
             state.trees.changed = false;
           }
           endless_forest.update(*endless, *forest, {state.trees.rules, boulder_rules()});
-          render::draw_forest(*forest, view_frame);
         }
-        char info[256];
-        std::snprintf(
-            info, sizeof info,
-            "endless: at %.0f, %.0f m; %zu tiles drawn, %zu of %zu in memory (%.1f MiB), %zu generated",
-            view_frame.eye.x, view_frame.eye.z, endless->drawn_tiles(), endless->resident_tiles(),
-            endless->settings().capacity, static_cast<double>(endless->memory_bytes()) / 1048576.0,
-            endless->generated_last_update());
-        state.tile_info = info;
       } else {
-        const float aspect = static_cast<float>(width) / static_cast<float>(height);
-        scene.draw(state.camera.camera(), aspect, {state.wireframe, state.show_levels});
         grow_forest();
+      }
+      glViewport(view_x, view_y, view_w, view_h);
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(view_x, view_y, view_w, view_h);
+      frame_timer.begin();
+      if (planet) {
+        const render::PlanetCamera& view = planet_camera->camera();
+        render::PlanetTerrain::Frame view_frame =
+            render::planet_frame(view, static_cast<float>(PlanetController::view_fov_deg));
+        view_frame.aspect = aspect;
+        view_frame.shading = p.shading;
+        view_frame.wireframe = state.wireframe;
+        planet->draw(view_frame);
+        state.triangles = planet->last_triangle_count();
+        state.mode_info = "planet of radius " + distance_text(options.radius) + ": " +
+                          std::to_string(planet->resident_tiles()) + " tiles in memory (" +
+                          std::to_string(planet->memory_bytes() >> 20) + " MiB)";
+      } else if (endless) {
+        render::EndlessTerrain::Frame view_frame;
+        view_frame.camera = state.camera.camera();
+        view_frame.eye = origin + glm::dvec3(view_frame.camera.position);
+        view_frame.aspect = aspect;
+        view_frame.shading = p.shading;
+        view_frame.fog_distance = p.window.extent;
+        view_frame.view.wireframe = state.wireframe;
+        view_frame.view.show_levels = state.show_levels;
+        endless->draw(view_frame);
+        if (forest && state.trees.enabled) render::draw_forest(*forest, view_frame);
+        state.triangles = endless->last_triangle_count();
+        state.mode_info = "endless terrain at " + distance_text(view_frame.eye.x) + ", " +
+                          distance_text(view_frame.eye.z) + ": " + std::to_string(endless->resident_tiles()) +
+                          " of " + std::to_string(endless->settings().capacity) + " tiles in memory";
+      } else {
+        // Tess counts what it drew with a query that waits for the GPU: every 30th frame only.
+        const bool tess = scene.preset().lod.mode == LodMode::tess;
+        render::TerrainRenderer::View view{state.wireframe, state.show_levels};
+        view.count_triangles = tess && frame % 30 == 0;
+        scene.draw(state.camera.camera(), aspect, view);
+        if (!tess) state.triangles = scene.renderer().triangle_count();
+        if (view.count_triangles) state.triangles = scene.renderer().last_triangle_count();
         if (forest && state.trees.enabled) {
           render::draw_forest(*forest, scene, state.camera.camera(), aspect);
           char info[160];
-          std::snprintf(info, sizeof info,
-                        "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
+          std::snprintf(info, sizeof info, "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
                         forest->trees().size(), forest->boulders().size(), forest->drawn(0), forest->drawn(1),
                         forest->drawn(2));
           state.trees.info = info;
         }
       }
       frame_timer.end();
+      glDisable(GL_SCISSOR_TEST);
+      gl::bind_window_framebuffer(width, height);
       const double gpu = frame_timer.last_ms();
       if (gpu >= 0.0) state.gpu_ms = gpu;
-      if (state.screenshot_requested) {  // F12: the terrain alone, without the panel
-        save_screenshot(state, timestamped_name(), width, height);
-        state.screenshot_requested = false;
-      }
+      if (screenshot) save_screenshot(state, timestamped_name(), view_x, view_y, view_w, view_h);  // the view alone
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (!eroding) ++counted_frames;
-    const bool last_frame = options.frames > 0 && counted_frames >= options.frames;
-    if (last_frame && !options.screenshot.empty() && width > 0 && height > 0) {
-      save_screenshot(state, options.screenshot, width, height);  // the whole window, panel included
+    if (trace) {
+      const render::Camera view = state.camera.camera();
+      std::printf("trace: frame %d ms %.2f eye %.2f %.2f %.2f yaw %.2f pitch %.2f above %.2f flying %d speed %.3f "
+                  "panel %d view %d %d dirty %d undo %zu generating %d seed %u\n",
+                  frame, state.last_frame_ms, static_cast<double>(view.position.x) + origin.x, static_cast<double>(view.position.y),
+                  static_cast<double>(view.position.z) + origin.z,
+                  static_cast<double>(view.yaw_deg), static_cast<double>(view.pitch_deg),
+                  static_cast<double>(state.camera.height_above_ground().value_or(-1.0f)),
+                  planet_camera ? planet_camera->flying() : state.camera.flying(),
+                  planet_camera ? planet_camera->fly_speed() : static_cast<double>(state.camera.fly_speed()),
+                  state.panel_visible,
+                  view_size.x, view_size.y, state.history->dirty(), state.history->size(), generating,
+                  p.terrain.layers[0].noise.seed);
+      if (planet_camera)
+        std::printf("trace: planet latitude %.6f longitude %.6f altitude %.2f\n",
+                    glm::degrees(planet_camera->camera().latitude()), glm::degrees(planet_camera->camera().longitude()),
+                    planet_camera->camera().altitude());
+      std::fflush(stdout);
     }
+    if (!eroding && !generating) ++counted_frames;
+    const bool last_frame = options.frames > 0 && counted_frames >= options.frames;
+    if (last_frame && !options.screenshot.empty() && width > 0 && height > 0)
+      save_screenshot(state, options.screenshot, 0, 0, width, height);  // the whole window, panel included
     glfwSwapBuffers(window);
-    if (last_frame) break;
+    if (last_frame || (options.frames > 0 && glfwWindowShouldClose(window))) break;
   }
 
   ImGui_ImplOpenGL3_Shutdown();

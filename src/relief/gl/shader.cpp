@@ -261,17 +261,23 @@ bool ReloadableProgram::reload_if_changed() {
   if (!library_->on_disk()) return false;
   auto times = current_times();
   if (times == times_) return false;
+  // Name the files that changed, not the program's first stage: an edit of the fragment shader says so.
+  std::string changed;
+  for (const auto& [file, time] : times) {
+    const auto before = times_.find(file);
+    if (before == times_.end() || before->second != time) changed += (changed.empty() ? "" : ", ") + file;
+  }
   times_ = times;
   try {
     auto rebuilt = std::make_unique<Program>(*library_, stages_, defines_);
     program_ = std::move(rebuilt);
     times_ = current_times();
     last_error_.clear();
-    log::info("reloaded shaders " + stages_.front().file);
+    log::info("reloaded " + changed);
     return true;
   } catch (const Error& error) {
     last_error_ = error.what();
-    log::error(std::string(error.what()) + "(keeping the last program that compiled)");
+    log::error(changed + ": " + error.what() + " (keeping the last program that compiled)");
     return false;
   }
 }

@@ -365,6 +365,12 @@ std::string_view to_string(HeightmapFormat format) {
   return "unknown";
 }
 
+fs::path mask_file_path(const fs::path& out, std::string_view name) {
+  fs::path path = out;
+  path.replace_filename(out.stem().string() + "." + std::string(name) + out.extension().string());
+  return path;
+}
+
 std::vector<fs::path> heightmap_files(const fs::path& path) {
   return {path, sidecar_path(path)};
 }

@@ -60,6 +60,9 @@ struct HeightmapExportOptions {
 void export_heightmap(const std::filesystem::path& path, const HeightField& heights,
                       const nlohmann::json& parameters, const HeightmapExportOptions& options = {});
 
+// Where mask NAME of the map `out` goes: "map.png" -> "map.drainage_area.png", the same format.
+std::filesystem::path mask_file_path(const std::filesystem::path& out, std::string_view name);
+
 // The files export_heightmap writes for `path`: the map and its sidecar (for checking them before any work).
 std::vector<std::filesystem::path> heightmap_files(const std::filesystem::path& path);
 

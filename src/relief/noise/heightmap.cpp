@@ -68,6 +68,7 @@ HeightField evaluate_rows(const LayeredTerrain& terrain, const MapAnchor& anchor
   auto rows = [&](int first_row) {
     HeightExtremes& range = extremes[static_cast<std::size_t>(first_row)];
     for (int j = first_row; j < size; j += thread_count) {
+      if (how.cancel != nullptr && how.cancel->load(std::memory_order_relaxed)) return;
       float* row = &heights.at(0, j);
       const float row_z = z(j);
       if (how.kernel == CpuKernel::simd) {
@@ -75,6 +76,7 @@ HeightField evaluate_rows(const LayeredTerrain& terrain, const MapAnchor& anchor
       } else {
         for (int i = 0; i < size; ++i) row[i] = evaluator.at(anchors, xs[static_cast<std::size_t>(i)], row_z);
       }
+      if (how.rows_done != nullptr) how.rows_done->fetch_add(1, std::memory_order_relaxed);
       if (how.extremes == nullptr) continue;
       for (int i = 0; i < size; ++i) {
         range.min = std::min(range.min, row[i]);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include "relief/core/grid.hpp"
 #include "relief/noise/layered_terrain.hpp"
 
@@ -67,11 +69,15 @@ struct HeightExtremes {
 
 // The height map on the CPU, rows shared among `threads` threads (0: all hardware threads; the result
 // does not depend on the count). A plain FbmParams is the one-layer terrain. `extremes`, when given,
-// receives the map's min and max.
+// receives the map's min and max. A viewer generating in the background passes `rows_done` (counted up as
+// rows are written, for a progress bar) and `cancel` (set from another thread: the threads stop at the
+// end of their row and the map returned is incomplete, to be thrown away).
 struct CpuGeneration {
   CpuKernel kernel = CpuKernel::simd;
   int threads = 0;
   HeightExtremes* extremes = nullptr;
+  std::atomic<int>* rows_done = nullptr;
+  const std::atomic<bool>* cancel = nullptr;
 };
 HeightField generate_heightmap_cpu(const LayeredTerrain& terrain, const WorldWindow& window, int size,
                                    const CpuGeneration& how = {});

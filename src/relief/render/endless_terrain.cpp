@@ -70,6 +70,8 @@ void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, 
     drawn_ = update.draw;
     if (!fill || update.generate.empty()) break;
   }
+  pending_tiles_ = static_cast<std::size_t>(
+      std::count_if(leaves.begin(), leaves.end(), [&](const TileKey& key) { return !cache_.ready(key); }));
   gl::check_errors("endless terrain update");
 }
 
@@ -158,9 +160,11 @@ void EndlessTerrain::draw(const Frame& frame) {
 }
 
 bool EndlessTerrain::reload_shaders() {
-  const bool a = programs_.reload_if_changed();
-  const bool b = sky_program_.reload_if_changed();
-  return generator_.reload_shaders() || a || b;
+  const bool drawing = programs_.reload_if_changed();
+  const bool sky = sky_program_.reload_if_changed();
+  const bool generator = generator_.reload_shaders();
+  if (generator) terrain_.reset();  // its tiles were made by the old program: all made again at update()
+  return drawing || sky || generator;
 }
 
 std::string EndlessTerrain::shader_error() const {

@@ -65,6 +65,8 @@ class EndlessTerrain {
 
   std::size_t resident_tiles() const { return cache_.size(); }
   std::size_t drawn_tiles() const { return drawn_.size(); }
+  // Tiles the eye wants that are not generated yet (drawn from a coarser ancestor meanwhile).
+  std::size_t pending_tiles() const { return pending_tiles_; }
   const std::vector<TileKey>& drawn() const { return drawn_; }
   // A drawn tile's samples, apron included, and the world window they cover (for placing things on it).
   HeightField read_tile(const TileKey& key) const;
@@ -85,6 +87,7 @@ class EndlessTerrain {
   std::vector<TileKey> drawn_;
   std::size_t generated_last_update_ = 0;
   std::size_t last_triangle_count_ = 0;
+  std::size_t pending_tiles_ = 0;
   gl::ProgramVariants programs_;  // by wireframe, water, culling, level overlay
   gl::ReloadableProgram sky_program_;
   // One drawn tile as the shaders read it (std430).

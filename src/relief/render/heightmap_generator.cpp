@@ -43,15 +43,38 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const no
   noise::validate(window);
   noise::validate_heightmap_size(size);
   const noise::MapAnchor anchor = noise::map_anchor(window.origin_x, window.origin_z);
-  generate(terrain,
-           Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size});
+  generate(terrain, Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size},
+           front_);
+}
+
+void HeightmapGenerator::generate_rows(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window,
+                                       int size, int first_row, int row_count) {
+  noise::validate(window);
+  noise::validate_heightmap_size(size);
+  if (first_row < 0 || row_count < 1 || first_row + row_count > size)
+    throw Error("rows " + std::to_string(first_row) + " + " + std::to_string(row_count) +
+                " are outside a map of " + std::to_string(size));
+  const noise::MapAnchor anchor = noise::map_anchor(window.origin_x, window.origin_z);
+  generate(terrain, Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size},
+           staging_, Rows{first_row, row_count});
+}
+
+void HeightmapGenerator::publish_staged() {
+  if (!staging_.result.texture) throw Error("HeightmapGenerator::publish_staged: nothing was staged");
+  const int size = staging_.result.texture->width();
+  if (!front_.result.texture || front_.result.texture->width() != size) front_ = Targets{make_target(size), {}, {}};
+  glCopyImageSubData(staging_.result.texture->id(), GL_TEXTURE_2D, 0, 0, 0, 0, front_.result.texture->id(),
+                     GL_TEXTURE_2D, 0, 0, 0, 0, size, size, 1);
+  gl::check_errors("staged height map copy");
 }
 
 void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid) {
   noise::validate(grid);
   const noise::MapAnchor anchor = noise::map_anchor(grid.origin_x, grid.origin_z);
-  generate(terrain, Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z,
-                              grid.spacing * static_cast<float>(grid.size - 1), grid.spacing, grid.size});
+  generate(terrain,
+           Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z,
+                     grid.spacing * static_cast<float>(grid.size - 1), grid.spacing, grid.size},
+           front_);
 }
 
 void HeightmapGenerator::generate_planet_tile(const noise::LayeredTerrain& terrain, double radius, int face,
@@ -63,42 +86,41 @@ void HeightmapGenerator::generate_planet_tile(const noise::LayeredTerrain& terra
                 std::to_string(spacing) + " is not a finite tile");
   const double half = 0.5 * static_cast<double>(size - 1) * spacing;
   generate(terrain, Placement{0.0, 0.0, 0.0f, 0.0f, 1.0f, 0.0f, size, face, radius, u0 + half, v0 + half,
-                              static_cast<float>(spacing)});
+                              static_cast<float>(spacing)},
+           front_);
 }
 
-void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Placement& placement) {
+void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Placement& placement,
+                                  Targets& targets, std::optional<Rows> rows) {
   noise::validate(terrain);
   const int size = placement.size;
-  if (!result_.texture || result_.texture->width() != size) {
-    result_ = make_target(size);
-    scratch_ = {};
-    mask_ = {};
-  }
+  if (!targets.result.texture || targets.result.texture->width() != size) targets = Targets{make_target(size), {}, {}};
   const std::size_t count = terrain.layers.size();
-  if (count > 1 && !scratch_.texture) scratch_ = make_target(size);
+  if (count > 1 && !targets.scratch.texture) targets.scratch = make_target(size);
   const bool masked = std::any_of(terrain.layers.begin() + 1, terrain.layers.end(),
                                   [](const auto& layer) { return layer.blend == noise::LayerBlend::mask; });
-  if (masked && !mask_.texture) mask_ = make_target(size);
+  if (masked && !targets.mask.texture) targets.mask = make_target(size);
 
-  // Pass i writes the result when count - 1 - i is even, so the last pass always does.
+  // Pass i writes the result when count - 1 - i is even, so the last pass always does. Every pass reads
+  // only the texel it writes, so a band of rows goes through all the passes on its own.
   auto target_of = [&](std::size_t i) -> const Target& {
-    return (count - 1 - i) % 2 == 0 ? result_ : scratch_;
+    return (count - 1 - i) % 2 == 0 ? targets.result : targets.scratch;
   };
   for (std::size_t i = 0; i < count; ++i) {
     const noise::TerrainLayer& layer = terrain.layers[i];
     const bool uses_mask = i > 0 && layer.blend == noise::LayerBlend::mask;
     if (uses_mask)
-      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, placement, mask_);
+      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, placement, targets.mask, rows);
     draw_pass(layer.noise, layer.shape, i == 0 ? std::nullopt : std::optional(layer.blend),
-              i == 0 ? nullptr : target_of(i - 1).texture.get(), uses_mask ? mask_.texture.get() : nullptr,
-              placement, target_of(i));
+              i == 0 ? nullptr : target_of(i - 1).texture.get(),
+              uses_mask ? targets.mask.texture.get() : nullptr, placement, target_of(i), rows);
   }
 }
 
 void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
                                    std::optional<noise::LayerBlend> blend, const gl::Texture* below,
                                    const gl::Texture* mask, const Placement& placement,
-                                   const Target& target) {
+                                   const Target& target, std::optional<Rows> rows) {
   const int size = placement.size;
   // llvmpipe runs both sides of a branch on a uniform, so the flat map and the planet are two programs.
   const bool planet = placement.planet_face >= 0;
@@ -141,10 +163,15 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  if (rows) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, rows->first, size, rows->count);
+  }
   program.use();
   vertex_array_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 6);
   glBindVertexArray(0);
+  if (rows) glDisable(GL_SCISSOR_TEST);
   gl::check_errors("height map generation");
 }
 
@@ -153,19 +180,16 @@ void HeightmapGenerator::upload(const HeightField& heights) {
     throw Error("HeightmapGenerator::upload: a height map is square, not " + std::to_string(heights.width()) +
                 " x " + std::to_string(heights.height()));
   noise::validate_heightmap_size(heights.width());
-  if (!result_.texture || result_.texture->width() != heights.width()) {
-    result_ = make_target(heights.width());
-    scratch_ = {};
-    mask_ = {};
-  }
+  if (!front_.result.texture || front_.result.texture->width() != heights.width())
+    front_ = Targets{make_target(heights.width()), {}, {}};
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTextureSubImage2D(result_.texture->id(), 0, 0, 0, heights.width(), heights.height(), GL_RED, GL_FLOAT,
+  glTextureSubImage2D(front_.result.texture->id(), 0, 0, 0, heights.width(), heights.height(), GL_RED, GL_FLOAT,
                       heights.data());
   gl::check_errors("height map upload");
 }
 
 HeightField HeightmapGenerator::read_back() const {
-  const gl::Texture& texture = *result_.texture;
+  const gl::Texture& texture = *front_.result.texture;
   HeightField heights(texture.width(), texture.height());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glGetTextureImage(texture.id(), 0, GL_RED, GL_FLOAT, static_cast<GLsizei>(heights.size() * sizeof(float)),

@@ -34,7 +34,15 @@ class HeightmapGenerator {
   void generate_planet_tile(const noise::LayeredTerrain& terrain, double radius, int face, double u0,
                             double v0, double spacing, int size);
 
-  const gl::Texture& texture() const { return *result_.texture; }
+  // Generates rows [first_row, first_row + row_count) of a map into a staging texture, not the one
+  // texture() shows: a viewer spreads a large map over several frames this way and keeps drawing the
+  // previous map meanwhile. A band of another size or terrain than the bands before starts a new map.
+  // publish_staged() then makes the staged map the one texture() shows (a GPU copy).
+  void generate_rows(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window, int size,
+                     int first_row, int row_count);
+  void publish_staged();
+
+  const gl::Texture& texture() const { return *front_.result.texture; }
   // Replaces the height map with `heights` (square, a valid height-map size): what the terrain pipeline's
   // stages made of the generated one. texture() and read_back() then hold it.
   void upload(const HeightField& heights);
@@ -66,18 +74,26 @@ class HeightmapGenerator {
     double planet_u_centre = 0.0, planet_v_centre = 0.0;
     float planet_spacing = 0.0f;
   };
-  void generate(const noise::LayeredTerrain& terrain, const Placement& placement);
+  // The textures one map is made in: the result, the other half of the ping-pong (made for terrains of
+  // two layers or more) and the mask (for terrains with a mask).
+  struct Targets {
+    Target result, scratch, mask;
+  };
+  struct Rows {
+    int first, count;
+  };
+  void generate(const noise::LayeredTerrain& terrain, const Placement& placement, Targets& targets,
+                std::optional<Rows> rows = std::nullopt);
   void draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
                  std::optional<noise::LayerBlend> blend, const gl::Texture* below, const gl::Texture* mask,
-                 const Placement& placement, const Target& target);
+                 const Placement& placement, const Target& target, std::optional<Rows> rows);
 
   NoiseProgramCache programs_;
   gl::Buffer quad_;
   gl::VertexArray vertex_array_;
   NoiseTextureCache noise_textures_;
-  Target result_;
-  Target scratch_;  // the other half of the ping-pong, made for terrains of two layers or more
-  Target mask_;     // made for terrains with a mask
+  Targets front_;    // texture() and read_back()
+  Targets staging_;  // generate_rows()
 };
 
 }  // namespace relief::render

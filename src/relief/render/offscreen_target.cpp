@@ -106,13 +106,15 @@ ImageRgba8 OffscreenTarget::read_pixels() const {
   return image;
 }
 
-ImageRgba8 read_framebuffer(int width, int height) {
+ImageRgba8 read_framebuffer(int width, int height) { return read_framebuffer(0, 0, width, height); }
+
+ImageRgba8 read_framebuffer(int x, int y, int width, int height) {
   ImageRgba8 image;
   image.width = width;
   image.height = height;
   image.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
   flip_rows(image);
   for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;  // screenshots are opaque
   return image;

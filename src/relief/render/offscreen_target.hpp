@@ -44,5 +44,7 @@ void require_target_fits(int width, int height, int samples, const TargetNames& 
 
 // Reads the currently bound framebuffer's colour (the window's back buffer, say), rows top to bottom.
 ImageRgba8 read_framebuffer(int width, int height);
+// The same of the rectangle whose lower left corner is (x, y) in GL's window coordinates.
+ImageRgba8 read_framebuffer(int x, int y, int width, int height);
 
 }  // namespace relief::render

@@ -151,6 +151,24 @@ void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
   lowest_ground_.reset();
 }
 
+bool PlanetTerrain::reload_shaders() {
+  const bool drawing = programs_.reload_if_changed();
+  const bool space = space_program_.reload_if_changed();
+  const bool generator = generator_.reload_shaders();
+  if (generator) {
+    cache_ = TileCache(settings_.capacity);
+    drawn_.clear();
+    lowest_ground_.reset();
+  }
+  return drawing || space || generator;
+}
+
+std::string PlanetTerrain::shader_error() const {
+  if (std::string error = programs_.last_error(); !error.empty()) return error;
+  if (!space_program_.last_error().empty()) return space_program_.last_error();
+  return generator_.shader_error();
+}
+
 void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
   const std::vector<TileKey> leaves = select_planet_tiles(layout_, eye);
   generated_ = 0;
@@ -170,6 +188,8 @@ void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
     if (!lowest_ground_) find_lowest_ground();
     if (!fill || update.generate.empty()) break;
   }
+  pending_tiles_ = static_cast<std::size_t>(
+      std::count_if(leaves.begin(), leaves.end(), [&](const TileKey& key) { return !cache_.ready(key); }));
   gl::check_errors("planet tiles update");
 }
 

@@ -54,6 +54,11 @@ class PlanetTerrain {
 
   // Changes the terrain (not the radius): the tiles are made again, coarse first, from the next update.
   void set_planet(const noise::PlanetParams& planet);
+  // Rebuilds the programs whose files changed on disk (viewer --shader-dir); a changed generator makes
+  // the tiles again. True if one was rebuilt.
+  bool reload_shaders();
+  // The error of the last reload that failed (the previous program stays in use), or empty.
+  std::string shader_error() const;
   const noise::PlanetParams& planet() const { return planet_; }
   void update(const glm::dvec3& eye, bool fill = false);
 
@@ -75,6 +80,8 @@ class PlanetTerrain {
   };
   void draw(const Frame& frame);
   std::size_t drawn_tiles() const { return drawn_.size(); }
+  // Tiles the eye wants that are not generated yet (drawn from a coarser ancestor meanwhile).
+  std::size_t pending_tiles() const { return pending_tiles_; }
   const std::vector<TileKey>& drawn() const { return drawn_; }
   std::size_t resident_tiles() const { return cache_.size(); }
   std::size_t generated_last_update() const { return generated_; }
@@ -100,6 +107,7 @@ class PlanetTerrain {
   std::optional<double> lowest_ground_;  // metres, from the face tiles: see occluder_radius
   std::size_t generated_ = 0;
   std::size_t last_triangle_count_ = 0;
+  std::size_t pending_tiles_ = 0;
   gl::ProgramVariants programs_;  // by wireframe, water, culling
   gl::ReloadableProgram space_program_;
   // One drawn tile as the shaders read it (std430).

@@ -6,6 +6,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 
+#include "relief/core/error.hpp"
+#include "relief/noise/heightmap.hpp"
 #include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
 
@@ -28,7 +30,14 @@ TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset
       cpu_generation_(cpu_generation),
       renderer_(library, preset.grid_size) {
   validate(preset_);
-  regenerate();
+  regenerate();  // the first map is made at once, live or not: there is nothing to draw before it
+}
+
+TerrainScene::~TerrainScene() = default;
+
+TerrainScene::CpuJob::~CpuJob() {
+  cancel = true;
+  if (thread.joinable()) thread.join();
 }
 
 void TerrainScene::set_preset(const TerrainPreset& preset) {
@@ -37,10 +46,116 @@ void TerrainScene::set_preset(const TerrainPreset& preset) {
   const bool regenerate_needed = !same_generation(preset, preset_);
   preset_ = preset;
   renderer_.set_grid_size(preset_.grid_size);
-  if (regenerate_needed) regenerate();
+  if (!regenerate_needed) {
+    if (same_generation(preset_, drawn_preset_)) drawn_preset_ = preset_;
+    return;
+  }
+  if (live_stages_ && generation_count_ > 0) {
+    start_live_generation();
+  } else {
+    regenerate();
+  }
+}
+
+TerrainScene::GenerationStatus TerrainScene::generation_status() const {
+  GenerationStatus status;
+  if (cpu_job_) {
+    status.running = true;
+    status.size = preset_.heightmap_size;
+    status.fraction = static_cast<double>(cpu_job_->rows_done.load()) / preset_.heightmap_size;
+  } else if (gpu_next_row_) {
+    status.running = true;
+    status.size = preset_.heightmap_size;
+    status.fraction = static_cast<double>(*gpu_next_row_) / preset_.heightmap_size;
+  }
+  return status;
+}
+
+void TerrainScene::cancel_generation() {
+  if (!cpu_job_ && !gpu_next_row_) return;
+  cpu_job_.reset();  // cancels and joins
+  gpu_next_row_.reset();
+  // Back to what the drawn map was made of; the settings that need no map (shading, ...) stay.
+  preset_.terrain = drawn_preset_.terrain;
+  preset_.stages = drawn_preset_.stages;
+  preset_.window = drawn_preset_.window;
+  preset_.heightmap_size = drawn_preset_.heightmap_size;
+}
+
+void TerrainScene::start_live_generation() {
+  cpu_job_.reset();
+  gpu_next_row_.reset();
+  worker_.stop();  // its heights belong to the map being replaced
+  if (cpu_generation_) {
+    auto job = std::make_unique<CpuJob>();
+    CpuJob* raw = job.get();
+    job->thread = std::thread([raw, terrain = preset_.terrain, window = preset_.window,
+                               size = preset_.heightmap_size] {
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        noise::CpuGeneration how;
+        how.rows_done = &raw->rows_done;
+        how.cancel = &raw->cancel;
+        raw->heights = noise::generate_heightmap_cpu(terrain, window, size, how);
+      } catch (const std::exception& error) {
+        raw->error = error.what();
+      }
+      raw->milliseconds =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      raw->finished = true;
+    });
+    cpu_job_ = std::move(job);
+  } else {
+    gpu_next_row_ = 0;
+    gpu_generation_ms_ = 0.0;
+  }
+}
+
+bool TerrainScene::advance_live_generation() {
+  if (cpu_job_) {
+    if (!cpu_job_->finished) return false;
+    cpu_job_->thread.join();
+    std::unique_ptr<CpuJob> job = std::move(cpu_job_);
+    if (!job->error.empty()) throw Error(job->error);
+    finish_generation(std::move(job->heights), job->milliseconds);
+    return true;
+  }
+  if (!gpu_next_row_) return false;
+  // One band a frame, sized so that a band takes about the budget; glFinish makes the time the GPU's.
+  const int size = preset_.heightmap_size;
+  const int rows = std::clamp(gpu_band_rows_, 1, size - *gpu_next_row_);
+  const auto start = std::chrono::steady_clock::now();
+  generator_.generate_rows(preset_.terrain, preset_.window, size, *gpu_next_row_, rows);
+  glFinish();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  gpu_generation_ms_ += ms;
+  const double ms_per_row = ms / rows;
+  gpu_band_rows_ = std::clamp(static_cast<int>(band_budget_ms / std::max(ms_per_row, 1e-4)), 1, size);
+  *gpu_next_row_ += rows;
+  if (*gpu_next_row_ < size) return false;
+  gpu_next_row_.reset();
+  generator_.publish_staged();
+  finish_generation(generator_.read_back(), gpu_generation_ms_);
+  return true;
+}
+
+void TerrainScene::finish_generation(HeightField layer_map, double milliseconds) {
+  last_generation_ms_ = milliseconds;
+  if (cpu_generation_) generator_.upload(layer_map);
+  masks_.clear();
+  worker_.stop();
+  layer_heights_ = preset_.stages.empty() ? HeightField() : layer_map;
+  drawn_heights_ = std::move(layer_map);
+  drawn_preset_ = preset_;
+  start_stages();
+  ++generation_count_;
+  ++heights_version_;
+  mask_stale_ = true;
 }
 
 void TerrainScene::regenerate() {
+  cpu_job_.reset();
+  gpu_next_row_.reset();
   HeightField cpu_heights;
   if (cpu_generation_) {
     const auto start = std::chrono::steady_clock::now();
@@ -52,12 +167,14 @@ void TerrainScene::regenerate() {
     generation_timer_.begin();
     generator_.generate(preset_.terrain, preset_.window, preset_.heightmap_size);
     generation_timer_.end();
+    gpu_timing_pending_ = true;
   }
   auto layer_map = [&] { return cpu_generation_ ? std::move(cpu_heights) : generator_.read_back(); };
   masks_.clear();
   if (live_stages_) {
     worker_.stop();
-    layer_heights_ = preset_.stages.empty() ? HeightField() : layer_map();
+    drawn_heights_ = layer_map();
+    layer_heights_ = preset_.stages.empty() ? HeightField() : drawn_heights_;
     start_stages();  // the texture holds the layer stack's map already
   } else if (!preset_.stages.empty()) {
     const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
@@ -69,16 +186,37 @@ void TerrainScene::regenerate() {
       stage_runner_->run(maps, preset_.stages, stage_progress_);
     }
     generator_.upload(maps.height);
+    drawn_heights_ = std::move(maps.height);
     masks_ = std::move(maps.masks);
+  } else {
+    drawn_heights_ = layer_map();
   }
+  drawn_preset_ = preset_;
   ++generation_count_;
   ++heights_version_;
   mask_stale_ = true;
 }
 
+std::optional<float> TerrainScene::surface_height(double x, double z) const {
+  const HeightField& h = drawn_heights_;
+  const noise::WorldWindow& w = drawn_preset_.window;
+  if (h.empty() || h.width() < 2) return std::nullopt;
+  const double extent = static_cast<double>(w.extent);
+  const double u = (x - w.origin_x) / extent * (h.width() - 1), v = (z - w.origin_z) / extent * (h.height() - 1);
+  if (!(u >= 0.0 && v >= 0.0 && u <= h.width() - 1 && v <= h.height() - 1)) return std::nullopt;
+  const int i = std::min(static_cast<int>(u), h.width() - 2), j = std::min(static_cast<int>(v), h.height() - 2);
+  const auto fu = static_cast<float>(u - i), fv = static_cast<float>(v - j);
+  const float top = h.at(i, j) + (h.at(i + 1, j) - h.at(i, j)) * fu;
+  const float bottom = h.at(i, j + 1) + (h.at(i + 1, j + 1) - h.at(i, j + 1)) * fu;
+  const float ground = (top + (bottom - top) * fv) * preset_.shading.height_scale;
+  const bool water = preset_.shading.water;
+  return water ? std::max(ground, preset_.shading.sea_level * preset_.shading.height_scale) : ground;
+}
+
 void TerrainScene::rerun_stages() {
   if (!live_stages_ || preset_.stages.empty() || layer_heights_.empty()) return;
   generator_.upload(layer_heights_);
+  drawn_heights_ = layer_heights_;
   ++heights_version_;
   start_stages();
 }
@@ -94,19 +232,21 @@ void TerrainScene::start_stages() {
 
 bool TerrainScene::update() {
   if (!live_stages_) return false;
+  const bool generated = advance_live_generation();
   std::optional<HeightField> heights = worker_.take_heights();
   // Heights of another size belong to a run that a regeneration at another size has replaced.
   const bool fits =
       heights && heights->width() == preset_.heightmap_size && heights->height() == preset_.heightmap_size;
   if (fits) {
     generator_.upload(*heights);
+    drawn_heights_ = std::move(*heights);
     ++heights_version_;
   }
   if (auto masks = worker_.take_masks()) {
     masks_ = std::move(*masks);
     mask_stale_ = true;
   }
-  return fits;
+  return fits || generated;
 }
 
 void TerrainScene::show_mask(std::string_view name) {
@@ -128,8 +268,13 @@ std::string TerrainScene::shader_error() const {
 }
 
 void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRenderer::View& view) {
-  const double generation = cpu_generation_ ? -1.0 : generation_timer_.last_ms();
-  if (generation >= 0.0) last_generation_ms_ = generation;
+  if (gpu_timing_pending_) {
+    const double generation = generation_timer_.last_ms();
+    if (generation >= 0.0) {
+      last_generation_ms_ = generation;
+      gpu_timing_pending_ = false;
+    }
+  }
   TerrainRenderer::Frame frame;
   frame.heightmap = &generator_.texture();
   frame.heightmap_generation = heights_version_;

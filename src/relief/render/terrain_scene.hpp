@@ -1,7 +1,10 @@
 #pragma once
 
+#include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <string_view>
 
 #include "relief/core/image.hpp"
@@ -31,10 +34,31 @@ class TerrainScene {
   TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset& preset,
                terrain::StageProgress stage_progress = {}, bool live_stages = false,
                bool cpu_generation = false);
+  ~TerrainScene();
+  TerrainScene(const TerrainScene&) = delete;
+  TerrainScene& operator=(const TerrainScene&) = delete;
 
   // Takes new settings; regenerates the height map only if layers, stages, window or size differ.
+  // Live: the regeneration runs in the background (a thread on the CPU path, bands of rows across frames
+  // on the GPU path, each given about `band_budget_ms`) while the previous map is drawn; update() takes
+  // the new map when it is complete. A new preset during a regeneration restarts it.
   void set_preset(const TerrainPreset& preset);
   const TerrainPreset& preset() const { return preset_; }
+
+  struct GenerationStatus {
+    bool running = false;   // a live regeneration is under way
+    double fraction = 0.0;  // of its rows
+    int size = 0;           // of the map being made
+  };
+  GenerationStatus generation_status() const;
+  // Live: stops the regeneration under way and goes back to the preset whose map is drawn.
+  void cancel_generation();
+  // The layer stack's (or the stages') heights that are drawn, on the CPU: ground height queries.
+  const HeightField& drawn_heights() const { return drawn_heights_; }
+  // The drawn surface's height at world (x, z), bilinear, times the height scale, or the sea where it is
+  // higher; nullopt outside the window.
+  std::optional<float> surface_height(double x, double z) const;
+  double band_budget_ms = 8.0;
 
   // Live stages: takes the worker's newest heights (and its masks once it has finished) into the drawn
   // map; call once a frame on the GL thread. True when the drawn map changed.
@@ -64,7 +88,29 @@ class TerrainScene {
 
  private:
   void regenerate();
+  void start_live_generation();
+  bool advance_live_generation();  // true when it finished and the map changed
+  void finish_generation(HeightField layer_map, double milliseconds);
   void start_stages();  // live: the worker on layer_heights_
+
+  // A live regeneration on the CPU path: its own thread, cancelled and joined by its owner.
+  struct CpuJob {
+    std::atomic<bool> cancel{false};
+    std::atomic<bool> finished{false};
+    std::atomic<int> rows_done{0};
+    HeightField heights;
+    std::string error;
+    double milliseconds = 0.0;
+    std::thread thread;
+    ~CpuJob();
+  };
+  std::unique_ptr<CpuJob> cpu_job_;
+  // A live regeneration on the GPU path: the next band's first row, and rows a band.
+  std::optional<int> gpu_next_row_;
+  int gpu_band_rows_ = 32;
+  double gpu_generation_ms_ = 0.0;
+  TerrainPreset drawn_preset_;  // whose map is drawn: what cancel_generation() goes back to
+  HeightField drawn_heights_;
 
   TerrainPreset preset_;
   HeightmapGenerator generator_;
@@ -83,6 +129,7 @@ class TerrainScene {
   terrain::StageWorker worker_;
   TerrainRenderer renderer_;
   gl::GpuTimer generation_timer_;
+  bool gpu_timing_pending_ = false;  // the timer's result of the last GPU generation is not read yet
   int generation_count_ = 0;
   double last_generation_ms_ = -1.0;
 };

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <array>
+#include <bitset>
+#include <deque>
+#include <glm/vec2.hpp>
+
+struct GLFWwindow;
+
+namespace relief::app {
+
+// What the user did during one frame, as the camera controllers read it. It is plain data so that the
+// controllers are tested without a window: a test fills one in and calls update().
+struct InputFrame {
+  static constexpr int key_count = 349;  // GLFW_KEY_LAST + 1
+  enum Button { left = 0, right = 1, middle = 2 };
+
+  float seconds = 0.0f;  // since the previous frame, as measured (the controllers cap it)
+  // Dear ImGui uses the mouse (the cursor is over the panel, or a widget is held) or the keyboard (a
+  // text field has focus): the 3D view then ignores them.
+  bool ui_wants_mouse = false;
+  bool ui_wants_keyboard = false;
+  glm::dvec2 cursor{0.0};        // window pixels, y down
+  glm::dvec2 cursor_delta{0.0};  // since the previous frame, while a button drags in the 3D view
+  glm::ivec2 window_size{1, 1};
+  std::array<bool, 3> held{};     // buttons down at the end of the frame, pressed in the 3D view
+  std::array<bool, 3> pressed{};  // went down during the frame in the 3D view
+  bool double_clicked = false;    // a left double click in the 3D view, at `cursor`
+  double scroll = 0.0;            // wheel clicks towards the scene, in the 3D view
+  std::bitset<key_count> keys_held;
+  // Pressed at some time during the frame, released or not: a tap shorter than a frame still moves.
+  std::bitset<key_count> keys_pressed;
+
+  bool key(int glfw_key) const;  // held or tapped during the frame; false while a text field has focus
+};
+
+// Collects GLFW's input callbacks between frames into an InputFrame, and feeds Dear ImGui's mouse
+// buttons one change per frame: ImGui 1.86 reads the button state once a frame, so two clicks that
+// arrive within one slow frame would otherwise count as one (the seed's "+" dropped clicks).
+class InputQueue {
+ public:
+  // Installs the callbacks (after ImGui's back end, whose callbacks these chain to).
+  explicit InputQueue(GLFWwindow* window);
+  InputQueue(const InputQueue&) = delete;
+  InputQueue& operator=(const InputQueue&) = delete;
+
+  // Call after ImGui_ImplGlfw_NewFrame and before ImGui::NewFrame: replaces the mouse buttons ImGui's
+  // back end read with the next queued change of each.
+  void feed_imgui();
+  // Call after ImGui::NewFrame (so ImGui's wants are this frame's): what happened since the last call.
+  InputFrame take(float seconds);
+
+ private:
+  static InputQueue& of(GLFWwindow* window);
+  struct ButtonEvent {
+    int button;
+    bool down;
+    glm::dvec2 at;
+  };
+  GLFWwindow* window_;
+  std::deque<ButtonEvent> imgui_buttons_;  // changes not yet shown to ImGui
+  std::array<bool, 3> imgui_down_{};
+  std::bitset<InputFrame::key_count> keys_pressed_;
+  std::array<bool, 3> pressed_{};
+  bool double_clicked_ = false;
+  double last_click_time_ = -1.0;
+  glm::dvec2 last_click_at_{0.0};
+  double scroll_ = 0.0;
+  glm::dvec2 last_cursor_{0.0};
+  std::array<bool, 3> dragging_{};  // a drag that began in the 3D view, not on the panel
+};
+
+}  // namespace relief::app
