@@ -28,53 +28,50 @@ InputQueue::InputQueue(GLFWwindow* window) : window_(window) {
     InputQueue& queue = of(w);
     glm::dvec2 at;
     glfwGetCursorPos(w, &at.x, &at.y);
-    queue.imgui_buttons_.push_back({button, action == GLFW_PRESS, at});
-    const auto b = static_cast<std::size_t>(button);
-    if (action != GLFW_PRESS) return;
-    // A press over the panel belongs to ImGui; WantCaptureMouse is the last frame's, which is the
-    // hover state the user saw when they clicked.
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    queue.pressed_[b] = true;
-    queue.dragging_[b] = true;
-    if (button == GLFW_MOUSE_BUTTON_LEFT) {
-      const double now = glfwGetTime();
-      const glm::dvec2 moved = at - queue.last_click_at_;
-      if (now - queue.last_click_time_ < 0.35 && std::abs(moved.x) < 5.0 && std::abs(moved.y) < 5.0) {
-        queue.double_clicked_ = true;
-        queue.last_click_time_ = -1.0;  // a third click starts a new pair
-      } else {
-        queue.last_click_time_ = now;
-      }
-      queue.last_click_at_ = at;
-    }
+    const ButtonEvent event{button, action == GLFW_PRESS, at, glfwGetTime()};
+    queue.imgui_changes_.push_back({button, event.down, at});
+    if (event.down) queue.presses_.push_back(event);
   });
   glfwSetScrollCallback(window, [](GLFWwindow* w, double x, double y) {
     ImGui_ImplGlfw_ScrollCallback(w, x, y);
-    if (!ImGui::GetIO().WantCaptureMouse) of(w).scroll_ += y;
+    glm::dvec2 at;
+    glfwGetCursorPos(w, &at.x, &at.y);
+    of(w).scrolls_.push_back({y, at});
   });
   glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
     ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
-    if (action == GLFW_PRESS && key >= 0 && key < InputFrame::key_count)
-      of(w).keys_pressed_.set(static_cast<std::size_t>(key));
+    if (key < 0 || key >= InputFrame::key_count || action == GLFW_REPEAT) return;
+    InputQueue& queue = of(w);
+    queue.imgui_changes_.push_back({key + key_offset, action == GLFW_PRESS, {}});
+    if (action == GLFW_PRESS) queue.keys_pressed_.set(static_cast<std::size_t>(key));
   });
 }
 
 void InputQueue::feed_imgui() {
   ImGuiIO& io = ImGui::GetIO();
-  for (int b = 0; b < 3; ++b) {
-    // One change per frame: the rest wait, in order, for the frames after.
-    for (auto event = imgui_buttons_.begin(); event != imgui_buttons_.end(); ++event) {
-      if (event->button != b) continue;
-      imgui_down_[static_cast<std::size_t>(b)] = event->down;
-      io.MousePos = ImVec2(static_cast<float>(event->at.x), static_cast<float>(event->at.y));
-      imgui_buttons_.erase(event);
-      break;
-    }
-    io.MouseDown[b] = imgui_down_[static_cast<std::size_t>(b)];
+  std::bitset<InputFrame::key_count + key_offset> changed;
+  while (!imgui_changes_.empty()) {
+    const Change change = imgui_changes_.front();
+    const auto index = static_cast<std::size_t>(change.what);
+    if (changed[index]) break;
+    changed.set(index);
+    imgui_down_[index] = change.down;
+    if (change.what < key_offset)
+      io.MousePos = ImVec2(static_cast<float>(change.at.x), static_cast<float>(change.at.y));
+    imgui_changes_.pop_front();
   }
+  for (int b = 0; b < key_offset; ++b) io.MouseDown[b] = imgui_down_[static_cast<std::size_t>(b)];
+  constexpr int imgui_keys = IM_ARRAYSIZE(io.KeysDown);
+  for (int key = 0; key < InputFrame::key_count && key < imgui_keys; ++key)
+    io.KeysDown[key] = imgui_down_[static_cast<std::size_t>(key + key_offset)];
+  auto down = [&](int key) { return imgui_down_[static_cast<std::size_t>(key + key_offset)]; };
+  io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
+  io.KeyShift = down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
+  io.KeyAlt = down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT);
+  io.KeySuper = down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER);
 }
 
-InputFrame InputQueue::take(float seconds) {
+InputFrame InputQueue::take(float seconds, const glm::dvec4& view) {
   InputFrame frame;
   const ImGuiIO& io = ImGui::GetIO();
   frame.seconds = seconds;
@@ -82,27 +79,45 @@ InputFrame InputQueue::take(float seconds) {
   frame.ui_wants_keyboard = io.WantCaptureKeyboard || io.WantTextInput;
   glfwGetCursorPos(window_, &frame.cursor.x, &frame.cursor.y);
   glfwGetWindowSize(window_, &frame.window_size.x, &frame.window_size.y);
+  // ImGui windows over the view (a menu, a dialog) take what happens over them.
+  const bool over_imgui = ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) || ImGui::IsAnyItemActive();
+  auto in_view = [&](const glm::dvec2& at) {
+    return at.x >= view.x && at.y >= view.y && at.x < view.z && at.y < view.w && !over_imgui;
+  };
+  for (const ButtonEvent& press : presses_) {
+    if (!in_view(press.at)) continue;
+    const auto b = static_cast<std::size_t>(press.button);
+    frame.pressed[b] = true;
+    dragging_[b] = true;
+    if (press.button != GLFW_MOUSE_BUTTON_LEFT) continue;
+    const glm::dvec2 moved = press.at - last_click_at_;
+    if (press.time - last_click_time_ < 0.35 && std::abs(moved.x) < 5.0 && std::abs(moved.y) < 5.0) {
+      frame.double_clicked = true;
+      last_click_time_ = -1.0;  // a third click starts a new pair
+    } else {
+      last_click_time_ = press.time;
+    }
+    last_click_at_ = press.at;
+  }
+  presses_.clear();
+  for (const ScrollEvent& scroll : scrolls_)
+    if (in_view(scroll.at)) frame.scroll += scroll.clicks;
+  scrolls_.clear();
   bool any_drag = false;
   for (int b = 0; b < 3; ++b) {
     const auto i = static_cast<std::size_t>(b);
     const bool down = glfwGetMouseButton(window_, b) == GLFW_PRESS;
     // A drag lives from a press in the 3D view to the release, wherever the cursor goes meanwhile.
-    dragging_[i] = dragging_[i] && (down || pressed_[i]);
+    dragging_[i] = dragging_[i] && (down || frame.pressed[i]);
     frame.held[i] = dragging_[i];
-    frame.pressed[i] = pressed_[i];
     any_drag |= dragging_[i];
   }
   if (any_drag) frame.cursor_delta = frame.cursor - last_cursor_;
   last_cursor_ = frame.cursor;
-  frame.double_clicked = double_clicked_;
-  frame.scroll = scroll_;
   for (int key = GLFW_KEY_SPACE; key < InputFrame::key_count; ++key)
     if (glfwGetKey(window_, key) == GLFW_PRESS) frame.keys_held.set(static_cast<std::size_t>(key));
   frame.keys_pressed = keys_pressed_;
   keys_pressed_.reset();
-  pressed_ = {};
-  double_clicked_ = false;
-  scroll_ = 0.0;
   return frame;
 }
 

@@ -4,6 +4,7 @@
 #include <bitset>
 #include <deque>
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 struct GLFWwindow;
 
@@ -35,8 +36,9 @@ struct InputFrame {
 };
 
 // Collects GLFW's input callbacks between frames into an InputFrame, and feeds Dear ImGui's mouse
-// buttons one change per frame: ImGui 1.86 reads the button state once a frame, so two clicks that
-// arrive within one slow frame would otherwise count as one (the seed's "+" dropped clicks).
+// buttons and keys in order, at most one change of each per frame: ImGui 1.86 reads their state once a
+// frame, so two clicks within one slow frame would count as one (the seed's "+" dropped clicks) and a
+// key pressed and released within a frame (Enter in a dialog) would not count at all.
 class InputQueue {
  public:
   // Installs the callbacks (after ImGui's back end, whose callbacks these chain to).
@@ -44,11 +46,15 @@ class InputQueue {
   InputQueue(const InputQueue&) = delete;
   InputQueue& operator=(const InputQueue&) = delete;
 
-  // Call after ImGui_ImplGlfw_NewFrame and before ImGui::NewFrame: replaces the mouse buttons ImGui's
-  // back end read with the next queued change of each.
+  // Call after ImGui_ImplGlfw_NewFrame and before ImGui::NewFrame: replaces the mouse buttons and keys
+  // ImGui's back end read with the queued changes, oldest first, up to the first that would change a
+  // button or key a second time this frame (the rest wait for the next frames, in order).
   void feed_imgui();
   // Call after ImGui::NewFrame (so ImGui's wants are this frame's): what happened since the last call.
-  InputFrame take(float seconds);
+  // Presses and wheel turns count for the 3D view where they happened inside `view` (window pixels,
+  // y down: left, top, right, bottom) and not over an ImGui window: where the cursor was at the event,
+  // not where it is now, since several events can arrive within one slow frame.
+  InputFrame take(float seconds, const glm::dvec4& view);
 
  private:
   static InputQueue& of(GLFWwindow* window);
@@ -56,16 +62,27 @@ class InputQueue {
     int button;
     bool down;
     glm::dvec2 at;
+    double time;
+  };
+  struct ScrollEvent {
+    double clicks;
+    glm::dvec2 at;
   };
   GLFWwindow* window_;
-  std::deque<ButtonEvent> imgui_buttons_;  // changes not yet shown to ImGui
-  std::array<bool, 3> imgui_down_{};
+  // A change not yet shown to ImGui: a mouse button (0-2) or a key (GLFW code + 3).
+  struct Change {
+    int what;
+    bool down;
+    glm::dvec2 at;
+  };
+  static constexpr int key_offset = 3;
+  std::deque<Change> imgui_changes_;
+  std::bitset<InputFrame::key_count + key_offset> imgui_down_;
+  std::deque<ButtonEvent> presses_;  // since the last take(), for the 3D view
+  std::deque<ScrollEvent> scrolls_;
   std::bitset<InputFrame::key_count> keys_pressed_;
-  std::array<bool, 3> pressed_{};
-  bool double_clicked_ = false;
   double last_click_time_ = -1.0;
   glm::dvec2 last_click_at_{0.0};
-  double scroll_ = 0.0;
   glm::dvec2 last_cursor_{0.0};
   std::array<bool, 3> dragging_{};  // a drag that began in the 3D view, not on the panel
 };

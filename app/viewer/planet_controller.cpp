@@ -41,9 +41,13 @@ void PlanetController::update(const InputFrame& input) {
     return;
   }
   if (input.held[InputFrame::left]) {
-    // The ground under the cursor follows it: a pixel is about altitude / pixels-per-radian metres.
-    const double metres_per_pixel =
-        camera_.altitude() / (0.5 * std::max(input.window_size.y, 1) / std::tan(0.5 * view_fov_deg * degree));
+    // The ground under the cursor follows it. A pixel at the ground below, `altitude` away, is
+    // altitude / pixels-per-radian metres there; the camera moves along its own sphere, radius + altitude
+    // from the centre, so its step is larger by that ratio.
+    const double altitude = camera_.altitude();
+    const double metres_per_pixel = altitude / (0.5 * std::max(input.window_size.y, 1) /
+                                                std::tan(0.5 * view_fov_deg * degree)) *
+                                    (radius_ + altitude) / radius_;
     // Dragging right moves the camera west (left), so the ground under the cursor goes right with it.
     camera_.move(dy * metres_per_pixel, dx * metres_per_pixel);
   }

@@ -102,11 +102,14 @@ double median_of(const std::deque<double>& values) {
   return sorted[sorted.size() / 2];
 }
 
+// relief-20261221-175600-1.png: the clock to the second and a count, so two screenshots within one
+// second do not overwrite each other.
 std::string timestamped_name() {
+  static int count = 0;
   const std::time_t now = std::time(nullptr);
   char buffer[64];
-  std::strftime(buffer, sizeof buffer, "relief-%Y%m%d-%H%M%S.png", std::localtime(&now));
-  return buffer;
+  std::strftime(buffer, sizeof buffer, "relief-%Y%m%d-%H%M%S", std::localtime(&now));
+  return std::string(buffer) + "-" + std::to_string(++count) + ".png";
 }
 
 // "1.23 km" from 1230 m, "340 m" below a kilometre.
@@ -168,14 +171,12 @@ void export_heightmap(ViewerState& state, render::TerrainScene& scene, const std
   state.status = "exported " + out.string() + " and its sidecar" +
                  (with_masks ? " with " + std::to_string(scene.masks().size()) + " masks" : std::string()) +
                  (eroding ? " (erosion still running: the heights reached so far)" : "");
-  log::info(state.status);
 }
 
 void save_screenshot(ViewerState& state, const std::string& path, int x, int y, int width, int height) {
   try {
     io::write_png_rgba8(path, render::read_framebuffer(x, y, width, height));
     state.status = "saved " + path;
-    log::info("screenshot saved to " + path);
   } catch (const Error& error) {
     state.status = error.what();
     log::error(error.what());
@@ -331,7 +332,9 @@ int run_viewer(const ViewerOptions& options) {
   double shader_check_seconds = 0.0;
   int erosion_tenth_drawn = -1;
   bool generation_said = false;
+  // RELIEF_VIEWER_TRACE=1: a line per frame with the camera and the editing state, for scripted tests.
   const bool trace = std::getenv("RELIEF_VIEWER_TRACE") != nullptr;
+  std::string logged_status;
   // --frames counts the frames drawn once live erosion and generation have finished, so a scripted
   // screenshot shows the finished terrain.
   int counted_frames = 0;
@@ -367,7 +370,17 @@ int run_viewer(const ViewerOptions& options) {
     int window_width = 1, window_height = 1, width = 0, height = 0;
     glfwGetWindowSize(window, &window_width, &window_height);
     glfwGetFramebufferSize(window, &width, &height);
-    InputFrame in = input.take(seconds);
+
+    // The 3D view: the window right of the panel and above the status bar (pixels, y down).
+    // The panel keeps at most 60 % of the window, so a small window still shows the terrain.
+    const float widest_panel = static_cast<float>(window_width) * 0.6f;
+    const float panel =
+        state.panel_visible ? std::clamp(state.panel_width, std::min(min_panel_width, widest_panel), widest_panel) : 0.0f;
+    const float view_left = std::min(panel, static_cast<float>(window_width - 1));
+    const glm::ivec2 view_size(std::max(1, window_width - static_cast<int>(view_left)),
+                               std::max(1, window_height - static_cast<int>(status_bar_height)));
+
+    InputFrame in = input.take(seconds, glm::dvec4(static_cast<double>(view_left), 0.0, window_width, view_size.y));
 
     // Keys: shortcuts, never while a text field has the keyboard.
     const bool ctrl = in.key(GLFW_KEY_LEFT_CONTROL) || in.key(GLFW_KEY_RIGHT_CONTROL);
@@ -376,7 +389,8 @@ int run_viewer(const ViewerOptions& options) {
       return !in.ui_wants_keyboard && in.keys_pressed[static_cast<std::size_t>(key)];
     };
     const bool dialog_open = state.dialog.is_open || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
-    bool undo = false, redo = false, save = false, open = false, screenshot = false;
+    bool undo = false, redo = false, save = false, open = false, screenshot = false, export_map = false,
+         export_picture = false;
     if (!dialog_open) {
       if (pressed(GLFW_KEY_TAB) && !ctrl) state.panel_visible = !state.panel_visible;
       if (pressed(GLFW_KEY_F) && !ctrl && !in.held[InputFrame::right]) frame_camera(state.edited);
@@ -385,6 +399,8 @@ int run_viewer(const ViewerOptions& options) {
       redo = ctrl && ((shift && pressed(GLFW_KEY_Z)) || pressed(GLFW_KEY_Y));
       save = ctrl && pressed(GLFW_KEY_S);
       open = ctrl && pressed(GLFW_KEY_O);
+      export_map = ctrl && !shift && pressed(GLFW_KEY_E) && window_mode;
+      export_picture = ctrl && shift && pressed(GLFW_KEY_E);
       if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     if (glfwWindowShouldClose(window) && options.frames == 0) {
@@ -396,14 +412,6 @@ int run_viewer(const ViewerOptions& options) {
         break;
       }
     }
-
-    // The 3D view: the window right of the panel and above the status bar (pixels, y down).
-    const float panel = state.panel_visible ? std::clamp(state.panel_width, min_panel_width,
-                                                         std::max(min_panel_width, static_cast<float>(window_width) * 0.6f))
-                                            : 0.0f;
-    const float view_left = std::min(panel, static_cast<float>(window_width - 1));
-    const glm::ivec2 view_size(std::max(1, window_width - static_cast<int>(view_left)),
-                               std::max(1, window_height - static_cast<int>(status_bar_height)));
 
     // The panel: a sidebar on the left, the full height above the status bar; it cannot leave the window.
     TerrainPreset& p = state.edited;
@@ -454,16 +462,8 @@ int run_viewer(const ViewerOptions& options) {
                                             {{"my presets", library.user_folder()}}});
           }
           ImGui::Separator();
-          if (ImGui::MenuItem("Export height map...", nullptr, false, window_mode)) {
-            state.dialog_purpose = DialogPurpose::export_heightmap;
-            open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map", {},
-                                            {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, p.name + ".png", {}});
-          }
-          if (ImGui::MenuItem("Export render...")) {
-            state.dialog_purpose = DialogPurpose::export_render;
-            open_file_dialog(state.dialog,
-                             {FileDialogMode::save, "Export render", {}, {".png"}, p.name + "-render.png", {}});
-          }
+          export_map |= ImGui::MenuItem("Export height map...", "Ctrl+E", false, window_mode);
+          export_picture |= ImGui::MenuItem("Export render...", "Ctrl+Shift+E");
           ImGui::Separator();
           if (ImGui::MenuItem("Reset to defaults...")) state.confirm_defaults = true;
           if (ImGui::MenuItem("Quit", "Esc")) glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -626,6 +626,15 @@ int run_viewer(const ViewerOptions& options) {
     }
 
     // Dialogs and questions.
+    if (export_map) {
+      state.dialog_purpose = DialogPurpose::export_heightmap;
+      open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map (and the masks of its stages)", {},
+                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, p.name + ".png", {}});
+    }
+    if (export_picture) {
+      state.dialog_purpose = DialogPurpose::export_render;
+      open_file_dialog(state.dialog, {FileDialogMode::save, "Export render", {}, {".png"}, p.name + "-render.png", {}});
+    }
     if (open) {
       state.dialog_purpose = DialogPurpose::open_preset;
       open_file_dialog(state.dialog, {FileDialogMode::open, "Open preset", library.shipped_folder(), {".json"}, "",
@@ -641,7 +650,6 @@ int run_viewer(const ViewerOptions& options) {
         state.confirmed_file = file;
         state.history->mark_saved();
         state.status = "saved " + file.string();
-        log::info(state.status);
       } catch (const Error& error) {
         state.status = error.what();
       }
@@ -725,7 +733,6 @@ int run_viewer(const ViewerOptions& options) {
             }
             io::write_png_rgba8(*chosen, image);
             state.status = "rendered " + chosen->string();
-            log::info(state.status);
             break;
           }
           case DialogPurpose::none:
@@ -796,6 +803,8 @@ int run_viewer(const ViewerOptions& options) {
         handed.heightmap_size = std::min(p.heightmap_size, 257);
       }
     }
+    // A band of a GPU generation may take half a usual frame: frames stay under 1.5 x the median.
+    scene.band_budget_ms = std::max(8.0, 0.5 * median_of(state.frame_ms));
     try {
       scene.set_preset(handed);  // regenerates only when a generation parameter changed
     } catch (const Error& error) {
@@ -974,6 +983,12 @@ int run_viewer(const ViewerOptions& options) {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    // Every message of the status bar also goes to the log, where scripts and bug reports find it.
+    if (state.status != logged_status) {
+      std::printf("status: %s\n", state.status.c_str());
+      std::fflush(stdout);
+      logged_status = state.status;
+    }
     if (trace) {
       const render::Camera view = state.camera.camera();
       std::printf("trace: frame %d ms %.2f eye %.2f %.2f %.2f yaw %.2f pitch %.2f above %.2f flying %d speed %.3f "

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <filesystem>
 #include <string>
@@ -27,6 +28,7 @@ class TempFolder {
     std::filesystem::create_directories(path);
   }
   ~TempFolder() {
+    if (std::getenv("RELIEF_KEEP_TEMP")) return;
     std::error_code ignored;
     std::filesystem::remove_all(path, ignored);
   }

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "../support/temp_folder.hpp"
+#include "viewer_session.hpp"
 #include "relief/io/png.hpp"
 
 namespace fs = std::filesystem;
@@ -172,4 +175,228 @@ TEST(Viewer, ErodesLiveAndShowsTheFinishedTerrain) {
     for (int x = 420; x < eroded.width; x += 2)  // right of the panel
       differ += std::abs(int(eroded.pixel(x, y)[1]) - int(plain.pixel(x, y)[1])) > 8;
   EXPECT_GT(differ, 500) << "the screenshot does not show the eroded terrain";
+}
+
+// ---- The viewer driven by scripted input (viewer_session.hpp) ----
+
+namespace {
+using relief::test::ViewerRun;
+using relief::test::run_viewer_session;
+
+double distance(const ViewerRun::Frame& a, const ViewerRun::Frame& b) {
+  const double dx = a.eye[0] - b.eye[0], dy = a.eye[1] - b.eye[1], dz = a.eye[2] - b.eye[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+// The seed's "+" of the default preset's only layer, in window pixels (ImGui's built-in font and the
+// panel's fixed layout put it there).
+constexpr const char* seed_plus = "267 363";
+}  // namespace
+
+TEST(ViewerSession, KeysAloneDoNotFlyAndTheRightButtonFliesAtACappedSpeed) {
+  const TempFolder temp("relief-session-fly");
+  const ViewerRun run = run_viewer_session(temp.path, "",
+                                           "view 900 400; frames 2; echo mark-keys\n"
+                                           "xdotool key --delay 40 w a s d e q; frames 4; echo mark-fly\n"
+                                           "xdotool mousedown 3; frames 2; xdotool keydown w; sleep 1.5\n"
+                                           "xdotool keyup w; frames 2; xdotool mouseup 3; frames 2\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  ASSERT_GT(frames.size(), 12u) << run.log;
+  const ViewerRun::Frame& first = frames.front();
+  // Typing with the cursor over the view moved nothing until the right button went down.
+  std::size_t first_flying = 0;
+  while (first_flying < frames.size() && !frames[first_flying].flying) ++first_flying;
+  ASSERT_LT(first_flying, frames.size()) << "no frame flew:\n" << run.log;
+  EXPECT_LT(distance(first, frames[first_flying - 1]), 1e-3) << "keys without the right button moved the camera";
+  // W held for 1.5 s: it moved, no further than the fly speed allows for the (capped) frame times.
+  const ViewerRun::Frame& last = frames.back();
+  double allowed_seconds = 0.0;
+  for (std::size_t i = first_flying; i < frames.size(); ++i) allowed_seconds += std::min(frames[i].ms / 1000.0, 0.1);
+  const double moved = distance(frames[first_flying], last);
+  EXPECT_GT(moved, 5.0) << run.log;
+  EXPECT_LE(moved, first.speed * allowed_seconds + 1.0);
+  EXPECT_LT(moved, 1000.0) << "one and a half seconds of W must not cross a quarter of the terrain";
+  EXPECT_FALSE(last.flying);
+}
+
+TEST(ViewerSession, FlyingDownStopsAboveTheGroundAndTheWheelSetsTheSpeed) {
+  const TempFolder temp("relief-session-ground");
+  const ViewerRun run = run_viewer_session(temp.path, "",
+                                           "view 900 400; xdotool mousedown 3; frames 2\n"
+                                           "xdotool click --repeat 12 --delay 30 4; frames 3\n"
+                                           "xdotool keydown q; frames 40; xdotool keyup q; frames 2\n"
+                                           "xdotool mouseup 3; frames 2\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  ASSERT_FALSE(frames.empty());
+  double top_speed = 0.0;
+  for (const auto& f : frames) {
+    top_speed = std::max(top_speed, f.speed);
+    EXPECT_GE(f.above, 1.99) << "frame " << f.index << " went below the ground's clearance";
+  }
+  EXPECT_NEAR(top_speed, frames.front().speed * std::pow(1.25, 12), 0.01 * top_speed)
+      << "twelve wheel clicks while flying multiply the speed by 1.25^12";
+  // Forty frames of Q at that speed reach the ground (2 km below) and stop at the clearance above it.
+  EXPECT_LT(frames.back().above, 2.5) << "Q did not bring the eye down to the ground";
+}
+
+TEST(ViewerSession, EveryRapidClickCountsAndUndoRedoFollowIt) {
+  const TempFolder temp("relief-session-clicks");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "",
+      std::string("view ") + seed_plus + "; frames 2; xdotool click --repeat 5 --delay 15 1; frames 14\n" +
+          "view 900 400; frames 2; xdotool key ctrl+z; frames 4; xdotool key ctrl+z; frames 4; echo undone\n"
+          "xdotool key ctrl+shift+z; frames 4\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  unsigned highest = 0;
+  for (const auto& f : frames) highest = std::max(highest, f.seed);
+  EXPECT_EQ(highest, 5u) << "five clicks on the seed's + within a frame or two: " << run.log;
+  EXPECT_EQ(frames.back().seed, 4u) << "two undos and a redo from 5";
+  EXPECT_TRUE(frames.back().dirty);
+  EXPECT_TRUE(run.says("status: undid Layers")) << run.log;
+  // The clicks on the panel did not turn the camera.
+  EXPECT_NEAR(frames.back().yaw, frames.front().yaw, 1e-3);
+}
+
+TEST(ViewerSession, TabHidesThePanelAndTheViewTakesTheWindow) {
+  const TempFolder temp("relief-session-tab");
+  const ViewerRun run = run_viewer_session(temp.path, "",
+                                           "view 900 400; xdotool key Tab; frames 3; shot hidden.png\n"
+                                           "xdotool windowsize $W 1 1; frames 3; xdotool windowsize $W 1280 720; frames 3\n"
+                                           "xdotool key Tab; frames 3\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  ASSERT_FALSE(frames.empty());
+  EXPECT_TRUE(frames.front().panel);
+  EXPECT_LT(frames.front().view_width, 1280);
+  bool hidden_full = false;
+  for (const auto& f : frames) hidden_full |= !f.panel && f.view_width == 1280;
+  EXPECT_TRUE(hidden_full) << run.log;
+  EXPECT_TRUE(frames.back().panel);
+  EXPECT_EQ(frames.back().view_width, frames.front().view_width) << "the panel is back where it was after 1x1";
+  const relief::ImageRgba8 shot = relief::io::read_png_rgba8(temp.path / "hidden.png");
+  EXPECT_EQ(shot.width, 1280) << "the screenshot is the 3D view, the whole window wide without the panel";
+}
+
+TEST(ViewerSession, ASavedShippedPresetGoesToTheUsersFolder) {
+  const TempFolder temp("relief-session-save");
+  const fs::path shipped = fs::path(RELIEF_SOURCE_DIR) / "presets" / "alpine.json";
+  const std::string before = read_text(shipped);
+  const ViewerRun run = run_viewer_session(temp.path, "--preset " + shipped.string(),
+                                           "view 900 400; xdotool key ctrl+s; frames 4\n",
+                                           "XDG_DATA_HOME=" + (temp.path / "data").string());
+  ASSERT_EQ(run.status, 0) << run.log;
+  const fs::path copy = temp.path / "data" / "relief" / "presets" / "alpine.json";
+  EXPECT_TRUE(fs::exists(copy)) << run.log;
+  EXPECT_TRUE(run.says("status: saved " + copy.string())) << run.log;
+  EXPECT_EQ(read_text(shipped), before) << "the shipped preset was written";
+}
+
+TEST(ViewerSession, ExportsTheHeightMapItDrawsThroughTheFileDialog) {
+  const TempFolder temp("relief-session-export");
+  const ViewerRun run = run_viewer_session(temp.path, "",
+                                           "view 900 400; xdotool key ctrl+e; frames 3\n"
+                                           "xdotool key ctrl+a; frames 3; xdotool type --delay 30 map.exr; frames 2\n"
+                                           "xdotool key Return; frames 4\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  ASSERT_TRUE(fs::exists(temp.path / "map.exr")) << run.log;
+  const std::string sidecar = read_text(temp.path / "map.exr.json");
+  EXPECT_NE(sidecar.find("\"exported_from\": \"viewer\""), std::string::npos) << sidecar;
+  // The same map the CLI makes of the same preset.
+  const std::string cli = std::string(RELIEF_BINARY) + " heightmap --out " + (temp.path / "cli.exr").string() +
+                          " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cli.c_str()), 0);
+  EXPECT_EQ(read_text(temp.path / "map.exr"), read_text(temp.path / "cli.exr"));
+}
+
+TEST(ViewerSession, ADoubleClickOrbitsAroundTheClickedGround) {
+  const TempFolder temp("relief-session-double");
+  const ViewerRun run = run_viewer_session(temp.path, "",
+                                           "view 1000 450; frames 2; xdotool click --repeat 2 --delay 60 1; frames 4\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  EXPECT_TRUE(run.says("status: orbiting around ")) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  EXPECT_LT(distance(frames.front(), frames.back()), 0.5) << "the eye stays where it was";
+  EXPECT_GT(std::abs(frames.back().yaw - frames.front().yaw), 1.0) << "and turns to the clicked point";
+}
+
+TEST(ViewerSession, StaysResponsiveWhileALargeMapGenerates) {
+  const TempFolder temp("relief-session-large");
+  std::string preset = read_text(fs::path(RELIEF_SOURCE_DIR) / "presets" / "default.json");
+  const auto at = preset.find("\"heightmap_size\": 1024");
+  ASSERT_NE(at, std::string::npos);
+  preset.replace(at, 22, "\"heightmap_size\": 4097");
+  std::ofstream(temp.path / "large.json") << preset;
+  // On the GPU path, where the map is made in bands of rows across frames (the CPU path makes it
+  // within a frame or two here).
+  const ViewerRun run = run_viewer_session(temp.path, "--path gpu --preset " + (temp.path / "large.json").string(),
+                                           std::string("view ") + seed_plus + "; frames 2; xdotool click 1; frames 3\n" +
+                                               "for i in $(seq 100); do grep -q 'generation: 4097' viewer.log && break; frames 1; done\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  EXPECT_TRUE(run.says("generation: 4097 x 4097 map drawn")) << run.log;
+  int drawn_while_generating = 0;
+  for (const auto& f : run.frames()) drawn_while_generating += f.generating;
+  EXPECT_GE(drawn_while_generating, 2) << "the window drew no frames while the map was made:\n" << run.log;
+}
+
+TEST(ViewerSession, ReloadsShadersInTheEndlessMode) {
+  const TempFolder temp("relief-session-reload");
+  fs::copy(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders", temp.path / "shaders");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "--infinite --shader-dir " + (temp.path / "shaders").string(),
+      "frames 2; sleep 1.1; echo '// edited' >> shaders/tile.frag.glsl; frames 6; sleep 0.5; frames 3\n"
+      "sleep 1.1; echo 'not glsl' >> shaders/tile.frag.glsl; frames 6; sleep 0.5; frames 3\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  EXPECT_TRUE(run.says("reloaded tile.frag.glsl")) << run.log;
+  EXPECT_TRUE(run.says("tile.frag.glsl: ")) << "the failed compile names the file:\n" << run.log;
+}
+
+// The horizontal shift (pixels) that best carries the middle band of `before` onto `after`.
+int best_shift(const relief::ImageRgba8& before, const relief::ImageRgba8& after, int limit) {
+  auto luminance = [](const relief::ImageRgba8& image, int x, int y) {
+    const std::uint8_t* p = image.pixel(x, y);
+    return 0.3 * p[0] + 0.59 * p[1] + 0.11 * p[2];
+  };
+  int best = 0;
+  double best_error = 1e300;
+  for (int shift = -limit; shift <= limit; ++shift) {
+    double error = 0.0;
+    int count = 0;
+    for (int y = before.height * 2 / 5; y < before.height * 3 / 5; y += 2)
+      for (int x = before.width / 4; x < before.width * 3 / 4; x += 2) {
+        const int moved = x + shift;
+        if (moved < 0 || moved >= after.width) continue;
+        const double d = luminance(before, x, y) - luminance(after, moved, y);
+        error += d * d;
+        ++count;
+      }
+    if (count > 0 && error / count < best_error) {
+      best_error = error / count;
+      best = shift;
+    }
+  }
+  return best;
+}
+
+TEST(ViewerSession, DraggingThePlanetRightMovesTheGroundRight) {
+  const TempFolder temp("relief-session-planet");
+  // Over the disc's middle: the ground grabbed there follows the cursor, 150 px to the right.
+  const ViewerRun run = run_viewer_session(
+      temp.path, "--planet --radius 200000",
+      "view 845 347; frames 12; shot before.png; xdotool mousedown 1; frames 2\n"
+      "for i in 1 2 3 4 5; do xdotool mousemove_relative -- 30 0; frames 1; done; xdotool mouseup 1; frames 12\n"
+      "shot after.png\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const relief::ImageRgba8 before = relief::io::read_png_rgba8(temp.path / "before.png");
+  const relief::ImageRgba8 after = relief::io::read_png_rgba8(temp.path / "after.png");
+  const int shift = best_shift(before, after, 300);
+  EXPECT_GT(shift, 75) << "the ground moved " << shift << " px for a drag of 150 px to the right";
+  EXPECT_LT(shift, 225) << "the ground moved " << shift << " px for a drag of 150 px to the right";
 }

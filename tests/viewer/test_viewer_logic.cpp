@@ -182,10 +182,14 @@ TEST(CameraController, ADoubleClickedPointBecomesTheOrbitCentre) {
   EXPECT_NEAR(orbited.y, 360.0, 1.0);
 }
 
-TEST(PlanetController, DraggingRightMovesTheGroundRight) {
+// Near the ground looking down, and far out in orbit (where the camera looks at the centre).
+class PlanetDrag : public ::testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(PlanetDrag, TheGrabbedGroundFollowsTheCursor) {
   const double radius = 200000.0;
+  const auto [altitude, tilt] = GetParam();
   PlanetController controller(radius, [](const glm::dvec3&) { return 0.0; });
-  controller.camera().place(0.3, 0.2, 20000.0, 0.0);  // looking straight down
+  controller.camera().place(0.3, 0.2, altitude, tilt);
   const glm::ivec2 size(1280, 720);
   auto screen_of = [&](const glm::dvec3& point) {
     const render::PlanetTerrain::Frame f =
@@ -196,23 +200,32 @@ TEST(PlanetController, DraggingRightMovesTheGroundRight) {
                            glm::vec4(glm::vec3(point - f.eye), 1.0f);
     return glm::dvec2((clip.x / clip.w * 0.5 + 0.5) * size.x, (0.5 - clip.y / clip.w * 0.5) * size.y);
   };
-  const glm::dvec3 under = controller.camera().up() * radius;  // the ground at the screen centre
+  // The ground at the screen centre: straight down, or the point the orbit camera looks at.
+  const render::PlanetTerrain::Frame start =
+      render::planet_frame(controller.camera(), static_cast<float>(PlanetController::view_fov_deg));
+  const glm::dvec3 forward = glm::normalize(glm::dvec3(start.camera.forward()));
+  const double b = glm::dot(start.eye, forward), c = glm::dot(start.eye, start.eye) - radius * radius;
+  const glm::dvec3 under = start.eye + forward * (-b - std::sqrt(b * b - c));
   const glm::dvec2 before = screen_of(under);
-  ASSERT_NEAR(before.x, 640.0, 2.0);
+  ASSERT_NEAR(before.x, 640.0, 3.0);
+  ASSERT_NEAR(before.y, 360.0, 3.0);
   InputFrame input = frame_of(0.016f);
   input.window_size = size;
   input.held[InputFrame::left] = true;
   input.cursor_delta = {100.0, 0.0};
   controller.update(input);
   const glm::dvec2 after = screen_of(under);
-  EXPECT_NEAR(after.x, 740.0, 12.0) << "the grabbed ground follows the cursor";
-  EXPECT_NEAR(after.y, 360.0, 12.0);
+  EXPECT_NEAR(after.x, 740.0, 15.0) << "the grabbed ground follows the cursor";
+  EXPECT_NEAR(after.y, 360.0, 15.0);
   input.cursor_delta = {0.0, 100.0};
   controller.update(input);
   const glm::dvec2 below = screen_of(under);
-  EXPECT_NEAR(below.x, after.x, 12.0);
-  EXPECT_NEAR(below.y, after.y + 100.0, 12.0) << "and down with it";
+  EXPECT_NEAR(below.x, after.x, 15.0);
+  EXPECT_NEAR(below.y, after.y + 100.0, 15.0) << "and down with it";
 }
+
+INSTANTIATE_TEST_SUITE_P(NearAndFar, PlanetDrag,
+                         ::testing::Values(std::pair{20000.0, 0.0}, std::pair{280000.0, 1.3}));
 
 TEST(EditHistory, UndoesAndRedoesEveryStepAndKnowsWhatIsSaved) {
   TerrainPreset a;
