@@ -96,6 +96,21 @@ TEST_F(GlTest, EndlessTerrainHasNoHoles) {
   }
 }
 
+// Every patch of the tiles near the eye at the top level: more than 65536 tessellated vertices per tile,
+// which Mesa's draw module (llvmpipe) numbered with 16 bits in one draw and so dropped whole patches
+// (holes through to the background) until the tile's patches were split into smaller draws.
+TEST_F(GlTest, EndlessTerrainHasNoHolesAtTheTopLevel) {
+  render::EndlessSettings settings;
+  settings.target_edge_px = 0.5f;
+  render::EndlessTerrain terrain(shaders(), settings);
+  const glm::dvec3 eye(178.0, 300.0, 309.0);
+  terrain.update(noise::FbmParams{}, eye.x, eye.z, true);
+  render::EndlessTerrain::Frame frame = frame_at(eye, eye + glm::dvec3(300.0, -450.0, -600.0));
+  frame.view.sky = false;
+  const ImageRgba8 image = render::render_endless_image(terrain, frame, 640, 360, 1);
+  EXPECT_EQ(count_undrawn(image), 0);
+}
+
 // A million metres out the picture does not jitter: moving the eye by a centimetre changes it by a
 // fraction of a grey level, as it does at the origin (float world positions would snap by 6 cm there).
 TEST_F(GlTest, EndlessTerrainDoesNotJitterFarFromTheOrigin) {

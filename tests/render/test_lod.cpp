@@ -3,8 +3,12 @@
 // triangles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "../gl/gl_test_environment.hpp"
@@ -180,4 +184,97 @@ TEST_F(GlTest, TessellationLooksLikeTheGridWithFewerTriangles) {
   EXPECT_EQ(grid_triangles, std::size_t(1023) * 1023 * 2);
   EXPECT_LE(tess_triangles * 4, grid_triangles);
   EXPECT_LT(difference.mean, 4.0) << "max " << difference.max;
+}
+
+namespace {
+// The viewer's orbit camera (app/viewer/camera_controller.cpp) after `clicks` wheel clicks towards the
+// target from the preset's framing, float for float.
+render::Camera viewer_camera_after_clicks(const TerrainPreset& preset, int clicks) {
+  const CameraSettings& settings = preset.camera;
+  const noise::WorldWindow& window = preset.window;
+  const glm::vec3 target(static_cast<float>(window.origin_x) + window.extent * 0.5f, settings.target_height,
+                         static_cast<float>(window.origin_z) + window.extent * 0.5f);
+  float distance = settings.distance * window.extent;
+  for (int i = 0; i < clicks; ++i)
+    distance = std::clamp(distance * std::pow(0.88f, 1.0f), 1.0f, window.extent * 20.0f);
+  return render::camera_looking_at(target, distance, settings.yaw_deg, settings.pitch_deg, settings.fov_deg,
+                                   window.extent);
+}
+
+// Pixels of the rectangle [x0, x1) x [y0, y1) (fractions of the image) that are blue: water or sky,
+// where the ground is grey rock, green grass or sand.
+double blue_fraction(const ImageRgba8& image, double x0, double x1, double y0, double y1) {
+  int blue = 0, total = 0;
+  for (int y = int(y0 * image.height); y < int(y1 * image.height); ++y) {
+    for (int x = int(x0 * image.width); x < int(x1 * image.width); ++x) {
+      const auto p = image.pixel(x, y);
+      blue += int(p[2]) > int(p[0]) + 24;
+      ++total;
+    }
+  }
+  return total ? double(blue) / double(total) : 0.0;
+}
+
+// Fraction of pixels whose largest channel difference exceeds `threshold`.
+double differing_fraction(const ImageRgba8& a, const ImageRgba8& b, int threshold) {
+  int differing = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const auto p = a.pixel(x, y), q = b.pixel(x, y);
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p[c]) - int(q[c])));
+      differing += d > threshold;
+    }
+  }
+  return double(differing) / (double(a.width) * double(a.height));
+}
+}  // namespace
+
+// Issue 14: the default preset in the viewer's default window (1280 x 720) after 12 wheel clicks from
+// the start view (the eye about 840 m from the target), and closer: the near hill's patches tessellate
+// into more than 65536 vertices, which Mesa's draw module (llvmpipe) numbered with 16 bits in one draw,
+// so the near patches vanished into a wall of stretched triangles. Tess must look like the grid there,
+// further in, grazing the slope and at the controller's minimum distance.
+TEST_F(GlTest, TessellationMatchesTheGridCloseUp) {
+  TerrainPreset preset;  // the viewer's built-in default
+  render::TerrainScene scene(shaders(), preset);
+  const HeightField heights = scene.generator().read_back();
+  const noise::WorldWindow& window = preset.window;
+  auto ground = [&](float x, float z) {  // the nearest sample's height
+    auto index = [&](float t, int size) {
+      return std::clamp(int(std::lround(t / window.extent * float(size - 1))), 0, size - 1);
+    };
+    const int i = index(x - float(window.origin_x), heights.width());
+    const int j = index(z - float(window.origin_z), heights.height());
+    return heights.values()[std::size_t(j) * std::size_t(heights.width()) + std::size_t(i)] *
+           preset.shading.height_scale;
+  };
+  // A point on the hill's near slope, in the lower middle of the 12-click picture.
+  const glm::vec3 slope(178.0f, ground(178.0f, 308.0f), 308.0f);
+  const CameraSettings& start = preset.camera;
+  const std::vector<std::pair<std::string, render::Camera>> cameras = {
+      {"12 clicks", viewer_camera_after_clicks(preset, 12)},
+      {"20 clicks", viewer_camera_after_clicks(preset, 20)},
+      {"30 clicks", viewer_camera_after_clicks(preset, 30)},
+      {"grazing", render::camera_looking_at(slope + glm::vec3(0.0f, 20.0f, 0.0f), 200.0f, start.yaw_deg, 4.0f,
+                                            start.fov_deg, window.extent)},
+      {"minimum distance", render::camera_looking_at(slope + glm::vec3(0.0f, 1.0f, 0.0f), 1.0f, start.yaw_deg,
+                                                     20.0f, start.fov_deg, window.extent)}};
+  for (const auto& [name, camera] : cameras) {
+    preset.lod.mode = LodMode::grid;
+    scene.set_preset(preset);
+    const ImageRgba8 grid = render::render_image(scene, camera, 1280, 720, 1);
+    preset.lod.mode = LodMode::tess;
+    scene.set_preset(preset);
+    const ImageRgba8 tess = render::render_image(scene, camera, 1280, 720, 1);
+    ASSERT_EQ(scene.renderer().last_mode(), LodMode::tess);
+    const double differing = differing_fraction(grid, tess, 48);
+    EXPECT_LT(differing, 0.03) << name;
+    RecordProperty("differing " + name, std::to_string(differing));
+    if (name == "12 clicks") {
+      // The lower middle is the hill's near slope, not the sea floor seen through the water.
+      EXPECT_LT(blue_fraction(grid, 0.35, 0.65, 0.7, 0.95), 0.05);
+      EXPECT_LT(blue_fraction(tess, 0.35, 0.65, 0.7, 0.95), 0.05) << "differing " << differing;
+    }
+  }
 }

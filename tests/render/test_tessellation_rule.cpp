@@ -59,3 +59,25 @@ TEST(TessellationRule, FrustumKeepsWhatIsInFrontAndDropsWhatIsBehind) {
   const glm::vec3 inside(0.0f, 100.0f, -300.0f);
   for (const glm::vec4& p : planes) EXPECT_GT(glm::dot(glm::vec3(p), inside) + p.w, 0.0f);
 }
+
+// A draw's patches tessellate into at most 65536 vertices, Mesa's 16-bit limit, at every level limit,
+// and the draws cover the patches once, in order.
+TEST(TessellationRule, PatchDrawsStayWithinSixteenBitVertexNumbers) {
+  EXPECT_EQ(patches_per_draw(64), 15);  // 15 x 65^2 = 63375
+  for (int max_level = 1; max_level <= 64; ++max_level) {
+    const int even = max_level + (max_level & 1);  // fractional_even_spacing rounds up to even
+    EXPECT_LE(patches_per_draw(max_level) * (even + 1) * (even + 1), 65536) << max_level;
+  }
+  for (int patches : {1, 15, 16, 36, 1024}) {
+    const PatchDraws draws = patch_draws(patches, 4, 64);
+    ASSERT_EQ(draws.first.size(), draws.count.size());
+    int next = 0;
+    for (std::size_t i = 0; i < draws.first.size(); ++i) {
+      EXPECT_EQ(draws.first[i], next);
+      EXPECT_GT(draws.count[i], 0);
+      EXPECT_LE(draws.count[i], 4 * 15);
+      next += draws.count[i];
+    }
+    EXPECT_EQ(next, 4 * patches);
+  }
+}

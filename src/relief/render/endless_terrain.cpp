@@ -32,6 +32,7 @@ EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSe
   GLint max_level = 64;
   glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
   max_level_ = std::min(max_level, 64);
+  patch_draws_ = patch_draws(patch_vertex_count_ / 4, 4, max_level_);
 }
 
 std::size_t EndlessTerrain::memory_bytes() const {
@@ -140,7 +141,7 @@ void EndlessTerrain::draw(const Frame& frame) {
     program.use();
     patch_array_.bind();
     glPatchParameteri(GL_PATCH_VERTICES, 4);
-    glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, static_cast<GLsizei>(tiles.size()));
+    draw_patches_instanced(patch_draws_, static_cast<GLsizei>(tiles.size()));
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
   if (counter) last_triangle_count_ = counter->finish();

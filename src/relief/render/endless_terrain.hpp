@@ -98,6 +98,7 @@ class EndlessTerrain {
   gl::VertexArray empty_array_;
   int patch_vertex_count_ = 0;
   int max_level_ = 64;
+  PatchDraws patch_draws_;  // the tile's patches, in draws Mesa can tessellate (tessellation_lod.hpp)
 };
 
 // Renders one frame of the endless terrain offscreen, rows top to bottom.

@@ -133,6 +133,7 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
   GLint max_level = 64;
   glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
   max_level_ = std::min(max_level, 64);
+  patch_draws_ = patch_draws(patch_vertex_count_ / 4, 4, max_level_);
 }
 
 std::size_t PlanetTerrain::memory_bytes() const {
@@ -273,7 +274,7 @@ void PlanetTerrain::draw(const Frame& frame) {
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     std::optional<gl::PrimitiveCounter> counter;
     if (frame.count_triangles) counter.emplace();
-    glDrawArraysInstanced(GL_PATCHES, 0, patch_vertex_count_, static_cast<GLsizei>(tiles.size()));
+    draw_patches_instanced(patch_draws_, static_cast<GLsizei>(tiles.size()));
     if (counter) last_triangle_count_ = counter->finish();
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }

@@ -15,6 +15,7 @@
 #include "relief/render/camera.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/planet_camera.hpp"
+#include "relief/render/tessellation_lod.hpp"
 #include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
 
@@ -113,7 +114,8 @@ class PlanetTerrain {
   gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;
   int patch_vertex_count_ = 0;
-  int max_level_ = 64;  // GL_MAX_TESS_GEN_LEVEL, at most 64
+  int max_level_ = 64;      // GL_MAX_TESS_GEN_LEVEL, at most 64
+  PatchDraws patch_draws_;  // the tile's patches, in draws Mesa can tessellate (tessellation_lod.hpp)
 };
 
 // The background of a planet view with `program` = sky.vert + space.frag: black space, the limb's glow,

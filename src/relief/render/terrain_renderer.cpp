@@ -170,6 +170,7 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
     patch_ranges_ = std::make_unique<gl::Buffer>(
         static_cast<std::size_t>(patches) * static_cast<std::size_t>(patches) * 2 * sizeof(float), nullptr);
     patches_ = patches;
+    patch_draws_ = patch_draws(patches * patches, 4, max_tess_level_);
     ranges_generation_ = -1;
   }
   if (ranges_heightmap_ != frame.heightmap || ranges_generation_ != frame.heightmap_generation) {
@@ -197,7 +198,8 @@ void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view
   terrain.use();
   patch_array_.bind();
   glPatchParameteri(GL_PATCH_VERTICES, 4);
-  glDrawArrays(GL_PATCHES, 0, 4 * patches_ * patches_);
+  glMultiDrawArrays(GL_PATCHES, patch_draws_.first.data(), patch_draws_.count.data(),
+                    static_cast<GLsizei>(patch_draws_.first.size()));
 }
 
 void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Frame& frame) const {
@@ -222,6 +224,11 @@ void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view
   const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
   for (std::size_t i = 0; i < planes.size(); ++i)
     program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
+}
+
+void draw_patches_instanced(const PatchDraws& draws, GLsizei instances) {
+  for (std::size_t i = 0; i < draws.first.size(); ++i)
+    glDrawArraysInstanced(GL_PATCHES, draws.first[i], draws.count[i], instances);
 }
 
 void draw_background(const gl::Program& program, const gl::VertexArray& empty_array) {

@@ -8,6 +8,7 @@
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
 
@@ -95,6 +96,7 @@ class TerrainRenderer {
   std::optional<bool> tessellation_available_;
   int max_tess_level_ = 0;
   int patches_ = 0;
+  PatchDraws patch_draws_;  // the patches in draws small enough for Mesa's 16-bit tessellator output
   std::unique_ptr<gl::Buffer> patch_vertices_;
   std::unique_ptr<gl::Buffer> patch_ranges_;
   gl::VertexArray patch_array_;
@@ -117,6 +119,11 @@ std::string ground_defines(bool wireframe);
 // view, the target edge length, the level limit, and the six frustum planes of `view_projection`.
 void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view_projection, float fov_deg,
                                float target_edge_px, float max_level);
+
+// Each of `draws` (patches of 4 vertices) as one instanced draw of `instances`: the tiles' patches in
+// draws small enough for Mesa's 16-bit tessellator output (tessellation_lod.hpp); gl_InstanceID is the
+// same in each.
+void draw_patches_instanced(const PatchDraws& draws, GLsizei instances);
 
 // The bands of `shading` stretched to a planet's relief (kilometres, where a window's are hundreds of
 // metres), for the planet renderers.

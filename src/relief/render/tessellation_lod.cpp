@@ -32,4 +32,19 @@ bool box_visible(const glm::vec3& low, const glm::vec3& high, const std::array<g
   return true;
 }
 
+int patches_per_draw(int max_level) {
+  const int even = std::max(max_level, 1) + (std::max(max_level, 1) & 1);
+  return std::max(1, 65536 / ((even + 1) * (even + 1)));
+}
+
+PatchDraws patch_draws(int patch_count, int vertices_per_patch, int max_level) {
+  PatchDraws draws;
+  const int step = patches_per_draw(max_level);
+  for (int first = 0; first < patch_count; first += step) {
+    draws.first.push_back(first * vertices_per_patch);
+    draws.count.push_back(std::min(step, patch_count - first) * vertices_per_patch);
+  }
+  return draws;
+}
+
 }  // namespace relief::render

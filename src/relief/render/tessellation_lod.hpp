@@ -4,6 +4,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <vector>
 
 namespace relief::render {
 
@@ -26,5 +27,21 @@ std::array<glm::vec4, 6> frustum_planes(const glm::mat4& view_projection);
 
 // False when the axis-aligned box lies wholly outside one plane.
 bool box_visible(const glm::vec3& low, const glm::vec3& high, const std::array<glm::vec4, 6>& planes);
+
+// Mesa's draw module (llvmpipe, softpipe) numbers the vertices that all the quad patches of one draw
+// tessellate into with 16 bits (draw_tess.c: uint16_t elts = vert_start + index, vert_start summed over
+// the draw's patches): past 65536 the indices wrap round to earlier patches' vertices, so close up, where
+// many patches reach high levels, near patches vanish into stretched triangles. A patch makes at most
+// (L + 1)^2 vertices, L the largest level rounded up to even (fractional_even_spacing); this many
+// patches per draw stay below 65536 whatever the levels. At least 1.
+int patches_per_draw(int max_level);
+
+// Draws of at most patches_per_draw(max_level) patches of `vertices_per_patch` vertices covering
+// patches [0, patch_count), for glMultiDrawArrays or one glDraw*Instanced per entry.
+struct PatchDraws {
+  std::vector<int> first;  // first vertex
+  std::vector<int> count;  // vertices
+};
+PatchDraws patch_draws(int patch_count, int vertices_per_patch, int max_level);
 
 }  // namespace relief::render

@@ -8,6 +8,7 @@
 
 layout(vertices = 4) out;
 in vec2 vs_grid[];
+flat in int vs_patch[];
 out vec2 tc_grid[];
 patch out float tc_level;  // the largest outer level, for the level overlay
 
@@ -27,7 +28,7 @@ void main() {
   vec3 c0 = corner_world(vs_grid[0]), c1 = corner_world(vs_grid[1]);
   vec3 c2 = corner_world(vs_grid[2]), c3 = corner_world(vs_grid[3]);
 #if RELIEF_CULL
-  vec2 range = patch_range[gl_PrimitiveID] * u_height_scale;
+  vec2 range = patch_range[vs_patch[0]] * u_height_scale;
   vec3 low = vec3(min(c0.x, c2.x), min(range.x, range.y), min(c0.z, c2.z));
   vec3 high = vec3(max(c0.x, c2.x), max(range.x, range.y), max(c0.z, c2.z));
   if (!relief_box_visible(low, high, u_frustum)) {
