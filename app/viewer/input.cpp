@@ -6,6 +6,7 @@
 #include <imgui_impl_glfw.h>
 
 #include <cmath>
+#include <utility>
 
 namespace relief::app {
 
@@ -13,6 +14,14 @@ bool InputFrame::key(int glfw_key) const {
   if (ui_wants_keyboard || glfw_key < 0 || glfw_key >= key_count) return false;
   const auto index = static_cast<std::size_t>(glfw_key);
   return keys_held[index] || keys_pressed[index];
+}
+
+bool InputFrame::shortcut(int glfw_key, int mods) const {
+  if (ui_wants_keyboard) return false;
+  constexpr int modifiers = GLFW_MOD_CONTROL | GLFW_MOD_SHIFT | GLFW_MOD_ALT;
+  for (const KeyPress& press : key_presses)
+    if (press.key == glfw_key && (press.mods & modifiers) == mods) return true;
+  return false;
 }
 
 InputQueue& InputQueue::of(GLFWwindow* window) {
@@ -43,7 +52,9 @@ InputQueue::InputQueue(GLFWwindow* window) : window_(window) {
     if (key < 0 || key >= InputFrame::key_count || action == GLFW_REPEAT) return;
     InputQueue& queue = of(w);
     queue.imgui_changes_.push_back({key + key_offset, action == GLFW_PRESS, {}});
-    if (action == GLFW_PRESS) queue.keys_pressed_.set(static_cast<std::size_t>(key));
+    if (action != GLFW_PRESS) return;
+    queue.keys_pressed_.set(static_cast<std::size_t>(key));
+    queue.key_presses_.push_back({key, mods});
   });
 }
 
@@ -118,6 +129,8 @@ InputFrame InputQueue::take(float seconds, const glm::dvec4& view) {
     if (glfwGetKey(window_, key) == GLFW_PRESS) frame.keys_held.set(static_cast<std::size_t>(key));
   frame.keys_pressed = keys_pressed_;
   keys_pressed_.reset();
+  frame.key_presses = std::move(key_presses_);
+  key_presses_.clear();
   return frame;
 }
 

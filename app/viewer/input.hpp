@@ -3,6 +3,7 @@
 #include <array>
 #include <bitset>
 #include <deque>
+#include <vector>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -32,7 +33,17 @@ struct InputFrame {
   // Pressed at some time during the frame, released or not: a tap shorter than a frame still moves.
   std::bitset<key_count> keys_pressed;
 
+  // Each key press of the frame with the modifiers held at that moment (GLFW_MOD_* bits): a shortcut
+  // typed quickly can straddle two frames, and its Ctrl may be up before the frame that sees its key.
+  struct KeyPress {
+    int key, mods;
+  };
+  std::vector<KeyPress> key_presses;
+
   bool key(int glfw_key) const;  // held or tapped during the frame; false while a text field has focus
+  // `glfw_key` was pressed with exactly the modifiers `mods` (of Ctrl, Shift, Alt); false while a text
+  // field has focus.
+  bool shortcut(int glfw_key, int mods = 0) const;
 };
 
 // Collects GLFW's input callbacks between frames into an InputFrame, and feeds Dear ImGui's mouse
@@ -81,6 +92,7 @@ class InputQueue {
   std::deque<ButtonEvent> presses_;  // since the last take(), for the 3D view
   std::deque<ScrollEvent> scrolls_;
   std::bitset<InputFrame::key_count> keys_pressed_;
+  std::vector<InputFrame::KeyPress> key_presses_;
   double last_click_time_ = -1.0;
   glm::dvec2 last_click_at_{0.0};
   glm::dvec2 last_cursor_{0.0};

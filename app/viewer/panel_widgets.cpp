@@ -254,7 +254,11 @@ void edit_layers(std::size_t& selected, noise::LayeredTerrain& terrain) {
 // The live run of the stages: progress, speed, and its controls.
 void stage_controls(terrain::StageWorker& worker, render::TerrainScene& scene) {
   const terrain::StageWorker::Status status = worker.status();
-  if (!status.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", status.error.c_str());
+  if (!status.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", status.error.c_str());
+    ImGui::PopStyleColor();
+  }
   char text[128];
   std::snprintf(text, sizeof text, "%s %.0f %%, %ld steps, %.1f ms a step",
                 status.running ? (status.paused ? "paused" : "eroding") : "done", status.fraction * 100.0,

@@ -383,25 +383,21 @@ int run_viewer(const ViewerOptions& options) {
     InputFrame in = input.take(seconds, glm::dvec4(static_cast<double>(view_left), 0.0, window_width, view_size.y));
 
     // Keys: shortcuts, never while a text field has the keyboard.
-    const bool ctrl = in.key(GLFW_KEY_LEFT_CONTROL) || in.key(GLFW_KEY_RIGHT_CONTROL);
-    const bool shift = in.key(GLFW_KEY_LEFT_SHIFT) || in.key(GLFW_KEY_RIGHT_SHIFT);
-    auto pressed = [&](int key) {
-      return !in.ui_wants_keyboard && in.keys_pressed[static_cast<std::size_t>(key)];
-    };
     const bool dialog_open = state.dialog.is_open || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
     bool undo = false, redo = false, save = false, open = false, screenshot = false, export_map = false,
          export_picture = false;
     if (!dialog_open) {
-      if (pressed(GLFW_KEY_TAB) && !ctrl) state.panel_visible = !state.panel_visible;
-      if (pressed(GLFW_KEY_F) && !ctrl && !in.held[InputFrame::right]) frame_camera(state.edited);
-      screenshot = pressed(GLFW_KEY_F12);
-      undo = ctrl && !shift && pressed(GLFW_KEY_Z);
-      redo = ctrl && ((shift && pressed(GLFW_KEY_Z)) || pressed(GLFW_KEY_Y));
-      save = ctrl && pressed(GLFW_KEY_S);
-      open = ctrl && pressed(GLFW_KEY_O);
-      export_map = ctrl && !shift && pressed(GLFW_KEY_E) && window_mode;
-      export_picture = ctrl && shift && pressed(GLFW_KEY_E);
-      if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+      constexpr int ctrl = GLFW_MOD_CONTROL, shift = GLFW_MOD_SHIFT;
+      if (in.shortcut(GLFW_KEY_TAB)) state.panel_visible = !state.panel_visible;
+      if (in.shortcut(GLFW_KEY_F) && !in.held[InputFrame::right]) frame_camera(state.edited);
+      screenshot = in.shortcut(GLFW_KEY_F12);
+      undo = in.shortcut(GLFW_KEY_Z, ctrl);
+      redo = in.shortcut(GLFW_KEY_Z, ctrl | shift) || in.shortcut(GLFW_KEY_Y, ctrl);
+      save = in.shortcut(GLFW_KEY_S, ctrl);
+      open = in.shortcut(GLFW_KEY_O, ctrl);
+      export_map = in.shortcut(GLFW_KEY_E, ctrl) && window_mode;
+      export_picture = in.shortcut(GLFW_KEY_E, ctrl | shift);
+      if (in.shortcut(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     if (glfwWindowShouldClose(window) && options.frames == 0) {
       // Unsaved changes are asked about; a scripted run (--frames) just ends.
@@ -521,7 +517,12 @@ int run_viewer(const ViewerOptions& options) {
         ImGui::TextWrapped("%s", state.mode_info.c_str());
       }
       // At the top, where it is seen: the last good program is still drawing, so nothing else shows it.
-      if (!shader_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", shader_error.c_str());
+      if (!shader_error.empty()) {
+        // Wrapped: a compiler's message is longer than the panel is wide.
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", shader_error.c_str());
+        ImGui::PopStyleColor();
+      }
 
       if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state.selected_layer, p.terrain);
       if (window_mode && ImGui::CollapsingHeader("Erosion")) {
@@ -799,7 +800,9 @@ int run_viewer(const ViewerOptions& options) {
         handed.lod = p.lod;
         handed.grid_size = p.grid_size;
         handed.camera = p.camera;
-      } else if (state.preview_while_dragging && !(p.terrain == scene.preset().terrain && p.window == scene.preset().window)) {
+      } else if (state.preview_while_dragging && !(p.terrain == state.history->current().terrain &&
+                                                    p.window == state.history->current().window)) {
+        // The history's current step is the state before this drag: the drag changed the map.
         handed.heightmap_size = std::min(p.heightmap_size, 257);
       }
     }
@@ -992,7 +995,7 @@ int run_viewer(const ViewerOptions& options) {
     if (trace) {
       const render::Camera view = state.camera.camera();
       std::printf("trace: frame %d ms %.2f eye %.2f %.2f %.2f yaw %.2f pitch %.2f above %.2f flying %d speed %.3f "
-                  "panel %d view %d %d dirty %d undo %zu generating %d seed %u\n",
+                  "panel %d view %d %d dirty %d undo %zu generating %d seed %u map %d editing %d\n",
                   frame, state.last_frame_ms, static_cast<double>(view.position.x) + origin.x, static_cast<double>(view.position.y),
                   static_cast<double>(view.position.z) + origin.z,
                   static_cast<double>(view.yaw_deg), static_cast<double>(view.pitch_deg),
@@ -1001,7 +1004,7 @@ int run_viewer(const ViewerOptions& options) {
                   planet_camera ? planet_camera->fly_speed() : static_cast<double>(state.camera.fly_speed()),
                   state.panel_visible,
                   view_size.x, view_size.y, state.history->dirty(), state.history->size(), generating,
-                  p.terrain.layers[0].noise.seed);
+                  p.terrain.layers[0].noise.seed, scene.preset().heightmap_size, editing);
       if (planet_camera)
         std::printf("trace: planet latitude %.6f longitude %.6f altitude %.2f\n",
                     glm::degrees(planet_camera->camera().latitude()), glm::degrees(planet_camera->camera().longitude()),

@@ -400,3 +400,24 @@ TEST(ViewerSession, DraggingThePlanetRightMovesTheGroundRight) {
   EXPECT_GT(shift, 75) << "the ground moved " << shift << " px for a drag of 150 px to the right";
   EXPECT_LT(shift, 225) << "the ground moved " << shift << " px for a drag of 150 px to the right";
 }
+
+// A slider held still for a moment shows a preview map at 257 x 257; letting it go makes the full size.
+// While it moves, nothing is generated.
+TEST(ViewerSession, AHeldSliderPreviewsAtLowResolutionAndLettingGoMakesTheFullMap) {
+  const TempFolder temp("relief-session-slider");
+  // The amplitude slider of the default preset's layer: grab it, move, hold still, move, let go.
+  const ViewerRun run = run_viewer_session(temp.path, "",
+                                           "view 120 289; frames 2; xdotool mousedown 1; frames 2\n"
+                                           "xdotool mousemove_relative -- 15 0; frames 1; sleep 1; frames 3\n"
+                                           "xdotool mousemove_relative -- 15 0; frames 1; xdotool mouseup 1\n"
+                                           "for i in $(seq 60); do grep -q 'generation: 1024' viewer.log && break; frames 1; done\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const auto preview = run.log.find("generation: 257 x 257 map drawn");
+  const auto full = run.log.find("generation: 1024 x 1024 map drawn");
+  EXPECT_NE(preview, std::string::npos) << run.log;
+  EXPECT_NE(full, std::string::npos) << run.log;
+  EXPECT_LT(preview, full) << "the preview came before the full map";
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.back().undo, 2u) << "one drag is one step of the history";
+}
