@@ -794,6 +794,99 @@ int run_bench(const BenchOptions& given) {
         simd.c_str());
   }
 
+  if (options.only.empty() || options.only == "viewer") {
+    // The viewer's frames while work runs behind them: the scene as the viewer has it (live: maps made
+    // in the background, stages eroding on a worker), drawn frame after frame from the preset's camera,
+    // while a 4097² map is generated on each path and while the eroded preset erodes. A frame is
+    // update() and draw() waited for; the viewer's aim is every frame under twice the idle median.
+    const int width = options.quick ? 320 : 1280, height = options.quick ? 180 : 720;
+    const int large = options.quick ? 1025 : 4097;
+    render::OffscreenTarget target(width, height, 1);
+    gl::FramebufferScope restore;
+    target.bind();
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    struct WorkCase {
+      const char* name;
+      bool cpu;
+      bool erosion;
+      bool same_size;  // the map already has the new size (a seed change): nothing is allocated
+    };
+    for (const WorkCase& work :
+         {WorkCase{"generate.cpu.new_size", true, false, false}, WorkCase{"generate.cpu.same_size", true, false, true},
+          WorkCase{"generate.gpu.new_size", false, false, false}, WorkCase{"generate.gpu.same_size", false, false, true},
+          WorkCase{"erode", true, true, false}}) {
+      TerrainPreset start = work.erosion ? load_preset(options.eroded_preset) : TerrainPreset{};
+      if (work.erosion) {
+        start.heightmap_size = std::min(start.heightmap_size, options.quick ? 257 : 1025);
+        start.grid_size = std::min(start.grid_size, 1024);
+      }
+      TerrainPreset idle_preset = start;
+      if (work.erosion) idle_preset.stages.clear();
+      render::TerrainScene scene(shaders, idle_preset, {}, true, work.cpu);
+      const render::Camera camera = render::orbit_camera(start.camera, start.window);
+      auto frame = [&] {
+        const auto begin = Clock::now();
+        scene.update();
+        scene.draw(camera, aspect);
+        gl::finish();
+        return elapsed_ms(begin);
+      };
+      auto busy_with = [&](const TerrainPreset& busy, bool erosion) {
+        scene.set_preset(busy);
+        std::vector<double> times;
+        const int cap = options.quick ? 400 : 4000;
+        do {
+          times.push_back(frame());
+        } while ((scene.generation_status().running || (erosion && scene.stage_worker()->status().running)) &&
+                 static_cast<int>(times.size()) < cap);
+        times.push_back(frame());  // the frame after: the finished result drawn
+        return times;
+      };
+      TerrainPreset busy = start;
+      if (!work.erosion) {
+        busy.heightmap_size = large;
+        busy.terrain.layers[0].noise.seed += 1;
+        if (work.same_size) {
+          // The new size twice: the map drawn and the one being made (double buffered) get their memory.
+          for (int warm = 0; warm < 2; ++warm) {
+            busy_with(busy, false);
+            busy.terrain.layers[0].noise.seed += 1;
+          }
+        }
+      }
+      for (int f = 0; f < 3; ++f) frame();  // warm-up: llvmpipe compiles a program at its first draw
+      std::vector<double> idle;
+      for (int f = 0; f < (options.quick ? 8 : 20); ++f) idle.push_back(frame());
+      const double idle_median = median(idle);
+      scene.band_budget_ms = std::max(8.0, 0.5 * idle_median);  // as the viewer sets it
+      const auto begin = Clock::now();
+      const std::vector<double> times = busy_with(busy, work.erosion);
+      const double total_ms = elapsed_ms(begin);
+      const double worst = *std::max_element(times.begin(), times.end());
+      const auto slow =
+          std::count_if(times.begin(), times.end(), [&](double t) { return t > 2.0 * idle_median; });
+      const std::string key = std::string("viewer.") + work.name + "." + pixels(width, height) + ".";
+      report["viewer"].push_back({{"work", work.name},
+                                  {"width", width},
+                                  {"height", height},
+                                  {"map_size", busy.heightmap_size},
+                                  {"idle_median_ms", idle_median},
+                                  {"busy_median_ms", median(times)},
+                                  {"busy_worst_ms", worst},
+                                  {"worst_over_idle_median", worst / idle_median},
+                                  {"frames", times.size()},
+                                  {"frames_over_twice_idle_median", slow},
+                                  {"work_ms", total_ms},
+                                  {"frame_ms", times}});
+      time_figure(key + "worst.ms", worst);
+      figures.push_back({key + "worst_over_idle_median", worst / idle_median, "x", true});
+      log("%-26s %dx%d, %-22s %d²: %3zu frames in %5.0f ms, idle median %.1f ms, busy median %.1f ms, worst "
+          "%.1f ms (%.2fx the idle median), %d frames over 2x\n",
+          "viewer: frames while busy", width, height, work.name, busy.heightmap_size, times.size(), total_ms,
+          idle_median, median(times), worst, worst / idle_median, static_cast<int>(slow));
+    }
+  }
+
   if (options.only.empty() || options.only == "planet") {
     // The planet from orbit (2.56 radii): filling its tiles, then frames.
     noise::PlanetParams params;
@@ -1140,8 +1233,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
   command->add_flag("--quick", options->quick, "Small sizes only (a smoke run, not for publishing)");
   command
       ->add_option("--only", options->only,
-                   "Run one part: heightmap, basis, erosion, frame, flight, planet or trees")
-      ->check(CLI::IsMember({"heightmap", "basis", "erosion", "frame", "flight", "planet", "trees"}));
+                   "Run one part: heightmap, basis, erosion, frame, flight, planet, trees or viewer")
+      ->check(CLI::IsMember({"heightmap", "basis", "erosion", "frame", "flight", "planet", "trees", "viewer"}));
   command->add_option("--species", options->species_dir, "trees: folder of .lsys grammars (default species)");
   command->add_option("--eroded-preset", options->eroded_preset,
                       "erosion: the eroded preset timed whole (default presets/alpine-eroded.json)");

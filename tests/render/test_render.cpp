@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <thread>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -287,4 +292,64 @@ TEST_F(GlTest, SceneOnTheCpuPathDrawsTheReferenceMap) {
   const ImageRgba8 on_gpu = render::render_image(gpu_scene, camera, 160, 90);
   const ImageDifference difference = compare_images(on_cpu, on_gpu);
   EXPECT_LE(difference.max, 8) << "pixels differ by more than the GPU's height tolerance explains";
+}
+
+// The viewer's live scene makes a new map in the background (a thread on the CPU path, bands of rows
+// across frames on the GPU path) while the old one is drawn, then takes it whole: the same map as the
+// scene made at once, the drawn heights on the CPU equal to the texture, cancel going back to the map
+// drawn, and a preset changed mid-way restarting the work.
+TEST_F(GlTest, LiveRegenerationTakesTheWholeMapOnBothPaths) {
+  auto same = [](const HeightField& a, const HeightField& b) {
+    return a.width() == b.width() && a.height() == b.height() && a.size() == b.size() &&
+           std::equal(a.values().begin(), a.values().end(), b.values().begin(), [](float x, float y) {
+             return std::bit_cast<std::uint32_t>(x) == std::bit_cast<std::uint32_t>(y);
+           });
+  };
+  for (const bool cpu : {true, false}) {
+    SCOPED_TRACE(cpu ? "cpu path" : "gpu path");
+    TerrainPreset preset = small_preset();
+    render::TerrainScene live(shaders(), preset, {}, true, cpu);
+    live.band_budget_ms = 0.01;  // bands of a row or two: many frames
+    TerrainPreset changed = preset;
+    changed.terrain.layers[0].noise.seed += 3;
+    changed.heightmap_size = 129;
+    const HeightField before = live.drawn_heights();
+    live.set_preset(changed);
+    EXPECT_TRUE(live.generation_status().running);
+    // A change mid-way: the work restarts for the newest preset.
+    live.update();
+    changed.terrain.layers[0].noise.seed += 1;
+    live.set_preset(changed);
+    int frames = 0;
+    bool drawn_stayed = true;
+    while (live.generation_status().running && frames < 100000) {
+      const bool changed_map = live.update();
+      if (live.generation_status().running) drawn_stayed &= same(live.drawn_heights(), before);
+      ++frames;
+      if (changed_map) break;
+      if (cpu) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_TRUE(drawn_stayed) << "the old map stays drawn until the new one is whole";
+    EXPECT_FALSE(live.generation_status().running);
+    if (!cpu) {
+      EXPECT_GT(frames, 10) << "the GPU map came in bands";
+    }
+    render::TerrainScene at_once(shaders(), changed, {}, false, cpu);
+    const HeightField expected = at_once.generator().read_back();
+    const HeightField texture = live.generator().read_back();
+    ASSERT_EQ(texture.width(), 129);
+    ASSERT_EQ(live.drawn_heights().width(), 129);
+    EXPECT_TRUE(same(texture, expected)) << "the map taken differs from one made at once";
+    EXPECT_TRUE(same(live.drawn_heights(), texture));
+    // Cancel: back to the preset of the map drawn.
+    TerrainPreset third = changed;
+    third.terrain.layers[0].noise.seed += 7;
+    third.shading.sun_elevation_deg = 12.0f;
+    live.set_preset(third);
+    live.cancel_generation();
+    EXPECT_FALSE(live.generation_status().running);
+    EXPECT_TRUE(live.preset().terrain == changed.terrain);
+    EXPECT_EQ(live.preset().shading.sun_elevation_deg, 12.0f) << "settings that need no map stay";
+    EXPECT_TRUE(same(live.generator().read_back(), expected));
+  }
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "relief/core/error.hpp"
 #include "relief/gl/debug.hpp"
@@ -61,11 +62,9 @@ void HeightmapGenerator::generate_rows(const noise::LayeredTerrain& terrain, con
 
 void HeightmapGenerator::publish_staged() {
   if (!staging_.result.texture) throw Error("HeightmapGenerator::publish_staged: nothing was staged");
-  const int size = staging_.result.texture->width();
-  if (!front_.result.texture || front_.result.texture->width() != size) front_ = Targets{make_target(size), {}, {}};
-  glCopyImageSubData(staging_.result.texture->id(), GL_TEXTURE_2D, 0, 0, 0, 0, front_.result.texture->id(),
-                     GL_TEXTURE_2D, 0, 0, 0, 0, size, size, 1);
-  gl::check_errors("staged height map copy");
+  // A swap, not a copy: copying 64 MiB (a 4097² map) takes llvmpipe longer than a frame. The old map's
+  // textures become the next staging ones, so a map of the same size allocates nothing.
+  std::swap(front_, staging_);
 }
 
 void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const noise::SampleGrid& grid) {
@@ -173,6 +172,39 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
   glBindVertexArray(0);
   if (rows) glDisable(GL_SCISSOR_TEST);
   gl::check_errors("height map generation");
+}
+
+void HeightmapGenerator::reserve_staging(int size) {
+  noise::validate_heightmap_size(size);
+  if (!staging_.result.texture || staging_.result.texture->width() != size) staging_ = Targets{make_target(size), {}, {}};
+}
+
+void HeightmapGenerator::upload_staged_rows(const HeightField& heights, int first_row, int row_count) {
+  const int size = heights.width();
+  if (heights.height() != size || heights.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size) ||
+      first_row < 0 || row_count < 1 || first_row + row_count > size)
+    throw Error("HeightmapGenerator::upload_staged_rows: rows " + std::to_string(first_row) + " + " +
+                std::to_string(row_count) + " of a " + std::to_string(size) + " map");
+  if (!staging_.result.texture || staging_.result.texture->width() != size)
+    staging_ = Targets{make_target(size), {}, {}};
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(staging_.result.texture->id(), 0, 0, first_row, size, row_count, GL_RED, GL_FLOAT,
+                      &heights.at(0, first_row));
+  gl::check_errors("staged height map upload");
+}
+
+void HeightmapGenerator::read_staged_rows(HeightField& heights, int first_row, int row_count) const {
+  const int size = heights.width();
+  if (!staging_.result.texture || staging_.result.texture->width() != size || heights.height() != size ||
+      heights.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size) || first_row < 0 || row_count < 1 || first_row + row_count > size)
+    throw Error("HeightmapGenerator::read_staged_rows: rows " + std::to_string(first_row) + " + " +
+                std::to_string(row_count) + " of a " + std::to_string(size) + " map");
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  const auto bytes = static_cast<GLsizei>(static_cast<std::size_t>(size) * static_cast<std::size_t>(row_count) *
+                                          sizeof(float));
+  glGetTextureSubImage(staging_.result.texture->id(), 0, 0, first_row, 0, size, row_count, 1, GL_RED, GL_FLOAT,
+                       bytes, &heights.at(0, first_row));
+  gl::check_errors("staged height map read back");
 }
 
 void HeightmapGenerator::upload(const HeightField& heights) {

@@ -37,10 +37,18 @@ class HeightmapGenerator {
   // Generates rows [first_row, first_row + row_count) of a map into a staging texture, not the one
   // texture() shows: a viewer spreads a large map over several frames this way and keeps drawing the
   // previous map meanwhile. A band of another size or terrain than the bands before starts a new map.
-  // publish_staged() then makes the staged map the one texture() shows (a GPU copy).
+  // publish_staged() then makes the staged map the one texture() shows (texture() refers to another
+  // texture afterwards: take it again for each draw).
   void generate_rows(const noise::LayeredTerrain& terrain, const noise::WorldWindow& window, int size,
                      int first_row, int row_count);
   void publish_staged();
+  // Allocates the staging texture for maps of `size` (generate_rows and upload_staged_rows do it when
+  // needed): a viewer gives the allocation a frame of its own.
+  void reserve_staging(int size);
+  // Rows of `heights` (a whole map) into the staging texture, and rows of the staging texture into
+  // `heights`: a large map crosses between CPU and GPU a band a frame this way.
+  void upload_staged_rows(const HeightField& heights, int first_row, int row_count);
+  void read_staged_rows(HeightField& heights, int first_row, int row_count) const;
 
   const gl::Texture& texture() const { return *front_.result.texture; }
   // Replaces the height map with `heights` (square, a valid height-map size): what the terrain pipeline's

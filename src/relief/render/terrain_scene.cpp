@@ -62,7 +62,11 @@ TerrainScene::GenerationStatus TerrainScene::generation_status() const {
   if (cpu_job_) {
     status.running = true;
     status.size = preset_.heightmap_size;
-    status.fraction = static_cast<double>(cpu_job_->rows_done.load()) / preset_.heightmap_size;
+    status.fraction = 0.9 * static_cast<double>(cpu_job_->rows_done.load()) / preset_.heightmap_size;
+  } else if (upload_next_row_) {
+    status.running = true;
+    status.size = preset_.heightmap_size;
+    status.fraction = 0.9 + 0.1 * static_cast<double>(*upload_next_row_) / preset_.heightmap_size;
   } else if (gpu_next_row_) {
     status.running = true;
     status.size = preset_.heightmap_size;
@@ -72,9 +76,10 @@ TerrainScene::GenerationStatus TerrainScene::generation_status() const {
 }
 
 void TerrainScene::cancel_generation() {
-  if (!cpu_job_ && !gpu_next_row_) return;
+  if (!cpu_job_ && !gpu_next_row_ && !upload_next_row_) return;
   cpu_job_.reset();  // cancels and joins
   gpu_next_row_.reset();
+  upload_next_row_.reset();
   // Back to what the drawn map was made of; the settings that need no map (shading, ...) stay.
   preset_.terrain = drawn_preset_.terrain;
   preset_.stages = drawn_preset_.stages;
@@ -85,6 +90,8 @@ void TerrainScene::cancel_generation() {
 void TerrainScene::start_live_generation() {
   cpu_job_.reset();
   gpu_next_row_.reset();
+  upload_next_row_.reset();
+  reserve_pending_ = true;
   worker_.stop();  // its heights belong to the map being replaced
   if (cpu_generation_) {
     auto job = std::make_unique<CpuJob>();
@@ -94,6 +101,8 @@ void TerrainScene::start_live_generation() {
       const auto start = std::chrono::steady_clock::now();
       try {
         noise::CpuGeneration how;
+        // One hardware thread is left to the frames drawn meanwhile (llvmpipe draws on the CPU too).
+        how.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
         how.rows_done = &raw->rows_done;
         how.cancel = &raw->cancel;
         raw->heights = noise::generate_heightmap_cpu(terrain, window, size, how);
@@ -112,36 +121,67 @@ void TerrainScene::start_live_generation() {
 }
 
 bool TerrainScene::advance_live_generation() {
+  // Each step below does about a band's budget of work a frame; glFinish makes the time the GPU's.
+  auto timed = [](auto&& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    glFinish();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto rows_for = [&](double ms, int rows) {
+    const double ms_per_row = std::max(ms / rows, 1e-4);
+    return std::clamp(static_cast<int>(band_budget_ms / ms_per_row), 1, preset_.heightmap_size);
+  };
+  const int size = preset_.heightmap_size;
+  if (reserve_pending_) {
+    // A new size's memory is a frame's work of its own: a 4097² texture costs llvmpipe about a frame in
+    // page faults. On the CPU path it overlaps the job.
+    reserve_pending_ = false;
+    generator_.reserve_staging(size);
+    // A moved-from map may keep its sizes without its values: the count tells.
+    if (!cpu_job_ && pending_heights_.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size))
+      pending_heights_ = HeightField(size, size);
+    return false;
+  }
   if (cpu_job_) {
     if (!cpu_job_->finished) return false;
     cpu_job_->thread.join();
     std::unique_ptr<CpuJob> job = std::move(cpu_job_);
     if (!job->error.empty()) throw Error(job->error);
-    finish_generation(std::move(job->heights), job->milliseconds);
+    pending_heights_ = std::move(job->heights);
+    last_generation_ms_ = job->milliseconds;
+    upload_next_row_ = 0;
+    return false;  // the upload starts next frame: this one may have waited for the job's last rows
+  }
+  if (upload_next_row_) {
+    const int rows = std::clamp(upload_band_rows_, 1, size - *upload_next_row_);
+    const double ms = timed([&] { generator_.upload_staged_rows(pending_heights_, *upload_next_row_, rows); });
+    upload_band_rows_ = rows_for(ms, rows);
+    *upload_next_row_ += rows;
+    if (*upload_next_row_ < size) return false;
+    upload_next_row_.reset();
+    generator_.publish_staged();
+    finish_generation(std::move(pending_heights_), last_generation_ms_);
     return true;
   }
   if (!gpu_next_row_) return false;
-  // One band a frame, sized so that a band takes about the budget; glFinish makes the time the GPU's.
-  const int size = preset_.heightmap_size;
   const int rows = std::clamp(gpu_band_rows_, 1, size - *gpu_next_row_);
-  const auto start = std::chrono::steady_clock::now();
-  generator_.generate_rows(preset_.terrain, preset_.window, size, *gpu_next_row_, rows);
-  glFinish();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = timed([&] {
+    generator_.generate_rows(preset_.terrain, preset_.window, size, *gpu_next_row_, rows);
+    generator_.read_staged_rows(pending_heights_, *gpu_next_row_, rows);
+  });
   gpu_generation_ms_ += ms;
-  const double ms_per_row = ms / rows;
-  gpu_band_rows_ = std::clamp(static_cast<int>(band_budget_ms / std::max(ms_per_row, 1e-4)), 1, size);
+  gpu_band_rows_ = rows_for(ms, rows);
   *gpu_next_row_ += rows;
   if (*gpu_next_row_ < size) return false;
   gpu_next_row_.reset();
   generator_.publish_staged();
-  finish_generation(generator_.read_back(), gpu_generation_ms_);
+  finish_generation(std::move(pending_heights_), gpu_generation_ms_);
   return true;
 }
 
 void TerrainScene::finish_generation(HeightField layer_map, double milliseconds) {
   last_generation_ms_ = milliseconds;
-  if (cpu_generation_) generator_.upload(layer_map);
   masks_.clear();
   worker_.stop();
   layer_heights_ = preset_.stages.empty() ? HeightField() : layer_map;
@@ -156,6 +196,7 @@ void TerrainScene::finish_generation(HeightField layer_map, double milliseconds)
 void TerrainScene::regenerate() {
   cpu_job_.reset();
   gpu_next_row_.reset();
+  upload_next_row_.reset();
   HeightField cpu_heights;
   if (cpu_generation_) {
     const auto start = std::chrono::steady_clock::now();

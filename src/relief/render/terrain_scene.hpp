@@ -105,10 +105,16 @@ class TerrainScene {
     ~CpuJob();
   };
   std::unique_ptr<CpuJob> cpu_job_;
-  // A live regeneration on the GPU path: the next band's first row, and rows a band.
+  // A live regeneration on the GPU path: the next band's first row, and rows a band; the bands are read
+  // back into pending_heights_ as they are made.
   std::optional<int> gpu_next_row_;
   int gpu_band_rows_ = 32;
   double gpu_generation_ms_ = 0.0;
+  // A finished CPU map crossing to the staging texture a band a frame: the next row to upload.
+  std::optional<int> upload_next_row_;
+  int upload_band_rows_ = 256;
+  HeightField pending_heights_;  // the map being finished (both paths)
+  bool reserve_pending_ = false;  // the staging texture of the new size is allocated first, in a frame alone
   TerrainPreset drawn_preset_;  // whose map is drawn: what cancel_generation() goes back to
   HeightField drawn_heights_;
 
