@@ -879,7 +879,6 @@ int run_bench(const BenchOptions& given) {
                                   {"work_ms", total_ms},
                                   {"frame_ms", times}});
       time_figure(key + "worst.ms", worst);
-      figures.push_back({key + "worst_over_idle_median", worst / idle_median, "x", true});
       log("%-26s %dx%d, %-22s %d²: %3zu frames in %5.0f ms, idle median %.1f ms, busy median %.1f ms, worst "
           "%.1f ms (%.2fx the idle median), %d frames over 2x\n",
           "viewer: frames while busy", width, height, work.name, busy.heightmap_size, times.size(), total_ms,

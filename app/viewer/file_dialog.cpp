@@ -271,6 +271,11 @@ Request draw_contents(FileDialog& dialog) {
   if (ImGui::Button("refresh")) request.refresh = true;
   draw_error(dialog.listing.error());
   draw_error(dialog.error);
+  if (dialog.desc.options) {
+    ImGui::Separator();
+    dialog.desc.options();
+    ImGui::Separator();
+  }
   draw_name_and_format(dialog);
   draw_buttons(dialog, request);
   read_keys(dialog, request);

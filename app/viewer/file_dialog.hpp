@@ -12,6 +12,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct FileDialogDesc {
   std::string default_name;  // the name field's text at first, such as "height.png"
   // Shown after the working folder and $HOME.
   std::vector<FilePlace> places;
+  // Widgets of the caller's drawn inside the dialog above the name field (an export's options): a
+  // modal dialog blocks every other window, so options must live in it.
+  std::function<void()> options;
 };
 
 // One dialog's state between frames; only open_file_dialog and draw_file_dialog change it.

@@ -5,6 +5,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -51,7 +52,19 @@ InputQueue::InputQueue(GLFWwindow* window) : window_(window) {
     ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
     if (key < 0 || key >= InputFrame::key_count || action == GLFW_REPEAT) return;
     InputQueue& queue = of(w);
-    queue.imgui_changes_.push_back({key + key_offset, action == GLFW_PRESS, {}});
+    // Printable keys typed without Ctrl, Alt or Super reach ImGui as characters, so their key state
+    // matters to nothing there and goes straight through: queued, a word typed in a slow frame would
+    // hold up the Enter after it for a frame per letter. Their release is queued behind a queued press.
+    const int what = key + key_offset;
+    const bool printable = key >= GLFW_KEY_SPACE && key <= GLFW_KEY_GRAVE_ACCENT;
+    const bool with_modifier = (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0;
+    const bool pending = std::any_of(queue.imgui_changes_.begin(), queue.imgui_changes_.end(),
+                                     [&](const Change& change) { return change.what == what; });
+    if (printable && !with_modifier && !pending) {
+      queue.imgui_down_[static_cast<std::size_t>(what)] = action == GLFW_PRESS;
+    } else {
+      queue.imgui_changes_.push_back({what, action == GLFW_PRESS, {}});
+    }
     if (action != GLFW_PRESS) return;
     queue.keys_pressed_.set(static_cast<std::size_t>(key));
     queue.key_presses_.push_back({key, mods});

@@ -87,7 +87,11 @@ struct ViewerState {
   FileDialog dialog;
   DialogPurpose dialog_purpose = DialogPurpose::none;
   int render_width = 1920, render_height = 1080;
+  // The export's options, those of `relief heightmap`: --masks, --encoding, --height-range.
   bool export_masks = true;
+  bool export_unreal = false;
+  bool export_fixed_range = false;
+  double export_range_min = -500.0, export_range_max = 3000.0;
   bool confirm_defaults = false, confirm_replace = false, confirm_quit = false;
   std::deque<double> frame_ms;  // the last frames, for the median
   double last_frame_ms = 0.0;
@@ -144,6 +148,14 @@ void export_heightmap(ViewerState& state, render::TerrainScene& scene, const std
   const TerrainPreset& preset = scene.preset();
   io::HeightmapExportOptions options;
   options.sample_spacing_m = static_cast<double>(preset.window.extent) / (preset.heightmap_size - 1);
+  const bool sixteen_bit = io::is_16_bit(io::heightmap_format_for(out));
+  if (sixteen_bit && state.export_unreal) options.encoding = io::Uint16Encoding::unreal;
+  if (sixteen_bit && state.export_fixed_range) {
+    if (!(state.export_range_min < state.export_range_max))
+      throw Error("height range " + std::to_string(state.export_range_min) + ".." +
+                  std::to_string(state.export_range_max) + ": the low end must be below the high end");
+    options.fixed_range = io::HeightRange{state.export_range_min, state.export_range_max};
+  }
   nlohmann::json parameters = to_json(preset);
   for (const char* key : {"camera", "shading", "grid_size"}) parameters.erase(key);
   parameters["generator"] = describe(path, path.path == GenerationPath::gpu ? renderer : std::string());
@@ -412,12 +424,15 @@ int run_viewer(const ViewerOptions& options) {
     // The panel: a sidebar on the left, the full height above the status bar; it cannot leave the window.
     TerrainPreset& p = state.edited;
     if (state.panel_visible) {
+      // Its right edge can be dragged; its height and place follow the window, so it never leaves it.
+      const float panel_height = std::max(1.0f, static_cast<float>(window_height) - status_bar_height);
       ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f), ImGuiCond_Always);
-      ImGui::SetNextWindowSize(ImVec2(panel, static_cast<float>(window_height) - status_bar_height),
-                               ImGuiCond_Always);
+      ImGui::SetNextWindowSize(ImVec2(panel, panel_height), ImGuiCond_Always);
       ImGui::Begin("Relief", nullptr,
                    ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove |
-                       ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+                       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus);
+      // A drag of the right edge this frame: taken as the width from the next frame on.
+      if (ImGui::GetWindowWidth() != panel) state.panel_width = ImGui::GetWindowWidth();
       if (ImGui::BeginMenuBar()) {
         if (ImGui::BeginMenu("File")) {
           if (ImGui::BeginMenu("Open preset")) {
@@ -455,7 +470,7 @@ int run_viewer(const ViewerOptions& options) {
             open_file_dialog(state.dialog, {FileDialogMode::save, "Save preset", library.user_folder(), {".json"},
                                             state.preset_file.empty() ? "preset.json"
                                                                       : state.preset_file.filename().string(),
-                                            {{"my presets", library.user_folder()}}});
+                                            {{"my presets", library.user_folder()}}, {}});
           }
           ImGui::Separator();
           export_map |= ImGui::MenuItem("Export height map...", "Ctrl+E", false, window_mode);
@@ -629,18 +644,40 @@ int run_viewer(const ViewerOptions& options) {
     // Dialogs and questions.
     if (export_map) {
       state.dialog_purpose = DialogPurpose::export_heightmap;
-      open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map (and the masks of its stages)", {},
-                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, p.name + ".png", {}});
+      // The options of `relief heightmap`: --masks, --encoding, --height-range.
+      auto export_options = [&state] {
+        ImGui::Checkbox("masks of the stages beside the map", &state.export_masks);
+        tooltip("As heightmap --masks: map.drainage_area.png, ... each with its sidecar");
+        ImGui::Checkbox("16-bit: Unreal encoding", &state.export_unreal);
+        tooltip("As heightmap --encoding unreal: 32768 is 0 m, the Z scale in the sidecar (.png, .r16, .raw)");
+        ImGui::Checkbox("16-bit: fixed height range", &state.export_fixed_range);
+        tooltip("As heightmap --height-range MIN,MAX: codes 0..65535 span this range, so tiles agree");
+        if (state.export_fixed_range) {
+          ImGui::InputDouble("lowest (m)", &state.export_range_min, 10.0, 100.0, "%.1f");
+          ImGui::InputDouble("highest (m)", &state.export_range_max, 10.0, 100.0, "%.1f");
+        }
+      };
+      open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map", {},
+                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, p.name + ".png", {}, export_options});
     }
     if (export_picture) {
       state.dialog_purpose = DialogPurpose::export_render;
-      open_file_dialog(state.dialog, {FileDialogMode::save, "Export render", {}, {".png"}, p.name + "-render.png", {}});
+      auto render_options = [&state] {
+        ImGui::InputInt("width (px)", &state.render_width);
+        ImGui::InputInt("height (px)", &state.render_height);
+        if (state.render_width < 16 || state.render_width > 8192 || state.render_height < 16 ||
+            state.render_height > 8192)
+          ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "sizes from 16 to 8192 pixels");
+      };
+      open_file_dialog(state.dialog,
+                       {FileDialogMode::save, "Export render", {}, {".png"}, p.name + "-render.png", {}, render_options});
     }
     if (open) {
       state.dialog_purpose = DialogPurpose::open_preset;
       open_file_dialog(state.dialog, {FileDialogMode::open, "Open preset", library.shipped_folder(), {".json"}, "",
                                       {{"shipped presets", library.shipped_folder()},
-                                       {"my presets", library.user_folder()}}});
+                                       {"my presets", library.user_folder()}},
+                                      {}});
     }
     auto write_preset = [&](const std::filesystem::path& file) {
       try {
@@ -659,7 +696,7 @@ int run_viewer(const ViewerOptions& options) {
       if (state.preset_file.empty()) {
         state.dialog_purpose = DialogPurpose::save_preset;
         open_file_dialog(state.dialog, {FileDialogMode::save, "Save preset", library.user_folder(), {".json"},
-                                        "preset.json", {{"my presets", library.user_folder()}}});
+                                        "preset.json", {{"my presets", library.user_folder()}}, {}});
       } else {
         // A shipped preset is never overwritten: its copy goes to the user's folder.
         const std::filesystem::path target = library.save_target(state.preset_file);
@@ -684,15 +721,6 @@ int run_viewer(const ViewerOptions& options) {
                 (state.preset_file.empty() ? std::string("this preset") : state.preset_file.string()) + "?",
                 "Quit", "Stay"))
       break;
-    if (state.dialog_purpose == DialogPurpose::export_render && state.dialog.is_open) {
-      ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(window_height) - 90.0f), ImGuiCond_Always);
-      ImGui::Begin("Render size", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
-      ImGui::InputInt("width", &state.render_width);
-      ImGui::InputInt("height", &state.render_height);
-      state.render_width = std::clamp(state.render_width, 16, 8192);
-      state.render_height = std::clamp(state.render_height, 16, 8192);
-      ImGui::End();
-    }
     if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(state.dialog)) {
       try {
         switch (state.dialog_purpose) {
@@ -713,6 +741,9 @@ int run_viewer(const ViewerOptions& options) {
             export_heightmap(state, scene, *chosen, path, context.info().renderer);
             break;
           case DialogPurpose::export_render: {
+            for (const auto& [name, value] : {std::pair{"width", state.render_width}, std::pair{"height", state.render_height}})
+              if (value < 16 || value > 8192)
+                throw Error(std::string("render ") + name + " " + std::to_string(value) + " is outside [16, 8192]");
             const render::Camera view = state.camera.camera();
             ImageRgba8 image;
             if (window_mode) {

@@ -74,7 +74,16 @@ TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
     EXPECT_EQ(figure.at("lower_is_better").get<bool>(), figure.at("unit") == "ms") << figure;
   }
   EXPECT_EQ(parts,
-            (std::set<std::string>{"heightmap", "basis", "erosion", "flight", "planet", "trees", "frame"}));
+            (std::set<std::string>{"heightmap", "basis", "erosion", "flight", "planet", "trees", "frame", "viewer"}));
+  // The viewer's frames while busy: each kind of work timed, frame by frame.
+  ASSERT_TRUE(report.contains("viewer"));
+  EXPECT_EQ(report.at("viewer").size(), 5u);
+  for (const nlohmann::json& work : report.at("viewer")) {
+    EXPECT_GT(work.at("frames").get<int>(), 0) << work.at("work");
+    EXPECT_GT(work.at("idle_median_ms").get<double>(), 0.0);
+    EXPECT_GE(work.at("busy_worst_ms").get<double>(), work.at("busy_median_ms").get<double>());
+    EXPECT_EQ(work.at("frame_ms").size(), work.at("frames").get<std::size_t>());
+  }
   EXPECT_TRUE(keys.contains("heightmap.gpu.256.8oct.ms"));
   // Erosion: every stage kind on its C++ reference, the GPU where it has a pass, and a whole eroded map.
   for (const relief::terrain::StageKind* kind : relief::terrain::stage_kinds())

@@ -304,7 +304,8 @@ TEST(ViewerSession, ExportsTheHeightMapItDrawsThroughTheFileDialog) {
   const ViewerRun run = run_viewer_session(temp.path, "",
                                            "view 900 400; xdotool key ctrl+e; frames 3\n"
                                            "xdotool key ctrl+a; frames 3; xdotool type --delay 30 map.exr; frames 2\n"
-                                           "xdotool key Return; frames 4\n");
+                                           "xdotool key Return; frames 4\n"
+                                           "[ -f map.exr ] || xwd -root -silent > failed.xwd\n");
   ASSERT_EQ(run.status, 0) << run.log;
   ASSERT_TRUE(fs::exists(temp.path / "map.exr")) << run.log;
   const std::string sidecar = read_text(temp.path / "map.exr.json");
