@@ -422,3 +422,34 @@ TEST(ViewerSession, AHeldSliderPreviewsAtLowResolutionAndLettingGoMakesTheFullMa
   ASSERT_FALSE(frames.empty());
   EXPECT_EQ(frames.back().undo, 2u) << "one drag is one step of the history";
 }
+
+// The report: 12 wheel clicks towards the terrain from the start view in tess mode, and the near
+// patches vanished behind a wall of stretched triangles (llvmpipe's 16-bit vertex numbers per draw),
+// while grid mode at the same camera was right. The viewer's own camera path, in both modes.
+TEST(ViewerSession, TwelveWheelClicksInTessLookLikeTheGrid) {
+  auto shot_after_wheel = [](const fs::path& folder, const std::string& lod) {
+    const ViewerRun run = run_viewer_session(folder, "--lod " + lod,
+                                             "view 845 347; frames 2; xdotool click --repeat 12 --delay 40 4\n"
+                                             "frames 4; shot wheel.png\n");
+    EXPECT_EQ(run.status, 0) << run.log;
+    return relief::io::read_png_rgba8(folder / "wheel.png");
+  };
+  const TempFolder grid_folder("relief-session-wheel-grid"), tess_folder("relief-session-wheel-tess");
+  const relief::ImageRgba8 grid = shot_after_wheel(grid_folder.path, "grid");
+  const relief::ImageRgba8 tess = shot_after_wheel(tess_folder.path, "tess");
+  ASSERT_EQ(grid.width, tess.width);
+  ASSERT_EQ(grid.height, tess.height);
+  int differing = 0, blue_below = 0, below = 0;
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x) {
+      const std::uint8_t *a = grid.pixel(x, y), *b = tess.pixel(x, y);
+      const int d = std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+      differing += d > 48;
+      if (y > grid.height * 2 / 3 && x > grid.width / 3 && x < grid.width * 2 / 3) {
+        ++below;
+        blue_below += b[2] > b[0] + 40 && b[2] > b[1] + 10;  // sea or sky where the near slope should be
+      }
+    }
+  EXPECT_LT(differing, grid.width * grid.height * 3 / 100) << "tess differs from the grid after 12 clicks";
+  EXPECT_LT(blue_below, below / 2) << "the lower middle of the tess view is sea or sky, not the hill";
+}
