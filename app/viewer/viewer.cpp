@@ -641,7 +641,8 @@ int run_viewer(const ViewerOptions& options) {
       ImGui::End();
     }
 
-    // Dialogs and questions.
+    // Dialogs and questions. Exports are named after the preset's file.
+    const std::string file_stem = state.preset_file.empty() ? std::string("relief") : state.preset_file.stem().string();
     if (export_map) {
       state.dialog_purpose = DialogPurpose::export_heightmap;
       // The options of `relief heightmap`: --masks, --encoding, --height-range.
@@ -658,7 +659,7 @@ int run_viewer(const ViewerOptions& options) {
         }
       };
       open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map", {},
-                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, p.name + ".png", {}, export_options});
+                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, file_stem + ".png", {}, export_options});
     }
     if (export_picture) {
       state.dialog_purpose = DialogPurpose::export_render;
@@ -670,7 +671,7 @@ int run_viewer(const ViewerOptions& options) {
           ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "sizes from 16 to 8192 pixels");
       };
       open_file_dialog(state.dialog,
-                       {FileDialogMode::save, "Export render", {}, {".png"}, p.name + "-render.png", {}, render_options});
+                       {FileDialogMode::save, "Export render", {}, {".png"}, file_stem + "-render.png", {}, render_options});
     }
     if (open) {
       state.dialog_purpose = DialogPurpose::open_preset;
