@@ -1,8 +1,13 @@
 #include "viewer/panel_widgets.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ImGui::GetActiveID: the seed field keeps its typed text while active
 
 #include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstring>
+#include <system_error>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +18,11 @@
 #include "relief/core/hash.hpp"
 
 namespace relief::app {
+
+std::string& widget_message() {
+  static std::string message;
+  return message;
+}
 
 void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
@@ -100,10 +110,30 @@ void edit_noise(noise::FbmParams& n) {
   tooltip(
       "Period in noise cells [0, 64]: the noise repeats after this many cells (tiling maps); 0 never "
       "repeats");
-  // U32, not int: a seed above 2^31 shows as itself, not negative.
-  const std::uint32_t step = 1;
-  ImGui::InputScalar("seed", ImGuiDataType_U32, &n.seed, &step, &step, "%u");
+  // Typed as text and read by us: ImGui's own parsing wraps 99999999999 to another seed silently.
+  // One buffer serves the one seed field being typed into; the others show their value.
+  static std::array<char, 32> typed{};
+  const ImGuiID id = ImGui::GetID("##seed");
+  if (ImGui::GetActiveID() != id) std::snprintf(typed.data(), typed.size(), "%u", n.seed);
+  ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - 2.0f * (ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x));
+  ImGui::InputText("##seed", typed.data(), typed.size(), ImGuiInputTextFlags_CharsDecimal);
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    std::uint64_t value = 0;
+    const char* end = typed.data() + std::strlen(typed.data());
+    const auto [at, error] = std::from_chars(typed.data(), end, value);
+    if (error != std::errc() || at != end || value > 4294967295u) {
+      widget_message() = "seed '" + std::string(typed.data()) + "' is not a whole number in [0, 4294967295]";
+    } else {
+      n.seed = static_cast<std::uint32_t>(value);
+    }
+  }
   tooltip("Seed [0, 4294967295]: the same seed gives the same terrain, on CPU and GPU");
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  if (ImGui::Button("-", ImVec2(ImGui::GetFrameHeight(), 0.0f))) --n.seed;
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  if (ImGui::Button("+", ImVec2(ImGui::GetFrameHeight(), 0.0f))) ++n.seed;
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::TextUnformatted("seed");
   ImGui::SameLine();
   if (ImGui::Button("randomize")) {
     const auto ticks =

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "relief/io/preset.hpp"
@@ -29,5 +30,9 @@ void edit_shading(ShadingSettings& shading);
 
 // The tooltip of the item just drawn, when hovered.
 void tooltip(const char* text);
+
+// A message from a widget that refused what was typed (the viewer shows it in the status bar and clears
+// it).
+std::string& widget_message();
 
 }  // namespace relief::app

@@ -641,6 +641,10 @@ int run_viewer(const ViewerOptions& options) {
       ImGui::End();
     }
 
+    if (!widget_message().empty()) {
+      state.status = widget_message();
+      widget_message().clear();
+    }
     // Dialogs and questions. Exports are named after the preset's file.
     const std::string file_stem = state.preset_file.empty() ? std::string("relief") : state.preset_file.stem().string();
     if (export_map) {

@@ -453,3 +453,22 @@ TEST(ViewerSession, TwelveWheelClicksInTessLookLikeTheGrid) {
   EXPECT_LT(differing, grid.width * grid.height * 3 / 100) << "tess differs from the grid after 12 clicks";
   EXPECT_LT(blue_below, below / 2) << "the lower middle of the tess view is sea or sky, not the hill";
 }
+
+// Typed values out of range are refused with the value named, never wrapped or clamped silently: a seed
+// beyond 32 bits, an extent of 1e30.
+TEST(ViewerSession, TypedValuesOutOfRangeAreRefusedNamingThem) {
+  const TempFolder temp("relief-session-typed");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "",
+      "view 100 363; xdotool click 1; frames 2; xdotool key ctrl+a; frames 2; xdotool type 99999999999\n"
+      "frames 2; xdotool key Return; frames 4\n"
+      "view 140 503; xdotool keydown ctrl click 1 keyup ctrl; frames 3; xdotool key ctrl+a; frames 2\n"
+      "xdotool type 1e30; frames 2; xdotool key Return; frames 6\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  EXPECT_TRUE(run.says("status: seed '99999999999' is not a whole number in [0, 4294967295]")) << run.log;
+  EXPECT_TRUE(run.says("'window.extent' = 1e+30 is outside")) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.back().seed, 0u);
+  EXPECT_FALSE(frames.back().dirty) << "nothing was taken";
+}
