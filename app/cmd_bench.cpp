@@ -812,9 +812,10 @@ int run_bench(const BenchOptions& given) {
       bool same_size;  // the map already has the new size (a seed change): nothing is allocated
     };
     for (const WorkCase& work :
-         {WorkCase{"generate.cpu.new_size", true, false, false}, WorkCase{"generate.cpu.same_size", true, false, true},
-          WorkCase{"generate.gpu.new_size", false, false, false}, WorkCase{"generate.gpu.same_size", false, false, true},
-          WorkCase{"erode", true, true, false}}) {
+         {WorkCase{"generate.cpu.new_size", true, false, false},
+          WorkCase{"generate.cpu.same_size", true, false, true},
+          WorkCase{"generate.gpu.new_size", false, false, false},
+          WorkCase{"generate.gpu.same_size", false, false, true}, WorkCase{"erode", true, true, false}}) {
       TerrainPreset start = work.erosion ? load_preset(options.eroded_preset) : TerrainPreset{};
       if (work.erosion) {
         start.heightmap_size = std::min(start.heightmap_size, options.quick ? 257 : 1025);
@@ -1233,7 +1234,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
   command
       ->add_option("--only", options->only,
                    "Run one part: heightmap, basis, erosion, frame, flight, planet, trees or viewer")
-      ->check(CLI::IsMember({"heightmap", "basis", "erosion", "frame", "flight", "planet", "trees", "viewer"}));
+      ->check(
+          CLI::IsMember({"heightmap", "basis", "erosion", "frame", "flight", "planet", "trees", "viewer"}));
   command->add_option("--species", options->species_dir, "trees: folder of .lsys grammars (default species)");
   command->add_option("--eroded-preset", options->eroded_preset,
                       "erosion: the eroded preset timed whole (default presets/alpine-eroded.json)");

@@ -228,7 +228,8 @@ int run_heightmap(const HeightmapOptions& options) {
   if (options.masks) {
     // Each mask is a height map of its own (its values in the mask's unit), named in the main sidecar.
     nlohmann::json mask_files = nlohmann::json::object();
-    for (const auto& [name, mask] : maps.masks) mask_files[name] = io::mask_file_path(out, name).filename().string();
+    for (const auto& [name, mask] : maps.masks)
+      mask_files[name] = io::mask_file_path(out, name).filename().string();
     parameters["masks"] = mask_files;
   }
   io::export_heightmap(out, heights, parameters, file_options);

@@ -3,9 +3,9 @@
 #include <array>
 #include <bitset>
 #include <deque>
-#include <vector>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <vector>
 
 struct GLFWwindow;
 

@@ -6,14 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <cstring>
-#include <system_error>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
+#include <system_error>
 
 #include "relief/core/hash.hpp"
 
@@ -115,7 +115,8 @@ void edit_noise(noise::FbmParams& n) {
   static std::array<char, 32> typed{};
   const ImGuiID id = ImGui::GetID("##seed");
   if (ImGui::GetActiveID() != id) std::snprintf(typed.data(), typed.size(), "%u", n.seed);
-  ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - 2.0f * (ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x));
+  ImGui::SetNextItemWidth(ImGui::CalcItemWidth() -
+                          2.0f * (ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x));
   ImGui::InputText("##seed", typed.data(), typed.size(), ImGuiInputTextFlags_CharsDecimal);
   if (ImGui::IsItemDeactivatedAfterEdit()) {
     std::uint64_t value = 0;

@@ -45,9 +45,9 @@ void PlanetController::update(const InputFrame& input) {
     // altitude / pixels-per-radian metres there; the camera moves along its own sphere, radius + altitude
     // from the centre, so its step is larger by that ratio.
     const double altitude = camera_.altitude();
-    const double metres_per_pixel = altitude / (0.5 * std::max(input.window_size.y, 1) /
-                                                std::tan(0.5 * view_fov_deg * degree)) *
-                                    (radius_ + altitude) / radius_;
+    const double metres_per_pixel =
+        altitude / (0.5 * std::max(input.window_size.y, 1) / std::tan(0.5 * view_fov_deg * degree)) *
+        (radius_ + altitude) / radius_;
     // Dragging right moves the camera west (left), so the ground under the cursor goes right with it.
     camera_.move(dy * metres_per_pixel, dx * metres_per_pixel);
   }

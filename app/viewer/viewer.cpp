@@ -77,9 +77,9 @@ struct ViewerState {
   bool preview_while_dragging = true;
   std::size_t selected_layer = 0;  // in the layer list of the panel
   StagesDraft stages_draft;
-  std::string mode_info;  // endless and planet: where the camera is, tiles
-  std::string status;     // the last message (saved file, load error, ...), in the status bar
-  std::filesystem::path preset_file;  // where Save writes; empty: not saved yet
+  std::string mode_info;                 // endless and planet: where the camera is, tiles
+  std::string status;                    // the last message (saved file, load error, ...), in the status bar
+  std::filesystem::path preset_file;     // where Save writes; empty: not saved yet
   std::filesystem::path confirmed_file;  // overwriting it was agreed to (or it was written) this session
   // Edits still being dragged: the preset last handed to the scene, and when `edited` last changed.
   TerrainPreset last_edited;
@@ -102,7 +102,8 @@ struct ViewerState {
 double median_of(const std::deque<double>& values) {
   if (values.empty()) return 0.0;
   std::vector<double> sorted(values.begin(), values.end());
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
   return sorted[sorted.size() / 2];
 }
 
@@ -178,7 +179,8 @@ void export_heightmap(ViewerState& state, render::TerrainScene& scene, const std
   io::export_heightmap(out, scene.drawn_heights(), parameters, options);
   if (with_masks) {
     for (const auto& [name, mask] : scene.masks())
-      io::export_heightmap(io::mask_file_path(out, name), mask, {{"mask", name}, {"of", out.filename().string()}});
+      io::export_heightmap(io::mask_file_path(out, name), mask,
+                           {{"mask", name}, {"of", out.filename().string()}});
   }
   state.status = "exported " + out.string() + " and its sidecar" +
                  (with_masks ? " with " + std::to_string(scene.masks().size()) + " masks" : std::string()) +
@@ -209,7 +211,8 @@ bool confirm(const char* id, bool& asked, const std::string& question, const cha
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button(no) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    if (ImGui::Button(no) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   return answer;
@@ -387,12 +390,15 @@ int run_viewer(const ViewerOptions& options) {
     // The panel keeps at most 60 % of the window, so a small window still shows the terrain.
     const float widest_panel = static_cast<float>(window_width) * 0.6f;
     const float panel =
-        state.panel_visible ? std::clamp(state.panel_width, std::min(min_panel_width, widest_panel), widest_panel) : 0.0f;
+        state.panel_visible
+            ? std::clamp(state.panel_width, std::min(min_panel_width, widest_panel), widest_panel)
+            : 0.0f;
     const float view_left = std::min(panel, static_cast<float>(window_width - 1));
     const glm::ivec2 view_size(std::max(1, window_width - static_cast<int>(view_left)),
                                std::max(1, window_height - static_cast<int>(status_bar_height)));
 
-    InputFrame in = input.take(seconds, glm::dvec4(static_cast<double>(view_left), 0.0, window_width, view_size.y));
+    InputFrame in =
+        input.take(seconds, glm::dvec4(static_cast<double>(view_left), 0.0, window_width, view_size.y));
 
     // Keys: shortcuts, never while a text field has the keyboard.
     const bool dialog_open = state.dialog.is_open || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
@@ -467,10 +473,14 @@ int run_viewer(const ViewerOptions& options) {
           save |= ImGui::MenuItem("Save", "Ctrl+S");
           if (ImGui::MenuItem("Save as...")) {
             state.dialog_purpose = DialogPurpose::save_preset;
-            open_file_dialog(state.dialog, {FileDialogMode::save, "Save preset", library.user_folder(), {".json"},
+            open_file_dialog(state.dialog, {FileDialogMode::save,
+                                            "Save preset",
+                                            library.user_folder(),
+                                            {".json"},
                                             state.preset_file.empty() ? "preset.json"
                                                                       : state.preset_file.filename().string(),
-                                            {{"my presets", library.user_folder()}}, {}});
+                                            {{"my presets", library.user_folder()}},
+                                            {}});
           }
           ImGui::Separator();
           export_map |= ImGui::MenuItem("Export height map...", "Ctrl+E", false, window_mode);
@@ -501,7 +511,8 @@ int run_viewer(const ViewerOptions& options) {
       }
       ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);  // room for the longest label
       // The preset's name, with * while it differs from its file.
-      const std::string file = state.preset_file.empty() ? std::string("untitled") : state.preset_file.filename().string();
+      const std::string file =
+          state.preset_file.empty() ? std::string("untitled") : state.preset_file.filename().string();
       ImGui::Text("%s%s", file.c_str(), state.history->dirty() ? " *" : "");
       if (library.is_shipped(state.preset_file))
         tooltip("A preset shipped with Relief: Save writes a copy into your preset folder");
@@ -511,7 +522,8 @@ int run_viewer(const ViewerOptions& options) {
         char text[96];
         std::snprintf(text, sizeof text, "generating %d x %d: %.0f %%", generation.size, generation.size,
                       generation.fraction * 100.0);
-        ImGui::ProgressBar(static_cast<float>(generation.fraction), ImVec2(-ImGui::GetFontSize() * 5.0f, 0.0f), text);
+        ImGui::ProgressBar(static_cast<float>(generation.fraction),
+                           ImVec2(-ImGui::GetFontSize() * 5.0f, 0.0f), text);
         ImGui::SameLine();
         if (ImGui::Button("cancel")) {
           scene.cancel_generation();
@@ -523,11 +535,12 @@ int run_viewer(const ViewerOptions& options) {
         ImGui::ProgressBar(0.0f, ImVec2(-1.0f, 0.0f), "change pending: let go to generate");
       } else if (window_mode) {
         char text[96];
-        std::snprintf(text, sizeof text, "map %d x %d made in %.0f ms on the %s", scene.preset().heightmap_size,
-                      scene.preset().heightmap_size, scene.last_generation_ms(),
-                      scene.cpu_generation() ? "CPU" : "GPU");
+        std::snprintf(text, sizeof text, "map %d x %d made in %.0f ms on the %s",
+                      scene.preset().heightmap_size, scene.preset().heightmap_size,
+                      scene.last_generation_ms(), scene.cpu_generation() ? "CPU" : "GPU");
         ImGui::ProgressBar(1.0f, ImVec2(-1.0f, 0.0f), text);
-        tooltip("--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
+        tooltip(
+            "--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
       } else {
         ImGui::TextWrapped("%s", state.mode_info.c_str());
       }
@@ -539,7 +552,8 @@ int run_viewer(const ViewerOptions& options) {
         ImGui::PopStyleColor();
       }
 
-      if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) edit_layers(state.selected_layer, p.terrain);
+      if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
+        edit_layers(state.selected_layer, p.terrain);
       if (window_mode && ImGui::CollapsingHeader("Erosion")) {
         if (terrain::StageWorker* worker = scene.stage_worker(); worker && !scene.preset().stages.empty())
           stage_controls(*worker, scene);
@@ -562,7 +576,8 @@ int run_viewer(const ViewerOptions& options) {
         ImGui::DragFloat("extent (m)", &p.window.extent, 10.0f, 10.0f, 1e6f);
         tooltip("Metres from the first sample to the last [10, 1e6]");
         const int sizes[] = {257, 513, 1025, 2049, 4097, 256, 512, 1024, 2048, 4096};
-        const char* size_names[] = {"257", "513", "1025", "2049", "4097", "256", "512", "1024", "2048", "4096"};
+        const char* size_names[] = {"257", "513", "1025", "2049", "4097",
+                                    "256", "512", "1024", "2048", "4096"};
         auto size_combo = [&](const char* label, int& value, const char* help) {
           int index = -1;
           for (int i = 0; i < 10; ++i)
@@ -575,7 +590,8 @@ int run_viewer(const ViewerOptions& options) {
           }
           tooltip(help);
         };
-        size_combo("height map", p.heightmap_size, "Samples per side of the generated map (2^k + 1 keeps the spacing exact)");
+        size_combo("height map", p.heightmap_size,
+                   "Samples per side of the generated map (2^k + 1 keeps the spacing exact)");
         size_combo("grid", p.grid_size, "Vertices per side of the drawn grid (grid mode)");
       }
       if (!planet && ImGui::CollapsingHeader("Trees")) {
@@ -622,8 +638,9 @@ int run_viewer(const ViewerOptions& options) {
         const char* lod_modes[] = {"grid", "tess"};  // LodMode order
         int lod = static_cast<int>(p.lod.mode);
         if (ImGui::Combo("level of detail", &lod, lod_modes, 2)) p.lod.mode = static_cast<LodMode>(lod);
-        tooltip("grid: the regular grid of grid x grid vertices (the reference); tess: patches tessellated by "
-                "their size on screen");
+        tooltip(
+            "grid: the regular grid of grid x grid vertices (the reference); tess: patches tessellated by "
+            "their size on screen");
         if (p.lod.mode == LodMode::tess) {
           ImGui::SliderFloat("target edge (px)", &p.lod.target_edge_px, 1.0f, 32.0f);
           tooltip("Tess: the length in pixels a triangle edge aims at; smaller is finer and slower");
@@ -634,7 +651,8 @@ int run_viewer(const ViewerOptions& options) {
       }
       ImGui::Separator();
       ImGui::TextWrapped(
-          "Left drag: orbit. Middle drag: pan. Wheel: zoom. Right button held: fly (mouse looks, WASD/QE move, "
+          "Left drag: orbit. Middle drag: pan. Wheel: zoom. Right button held: fly (mouse looks, WASD/QE "
+          "move, "
           "Shift faster, wheel sets the speed). Double click: orbit there. F: frame. Tab: panel. F12: "
           "screenshot. Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
       ImGui::PopItemWidth();
@@ -646,7 +664,8 @@ int run_viewer(const ViewerOptions& options) {
       widget_message().clear();
     }
     // Dialogs and questions. Exports are named after the preset's file.
-    const std::string file_stem = state.preset_file.empty() ? std::string("relief") : state.preset_file.stem().string();
+    const std::string file_stem =
+        state.preset_file.empty() ? std::string("relief") : state.preset_file.stem().string();
     if (export_map) {
       state.dialog_purpose = DialogPurpose::export_heightmap;
       // The options of `relief heightmap`: --masks, --encoding, --height-range.
@@ -654,7 +673,8 @@ int run_viewer(const ViewerOptions& options) {
         ImGui::Checkbox("masks of the stages beside the map", &state.export_masks);
         tooltip("As heightmap --masks: map.drainage_area.png, ... each with its sidecar");
         ImGui::Checkbox("16-bit: Unreal encoding", &state.export_unreal);
-        tooltip("As heightmap --encoding unreal: 32768 is 0 m, the Z scale in the sidecar (.png, .r16, .raw)");
+        tooltip(
+            "As heightmap --encoding unreal: 32768 is 0 m, the Z scale in the sidecar (.png, .r16, .raw)");
         ImGui::Checkbox("16-bit: fixed height range", &state.export_fixed_range);
         tooltip("As heightmap --height-range MIN,MAX: codes 0..65535 span this range, so tiles agree");
         if (state.export_fixed_range) {
@@ -662,8 +682,13 @@ int run_viewer(const ViewerOptions& options) {
           ImGui::InputDouble("highest (m)", &state.export_range_max, 10.0, 100.0, "%.1f");
         }
       };
-      open_file_dialog(state.dialog, {FileDialogMode::save, "Export height map", {},
-                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"}, file_stem + ".png", {}, export_options});
+      open_file_dialog(state.dialog, {FileDialogMode::save,
+                                      "Export height map",
+                                      {},
+                                      {".png", ".exr", ".tif", ".pfm", ".r16", ".raw"},
+                                      file_stem + ".png",
+                                      {},
+                                      export_options});
     }
     if (export_picture) {
       state.dialog_purpose = DialogPurpose::export_render;
@@ -674,12 +699,21 @@ int run_viewer(const ViewerOptions& options) {
             state.render_height > 8192)
           ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "sizes from 16 to 8192 pixels");
       };
-      open_file_dialog(state.dialog,
-                       {FileDialogMode::save, "Export render", {}, {".png"}, file_stem + "-render.png", {}, render_options});
+      open_file_dialog(state.dialog, {FileDialogMode::save,
+                                      "Export render",
+                                      {},
+                                      {".png"},
+                                      file_stem + "-render.png",
+                                      {},
+                                      render_options});
     }
     if (open) {
       state.dialog_purpose = DialogPurpose::open_preset;
-      open_file_dialog(state.dialog, {FileDialogMode::open, "Open preset", library.shipped_folder(), {".json"}, "",
+      open_file_dialog(state.dialog, {FileDialogMode::open,
+                                      "Open preset",
+                                      library.shipped_folder(),
+                                      {".json"},
+                                      "",
                                       {{"shipped presets", library.shipped_folder()},
                                        {"my presets", library.user_folder()}},
                                       {}});
@@ -700,8 +734,13 @@ int run_viewer(const ViewerOptions& options) {
     if (save) {
       if (state.preset_file.empty()) {
         state.dialog_purpose = DialogPurpose::save_preset;
-        open_file_dialog(state.dialog, {FileDialogMode::save, "Save preset", library.user_folder(), {".json"},
-                                        "preset.json", {{"my presets", library.user_folder()}}, {}});
+        open_file_dialog(state.dialog, {FileDialogMode::save,
+                                        "Save preset",
+                                        library.user_folder(),
+                                        {".json"},
+                                        "preset.json",
+                                        {{"my presets", library.user_folder()}},
+                                        {}});
       } else {
         // A shipped preset is never overwritten: its copy goes to the user's folder.
         const std::filesystem::path target = library.save_target(state.preset_file);
@@ -722,8 +761,10 @@ int run_viewer(const ViewerOptions& options) {
       p = TerrainPreset{};
       state.history->record(p, "defaults");
     }
-    if (confirm("Quit?", state.confirm_quit, "Quit without saving the changes to " +
-                (state.preset_file.empty() ? std::string("this preset") : state.preset_file.string()) + "?",
+    if (confirm("Quit?", state.confirm_quit,
+                "Quit without saving the changes to " +
+                    (state.preset_file.empty() ? std::string("this preset") : state.preset_file.string()) +
+                    "?",
                 "Quit", "Stay"))
       break;
     if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(state.dialog)) {
@@ -746,9 +787,11 @@ int run_viewer(const ViewerOptions& options) {
             export_heightmap(state, scene, *chosen, path, context.info().renderer);
             break;
           case DialogPurpose::export_render: {
-            for (const auto& [name, value] : {std::pair{"width", state.render_width}, std::pair{"height", state.render_height}})
+            for (const auto& [name, value] :
+                 {std::pair{"width", state.render_width}, std::pair{"height", state.render_height}})
               if (value < 16 || value > 8192)
-                throw Error(std::string("render ") + name + " " + std::to_string(value) + " is outside [16, 8192]");
+                throw Error(std::string("render ") + name + " " + std::to_string(value) +
+                            " is outside [16, 8192]");
             const render::Camera view = state.camera.camera();
             ImageRgba8 image;
             if (window_mode) {
@@ -763,10 +806,11 @@ int run_viewer(const ViewerOptions& options) {
               f.fog_distance = p.window.extent;
               image = render::render_endless_image(*endless, f, state.render_width, state.render_height, 4);
             } else {
-              render::PlanetTerrain::Frame f =
-                  render::planet_frame(planet_camera->camera(), static_cast<float>(PlanetController::view_fov_deg));
+              render::PlanetTerrain::Frame f = render::planet_frame(
+                  planet_camera->camera(), static_cast<float>(PlanetController::view_fov_deg));
               f.shading = p.shading;
-              image = render::render_planet_terrain_image(*planet, f, state.render_width, state.render_height, 4);
+              image =
+                  render::render_planet_terrain_image(*planet, f, state.render_width, state.render_height, 4);
             }
             io::write_png_rgba8(*chosen, image);
             state.status = "rendered " + chosen->string();
@@ -837,7 +881,7 @@ int run_viewer(const ViewerOptions& options) {
         handed.grid_size = p.grid_size;
         handed.camera = p.camera;
       } else if (state.preview_while_dragging && !(p.terrain == state.history->current().terrain &&
-                                                    p.window == state.history->current().window)) {
+                                                   p.window == state.history->current().window)) {
         // The history's current step is the state before this drag: the drag changed the map.
         handed.heightmap_size = std::min(p.heightmap_size, 257);
       }
@@ -857,8 +901,8 @@ int run_viewer(const ViewerOptions& options) {
       if (!scene.preset().stages.empty()) {
         const int tenth = status.running ? static_cast<int>(status.fraction * 10.0) : 10;
         if (tenth != erosion_tenth_drawn) {
-          std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n", status.fraction * 100.0,
-                      status.steps, status.ms_per_step);
+          std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n",
+                      status.fraction * 100.0, status.steps, status.ms_per_step);
           std::fflush(stdout);
           erosion_tenth_drawn = tenth;
         }
@@ -878,15 +922,18 @@ int run_viewer(const ViewerOptions& options) {
 
     // The status bar: one line at the bottom, outside the panel, so messages move nothing.
     {
-      ImGui::SetNextWindowPos(ImVec2(0.0f, static_cast<float>(window_height) - status_bar_height), ImGuiCond_Always);
+      ImGui::SetNextWindowPos(ImVec2(0.0f, static_cast<float>(window_height) - status_bar_height),
+                              ImGuiCond_Always);
       ImGui::SetNextWindowSize(ImVec2(static_cast<float>(window_width), status_bar_height), ImGuiCond_Always);
       ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f, 4.0f));
       ImGui::Begin("status", nullptr,
-                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                       ImGuiWindowFlags_NoBringToFrontOnFocus);
       std::string line;
       char text[160];
-      std::snprintf(text, sizeof text, "%.1f ms (median %.1f)", state.last_frame_ms, median_of(state.frame_ms));
+      std::snprintf(text, sizeof text, "%.1f ms (median %.1f)", state.last_frame_ms,
+                    median_of(state.frame_ms));
       line += text;
       // A GPU timer on a software renderer measures the CPU's rasteriser through a driver's queries; it
       // is shown only on hardware.
@@ -900,14 +947,16 @@ int run_viewer(const ViewerOptions& options) {
         const render::PlanetCamera& view = planet_camera->camera();
         line += " | " + latitude_longitude_text(view.latitude(), view.longitude()) + ", " +
                 distance_text(view.altitude()) + " above the ground";
-        std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", planet->drawn_tiles(), planet->pending_tiles());
+        std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", planet->drawn_tiles(),
+                      planet->pending_tiles());
         line += text;
         if (planet_camera->flying()) line += " | flying " + distance_text(planet_camera->fly_speed()) + "/s";
       } else {
         const glm::vec3 eye = state.camera.camera().position;
         const float scale = std::max(p.shading.height_scale, 1e-6f);
         line += " | eye " + distance_text((eye.y) / scale) + " above sea level";
-        if (const auto above = state.camera.height_above_ground()) line += ", " + distance_text(*above / scale) + " above the ground";
+        if (const auto above = state.camera.height_above_ground())
+          line += ", " + distance_text(*above / scale) + " above the ground";
         if (endless) {
           std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", endless->drawn_tiles(),
                         endless->pending_tiles());
@@ -1007,7 +1056,8 @@ int run_viewer(const ViewerOptions& options) {
         if (forest && state.trees.enabled) {
           render::draw_forest(*forest, scene, state.camera.camera(), aspect);
           char info[160];
-          std::snprintf(info, sizeof info, "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
+          std::snprintf(info, sizeof info,
+                        "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
                         forest->trees().size(), forest->boulders().size(), forest->drawn(0), forest->drawn(1),
                         forest->drawn(2));
           state.trees.info = info;
@@ -1018,7 +1068,8 @@ int run_viewer(const ViewerOptions& options) {
       gl::bind_window_framebuffer(width, height);
       const double gpu = frame_timer.last_ms();
       if (gpu >= 0.0) state.gpu_ms = gpu;
-      if (screenshot) save_screenshot(state, timestamped_name(), view_x, view_y, view_w, view_h);  // the view alone
+      if (screenshot)
+        save_screenshot(state, timestamped_name(), view_x, view_y, view_w, view_h);  // the view alone
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -1030,21 +1081,21 @@ int run_viewer(const ViewerOptions& options) {
     }
     if (trace) {
       const render::Camera view = state.camera.camera();
-      std::printf("trace: frame %d ms %.2f eye %.2f %.2f %.2f yaw %.2f pitch %.2f above %.2f flying %d speed %.3f "
-                  "panel %d view %d %d dirty %d undo %zu generating %d seed %u map %d editing %d\n",
-                  frame, state.last_frame_ms, static_cast<double>(view.position.x) + origin.x, static_cast<double>(view.position.y),
-                  static_cast<double>(view.position.z) + origin.z,
-                  static_cast<double>(view.yaw_deg), static_cast<double>(view.pitch_deg),
-                  static_cast<double>(state.camera.height_above_ground().value_or(-1.0f)),
-                  planet_camera ? planet_camera->flying() : state.camera.flying(),
-                  planet_camera ? planet_camera->fly_speed() : static_cast<double>(state.camera.fly_speed()),
-                  state.panel_visible,
-                  view_size.x, view_size.y, state.history->dirty(), state.history->size(), generating,
-                  p.terrain.layers[0].noise.seed, scene.preset().heightmap_size, editing);
+      std::printf(
+          "trace: frame %d ms %.2f eye %.2f %.2f %.2f yaw %.2f pitch %.2f above %.2f flying %d speed %.3f "
+          "panel %d view %d %d dirty %d undo %zu generating %d seed %u map %d editing %d\n",
+          frame, state.last_frame_ms, static_cast<double>(view.position.x) + origin.x,
+          static_cast<double>(view.position.y), static_cast<double>(view.position.z) + origin.z,
+          static_cast<double>(view.yaw_deg), static_cast<double>(view.pitch_deg),
+          static_cast<double>(state.camera.height_above_ground().value_or(-1.0f)),
+          planet_camera ? planet_camera->flying() : state.camera.flying(),
+          planet_camera ? planet_camera->fly_speed() : static_cast<double>(state.camera.fly_speed()),
+          state.panel_visible, view_size.x, view_size.y, state.history->dirty(), state.history->size(),
+          generating, p.terrain.layers[0].noise.seed, scene.preset().heightmap_size, editing);
       if (planet_camera)
         std::printf("trace: planet latitude %.6f longitude %.6f altitude %.2f\n",
-                    glm::degrees(planet_camera->camera().latitude()), glm::degrees(planet_camera->camera().longitude()),
-                    planet_camera->camera().altitude());
+                    glm::degrees(planet_camera->camera().latitude()),
+                    glm::degrees(planet_camera->camera().longitude()), planet_camera->camera().altitude());
       std::fflush(stdout);
     }
     if (!eroding && !generating) ++counted_frames;

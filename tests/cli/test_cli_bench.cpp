@@ -73,8 +73,8 @@ TEST_F(Cli, BenchQuickJsonHasPositiveTimings) {
     EXPECT_TRUE(figure.at("unit") == "ms" || figure.at("unit") == "M/s") << figure;
     EXPECT_EQ(figure.at("lower_is_better").get<bool>(), figure.at("unit") == "ms") << figure;
   }
-  EXPECT_EQ(parts,
-            (std::set<std::string>{"heightmap", "basis", "erosion", "flight", "planet", "trees", "frame", "viewer"}));
+  EXPECT_EQ(parts, (std::set<std::string>{"heightmap", "basis", "erosion", "flight", "planet", "trees",
+                                          "frame", "viewer"}));
   // The viewer's frames while busy: each kind of work timed, frame by frame.
   ASSERT_TRUE(report.contains("viewer"));
   EXPECT_EQ(report.at("viewer").size(), 5u);

@@ -5,13 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <thread>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "../gl/gl_test_environment.hpp"
 #include "image_compare.hpp"

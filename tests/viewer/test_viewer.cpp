@@ -6,18 +6,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "../support/temp_folder.hpp"
-#include "viewer_session.hpp"
 #include "relief/io/png.hpp"
+#include "viewer_session.hpp"
 
 namespace fs = std::filesystem;
 
@@ -180,8 +180,8 @@ TEST(Viewer, ErodesLiveAndShowsTheFinishedTerrain) {
 // ---- The viewer driven by scripted input (viewer_session.hpp) ----
 
 namespace {
-using relief::test::ViewerRun;
 using relief::test::run_viewer_session;
+using relief::test::ViewerRun;
 
 double distance(const ViewerRun::Frame& a, const ViewerRun::Frame& b) {
   const double dx = a.eye[0] - b.eye[0], dy = a.eye[1] - b.eye[1], dz = a.eye[2] - b.eye[2];
@@ -213,11 +213,13 @@ TEST(ViewerSession, KeysAloneDoNotFlyAndTheRightButtonFliesAtACappedSpeed) {
   std::size_t first_flying = 0;
   while (first_flying < frames.size() && !frames[first_flying].flying) ++first_flying;
   ASSERT_LT(first_flying, frames.size()) << "no frame flew:\n" << run.log;
-  EXPECT_LT(distance(first, frames[first_flying - 1]), 1e-3) << "keys without the right button moved the camera";
+  EXPECT_LT(distance(first, frames[first_flying - 1]), 1e-3)
+      << "keys without the right button moved the camera";
   // W held for 1.5 s: it moved, no further than the fly speed allows for the (capped) frame times.
   const ViewerRun::Frame& last = frames.back();
   double allowed_seconds = 0.0;
-  for (std::size_t i = first_flying; i < frames.size(); ++i) allowed_seconds += std::min(frames[i].ms / 1000.0, 0.1);
+  for (std::size_t i = first_flying; i < frames.size(); ++i)
+    allowed_seconds += std::min(frames[i].ms / 1000.0, 0.1);
   const double moved = distance(frames[first_flying], last);
   EXPECT_GT(moved, 5.0) << run.log;
   EXPECT_LE(moved, first.speed * allowed_seconds + 1.0);
@@ -267,10 +269,11 @@ TEST(ViewerSession, EveryRapidClickCountsAndUndoRedoFollowIt) {
 
 TEST(ViewerSession, TabHidesThePanelAndTheViewTakesTheWindow) {
   const TempFolder temp("relief-session-tab");
-  const ViewerRun run = run_viewer_session(temp.path, "",
-                                           "view 900 400; xdotool key Tab; frames 3; shot hidden.png\n"
-                                           "xdotool windowsize $W 1 1; frames 3; xdotool windowsize $W 1280 720; frames 3\n"
-                                           "xdotool key Tab; frames 3\n");
+  const ViewerRun run =
+      run_viewer_session(temp.path, "",
+                         "view 900 400; xdotool key Tab; frames 3; shot hidden.png\n"
+                         "xdotool windowsize $W 1 1; frames 3; xdotool windowsize $W 1280 720; frames 3\n"
+                         "xdotool key Tab; frames 3\n");
   ASSERT_EQ(run.status, 0) << run.log;
   const std::vector<ViewerRun::Frame> frames = run.frames();
   ASSERT_FALSE(frames.empty());
@@ -280,7 +283,8 @@ TEST(ViewerSession, TabHidesThePanelAndTheViewTakesTheWindow) {
   for (const auto& f : frames) hidden_full |= !f.panel && f.view_width == 1280;
   EXPECT_TRUE(hidden_full) << run.log;
   EXPECT_TRUE(frames.back().panel);
-  EXPECT_EQ(frames.back().view_width, frames.front().view_width) << "the panel is back where it was after 1x1";
+  EXPECT_EQ(frames.back().view_width, frames.front().view_width)
+      << "the panel is back where it was after 1x1";
   const relief::ImageRgba8 shot = relief::io::read_png_rgba8(temp.path / "hidden.png");
   EXPECT_EQ(shot.width, 1280) << "the screenshot is the 3D view, the whole window wide without the panel";
 }
@@ -301,26 +305,27 @@ TEST(ViewerSession, ASavedShippedPresetGoesToTheUsersFolder) {
 
 TEST(ViewerSession, ExportsTheHeightMapItDrawsThroughTheFileDialog) {
   const TempFolder temp("relief-session-export");
-  const ViewerRun run = run_viewer_session(temp.path, "",
-                                           "view 900 400; xdotool key ctrl+e; frames 3\n"
-                                           "xdotool key ctrl+a; frames 3; xdotool type --delay 30 map.exr; frames 2\n"
-                                           "xdotool key Return; frames 4\n"
-                                           "[ -f map.exr ] || xwd -root -silent > failed.xwd\n");
+  const ViewerRun run =
+      run_viewer_session(temp.path, "",
+                         "view 900 400; xdotool key ctrl+e; frames 3\n"
+                         "xdotool key ctrl+a; frames 3; xdotool type --delay 30 map.exr; frames 2\n"
+                         "xdotool key Return; frames 4\n"
+                         "[ -f map.exr ] || xwd -root -silent > failed.xwd\n");
   ASSERT_EQ(run.status, 0) << run.log;
   ASSERT_TRUE(fs::exists(temp.path / "map.exr")) << run.log;
   const std::string sidecar = read_text(temp.path / "map.exr.json");
   EXPECT_NE(sidecar.find("\"exported_from\": \"viewer\""), std::string::npos) << sidecar;
   // The same map the CLI makes of the same preset.
-  const std::string cli = std::string(RELIEF_BINARY) + " heightmap --out " + (temp.path / "cli.exr").string() +
-                          " > /dev/null 2>&1";
+  const std::string cli = std::string(RELIEF_BINARY) + " heightmap --out " +
+                          (temp.path / "cli.exr").string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cli.c_str()), 0);
   EXPECT_EQ(read_text(temp.path / "map.exr"), read_text(temp.path / "cli.exr"));
 }
 
 TEST(ViewerSession, ADoubleClickOrbitsAroundTheClickedGround) {
   const TempFolder temp("relief-session-double");
-  const ViewerRun run = run_viewer_session(temp.path, "",
-                                           "view 1000 450; frames 2; xdotool click --repeat 2 --delay 60 1; frames 4\n");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "", "view 1000 450; frames 2; xdotool click --repeat 2 --delay 60 1; frames 4\n");
   ASSERT_EQ(run.status, 0) << run.log;
   EXPECT_TRUE(run.says("status: orbiting around ")) << run.log;
   const std::vector<ViewerRun::Frame> frames = run.frames();
@@ -337,9 +342,10 @@ TEST(ViewerSession, StaysResponsiveWhileALargeMapGenerates) {
   std::ofstream(temp.path / "large.json") << preset;
   // On the GPU path, where the map is made in bands of rows across frames (the CPU path makes it
   // within a frame or two here).
-  const ViewerRun run = run_viewer_session(temp.path, "--path gpu --preset " + (temp.path / "large.json").string(),
-                                           std::string("view ") + seed_plus + "; frames 2; xdotool click 1; frames 3\n" +
-                                               "for i in $(seq 100); do grep -q 'generation: 4097' viewer.log && break; frames 1; done\n");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "--path gpu --preset " + (temp.path / "large.json").string(),
+      std::string("view ") + seed_plus + "; frames 2; xdotool click 1; frames 3\n" +
+          "for i in $(seq 100); do grep -q 'generation: 4097' viewer.log && break; frames 1; done\n");
   ASSERT_EQ(run.status, 0) << run.log;
   EXPECT_TRUE(run.says("generation: 4097 x 4097 map drawn")) << run.log;
   int drawn_while_generating = 0;
@@ -389,11 +395,12 @@ int best_shift(const relief::ImageRgba8& before, const relief::ImageRgba8& after
 TEST(ViewerSession, DraggingThePlanetRightMovesTheGroundRight) {
   const TempFolder temp("relief-session-planet");
   // Over the disc's middle: the ground grabbed there follows the cursor, 150 px to the right.
-  const ViewerRun run = run_viewer_session(
-      temp.path, "--planet --radius 200000",
-      "view 845 347; frames 12; shot before.png; xdotool mousedown 1; frames 2\n"
-      "for i in 1 2 3 4 5; do xdotool mousemove_relative -- 30 0; frames 1; done; xdotool mouseup 1; frames 12\n"
-      "shot after.png\n");
+  const ViewerRun run =
+      run_viewer_session(temp.path, "--planet --radius 200000",
+                         "view 845 347; frames 12; shot before.png; xdotool mousedown 1; frames 2\n"
+                         "for i in 1 2 3 4 5; do xdotool mousemove_relative -- 30 0; frames 1; done; xdotool "
+                         "mouseup 1; frames 12\n"
+                         "shot after.png\n");
   ASSERT_EQ(run.status, 0) << run.log;
   const relief::ImageRgba8 before = relief::io::read_png_rgba8(temp.path / "before.png");
   const relief::ImageRgba8 after = relief::io::read_png_rgba8(temp.path / "after.png");
@@ -407,11 +414,12 @@ TEST(ViewerSession, DraggingThePlanetRightMovesTheGroundRight) {
 TEST(ViewerSession, AHeldSliderPreviewsAtLowResolutionAndLettingGoMakesTheFullMap) {
   const TempFolder temp("relief-session-slider");
   // The amplitude slider of the default preset's layer: grab it, move, hold still, move, let go.
-  const ViewerRun run = run_viewer_session(temp.path, "",
-                                           "view 120 289; frames 2; xdotool mousedown 1; frames 2\n"
-                                           "xdotool mousemove_relative -- 15 0; frames 1; sleep 1; frames 3\n"
-                                           "xdotool mousemove_relative -- 15 0; frames 1; xdotool mouseup 1\n"
-                                           "for i in $(seq 60); do grep -q 'generation: 1024' viewer.log && break; frames 1; done\n");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "",
+      "view 120 289; frames 2; xdotool mousedown 1; frames 2\n"
+      "xdotool mousemove_relative -- 15 0; frames 1; sleep 1; frames 3\n"
+      "xdotool mousemove_relative -- 15 0; frames 1; xdotool mouseup 1\n"
+      "for i in $(seq 60); do grep -q 'generation: 1024' viewer.log && break; frames 1; done\n");
   ASSERT_EQ(run.status, 0) << run.log;
   const auto preview = run.log.find("generation: 257 x 257 map drawn");
   const auto full = run.log.find("generation: 1024 x 1024 map drawn");
@@ -428,9 +436,10 @@ TEST(ViewerSession, AHeldSliderPreviewsAtLowResolutionAndLettingGoMakesTheFullMa
 // while grid mode at the same camera was right. The viewer's own camera path, in both modes.
 TEST(ViewerSession, TwelveWheelClicksInTessLookLikeTheGrid) {
   auto shot_after_wheel = [](const fs::path& folder, const std::string& lod) {
-    const ViewerRun run = run_viewer_session(folder, "--lod " + lod,
-                                             "view 845 347; frames 2; xdotool click --repeat 12 --delay 40 4\n"
-                                             "frames 4; shot wheel.png\n");
+    const ViewerRun run =
+        run_viewer_session(folder, "--lod " + lod,
+                           "view 845 347; frames 2; xdotool click --repeat 12 --delay 40 4\n"
+                           "frames 4; shot wheel.png\n");
     EXPECT_EQ(run.status, 0) << run.log;
     return relief::io::read_png_rgba8(folder / "wheel.png");
   };

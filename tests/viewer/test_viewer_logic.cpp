@@ -196,8 +196,8 @@ TEST_P(PlanetDrag, TheGrabbedGroundFollowsTheCursor) {
         render::planet_frame(controller.camera(), static_cast<float>(PlanetController::view_fov_deg));
     const glm::vec3 up = f.view_up.value_or(glm::vec3(0.0f, 1.0f, 0.0f));
     const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), f.camera.forward(), up);
-    const glm::vec4 clip = f.camera.projection(static_cast<float>(size.x) / static_cast<float>(size.y)) * view *
-                           glm::vec4(glm::vec3(point - f.eye), 1.0f);
+    const glm::vec4 clip = f.camera.projection(static_cast<float>(size.x) / static_cast<float>(size.y)) *
+                           view * glm::vec4(glm::vec3(point - f.eye), 1.0f);
     return glm::dvec2((clip.x / clip.w * 0.5 + 0.5) * size.x, (0.5 - clip.y / clip.w * 0.5) * size.y);
   };
   // The ground at the screen centre: straight down, or the point the orbit camera looks at.

@@ -45,20 +45,34 @@ struct ViewerRun {
       std::string key;
       int flag = 0;
       while (in >> key) {
-        if (key == "frame") in >> f.index;
-        else if (key == "ms") in >> f.ms;
-        else if (key == "eye") in >> f.eye[0] >> f.eye[1] >> f.eye[2];
-        else if (key == "yaw") in >> f.yaw;
-        else if (key == "pitch") in >> f.pitch;
-        else if (key == "above") in >> f.above;
-        else if (key == "flying") in >> flag, f.flying = flag != 0;
-        else if (key == "speed") in >> f.speed;
-        else if (key == "panel") in >> flag, f.panel = flag != 0;
-        else if (key == "view") in >> f.view_width >> f.view_height;
-        else if (key == "dirty") in >> flag, f.dirty = flag != 0;
-        else if (key == "undo") in >> f.undo;
-        else if (key == "generating") in >> flag, f.generating = flag != 0;
-        else if (key == "seed") in >> f.seed;
+        if (key == "frame")
+          in >> f.index;
+        else if (key == "ms")
+          in >> f.ms;
+        else if (key == "eye")
+          in >> f.eye[0] >> f.eye[1] >> f.eye[2];
+        else if (key == "yaw")
+          in >> f.yaw;
+        else if (key == "pitch")
+          in >> f.pitch;
+        else if (key == "above")
+          in >> f.above;
+        else if (key == "flying")
+          in >> flag, f.flying = flag != 0;
+        else if (key == "speed")
+          in >> f.speed;
+        else if (key == "panel")
+          in >> flag, f.panel = flag != 0;
+        else if (key == "view")
+          in >> f.view_width >> f.view_height;
+        else if (key == "dirty")
+          in >> flag, f.dirty = flag != 0;
+        else if (key == "undo")
+          in >> f.undo;
+        else if (key == "generating")
+          in >> flag, f.generating = flag != 0;
+        else if (key == "seed")
+          in >> f.seed;
       }
       out.push_back(f);
     }
@@ -73,28 +87,28 @@ struct ViewerRun {
 inline ViewerRun run_viewer_session(const std::filesystem::path& folder, const std::string& args,
                                     const std::string& actions, const std::string& environment = "") {
   const std::filesystem::path script = folder / "session.sh";
-  std::ofstream(script) << "set -u\ncd '" << folder.string() << "'\n"
-                        << "export RELIEF_VIEWER_TRACE=1 " << environment << "\n"
-                        << RELIEF_BINARY << " view --samples 1 --width 1280 --height 720 " << args
-                        << " > viewer.log 2>&1 &\n"
-                        << "pid=$!\n"
-                        << "count() { local n; n=$(grep -c '^trace: frame' viewer.log 2>/dev/null); echo ${n:-0}; }\n"
-                        << "frames() { local goal=$(( $(count) + $1 )); local tries=0;\n"
-                        << "  while [ $(count) -lt $goal ]; do sleep 0.05; tries=$((tries + 1));\n"
-                        << "    if [ $tries -gt 2400 ] || ! kill -0 $pid 2>/dev/null; then\n"
-                        << "      echo \"frames $1: the viewer stopped drawing\"; exit 3; fi; done; }\n"
-                        << "frames 3\n"
-                        << "W=$(xdotool search --sync --name '^Relief$' | head -1)\n"
-                        << "xdotool windowmove $W 0 0; xdotool windowfocus $W 2>/dev/null; frames 2\n"
-                        << "view() { xdotool mousemove --window $W $1 $2; }\n"
-                        << "shot() { local before=$(ls relief-*.png 2>/dev/null | wc -l); xdotool key F12;\n"
-                        << "  local tries=0; while [ $(ls relief-*.png 2>/dev/null | wc -l) -le $before ]; do\n"
-                        << "    sleep 0.05; tries=$((tries + 1)); [ $tries -gt 1200 ] && return 1; done;\n"
-                        << "  sleep 0.2; mv \"$(ls -t relief-*.png | head -1)\" \"$1\"; }\n"
-                        << actions << "\n"
-                        << "frames 2\n"
-                        << "kill -0 $pid || { wait $pid; exit 4; }\n"
-                        << "kill $pid; wait $pid; exit 0\n";
+  std::ofstream(script)
+      << "set -u\ncd '" << folder.string() << "'\n"
+      << "export RELIEF_VIEWER_TRACE=1 " << environment << "\n"
+      << RELIEF_BINARY << " view --samples 1 --width 1280 --height 720 " << args << " > viewer.log 2>&1 &\n"
+      << "pid=$!\n"
+      << "count() { local n; n=$(grep -c '^trace: frame' viewer.log 2>/dev/null); echo ${n:-0}; }\n"
+      << "frames() { local goal=$(( $(count) + $1 )); local tries=0;\n"
+      << "  while [ $(count) -lt $goal ]; do sleep 0.05; tries=$((tries + 1));\n"
+      << "    if [ $tries -gt 2400 ] || ! kill -0 $pid 2>/dev/null; then\n"
+      << "      echo \"frames $1: the viewer stopped drawing\"; exit 3; fi; done; }\n"
+      << "frames 3\n"
+      << "W=$(xdotool search --sync --name '^Relief$' | head -1)\n"
+      << "xdotool windowmove $W 0 0; xdotool windowfocus $W 2>/dev/null; frames 2\n"
+      << "view() { xdotool mousemove --window $W $1 $2; }\n"
+      << "shot() { local before=$(ls relief-*.png 2>/dev/null | wc -l); xdotool key F12;\n"
+      << "  local tries=0; while [ $(ls relief-*.png 2>/dev/null | wc -l) -le $before ]; do\n"
+      << "    sleep 0.05; tries=$((tries + 1)); [ $tries -gt 1200 ] && return 1; done;\n"
+      << "  sleep 0.2; mv \"$(ls -t relief-*.png | head -1)\" \"$1\"; }\n"
+      << actions << "\n"
+      << "frames 2\n"
+      << "kill -0 $pid || { wait $pid; exit 4; }\n"
+      << "kill $pid; wait $pid; exit 0\n";
   const std::string command = "xvfb-run -a -s '-screen 0 1400x900x24' bash " + script.string() + " > " +
                               (folder / "session.log").string() + " 2>&1";
   ViewerRun run;

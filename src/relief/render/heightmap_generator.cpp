@@ -44,7 +44,8 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const no
   noise::validate(window);
   noise::validate_heightmap_size(size);
   const noise::MapAnchor anchor = noise::map_anchor(window.origin_x, window.origin_z);
-  generate(terrain, Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size},
+  generate(terrain,
+           Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size},
            front_);
 }
 
@@ -56,7 +57,8 @@ void HeightmapGenerator::generate_rows(const noise::LayeredTerrain& terrain, con
     throw Error("rows " + std::to_string(first_row) + " + " + std::to_string(row_count) +
                 " are outside a map of " + std::to_string(size));
   const noise::MapAnchor anchor = noise::map_anchor(window.origin_x, window.origin_z);
-  generate(terrain, Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size},
+  generate(terrain,
+           Placement{anchor.x, anchor.z, anchor.offset_x, anchor.offset_z, window.extent, 0.0f, size},
            staging_, Rows{first_row, row_count});
 }
 
@@ -84,8 +86,9 @@ void HeightmapGenerator::generate_planet_tile(const noise::LayeredTerrain& terra
     throw Error("planet tile at (" + std::to_string(u0) + ", " + std::to_string(v0) + ") with spacing " +
                 std::to_string(spacing) + " is not a finite tile");
   const double half = 0.5 * static_cast<double>(size - 1) * spacing;
-  generate(terrain, Placement{0.0, 0.0, 0.0f, 0.0f, 1.0f, 0.0f, size, face, radius, u0 + half, v0 + half,
-                              static_cast<float>(spacing)},
+  generate(terrain,
+           Placement{0.0, 0.0, 0.0f, 0.0f, 1.0f, 0.0f, size, face, radius, u0 + half, v0 + half,
+                     static_cast<float>(spacing)},
            front_);
 }
 
@@ -93,7 +96,8 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Pl
                                   Targets& targets, std::optional<Rows> rows) {
   noise::validate(terrain);
   const int size = placement.size;
-  if (!targets.result.texture || targets.result.texture->width() != size) targets = Targets{make_target(size), {}, {}};
+  if (!targets.result.texture || targets.result.texture->width() != size)
+    targets = Targets{make_target(size), {}, {}};
   const std::size_t count = terrain.layers.size();
   if (count > 1 && !targets.scratch.texture) targets.scratch = make_target(size);
   const bool masked = std::any_of(terrain.layers.begin() + 1, terrain.layers.end(),
@@ -109,7 +113,8 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Pl
     const noise::TerrainLayer& layer = terrain.layers[i];
     const bool uses_mask = i > 0 && layer.blend == noise::LayerBlend::mask;
     if (uses_mask)
-      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, placement, targets.mask, rows);
+      draw_pass(layer.mask_noise, layer.mask_shape, std::nullopt, nullptr, nullptr, placement, targets.mask,
+                rows);
     draw_pass(layer.noise, layer.shape, i == 0 ? std::nullopt : std::optional(layer.blend),
               i == 0 ? nullptr : target_of(i - 1).texture.get(),
               uses_mask ? targets.mask.texture.get() : nullptr, placement, target_of(i), rows);
@@ -118,8 +123,8 @@ void HeightmapGenerator::generate(const noise::LayeredTerrain& terrain, const Pl
 
 void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::LayerShape& shape,
                                    std::optional<noise::LayerBlend> blend, const gl::Texture* below,
-                                   const gl::Texture* mask, const Placement& placement,
-                                   const Target& target, std::optional<Rows> rows) {
+                                   const gl::Texture* mask, const Placement& placement, const Target& target,
+                                   std::optional<Rows> rows) {
   const int size = placement.size;
   // llvmpipe runs both sides of a branch on a uniform, so the flat map and the planet are two programs.
   const bool planet = placement.planet_face >= 0;
@@ -176,13 +181,15 @@ void HeightmapGenerator::draw_pass(const noise::FbmParams& noise, const noise::L
 
 void HeightmapGenerator::reserve_staging(int size) {
   noise::validate_heightmap_size(size);
-  if (!staging_.result.texture || staging_.result.texture->width() != size) staging_ = Targets{make_target(size), {}, {}};
+  if (!staging_.result.texture || staging_.result.texture->width() != size)
+    staging_ = Targets{make_target(size), {}, {}};
 }
 
 void HeightmapGenerator::upload_staged_rows(const HeightField& heights, int first_row, int row_count) {
   const int size = heights.width();
-  if (heights.height() != size || heights.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size) ||
-      first_row < 0 || row_count < 1 || first_row + row_count > size)
+  if (heights.height() != size ||
+      heights.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size) || first_row < 0 ||
+      row_count < 1 || first_row + row_count > size)
     throw Error("HeightmapGenerator::upload_staged_rows: rows " + std::to_string(first_row) + " + " +
                 std::to_string(row_count) + " of a " + std::to_string(size) + " map");
   if (!staging_.result.texture || staging_.result.texture->width() != size)
@@ -196,14 +203,15 @@ void HeightmapGenerator::upload_staged_rows(const HeightField& heights, int firs
 void HeightmapGenerator::read_staged_rows(HeightField& heights, int first_row, int row_count) const {
   const int size = heights.width();
   if (!staging_.result.texture || staging_.result.texture->width() != size || heights.height() != size ||
-      heights.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size) || first_row < 0 || row_count < 1 || first_row + row_count > size)
+      heights.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size) || first_row < 0 ||
+      row_count < 1 || first_row + row_count > size)
     throw Error("HeightmapGenerator::read_staged_rows: rows " + std::to_string(first_row) + " + " +
                 std::to_string(row_count) + " of a " + std::to_string(size) + " map");
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  const auto bytes = static_cast<GLsizei>(static_cast<std::size_t>(size) * static_cast<std::size_t>(row_count) *
-                                          sizeof(float));
-  glGetTextureSubImage(staging_.result.texture->id(), 0, 0, first_row, 0, size, row_count, 1, GL_RED, GL_FLOAT,
-                       bytes, &heights.at(0, first_row));
+  const auto bytes = static_cast<GLsizei>(static_cast<std::size_t>(size) *
+                                          static_cast<std::size_t>(row_count) * sizeof(float));
+  glGetTextureSubImage(staging_.result.texture->id(), 0, 0, first_row, 0, size, row_count, 1, GL_RED,
+                       GL_FLOAT, bytes, &heights.at(0, first_row));
   gl::check_errors("staged height map read back");
 }
 
@@ -215,8 +223,8 @@ void HeightmapGenerator::upload(const HeightField& heights) {
   if (!front_.result.texture || front_.result.texture->width() != heights.width())
     front_ = Targets{make_target(heights.width()), {}, {}};
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTextureSubImage2D(front_.result.texture->id(), 0, 0, 0, heights.width(), heights.height(), GL_RED, GL_FLOAT,
-                      heights.data());
+  glTextureSubImage2D(front_.result.texture->id(), 0, 0, 0, heights.width(), heights.height(), GL_RED,
+                      GL_FLOAT, heights.data());
   gl::check_errors("height map upload");
 }
 

@@ -106,7 +106,9 @@ ImageRgba8 OffscreenTarget::read_pixels() const {
   return image;
 }
 
-ImageRgba8 read_framebuffer(int width, int height) { return read_framebuffer(0, 0, width, height); }
+ImageRgba8 read_framebuffer(int width, int height) {
+  return read_framebuffer(0, 0, width, height);
+}
 
 ImageRgba8 read_framebuffer(int x, int y, int width, int height) {
   ImageRgba8 image;

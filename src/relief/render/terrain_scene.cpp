@@ -96,23 +96,23 @@ void TerrainScene::start_live_generation() {
   if (cpu_generation_) {
     auto job = std::make_unique<CpuJob>();
     CpuJob* raw = job.get();
-    job->thread = std::thread([raw, terrain = preset_.terrain, window = preset_.window,
-                               size = preset_.heightmap_size] {
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        noise::CpuGeneration how;
-        // One hardware thread is left to the frames drawn meanwhile (llvmpipe draws on the CPU too).
-        how.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
-        how.rows_done = &raw->rows_done;
-        how.cancel = &raw->cancel;
-        raw->heights = noise::generate_heightmap_cpu(terrain, window, size, how);
-      } catch (const std::exception& error) {
-        raw->error = error.what();
-      }
-      raw->milliseconds =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      raw->finished = true;
-    });
+    job->thread =
+        std::thread([raw, terrain = preset_.terrain, window = preset_.window, size = preset_.heightmap_size] {
+          const auto start = std::chrono::steady_clock::now();
+          try {
+            noise::CpuGeneration how;
+            // One hardware thread is left to the frames drawn meanwhile (llvmpipe draws on the CPU too).
+            how.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+            how.rows_done = &raw->rows_done;
+            how.cancel = &raw->cancel;
+            raw->heights = noise::generate_heightmap_cpu(terrain, window, size, how);
+          } catch (const std::exception& error) {
+            raw->error = error.what();
+          }
+          raw->milliseconds =
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          raw->finished = true;
+        });
     cpu_job_ = std::move(job);
   } else {
     gpu_next_row_ = 0;
@@ -139,7 +139,8 @@ bool TerrainScene::advance_live_generation() {
     reserve_pending_ = false;
     generator_.reserve_staging(size);
     // A moved-from map may keep its sizes without its values: the count tells.
-    if (!cpu_job_ && pending_heights_.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size))
+    if (!cpu_job_ &&
+        pending_heights_.size() != static_cast<std::size_t>(size) * static_cast<std::size_t>(size))
       pending_heights_ = HeightField(size, size);
     return false;
   }
@@ -155,7 +156,8 @@ bool TerrainScene::advance_live_generation() {
   }
   if (upload_next_row_) {
     const int rows = std::clamp(upload_band_rows_, 1, size - *upload_next_row_);
-    const double ms = timed([&] { generator_.upload_staged_rows(pending_heights_, *upload_next_row_, rows); });
+    const double ms =
+        timed([&] { generator_.upload_staged_rows(pending_heights_, *upload_next_row_, rows); });
     upload_band_rows_ = rows_for(ms, rows);
     *upload_next_row_ += rows;
     if (*upload_next_row_ < size) return false;
@@ -243,9 +245,11 @@ std::optional<float> TerrainScene::surface_height(double x, double z) const {
   const noise::WorldWindow& w = drawn_preset_.window;
   if (h.empty() || h.width() < 2) return std::nullopt;
   const double extent = static_cast<double>(w.extent);
-  const double u = (x - w.origin_x) / extent * (h.width() - 1), v = (z - w.origin_z) / extent * (h.height() - 1);
+  const double u = (x - w.origin_x) / extent * (h.width() - 1),
+               v = (z - w.origin_z) / extent * (h.height() - 1);
   if (!(u >= 0.0 && v >= 0.0 && u <= h.width() - 1 && v <= h.height() - 1)) return std::nullopt;
-  const int i = std::min(static_cast<int>(u), h.width() - 2), j = std::min(static_cast<int>(v), h.height() - 2);
+  const int i = std::min(static_cast<int>(u), h.width() - 2),
+            j = std::min(static_cast<int>(v), h.height() - 2);
   const auto fu = static_cast<float>(u - i), fv = static_cast<float>(v - j);
   const float top = h.at(i, j) + (h.at(i + 1, j) - h.at(i, j)) * fu;
   const float bottom = h.at(i, j + 1) + (h.at(i + 1, j + 1) - h.at(i, j + 1)) * fu;

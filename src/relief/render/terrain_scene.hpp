@@ -4,8 +4,8 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <string_view>
+#include <thread>
 
 #include "relief/core/image.hpp"
 #include "relief/gl/shader.hpp"
@@ -113,9 +113,9 @@ class TerrainScene {
   // A finished CPU map crossing to the staging texture a band a frame: the next row to upload.
   std::optional<int> upload_next_row_;
   int upload_band_rows_ = 256;
-  HeightField pending_heights_;  // the map being finished (both paths)
+  HeightField pending_heights_;   // the map being finished (both paths)
   bool reserve_pending_ = false;  // the staging texture of the new size is allocated first, in a frame alone
-  TerrainPreset drawn_preset_;  // whose map is drawn: what cancel_generation() goes back to
+  TerrainPreset drawn_preset_;    // whose map is drawn: what cancel_generation() goes back to
   HeightField drawn_heights_;
 
   TerrainPreset preset_;
