@@ -365,6 +365,17 @@ TEST(ViewerSession, ReloadsShadersInTheEndlessMode) {
   EXPECT_TRUE(run.says("tile.frag.glsl: ")) << "the failed compile names the file:\n" << run.log;
 }
 
+TEST(ViewerSession, ReloadsShadersInThePlanetMode) {
+  const TempFolder temp("relief-session-reload-planet");
+  fs::copy(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders", temp.path / "shaders");
+  const ViewerRun run = run_viewer_session(
+      temp.path, "--planet --radius 200000 --shader-dir " + (temp.path / "shaders").string(),
+      "frames 2; sleep 1.1; echo '// edited' >> shaders/planet_tile.frag.glsl; frames 6; sleep 0.5; frames "
+      "3\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  EXPECT_TRUE(run.says("reloaded planet_tile.frag.glsl")) << run.log;
+}
+
 // The horizontal shift (pixels) that best carries the middle band of `before` onto `after`.
 int best_shift(const relief::ImageRgba8& before, const relief::ImageRgba8& after, int limit) {
   auto luminance = [](const relief::ImageRgba8& image, int x, int y) {

@@ -352,7 +352,7 @@ void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRendere
   }
   frame.mask = mask_overlay_;
   frame.lod = preset_.lod;
-  frame.window = preset_.window;
+  frame.window = drawn_preset_.window;  // the drawn map's window: a new one shows once its map is made
   frame.shading = preset_.shading;
   frame.camera = camera;
   frame.aspect = aspect;
