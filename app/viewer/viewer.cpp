@@ -308,6 +308,26 @@ int run_viewer(const ViewerOptions& options) {
   if (planet) state.edited.terrain = planet->planet().terrain;
   state.last_edited = state.edited;
   state.history.emplace(state.edited);
+  // Opening a preset, from the menu or the dialog: framed, one step of the history, and clean.
+  auto open_preset_file = [&](const std::filesystem::path& file) {
+    state.edited = load_preset(file);
+    state.preset_file = file;
+    state.confirmed_file.clear();
+    frame_camera(state.edited);
+    state.history->record(state.edited, "open " + file.filename().string());
+    state.history->mark_saved();
+    state.status = "opened " + file.string();
+  };
+  auto open_save_dialog = [&](const std::string& name) {
+    state.dialog_purpose = DialogPurpose::save_preset;
+    open_file_dialog(state.dialog, {FileDialogMode::save,
+                                    "Save preset",
+                                    library.user_folder(),
+                                    {".json"},
+                                    name,
+                                    {{"my presets", library.user_folder()}},
+                                    {}});
+  };
 
   // What the camera stands on: the drawn map in the window, the noise itself over the endless terrain
   // (tiles are that noise, sampled), nothing in planet mode (PlanetCamera keeps its own altitude).
@@ -455,13 +475,7 @@ int run_viewer(const ViewerOptions& options) {
               }
               if (ImGui::MenuItem(entry.name.c_str())) {
                 try {
-                  p = load_preset(entry.path);
-                  state.preset_file = entry.path;
-                  state.confirmed_file.clear();
-                  frame_camera(p);
-                  state.history->record(p, "open " + entry.name);
-                  state.history->mark_saved();
-                  state.status = "opened " + entry.path.string();
+                  open_preset_file(entry.path);
                 } catch (const Error& error) {
                   state.status = error.what();
                 }
@@ -471,17 +485,9 @@ int run_viewer(const ViewerOptions& options) {
           }
           open |= ImGui::MenuItem("Open file...", "Ctrl+O");
           save |= ImGui::MenuItem("Save", "Ctrl+S");
-          if (ImGui::MenuItem("Save as...")) {
-            state.dialog_purpose = DialogPurpose::save_preset;
-            open_file_dialog(state.dialog, {FileDialogMode::save,
-                                            "Save preset",
-                                            library.user_folder(),
-                                            {".json"},
-                                            state.preset_file.empty() ? "preset.json"
-                                                                      : state.preset_file.filename().string(),
-                                            {{"my presets", library.user_folder()}},
-                                            {}});
-          }
+          if (ImGui::MenuItem("Save as..."))
+            open_save_dialog(state.preset_file.empty() ? "preset.json"
+                                                       : state.preset_file.filename().string());
           ImGui::Separator();
           export_map |= ImGui::MenuItem("Export height map...", "Ctrl+E", false, window_mode);
           export_picture |= ImGui::MenuItem("Export render...", "Ctrl+Shift+E");
@@ -733,14 +739,7 @@ int run_viewer(const ViewerOptions& options) {
     };
     if (save) {
       if (state.preset_file.empty()) {
-        state.dialog_purpose = DialogPurpose::save_preset;
-        open_file_dialog(state.dialog, {FileDialogMode::save,
-                                        "Save preset",
-                                        library.user_folder(),
-                                        {".json"},
-                                        "preset.json",
-                                        {{"my presets", library.user_folder()}},
-                                        {}});
+        open_save_dialog("preset.json");
       } else {
         // A shipped preset is never overwritten: its copy goes to the user's folder.
         const std::filesystem::path target = library.save_target(state.preset_file);
@@ -771,13 +770,7 @@ int run_viewer(const ViewerOptions& options) {
       try {
         switch (state.dialog_purpose) {
           case DialogPurpose::open_preset:
-            p = load_preset(*chosen);
-            state.preset_file = *chosen;
-            state.confirmed_file.clear();
-            frame_camera(p);
-            state.history->record(p, "open " + chosen->filename().string());
-            state.history->mark_saved();
-            state.status = "opened " + chosen->string();
+            open_preset_file(*chosen);
             break;
           case DialogPurpose::save_preset:
             // The dialog asked about replacing; a shipped preset still goes to the user's folder.

@@ -492,3 +492,24 @@ TEST(ViewerSession, TypedValuesOutOfRangeAreRefusedNamingThem) {
   EXPECT_EQ(frames.back().seed, 0u);
   EXPECT_FALSE(frames.back().dirty) << "nothing was taken";
 }
+
+// Ctrl+O opens the dialog in the shipped presets; the preset opened is one step of the history, clean
+// until undone.
+TEST(ViewerSession, OpensAShippedPresetAndUndoTakesItBack) {
+  const TempFolder temp("relief-session-open");
+  const ViewerRun run =
+      run_viewer_session(temp.path, "",
+                         "view 900 400; xdotool key ctrl+o; frames 3\n"
+                         "xdotool type --delay 30 alpine.json; frames 2; xdotool key Return; frames 4\n"
+                         "echo opened; frames 2; xdotool key ctrl+z; frames 4\n");
+  ASSERT_EQ(run.status, 0) << run.log;
+  EXPECT_TRUE(run.says("status: opened ")) << run.log;
+  EXPECT_TRUE(run.says("status: undid open alpine.json")) << run.log;
+  const std::vector<ViewerRun::Frame> frames = run.frames();
+  ASSERT_FALSE(frames.empty());
+  bool clean_after_open = false;
+  for (const auto& f : frames) clean_after_open |= f.seed == 7 && !f.dirty;  // alpine's seed
+  EXPECT_TRUE(clean_after_open) << run.log;
+  EXPECT_EQ(frames.back().seed, 0u) << "undo went back to the default preset";
+  EXPECT_TRUE(frames.back().dirty);
+}
