@@ -115,15 +115,22 @@ InputFrame InputQueue::take(float seconds, const glm::dvec4& view) {
     dragging_[b] = true;
     if (press.button != GLFW_MOUSE_BUTTON_LEFT) continue;
     const glm::dvec2 moved = press.at - last_click_at_;
-    if (press.time - last_click_time_ < 0.35 && std::abs(moved.x) < 5.0 && std::abs(moved.y) < 5.0) {
+    // Events carry the time they were polled, not made: in frames slower than the double-click interval
+    // two quick clicks arrive a frame apart, which counts too.
+    const bool quick = press.time - last_click_time_ < 0.35 ||
+                       (takes_ - last_click_take_ <= 1 && static_cast<double>(seconds) > 0.35);
+    if (quick && std::abs(moved.x) < 5.0 && std::abs(moved.y) < 5.0) {
       frame.double_clicked = true;
       last_click_time_ = -1.0;  // a third click starts a new pair
+      last_click_take_ = -10;
     } else {
       last_click_time_ = press.time;
+      last_click_take_ = takes_;
     }
     last_click_at_ = press.at;
   }
   presses_.clear();
+  ++takes_;
   for (const ScrollEvent& scroll : scrolls_)
     if (in_view(scroll.at)) frame.scroll += scroll.clicks;
   scrolls_.clear();

@@ -94,6 +94,8 @@ class InputQueue {
   std::bitset<InputFrame::key_count> keys_pressed_;
   std::vector<InputFrame::KeyPress> key_presses_;
   double last_click_time_ = -1.0;
+  long last_click_take_ = -10;  // the take() that saw the last click
+  long takes_ = 0;
   glm::dvec2 last_click_at_{0.0};
   glm::dvec2 last_cursor_{0.0};
   std::array<bool, 3> dragging_{};  // a drag that began in the 3D view, not on the panel
