@@ -334,13 +334,8 @@ int run_viewer(const ViewerOptions& options) {
   std::optional<noise::TerrainEvaluator> endless_ground;
   noise::LayeredTerrain endless_ground_terrain;
   const GroundQuery ground = [&](float x, float z) -> std::optional<float> {
-    if (window_mode) {
-      // Beyond the window's edge the edge's height: flying out and down must not pass under the terrain.
-      const noise::WorldWindow& w = scene.drawn_window();
-      const double extent = static_cast<double>(w.extent);
-      return scene.surface_height(std::clamp(static_cast<double>(x), w.origin_x, w.origin_x + extent),
-                                  std::clamp(static_cast<double>(z), w.origin_z, w.origin_z + extent));
-    }
+    // Beyond the window's edge the edge's height: flying out and down must not pass under the terrain.
+    if (window_mode) return scene.surface_height(x, z);
     if (!endless) return std::nullopt;
     if (!endless_ground || !(endless_ground_terrain == state.edited.terrain)) {
       endless_ground.emplace(state.edited.terrain);

@@ -10,6 +10,7 @@
 #include "relief/noise/heightmap.hpp"
 #include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
+#include "relief/vegetation/placement.hpp"
 
 namespace relief::render {
 
@@ -241,21 +242,11 @@ void TerrainScene::regenerate() {
 }
 
 std::optional<float> TerrainScene::surface_height(double x, double z) const {
-  const HeightField& h = drawn_heights_;
-  const noise::WorldWindow& w = drawn_preset_.window;
-  if (h.empty() || h.width() < 2) return std::nullopt;
-  const double extent = static_cast<double>(w.extent);
-  const double u = (x - w.origin_x) / extent * (h.width() - 1),
-               v = (z - w.origin_z) / extent * (h.height() - 1);
-  if (!(u >= 0.0 && v >= 0.0 && u <= h.width() - 1 && v <= h.height() - 1)) return std::nullopt;
-  const int i = std::min(static_cast<int>(u), h.width() - 2),
-            j = std::min(static_cast<int>(v), h.height() - 2);
-  const auto fu = static_cast<float>(u - i), fv = static_cast<float>(v - j);
-  const float top = h.at(i, j) + (h.at(i + 1, j) - h.at(i, j)) * fu;
-  const float bottom = h.at(i, j + 1) + (h.at(i + 1, j + 1) - h.at(i, j + 1)) * fu;
-  const float ground = (top + (bottom - top) * fv) * preset_.shading.height_scale;
-  const bool water = preset_.shading.water;
-  return water ? std::max(ground, preset_.shading.sea_level * preset_.shading.height_scale) : ground;
+  if (drawn_heights_.width() < 2 || drawn_heights_.height() < 2) return std::nullopt;
+  const vegetation::Ground ground(drawn_heights_, drawn_preset_.window);
+  const ShadingSettings& shading = preset_.shading;
+  const float height = static_cast<float>(ground.height(x, z)) * shading.height_scale;
+  return shading.water ? std::max(height, shading.sea_level * shading.height_scale) : height;
 }
 
 void TerrainScene::rerun_stages() {

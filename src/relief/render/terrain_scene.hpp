@@ -55,10 +55,8 @@ class TerrainScene {
   void cancel_generation();
   // The layer stack's (or the stages') heights that are drawn, on the CPU: ground height queries.
   const HeightField& drawn_heights() const { return drawn_heights_; }
-  // The window of the map drawn (the preset's once a regeneration under way has finished).
-  const noise::WorldWindow& drawn_window() const { return drawn_preset_.window; }
-  // The drawn surface's height at world (x, z), bilinear, times the height scale, or the sea where it is
-  // higher; nullopt outside the window.
+  // The drawn surface's height at world (x, z), bilinear (vegetation::Ground), times the height scale, or
+  // the sea where it is higher; beyond the window, its edge's. nullopt before there is a map.
   std::optional<float> surface_height(double x, double z) const;
   double band_budget_ms = 8.0;
 
