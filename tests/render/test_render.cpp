@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "../gl/gl_test_environment.hpp"
+#include "golden.hpp"
 #include "image_compare.hpp"
 #include "relief/io/png.hpp"
 #include "relief/noise/heightmap.hpp"
@@ -228,33 +229,13 @@ TEST_F(GlTest, MaskOverlayColoursTheGroundAndGoesAway) {
   }
 }
 
-// Golden images: tests/golden/<name>.png with tolerances in tests/golden/tolerances.json. Rendering
-// differs slightly between drivers and Mesa versions, hence thresholds instead of equality. To accept
-// a deliberate change, run the test with RELIEF_UPDATE_GOLDEN=1 and commit the new PNG (docs/testing.md).
+// The window scene in both level-of-detail modes against its golden image (golden.hpp).
 TEST_F(GlTest, DefaultSceneMatchesGoldenImage) {
-  const std::filesystem::path folder = std::filesystem::path(RELIEF_SOURCE_DIR) / "tests" / "golden";
-  std::ifstream tolerance_file(folder / "tolerances.json");
-  ASSERT_TRUE(tolerance_file) << "missing " << (folder / "tolerances.json");
-  const nlohmann::json tolerances = nlohmann::json::parse(tolerance_file);
-  const std::string name = "default-320x180";
-  ASSERT_TRUE(tolerances.contains(name));
-
   render::TerrainScene scene(shaders(), small_preset());
-  const ImageRgba8 image = render::render_image(
-      scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 320, 180, 4);
-  const auto golden_path = folder / (name + ".png");
-  if (std::getenv("RELIEF_UPDATE_GOLDEN")) {
-    io::write_png_rgba8(golden_path, image);
-    GTEST_SKIP() << "golden image rewritten: " << golden_path;  // only on explicit request
-  }
-  const ImageRgba8 golden = io::read_png_rgba8(golden_path);
-  ASSERT_EQ(golden.width, image.width);
-  ASSERT_EQ(golden.height, image.height);
-  const ImageDifference difference = compare_images(image, golden);
-  RecordProperty("max_difference", difference.max);
-  RecordProperty("mean_difference", std::to_string(difference.mean));
-  EXPECT_LE(difference.max, tolerances[name]["max"].get<int>());
-  EXPECT_LE(difference.mean, tolerances[name]["mean"].get<double>());
+  expect_matches_golden(
+      "default-320x180",
+      render::render_image(scene, render::orbit_camera(scene.preset().camera, scene.preset().window), 320,
+                           180, 4));
 }
 
 // The CPU path of a scene (--path cpu): the drawn map is the C++ reference's map, bit for bit, through
