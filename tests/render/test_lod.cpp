@@ -16,6 +16,7 @@
 #include "image_compare.hpp"
 #include "relief/core/hash.hpp"
 #include "relief/gl/objects.hpp"
+#include "relief/render/frame_uniforms.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
@@ -54,8 +55,8 @@ render::Camera low_camera(const TerrainPreset& preset) {
 // tessellation.glsl and render/tessellation_lod.cpp compute the same levels and the same culling.
 TEST_F(GlTest, GlslTessellationRuleEqualsCpuMirror) {
   const TempFolder folder("relief-tess-rule");
-  fs::copy_file(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders/tessellation.glsl",
-                folder.path / "tessellation.glsl");
+  for (const char* name : {"tessellation.glsl", "frame_block.glsl", "bindings.glsl"})
+    fs::copy_file(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders" / name, folder.path / name);
   std::ofstream(folder.path / "rule.comp.glsl") << R"(#version 450 core
 #include "tessellation.glsl"
 layout(local_size_x = 64) in;
@@ -93,9 +94,12 @@ void main() {
   }
   gl::Buffer input{std::span<const float>(packed)};
   gl::Buffer output(count * 2 * sizeof(float), nullptr);
-  program.set("u_pixels_per_radian", rule.pixels_per_radian);
-  program.set("u_target_edge_px", rule.target_edge_px);
-  program.set("u_max_level", rule.max_level);
+  render::gpu::FrameUniforms uniforms{};
+  uniforms.pixels_per_radian = rule.pixels_per_radian;
+  uniforms.target_edge_px = rule.target_edge_px;
+  uniforms.max_level = rule.max_level;
+  render::FrameBlock block;
+  block.set(uniforms);
   program.set("u_count", count);
   for (int k = 0; k < 6; ++k) program.set("u_planes[" + std::to_string(k) + "]", planes[std::size_t(k)]);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, input.id());

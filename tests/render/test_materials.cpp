@@ -22,7 +22,7 @@ namespace {
 std::vector<glm::vec4> gpu_colours(const noise::SolidTextureParams& params,
                                    const std::vector<glm::vec4>& points) {
   const TempFolder folder("relief-materials");
-  for (const char* file : {"materials.glsl", "noise.glsl", "hash.glsl"})
+  for (const char* file : {"materials.glsl", "noise.glsl", "hash.glsl", "bindings.glsl"})
     fs::copy_file(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders" / file, folder.path / file);
   std::ofstream(folder.path / "points.comp.glsl") << R"(#version 450 core
 #define RELIEF_OCTAVES 1

@@ -358,11 +358,11 @@ TEST(ViewerSession, ReloadsShadersInTheEndlessMode) {
   fs::copy(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders", temp.path / "shaders");
   const ViewerRun run = run_viewer_session(
       temp.path, "--infinite --shader-dir " + (temp.path / "shaders").string(),
-      "frames 2; sleep 1.1; echo '// edited' >> shaders/tile.frag.glsl; frames 6; sleep 0.5; frames 3\n"
-      "sleep 1.1; echo 'not glsl' >> shaders/tile.frag.glsl; frames 6; sleep 0.5; frames 3\n");
+      "frames 2; sleep 1.1; echo '// edited' >> shaders/surface.frag.glsl; frames 6; sleep 0.5; frames 3\n"
+      "sleep 1.1; echo 'not glsl' >> shaders/surface.frag.glsl; frames 6; sleep 0.5; frames 3\n");
   ASSERT_EQ(run.status, 0) << run.log;
-  EXPECT_TRUE(run.says("reloaded tile.frag.glsl")) << run.log;
-  EXPECT_TRUE(run.says("tile.frag.glsl: ")) << "the failed compile names the file:\n" << run.log;
+  EXPECT_TRUE(run.says("reloaded surface.frag.glsl")) << run.log;
+  EXPECT_TRUE(run.says("surface.frag.glsl: ")) << "the failed compile names the file:\n" << run.log;
 }
 
 TEST(ViewerSession, ReloadsShadersInThePlanetMode) {
@@ -370,10 +370,10 @@ TEST(ViewerSession, ReloadsShadersInThePlanetMode) {
   fs::copy(fs::path(RELIEF_SOURCE_DIR) / "src/relief/shaders", temp.path / "shaders");
   const ViewerRun run = run_viewer_session(
       temp.path, "--planet --radius 200000 --shader-dir " + (temp.path / "shaders").string(),
-      "frames 2; sleep 1.1; echo '// edited' >> shaders/planet_tile.frag.glsl; frames 6; sleep 0.5; frames "
+      "frames 2; sleep 1.1; echo '// edited' >> shaders/planet_shading.glsl; frames 6; sleep 0.5; frames "
       "3\n");
   ASSERT_EQ(run.status, 0) << run.log;
-  EXPECT_TRUE(run.says("reloaded planet_tile.frag.glsl")) << run.log;
+  EXPECT_TRUE(run.says("reloaded planet_shading.glsl")) << run.log;
 }
 
 // The horizontal shift (pixels) that best carries the middle band of `before` onto `after`.

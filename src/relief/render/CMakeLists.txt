@@ -10,6 +10,8 @@ add_library(relief_render
   tessellation_lod.cpp
   tile_quadtree.cpp
   tile_array.cpp
+  tiled_surface.cpp
+  frame_uniforms.cpp
   endless_terrain.cpp
   planet_terrain.cpp
   planet_camera.cpp

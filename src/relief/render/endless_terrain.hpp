@@ -13,10 +13,11 @@
 #include "relief/io/preset.hpp"
 #include "relief/noise/layered_terrain.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/frame_uniforms.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/terrain_renderer.hpp"
-#include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
+#include "relief/render/tiled_surface.hpp"
 
 namespace relief::render {
 
@@ -37,13 +38,30 @@ struct EndlessSettings {
   bool cpu_generation = false;
 };
 
-// An endless terrain around the camera: the tiles of a quadtree (tile_quadtree.hpp), each generated on
-// the GPU on an exact sample grid in world coordinates (so neighbours share their border samples bit for
-// bit) into one layer of an R32F array texture, kept in an LRU cache of fixed size and generated a
-// bounded number per frame; a tile not generated yet is drawn from its nearest ready ancestor. Tiles are
-// drawn as tessellated patches, instanced, camera-relative: the eye is at the origin and the tile origins
-// relative to it are computed in double, so a million metres out nothing jitters. Skirts hang from every
-// tile edge and close the gaps where tiles of different levels meet.
+// The tiles of the endless terrain (a TilePolicy): the quadtree of tile_quadtree.hpp, each tile generated
+// on an exact sample grid in world coordinates (so neighbours share their border samples bit for bit),
+// on the GPU or by the CPU's SIMD path.
+class FlatTilePolicy final : public TilePolicy {
+ public:
+  explicit FlatTilePolicy(const EndlessSettings& settings) : settings_(settings) {}
+  void set_terrain(const noise::LayeredTerrain& terrain) { terrain_ = terrain; }
+  const std::optional<noise::LayeredTerrain>& terrain() const { return terrain_; }
+  void forget_terrain() { terrain_.reset(); }
+
+  std::vector<TileKey> wanted_tiles(const glm::dvec3& eye) const override;
+  int top_level() const override { return settings_.layout.levels - 1; }
+  void generate(HeightmapGenerator& generator, const TileKey& key, int tile_samples) override;
+  gpu::SurfaceTile record(const TileKey& key, const glm::dvec3& eye, int tile_samples) const override;
+  int geometry() const override { return RELIEF_SURFACE_FLAT; }
+
+ private:
+  EndlessSettings settings_;
+  std::optional<noise::LayeredTerrain> terrain_;
+};
+
+// An endless terrain around the camera: a TiledSurface of FlatTilePolicy tiles, drawn eye-relative (the
+// tile origins relative to the eye are computed in double, so a million metres out nothing jitters),
+// under the sky.
 class EndlessTerrain {
  public:
   explicit EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSettings& settings = {});
@@ -63,45 +81,28 @@ class EndlessTerrain {
   // Draws sky and terrain into the framebuffer bound (clearing it); the tiles of the last update.
   void draw(const Frame& frame);
 
-  std::size_t resident_tiles() const { return cache_.size(); }
-  std::size_t drawn_tiles() const { return drawn_.size(); }
+  std::size_t resident_tiles() const { return surface_.resident_tiles(); }
+  std::size_t drawn_tiles() const { return surface_.drawn_tiles(); }
   // Tiles the eye wants that are not generated yet (drawn from a coarser ancestor meanwhile).
-  std::size_t pending_tiles() const { return pending_tiles_; }
-  const std::vector<TileKey>& drawn() const { return drawn_; }
+  std::size_t pending_tiles() const { return surface_.pending_tiles(); }
+  const std::vector<TileKey>& drawn() const { return surface_.drawn(); }
   // A drawn tile's samples, apron included, and the world window they cover (for placing things on it).
-  HeightField read_tile(const TileKey& key) const;
+  HeightField read_tile(const TileKey& key) const { return surface_.read_tile(key); }
   noise::WorldWindow tile_window(const TileKey& key) const;
-  std::size_t generated_last_update() const { return generated_last_update_; }
-  std::size_t last_triangle_count() const { return last_triangle_count_; }
-  std::size_t memory_bytes() const;
+  std::size_t generated_last_update() const { return surface_.generated_last_update(); }
+  std::size_t last_triangle_count() const { return surface_.last_triangle_count(); }
+  std::size_t memory_bytes() const { return surface_.memory_bytes(); }
   const EndlessSettings& settings() const { return settings_; }
   bool reload_shaders();
   std::string shader_error() const;
 
  private:
   EndlessSettings settings_;
-  HeightmapGenerator generator_;
-  TileArray tiles_;
-  TileCache cache_;
-  std::optional<noise::LayeredTerrain> terrain_;
-  std::vector<TileKey> drawn_;
-  std::size_t generated_last_update_ = 0;
-  std::size_t last_triangle_count_ = 0;
-  std::size_t pending_tiles_ = 0;
-  gl::ProgramVariants programs_;  // by wireframe, water, culling, level overlay
+  FlatTilePolicy* policy_;  // owned by surface_
+  TiledSurface surface_;
+  FrameBlock frame_block_;
   gl::ReloadableProgram sky_program_;
-  // One drawn tile as the shaders read it (std430).
-  struct TileGpu {
-    float origin_x, origin_z, size, layer;
-    float unused0, unused1, skirt, unused2;
-  };
-  gl::Buffer tile_buffer_;  // the drawn tiles, rewritten each frame; capacity entries
-  gl::Buffer patch_vertices_;
-  gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;
-  int patch_vertex_count_ = 0;
-  int max_level_ = 64;
-  PatchDraws patch_draws_;  // the tile's patches, in draws Mesa can tessellate (tessellation_lod.hpp)
 };
 
 // Renders one frame of the endless terrain offscreen, rows top to bottom.

@@ -88,17 +88,18 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface, std::si
       programs_.get(material_defines(surface.material) +
                     gl::shader_defines({{"RELIEF_TEXTURED", surface.picture ? 1 : 0},
                                         {"RELIEF_TWO_SIDED", surface.two_sided ? 1 : 0}}));
+  // The meshes' own frame block: the light and fog of `frame`, positions relative to the eye.
+  FrameDesc desc;
+  desc.view_projection = frame.view_projection;
+  desc.shading = frame.shading;
+  desc.fog_distance = frame.fog_distance;
+  frame_block_.set(frame_uniforms(desc));
   program.set("u_view_projection", frame.view_projection);
-  program.set("u_sun_direction", sun_direction(frame.shading));
-  program.set("u_ambient", frame.shading.ambient);
-  program.set("u_eye", glm::vec3(0.0f));
-  program.set("u_fog_density", frame.shading.fog_density);
-  program.set("u_extent", frame.fog_distance);
   program.set("u_base_colour", surface.base_colour);
   set_material_uniforms(program, surface.material);
   program.set("u_first_instance", static_cast<int>(first));
-  if (surface.picture) surface.picture->bind(3);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, instances_->id());
+  if (surface.picture) surface.picture->bind(3);  // mesh.frag.glsl's u_picture
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_MESH_INSTANCES, instances_->id());
   glEnable(GL_DEPTH_TEST);
   if (surface.two_sided) {
     glDisable(GL_CULL_FACE);

@@ -14,6 +14,7 @@
 #include "relief/io/preset.hpp"
 #include "relief/noise/solid_texture.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/frame_uniforms.hpp"
 
 namespace relief::render {
 
@@ -70,7 +71,8 @@ class MeshRenderer {
             const Frame& frame);
 
  private:
-  gl::ProgramVariants programs_;           // by picture, two-sidedness and material
+  gl::ProgramVariants programs_;  // by picture, two-sidedness and material
+  FrameBlock frame_block_;
   std::unique_ptr<gl::Buffer> instances_;  // grown to the largest draw so far
 };
 

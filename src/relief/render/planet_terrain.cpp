@@ -59,13 +59,10 @@ noise::LayeredTerrain default_planet_terrain() {
 }
 
 void draw_planet_background(const gl::Program& program, const gl::VertexArray& empty_array,
-                            const glm::mat4& view_projection, const glm::vec3& centre, double radius,
-                            const ShadingSettings& shading) {
-  program.set("u_inverse_view_projection", glm::inverse(view_projection));
+                            const glm::vec3& centre, double radius) {
   program.set("u_centre", centre);
   program.set("u_radius", static_cast<float>(radius));
   program.set("u_atmosphere", static_cast<float>(radius * 0.012));  // the glow's scale height
-  program.set("u_sun_direction", sun_direction(shading));
   draw_background(program, empty_array);
 }
 
@@ -106,39 +103,71 @@ std::vector<TileKey> select_planet_tiles(const PlanetLayout& layout, const glm::
   return leaves;
 }
 
+std::vector<TileKey> SphereTilePolicy::wanted_tiles(const glm::dvec3& eye) const {
+  return select_planet_tiles(layout_, eye);
+}
+
+void SphereTilePolicy::generate(HeightmapGenerator& generator, const TileKey& key, int tile_samples) {
+  const double s = layout_.uv_size(key.level), spacing = s / (tile_samples - 1);
+  generator.generate_planet_tile(planet_.terrain, planet_.radius, key.face,
+                                 -1.0 + static_cast<double>(key.x) * s - spacing,
+                                 -1.0 + static_cast<double>(key.z) * s - spacing, spacing, tile_samples + 2);
+}
+
+gpu::SurfaceTile SphereTilePolicy::record(const TileKey& key, const glm::dvec3& eye, int tile_samples) const {
+  const double s = layout_.uv_size(key.level);
+  const double u0 = -1.0 + static_cast<double>(key.x) * s, v0 = -1.0 + static_cast<double>(key.z) * s;
+  const noise::Direction corner =
+      noise::cube_to_sphere(noise::cube_point(static_cast<noise::CubeFace>(key.face), u0, v0));
+  const glm::vec3 anchor(glm::dvec3(corner.x, corner.y, corner.z) * layout_.radius - eye);
+  gpu::SurfaceTile tile{};
+  tile.anchor_skirt =
+      glm::vec4(anchor, static_cast<float>(8.0 * layout_.metres(key.level) / (tile_samples - 1)));
+  tile.origin_size_layer =
+      glm::vec4(static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(s), 0.0f);
+  tile.face = glm::ivec4(key.face, 0, 0, 0);
+  return tile;
+}
+
+namespace {
+PlanetLayout planet_layout(const noise::PlanetParams& planet, const PlanetTerrain::Settings& settings) {
+  noise::validate(planet);
+  PlanetLayout layout;
+  layout.radius = planet.radius;
+  layout.tile_samples = settings.tile_samples;
+  // The finest tiles about 240 m across whatever the radius (at least one level).
+  layout.levels = std::clamp(
+      static_cast<int>(std::ceil(std::log2(planet.radius * std::numbers::pi / 2.0 / 240.0))) + 1, 1, 24);
+  return layout;
+}
+
+SurfaceSettings surface_settings(const PlanetTerrain::Settings& settings) {
+  SurfaceSettings surface;
+  surface.tile_samples = settings.tile_samples;
+  surface.capacity = settings.capacity;
+  surface.budget = settings.budget;
+  surface.patches_per_tile = settings.patches_per_tile;
+  return surface;
+}
+
+std::unique_ptr<SphereTilePolicy> make_policy(const PlanetLayout& layout, const noise::PlanetParams& planet,
+                                              SphereTilePolicy*& raw) {
+  auto policy = std::make_unique<SphereTilePolicy>(layout, planet);
+  raw = policy.get();
+  return policy;
+}
+}  // namespace
+
 PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
                              const Settings& settings)
     : planet_(planet),
       ground_(planet),
       settings_(settings),
-      generator_(library),
-      tiles_(library, settings.tile_samples, settings.capacity),
-      cache_(settings.capacity),
-      programs_(library, {{GL_VERTEX_SHADER, "tile.vert.glsl"},
-                          {GL_TESS_CONTROL_SHADER, "planet_tile.tesc.glsl"},
-                          {GL_TESS_EVALUATION_SHADER, "planet_tile.tese.glsl"},
-                          {GL_FRAGMENT_SHADER, "planet_tile.frag.glsl"}}),
-      space_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}),
-      tile_buffer_(gl::Buffer::dynamic(settings.capacity * sizeof(TileGpu))),
-      patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
-  noise::validate(planet);
-  layout_.radius = planet.radius;
-  layout_.tile_samples = settings.tile_samples;
-  // The finest tiles about 240 m across whatever the radius (at least one level).
-  layout_.levels = std::clamp(
-      static_cast<int>(std::ceil(std::log2(planet.radius * std::numbers::pi / 2.0 / 240.0))) + 1, 1, 24);
-  patch_vertex_count_ = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
-  patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
-  patch_array_.float_attribute(0, 0, 2, 0);
-  GLint max_level = 64;
-  glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
-  max_level_ = std::min(max_level, 64);
-  patch_draws_ = patch_draws(patch_vertex_count_ / 4, 4, max_level_);
-}
-
-std::size_t PlanetTerrain::memory_bytes() const {
-  return tiles_.memory_bytes();
-}
+      layout_(planet_layout(planet, settings)),
+      policy_(nullptr),
+      surface_(library, surface_settings(settings), make_policy(layout_, planet, policy_)),
+      space_program_(library,
+                     {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}) {}
 
 void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
   if (planet == planet_) return;
@@ -147,61 +176,35 @@ void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
     throw Error("PlanetTerrain::set_planet: the radius is fixed when it is made");
   planet_ = planet;
   ground_ = noise::PlanetEvaluator(planet);
-  cache_ = TileCache(settings_.capacity);
-  drawn_.clear();
+  policy_->set_planet(planet);
+  surface_.clear();
   lowest_ground_.reset();
 }
 
 bool PlanetTerrain::reload_shaders() {
-  const bool drawing = programs_.reload_if_changed();
+  const bool surface = surface_.reload_shaders();
   const bool space = space_program_.reload_if_changed();
-  const bool generator = generator_.reload_shaders();
-  if (generator) {
-    cache_ = TileCache(settings_.capacity);
-    drawn_.clear();
-    lowest_ground_.reset();
-  }
-  return drawing || space || generator;
+  if (surface) lowest_ground_.reset();
+  return surface || space;
 }
 
 std::string PlanetTerrain::shader_error() const {
-  if (std::string error = programs_.last_error(); !error.empty()) return error;
-  if (!space_program_.last_error().empty()) return space_program_.last_error();
-  return generator_.shader_error();
+  if (std::string error = surface_.shader_error(); !error.empty()) return error;
+  return space_program_.last_error();
 }
 
 void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
-  const std::vector<TileKey> leaves = select_planet_tiles(layout_, eye);
-  generated_ = 0;
-  for (;;) {
-    const TileCache::Update update =
-        cache_.update(leaves, layout_.levels - 1, fill ? settings_.capacity : settings_.budget);
-    for (const auto& [key, slot] : update.generate) {
-      const double s = layout_.uv_size(key.level), spacing = s / (settings_.tile_samples - 1);
-      generator_.generate_planet_tile(
-          planet_.terrain, planet_.radius, key.face, -1.0 + static_cast<double>(key.x) * s - spacing,
-          -1.0 + static_cast<double>(key.z) * s - spacing, spacing, settings_.tile_samples + 2);
-      tiles_.store(generator_.texture(), slot);
-      cache_.mark_ready(key);
-      ++generated_;
-    }
-    drawn_ = update.draw;
-    if (!lowest_ground_) find_lowest_ground();
-    if (!fill || update.generate.empty()) break;
-  }
-  pending_tiles_ = static_cast<std::size_t>(
-      std::count_if(leaves.begin(), leaves.end(), [&](const TileKey& key) { return !cache_.ready(key); }));
-  gl::check_errors("planet tiles update");
+  surface_.update(eye, fill);
+  if (!lowest_ground_) find_lowest_ground();
 }
 
 void PlanetTerrain::find_lowest_ground() {
   float lowest = 3.4e38f, highest = -3.4e38f;
   for (int face = 0; face < 6; ++face) {
-    const std::optional<std::size_t> slot = cache_.slot({layout_.levels - 1, 0, 0, face});
-    if (!slot || !cache_.ready({layout_.levels - 1, 0, 0, face})) return;
-    const glm::vec2 range = tiles_.range(*slot);
-    lowest = std::min(lowest, range.x);
-    highest = std::max(highest, range.y);
+    const std::optional<glm::vec2> range = surface_.tile_range({layout_.levels - 1, 0, 0, face});
+    if (!range) return;
+    lowest = std::min(lowest, range->x);
+    highest = std::max(highest, range->y);
   }
   lowest_ground_ = static_cast<double>(lowest) - static_cast<double>(highest - lowest);
 }
@@ -240,69 +243,40 @@ void PlanetTerrain::draw(const Frame& frame) {
                             : near_ground ? local_up
                                           : glm::vec3(0.0f, 1.0f, 0.0f);
   const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), forward, view_up);
-  const glm::mat4 view_projection = camera.projection(frame.aspect) * view;
+  FrameDesc desc;
+  desc.view_projection = camera.projection(frame.aspect) * view;
+  desc.shading = planet_bands(frame.shading);
+  desc.fog_distance = static_cast<float>(std::max(altitude * 20.0, 4096.0));
+  desc.fov_deg = camera.fov_deg;
+  desc.target_edge_px = settings_.target_edge_px;
+  desc.max_level = static_cast<float>(surface_.max_level());
+  desc.viewport_height = bound_viewport_height();
+  frame_block_.set(frame_uniforms(desc));
 
-  std::vector<TileGpu> tiles;
-  for (const TileKey& key : drawn_) {
-    const double s = layout_.uv_size(key.level);
-    const double u0 = -1.0 + static_cast<double>(key.x) * s, v0 = -1.0 + static_cast<double>(key.z) * s;
-    const noise::Direction corner =
-        noise::cube_to_sphere(noise::cube_point(static_cast<noise::CubeFace>(key.face), u0, v0));
-    const glm::vec3 anchor(glm::dvec3(corner.x, corner.y, corner.z) * planet_.radius - frame.eye);
-    const auto skirt =
-        frame.skirts ? static_cast<float>(8.0 * layout_.metres(key.level) / (settings_.tile_samples - 1))
-                     : 0.0f;
-    tiles.push_back({glm::vec4(anchor, skirt),
-                     glm::vec4(static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(s),
-                               static_cast<float>(*cache_.slot(key))),
-                     glm::ivec4(key.face, 0, 0, 0)});
-  }
-  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
-  if (!tiles.empty()) {
-    tile_buffer_.update(0, tiles.size() * sizeof(TileGpu), tiles.data());
-    const gl::Program& program = programs_.get(
-        ground_defines(frame.wireframe) + gl::shader_defines({{"RELIEF_WATER", frame.shading.water ? 1 : 0},
-                                                              {"RELIEF_CULL", frame.cull ? 1 : 0}}));
-    program.set("u_view_projection", view_projection);
+  PipelineState state;  // skirts are seen from both sides: no culling
+  state.wireframe = frame.wireframe;
+  apply_and_clear(state);
+  TiledSurface::Draw draw;
+  draw.eye = frame.eye;
+  draw.wireframe = frame.wireframe;
+  draw.water = frame.shading.water;
+  draw.cull = frame.cull;
+  draw.skirts = frame.skirts;
+  draw.count_triangles = frame.count_triangles;
+  const auto centre = glm::vec3(-frame.eye);
+  const auto occluder = static_cast<float>(occluder_radius(frame.shading));
+  const auto rim = static_cast<float>(std::clamp(altitude / (0.05 * planet_.radius), 0.0, 1.0));
+  draw.set_uniforms = [&](const gl::Program& program) {
     program.set("u_radius", static_cast<float>(planet_.radius));
-    program.set("u_centre", glm::vec3(-frame.eye));
-    program.set("u_occluder_radius", static_cast<float>(occluder_radius(frame.shading)));
-    program.set("u_tile_samples", settings_.tile_samples);
-    program.set("u_planet_height_scale", frame.shading.height_scale);
-    program.set("u_planet_sea_level", frame.shading.sea_level);
-    program.set("u_planet_rim", static_cast<float>(std::clamp(altitude / (0.05 * planet_.radius), 0.0, 1.0)));
-    program.set("u_sun_direction", sun_direction(frame.shading));
-    program.set("u_ambient", frame.shading.ambient);
-    program.set("u_eye", glm::vec3(0.0f));
-    program.set("u_fog_density", frame.shading.fog_density);
-    program.set("u_extent", static_cast<float>(std::max(altitude * 20.0, 4096.0)));
-    program.set("u_sea_level", frame.shading.sea_level);
-    set_ground_uniforms(program, planet_bands(frame.shading));
-    set_tessellation_uniforms(program, view_projection, camera.fov_deg, settings_.target_edge_px,
-                              static_cast<float>(max_level_));
-    tiles_.bind();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tile_buffer_.id());
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    if (frame.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    program.use();
-    patch_array_.bind();
-    glPatchParameteri(GL_PATCH_VERTICES, 4);
-    std::optional<gl::PrimitiveCounter> counter;
-    if (frame.count_triangles) counter.emplace();
-    draw_patches_instanced(patch_draws_, static_cast<GLsizei>(tiles.size()));
-    if (counter) last_triangle_count_ = counter->finish();
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  }
+    program.set("u_centre", centre);
+    program.set("u_occluder_radius", occluder);
+    program.set("u_planet_rim", rim);
+  };
+  surface_.draw(draw);
   if (frame.background) {
-    draw_planet_background(space_program_.program(), empty_array_, view_projection, glm::vec3(-frame.eye),
-                           planet_.radius, frame.shading);
+    apply(PipelineState{});
+    draw_planet_background(space_program_.program(), empty_array_, centre, planet_.radius);
   }
-  glEnable(GL_CULL_FACE);
   glBindVertexArray(0);
   gl::check_errors("planet tiles drawing");
 }

@@ -13,11 +13,12 @@
 #include "relief/io/preset.hpp"
 #include "relief/noise/planet.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/frame_uniforms.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/planet_camera.hpp"
 #include "relief/render/tessellation_lod.hpp"
-#include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
+#include "relief/render/tiled_surface.hpp"
 
 namespace relief::render {
 
@@ -37,10 +38,29 @@ struct PlanetLayout {
 };
 std::vector<TileKey> select_planet_tiles(const PlanetLayout& layout, const glm::dvec3& eye);
 
-// The planet near the ground: the tiles of select_planet_tiles generated on the GPU (3D noise on the
-// sphere, a one-sample apron), cached LRU, a bounded number per frame, drawn as tessellated patches
-// with skirts. Positions are computed in double in the evaluation shader and handed on relative to the
-// eye, so the camera can stand 2 m above the ground at Earth radius without jitter.
+// The planet's tiles (a TilePolicy): select_planet_tiles of the layout, each generated on the GPU (3D
+// noise on the sphere, a one-sample apron) and placed on its cube face.
+class SphereTilePolicy final : public TilePolicy {
+ public:
+  SphereTilePolicy(const PlanetLayout& layout, const noise::PlanetParams& planet)
+      : layout_(layout), planet_(planet) {}
+  void set_planet(const noise::PlanetParams& planet) { planet_ = planet; }
+  const PlanetLayout& layout() const { return layout_; }
+
+  std::vector<TileKey> wanted_tiles(const glm::dvec3& eye) const override;
+  int top_level() const override { return layout_.levels - 1; }
+  void generate(HeightmapGenerator& generator, const TileKey& key, int tile_samples) override;
+  gpu::SurfaceTile record(const TileKey& key, const glm::dvec3& eye, int tile_samples) const override;
+  int geometry() const override { return RELIEF_SURFACE_SPHERE; }
+
+ private:
+  PlanetLayout layout_;
+  noise::PlanetParams planet_;
+};
+
+// The planet near the ground: a TiledSurface of SphereTilePolicy tiles. Positions are computed in
+// double on the CPU and handed on relative to the eye, so the camera can stand 2 m above the ground at
+// Earth radius without jitter; behind it space and the atmosphere's glow.
 class PlanetTerrain {
  public:
   struct Settings {
@@ -72,25 +92,23 @@ class PlanetTerrain {
     float aspect = 16.0f / 9.0f;
     ShadingSettings shading;
     bool wireframe = false;
-    bool cull = true;
-    bool count_triangles = false;
+    bool cull = true;  // frustum and horizon culling of patches (off only to test that it keeps what is seen)
+    bool count_triangles = false;  // last_triangle_count() then holds this frame's triangles
     bool background = true;  // space and sky; without, undrawn pixels keep alpha 0 (tests look for holes)
-    bool skirts = true;  // off only to show that the hole test can fail  // last_triangle_count() then holds
-                         // this frame's triangles  // frustum and horizon culling of patches (off only to
-                         // test that it keeps what is seen)
+    bool skirts = true;      // off only to show that the hole test can fail
   };
   void draw(const Frame& frame);
-  std::size_t drawn_tiles() const { return drawn_.size(); }
+  std::size_t drawn_tiles() const { return surface_.drawn_tiles(); }
   // Tiles the eye wants that are not generated yet (drawn from a coarser ancestor meanwhile).
-  std::size_t pending_tiles() const { return pending_tiles_; }
-  const std::vector<TileKey>& drawn() const { return drawn_; }
-  std::size_t resident_tiles() const { return cache_.size(); }
-  std::size_t generated_last_update() const { return generated_; }
-  std::size_t memory_bytes() const;
+  std::size_t pending_tiles() const { return surface_.pending_tiles(); }
+  const std::vector<TileKey>& drawn() const { return surface_.drawn(); }
+  std::size_t resident_tiles() const { return surface_.resident_tiles(); }
+  std::size_t generated_last_update() const { return surface_.generated_last_update(); }
+  std::size_t memory_bytes() const { return surface_.memory_bytes(); }
   // Metres above the radius of the drawn surface under a unit direction: the terrain times the height
   // scale, or the sea where that is higher (CPU reference; for cameras and near planes).
   double surface_height(const glm::dvec3& direction, const ShadingSettings& shading) const;
-  std::size_t last_triangle_count() const { return last_triangle_count_; }
+  std::size_t last_triangle_count() const { return surface_.last_triangle_count(); }
   // The radius of a sphere that all the drawn surface lies outside: the sea's with water, otherwise
   // below the lowest ground the six face tiles found (less their height spread); 0 while not known.
   double occluder_radius(const ShadingSettings& shading) const;
@@ -101,36 +119,19 @@ class PlanetTerrain {
   noise::PlanetEvaluator ground_;  // the height under the eye, for the near plane
   Settings settings_;
   PlanetLayout layout_;
-  HeightmapGenerator generator_;
-  TileArray tiles_;
-  TileCache cache_;
-  std::vector<TileKey> drawn_;
+  SphereTilePolicy* policy_;  // owned by surface_
+  TiledSurface surface_;
+  FrameBlock frame_block_;
   std::optional<double> lowest_ground_;  // metres, from the face tiles: see occluder_radius
-  std::size_t generated_ = 0;
-  std::size_t last_triangle_count_ = 0;
-  std::size_t pending_tiles_ = 0;
-  gl::ProgramVariants programs_;  // by wireframe, water, culling
   gl::ReloadableProgram space_program_;
-  // One drawn tile as the shaders read it (std430).
-  struct TileGpu {
-    glm::vec4 anchor_skirt;  // the low corner on the sphere minus the eye (computed in double); skirt depth
-    glm::vec4 origin_size_layer;
-    glm::ivec4 face;
-  };
-  gl::Buffer tile_buffer_;  // the drawn tiles, rewritten each frame; capacity entries
-  gl::Buffer patch_vertices_;
-  gl::VertexArray patch_array_;
   gl::VertexArray empty_array_;
-  int patch_vertex_count_ = 0;
-  int max_level_ = 64;      // GL_MAX_TESS_GEN_LEVEL, at most 64
-  PatchDraws patch_draws_;  // the tile's patches, in draws Mesa can tessellate (tessellation_lod.hpp)
 };
 
 // The background of a planet view with `program` = sky.vert + space.frag: black space, the limb's glow,
 // the sky inside the atmosphere; drawn at the far plane behind what was drawn before.
+// The frame block bound must be the frame's.
 void draw_planet_background(const gl::Program& program, const gl::VertexArray& empty_array,
-                            const glm::mat4& view_projection, const glm::vec3& centre, double radius,
-                            const ShadingSettings& shading);
+                            const glm::vec3& centre, double radius);
 
 // The default terrain of a planet: continents of simplex fBm a few thousand km across, ridged mountain
 // ranges masked onto them, below and above a sea level of 0.

@@ -12,6 +12,8 @@
 #include "relief/core/error.hpp"
 #include "relief/core/log.hpp"
 #include "relief/gl/debug.hpp"
+#include "relief/render/frame_uniforms.hpp"
+#include "relief/render/gpu_layout.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
@@ -35,7 +37,7 @@ std::string mask_defines(const TerrainRenderer::MaskOverlay& mask) {
 
 void set_mask_uniforms(const gl::Program& program, const TerrainRenderer::MaskOverlay& mask) {
   if (!mask.texture) return;
-  mask.texture->bind(4);
+  mask.texture->bind(RELIEF_UNIT_MASK_OVERLAY);
   program.set("u_mask_range", glm::vec2(mask.low, mask.high));
 }
 }  // namespace
@@ -176,8 +178,8 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
   if (ranges_heightmap_ != frame.heightmap || ranges_generation_ != frame.heightmap_generation) {
     const gl::Program& ranges = ranges_program_->program();
     ranges.set("u_patches", patches_);
-    frame.heightmap->bind(2);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, patch_ranges_->id());
+    frame.heightmap->bind(RELIEF_UNIT_HEIGHTMAP);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_PATCH_RANGES, patch_ranges_->id());
     ranges.use();
     glDispatchCompute(static_cast<GLuint>((patches_ * patches_ + 63) / 64), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -186,15 +188,11 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
   }
 }
 
-void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view_projection) {
+void TerrainRenderer::draw_tessellated(const Frame& frame) {
   const gl::Program& terrain = tess_programs_->get(tess_defines(frame.view) + mask_defines(frame.mask));
-  set_common_uniforms(terrain, frame);
+  set_window_uniforms(terrain, frame);
   set_mask_uniforms(terrain, frame.mask);
-  set_ground_uniforms(terrain, frame.shading);
-  terrain.set("u_view_projection", view_projection);
-  set_tessellation_uniforms(terrain, view_projection, frame.camera.fov_deg, frame.lod.target_edge_px,
-                            static_cast<float>(max_tess_level_));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, patch_ranges_->id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_PATCH_RANGES, patch_ranges_->id());
   terrain.use();
   patch_array_.bind();
   glPatchParameteri(GL_PATCH_VERTICES, 4);
@@ -202,28 +200,9 @@ void TerrainRenderer::draw_tessellated(const Frame& frame, const glm::mat4& view
                     static_cast<GLsizei>(patch_draws_.first.size()));
 }
 
-void TerrainRenderer::set_common_uniforms(const gl::Program& program, const Frame& frame) const {
+void TerrainRenderer::set_window_uniforms(const gl::Program& program, const Frame& frame) const {
   program.set("u_origin", glm::vec2(frame.window.origin_x, frame.window.origin_z));
   program.set("u_extent", frame.window.extent);
-  program.set("u_height_scale", frame.shading.height_scale);
-  program.set("u_sun_direction", sun_direction(frame.shading));
-  program.set("u_eye", frame.camera.position);
-  program.set("u_fog_density", frame.shading.fog_density);
-  program.set("u_sea_level", frame.shading.sea_level);
-  program.set("u_ambient", frame.shading.ambient);
-}
-
-void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view_projection, float fov_deg,
-                               float target_edge_px, float max_level) {
-  GLint viewport[4] = {0, 0, 1, 1};
-  glGetIntegerv(GL_VIEWPORT, viewport);
-  program.set("u_pixels_per_radian",
-              static_cast<float>(viewport[3]) / (2.0f * std::tan(glm::radians(fov_deg) * 0.5f)));
-  program.set("u_target_edge_px", target_edge_px);
-  program.set("u_max_level", max_level);
-  const std::array<glm::vec4, 6> planes = frustum_planes(view_projection);
-  for (std::size_t i = 0; i < planes.size(); ++i)
-    program.set("u_frustum[" + std::to_string(i) + "]", planes[i]);
 }
 
 void draw_patches_instanced(const PatchDraws& draws, GLsizei instances) {
@@ -232,18 +211,13 @@ void draw_patches_instanced(const PatchDraws& draws, GLsizei instances) {
 }
 
 void draw_background(const gl::Program& program, const gl::VertexArray& empty_array) {
+  PipelineState state;
+  state.depth_write = false;
+  apply(state);
   program.use();
-  glDepthMask(GL_FALSE);
   empty_array.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
-}
-
-void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading) {
-  program.set("u_beach_height", shading.beach_height);
-  program.set("u_rock_height", shading.rock_height);
-  program.set("u_snow_height", shading.snow_height);
-  program.set("u_rock_slope_cos", std::cos(glm::radians(shading.rock_slope_deg)));
+  apply(PipelineState{});
 }
 
 std::string ground_defines(bool wireframe) {
@@ -259,62 +233,61 @@ ShadingSettings planet_bands(ShadingSettings shading) {
 
 void TerrainRenderer::draw(const Frame& frame) {
   if (!frame.heightmap) throw Error("TerrainRenderer::draw needs a height map");
-  const glm::mat4 view_projection = frame.camera.projection(frame.aspect) * frame.camera.view();
+  const bool tessellated = frame.lod.mode == LodMode::tess && tessellation_available();
+  FrameDesc desc;
+  desc.view_projection = frame.camera.projection(frame.aspect) * frame.camera.view();
+  desc.eye = frame.camera.position;
+  desc.shading = frame.shading;
+  desc.fog_distance = frame.window.extent;
+  desc.fov_deg = frame.camera.fov_deg;
+  desc.target_edge_px = frame.lod.target_edge_px;
+  desc.max_level = static_cast<float>(max_tess_level_);
+  desc.viewport_height = bound_viewport_height();
+  frame_block_.set(frame_uniforms(desc));
 
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_BLEND);
   // Ground seen from below is never wanted, and culling it saves llvmpipe a quarter of the frame:
   // slopes facing away from the camera are dropped before rasterisation.
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
+  PipelineState terrain_state;
+  terrain_state.cull_back_faces = true;
+  terrain_state.wireframe = frame.view.wireframe;
+  apply_and_clear(terrain_state);
 
-  const bool tessellated = frame.lod.mode == LodMode::tess && tessellation_available();
   if (tessellated) prepare_patches(frame);
-  frame.heightmap->bind(2);
+  frame.heightmap->bind(RELIEF_UNIT_HEIGHTMAP);
   std::optional<gl::PrimitiveCounter> counter;
   if (frame.view.count_triangles) counter.emplace();
-  if (frame.view.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   if (tessellated) {
-    draw_tessellated(frame, view_projection);
+    draw_tessellated(frame);
   } else {
     const gl::Program& terrain =
         terrain_programs_.get(ground_defines(frame.view.wireframe) + mask_defines(frame.mask));
-    set_common_uniforms(terrain, frame);
+    set_window_uniforms(terrain, frame);
     set_mask_uniforms(terrain, frame.mask);
-    set_ground_uniforms(terrain, frame.shading);
-    terrain.set("u_view_projection", view_projection);
     terrain.use();
     grid_array_.bind();
     glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
     glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
   }
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   if (counter) last_triangle_count_ = counter->finish();
   last_mode_ = tessellated ? LodMode::tess : LodMode::grid;
+  apply(PipelineState{});
 
   // The sky goes after the terrain, at the far plane: the depth test leaves only the pixels no terrain
   // covers to its (costly) shader.
-  if (frame.view.sky) {
-    const gl::Program& sky = sky_program_.program();
-    set_common_uniforms(sky, frame);
-    sky.set("u_inverse_view_projection", glm::inverse(view_projection));
-    draw_background(sky, empty_array_);
-  }
+  if (frame.view.sky) draw_background(sky_program_.program(), empty_array_);
 
   if (frame.shading.water && !frame.view.wireframe) {
     const gl::Program& water = water_program_.program();
-    set_common_uniforms(water, frame);
-    water.set("u_view_projection", view_projection);
+    set_window_uniforms(water, frame);
     water.use();
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    PipelineState water_state;
+    water_state.cull_back_faces = true;
+    water_state.blend = true;
+    apply(water_state);
     water_array_.bind();
     glDrawArrays(GL_TRIANGLES, 0, 6);
-    glDisable(GL_BLEND);
+    apply(PipelineState{});
   }
   glBindVertexArray(0);
   gl::check_errors("terrain drawing");

@@ -8,6 +8,7 @@
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/render/camera.hpp"
+#include "relief/render/frame_uniforms.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
@@ -71,11 +72,12 @@ class TerrainRenderer {
   std::string shader_error() const;
 
  private:
-  void set_common_uniforms(const gl::Program& program, const Frame& frame) const;
+  void set_window_uniforms(const gl::Program& program, const Frame& frame) const;
   bool tessellation_available();
   void prepare_patches(const Frame& frame);
-  void draw_tessellated(const Frame& frame, const glm::mat4& view_projection);
+  void draw_tessellated(const Frame& frame);
 
+  FrameBlock frame_block_;
   gl::ProgramVariants terrain_programs_;  // grid: by wireframe
   gl::ReloadableProgram water_program_;
   gl::ReloadableProgram sky_program_;
@@ -107,18 +109,13 @@ class TerrainRenderer {
 };
 
 // A full-screen triangle (sky.vert.glsl) drawn at the far plane without writing depth, after the
-// surfaces: only the pixels nothing covers run `program`'s fragment shader.
+// surfaces: only the pixels nothing covers run `program`'s fragment shader. Leaves the default
+// PipelineState applied.
 void draw_background(const gl::Program& program, const gl::VertexArray& empty_array);
 
-// Sets the uniforms of ground.glsl (colour bands by height and slope) on a program that includes it: the
-// window terrain, the endless tiles and the planet all colour ground this way. Its wireframe switch is
-// a define: ground_defines.
-void set_ground_uniforms(const gl::Program& program, const ShadingSettings& shading);
+// ground.glsl's switch (colour bands by height and slope, read from the frame block): RELIEF_WIREFRAME
+// 1 draws the mesh's lines in one colour. The window terrain and the tiled surfaces colour ground alike.
 std::string ground_defines(bool wireframe);
-// The uniforms of tessellation.glsl: pixels per radian of the bound viewport for the vertical field of
-// view, the target edge length, the level limit, and the six frustum planes of `view_projection`.
-void set_tessellation_uniforms(const gl::Program& program, const glm::mat4& view_projection, float fov_deg,
-                               float target_edge_px, float max_level);
 
 // Each of `draws` (patches of 4 vertices) as one instanced draw of `instances`: the tiles' patches in
 // draws small enough for Mesa's 16-bit tessellator output (tessellation_lod.hpp); gl_InstanceID is the

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "relief/core/error.hpp"
+#include "relief/render/gpu_layout.hpp"
 
 namespace relief::render {
 
@@ -42,8 +43,8 @@ void TileArray::store(const gl::Texture& source, std::size_t slot) {
 }
 
 void TileArray::bind() const {
-  texture_.bind(4);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ranges_.id());
+  texture_.bind(RELIEF_UNIT_TILES);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_TILE_RANGES, ranges_.id());
 }
 
 glm::vec2 TileArray::range(std::size_t slot) const {

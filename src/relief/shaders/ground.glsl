@@ -1,10 +1,6 @@
 // Ground colours by height and slope, shared by the window terrain and the endless tiles.
 // Programs including it define RELIEF_WIREFRAME (1: the lines of the mesh in one dark colour, no shading):
 // a compile-time switch, not a uniform, because llvmpipe pays for both sides of a branch on a uniform.
-uniform float u_beach_height;
-uniform float u_rock_height;
-uniform float u_snow_height;
-uniform float u_rock_slope_cos;  // cos of the slope angle beyond which the ground is rock
 
 
 const vec3 sand = vec3(0.76, 0.70, 0.50);
@@ -23,24 +19,24 @@ float band(float low, float high, float x) {
 }
 
 vec3 ground_colour(float height, float slope_cos) {
-  float h = height - u_sea_level;
+  float h = height - frame.sea_level;
   vec3 colour = mix(seabed, sand, band(-20.0, 0.0, h));
-  colour = mix(colour, grass, band(u_beach_height * 0.6, u_beach_height * 1.4, h));
-  colour = mix(colour, forest, band(u_beach_height * 3.0, u_rock_height * 0.6, h) * 0.6);
-  colour = mix(colour, rock, band(u_rock_height * 0.85, u_rock_height * 1.15, h));
-  float steep = 1.0 - band(u_rock_slope_cos - 0.06, u_rock_slope_cos + 0.06, slope_cos);
-  colour = mix(colour, rock, steep * band(0.0, u_beach_height, h));
-  float snow_cover = band(u_snow_height * 0.92, u_snow_height * 1.08, h) *
-                     band(u_rock_slope_cos - 0.15, u_rock_slope_cos + 0.05, slope_cos);
+  colour = mix(colour, grass, band(frame.beach_height * 0.6, frame.beach_height * 1.4, h));
+  colour = mix(colour, forest, band(frame.beach_height * 3.0, frame.rock_height * 0.6, h) * 0.6);
+  colour = mix(colour, rock, band(frame.rock_height * 0.85, frame.rock_height * 1.15, h));
+  float steep = 1.0 - band(frame.rock_slope_cos - 0.06, frame.rock_slope_cos + 0.06, slope_cos);
+  colour = mix(colour, rock, steep * band(0.0, frame.beach_height, h));
+  float snow_cover = band(frame.snow_height * 0.92, frame.snow_height * 1.08, h) *
+                     band(frame.rock_slope_cos - 0.15, frame.rock_slope_cos + 0.05, slope_cos);
   return mix(colour, snow, snow_cover);
 }
 
 
 // Lambert diffuse from the sun plus an ambient share of sky light.
 vec3 lit_ground(vec3 albedo, vec3 normal, out float diffuse) {
-  diffuse = max(dot(normal, u_sun_direction), 0.0);
+  diffuse = max(dot(normal, frame.sun_direction), 0.0);
   vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5) * 1.6;
-  return albedo * (sun_colour * diffuse * (1.0 - u_ambient) + sky_light * u_ambient);
+  return albedo * (sun_colour * diffuse * (1.0 - frame.ambient) + sky_light * frame.ambient);
 }
 
 // Blue (level 1) through green to red (the maximum), lit like the ground.

@@ -5,7 +5,7 @@
 // (materials.glsl; -1: the base colour).
 #define RELIEF_OCTAVES 1
 #define RELIEF_BASIS 2
-#include "terrain_common.glsl"
+#include "lighting.glsl"
 #include "noise.glsl"
 #include "materials.glsl"
 in vec3 v_relative;
@@ -31,9 +31,9 @@ void main() {
 #else
   vec3 base = u_base_colour;
 #endif
-  float diffuse = max(dot(normal, u_sun_direction), 0.0);
+  float diffuse = max(dot(normal, frame.sun_direction), 0.0);
   vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5 + 0.5 * normal.y);
-  vec3 colour = base * (sun_colour * diffuse * (1.0 - u_ambient) + sky_light * u_ambient * 1.4);
+  vec3 colour = base * (sun_colour * diffuse * (1.0 - frame.ambient) + sky_light * frame.ambient * 1.4);
   out_colour = vec4(apply_fog(colour, v_relative), 1.0);
 #endif
 }

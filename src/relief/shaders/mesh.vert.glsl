@@ -1,6 +1,7 @@
 #version 450 core
 // Meshes (trees, rocks, the material showcase), instanced: each instance a position, a uniform scale
 // and a turn about the vertical axis, read from a storage buffer.
+#include "bindings.glsl"
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
@@ -8,7 +9,7 @@ struct MeshInstance {
   vec4 position_scale;  // xyz relative to the eye (camera-relative rendering), w: scale
   vec4 turn;            // x: radians about +y
 };
-layout(std430, binding = 8) readonly buffer Instances { MeshInstance instances[]; };
+layout(std430, binding = RELIEF_BUFFER_MESH_INSTANCES) readonly buffer Instances { MeshInstance instances[]; };
 uniform mat4 u_view_projection;
 uniform int u_first_instance;  // this draw's instances start here in the buffer
 out vec3 v_relative;  // from the eye

@@ -7,9 +7,10 @@
 // buffer, not a texture: llvmpipe reads a buffer word in a fraction of a texel fetch's instructions (no
 // format conversion, no wrap), and a signed field extraction is the whole decoding (measured on
 // llvmpipe, 1024² 8-octave fBm: 18.0 ms with an RGBA8I texture of codes, 15.3 with the buffer).
-layout(std430, binding = 7) readonly buffer ReliefCellGradients { int relief_cell_gradients[]; };
+#include "bindings.glsl"
+layout(std430, binding = RELIEF_BUFFER_CELL_GRADIENTS) readonly buffer ReliefCellGradients { int relief_cell_gradients[]; };
 // The permutation repeated twice, 512 x 1 R8UI, for 3D noise.
-layout(binding = 1) uniform usampler2D u_perm;
+layout(binding = RELIEF_UNIT_PERMUTATION) uniform usampler2D u_perm;
 
 // RELIEF_OCTAVES is defined by the program that includes this file (render::NoiseProgramCache): a
 // constant trip count lets the compiler unroll the octave loop.

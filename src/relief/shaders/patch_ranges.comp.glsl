@@ -2,8 +2,9 @@
 // The lowest and highest height-map sample of each patch of the tessellated terrain: its bounding box for
 // frustum culling in terrain.tesc.glsl. The surface interpolates the samples, so it stays inside.
 layout(local_size_x = 64) in;
-layout(binding = 2) uniform sampler2D u_heightmap;
-layout(std430, binding = 3) writeonly buffer PatchRanges { vec2 patch_range[]; };
+#include "bindings.glsl"
+layout(binding = RELIEF_UNIT_HEIGHTMAP) uniform sampler2D u_heightmap;
+layout(std430, binding = RELIEF_BUFFER_PATCH_RANGES) writeonly buffer PatchRanges { vec2 patch_range[]; };
 uniform int u_patches;  // per side
 
 void main() {

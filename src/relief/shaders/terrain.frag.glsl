@@ -9,14 +9,13 @@ in vec3 v_world;
 out vec4 out_colour;
 #ifdef RELIEF_TESSELLATED
 in float v_level;  // the patch's largest tessellation level
-uniform float u_max_level;
 // RELIEF_SHOW_LEVELS 1: colour by level, blue (1) through green to red (the maximum).
 #endif
 
 #if RELIEF_MASK_OVERLAY
 // A mask of the terrain pipeline over the ground: 0 at u_mask_range.x, 1 at .y (both log10 with
 // RELIEF_MASK_OVERLAY 2), dark blue through cyan and yellow to red.
-layout(binding = 4) uniform sampler2D u_mask;
+layout(binding = RELIEF_UNIT_MASK_OVERLAY) uniform sampler2D u_mask;
 uniform vec2 u_mask_range;
 vec3 mask_ramp(float t) {
   vec3 low = mix(vec3(0.05, 0.1, 0.45), vec3(0.1, 0.8, 0.9), clamp(t * 2.0, 0.0, 1.0));
@@ -41,7 +40,7 @@ void main() {
   vec2 uv = heightmap_uv(v_world.xz);
   vec3 normal = terrain_normal(uv);
   // Colour bands follow the unexaggerated height, so the height scale changes relief, not vegetation.
-  float height = v_world.y / max(u_height_scale, 1e-6);
+  float height = v_world.y / max(frame.height_scale, 1e-6);
   vec3 albedo = ground_colour(height, normal.y);
 #if RELIEF_MASK_OVERLAY
   float mask = texture(u_mask, uv).r;
@@ -55,9 +54,9 @@ void main() {
   vec3 lit = lit_ground(albedo, normal, diffuse);
 #ifdef RELIEF_TESSELLATED
 #if RELIEF_SHOW_LEVELS
-  lit = mix(lit, level_colour(v_level, u_max_level, diffuse), 0.6);
+  lit = mix(lit, level_colour(v_level, frame.max_level, diffuse), 0.6);
 #endif
 #endif
-  out_colour = vec4(apply_fog(lit, v_world), 1.0);
+  out_colour = vec4(apply_fog(lit, v_world - frame.eye), 1.0);
 #endif
 }

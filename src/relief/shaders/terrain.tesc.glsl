@@ -12,12 +12,11 @@ flat in int vs_patch[];
 out vec2 tc_grid[];
 patch out float tc_level;  // the largest outer level, for the level overlay
 
-layout(std430, binding = 3) readonly buffer PatchRanges { vec2 patch_range[]; };  // min, max metres
-uniform vec4 u_frustum[6];
+layout(std430, binding = RELIEF_BUFFER_PATCH_RANGES) readonly buffer PatchRanges { vec2 patch_range[]; };  // min, max metres
 
 vec3 corner_world(vec2 grid) {
   vec2 xz = u_origin + grid * u_extent;
-  return vec3(xz.x, textureLod(u_heightmap, heightmap_uv(xz), 0.0).r * u_height_scale, xz.y);
+  return vec3(xz.x, textureLod(u_heightmap, heightmap_uv(xz), 0.0).r * frame.height_scale, xz.y);
 }
 
 void main() {
@@ -28,14 +27,14 @@ void main() {
   vec3 c0 = corner_world(vs_grid[0]), c1 = corner_world(vs_grid[1]);
   vec3 c2 = corner_world(vs_grid[2]), c3 = corner_world(vs_grid[3]);
 #if RELIEF_CULL
-  vec2 range = patch_range[vs_patch[0]] * u_height_scale;
+  vec2 range = patch_range[vs_patch[0]] * frame.height_scale;
   vec3 low = vec3(min(c0.x, c2.x), min(range.x, range.y), min(c0.z, c2.z));
   vec3 high = vec3(max(c0.x, c2.x), max(range.x, range.y), max(c0.z, c2.z));
-  if (!relief_box_visible(low, high, u_frustum)) {
+  if (!relief_box_visible(low, high, frame.frustum)) {
     relief_drop_patch();
     tc_level = 0.0;
     return;
   }
 #endif
-  tc_level = relief_set_patch_levels(c0, c1, c2, c3, u_eye);
+  tc_level = relief_set_patch_levels(c0, c1, c2, c3, frame.eye);
 }

@@ -6,7 +6,6 @@
 layout(quads, fractional_even_spacing, cw) in;
 in vec2 tc_grid[];
 patch in float tc_level;
-uniform mat4 u_view_projection;
 out vec3 v_world;
 out float v_level;
 
@@ -14,8 +13,8 @@ void main() {
   vec2 u = gl_TessCoord.xy;
   vec2 grid = mix(mix(tc_grid[0], tc_grid[1], u.x), mix(tc_grid[3], tc_grid[2], u.x), u.y);
   vec2 world_xz = u_origin + grid * u_extent;
-  float height = textureLod(u_heightmap, heightmap_uv(world_xz), 0.0).r * u_height_scale;
+  float height = textureLod(u_heightmap, heightmap_uv(world_xz), 0.0).r * frame.height_scale;
   v_world = vec3(world_xz.x, height, world_xz.y);
   v_level = tc_level;
-  gl_Position = u_view_projection * vec4(v_world, 1.0);
+  gl_Position = frame.view_projection * vec4(v_world, 1.0);
 }

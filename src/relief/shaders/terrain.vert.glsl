@@ -4,13 +4,12 @@
 
 layout(location = 0) in vec2 a_grid;  // (i, j) / (N - 1), in [0, 1]
 
-uniform mat4 u_view_projection;
 
 out vec3 v_world;
 
 void main() {
   vec2 world_xz = u_origin + a_grid * u_extent;
-  float height = textureLod(u_heightmap, heightmap_uv(world_xz), 0.0).r * u_height_scale;
+  float height = textureLod(u_heightmap, heightmap_uv(world_xz), 0.0).r * frame.height_scale;
   v_world = vec3(world_xz.x, height, world_xz.y);
-  gl_Position = u_view_projection * vec4(v_world, 1.0);
+  gl_Position = frame.view_projection * vec4(v_world, 1.0);
 }

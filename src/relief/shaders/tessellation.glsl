@@ -2,17 +2,16 @@
 // (the tests hold them together). An edge's level is its projected size in pixels over the target edge
 // length: the edge seen as a sphere of its length around its midpoint, at that midpoint's distance from
 // the eye. Midpoint and length do not depend on the order of the endpoints, so the two patches sharing
-// an edge compute the same level and the edge has the same vertices on both sides: no cracks.
-uniform float u_pixels_per_radian;  // viewport height / (2 tan(fov / 2))
-uniform float u_target_edge_px;     // wanted length of a tessellated edge on screen
-uniform float u_max_level;          // the driver's GL_MAX_TESS_GEN_LEVEL, at most 64
+// an edge compute the same level and the edge has the same vertices on both sides: no cracks. The rule's
+// values (pixels per radian, target edge, level limit) come from the frame block.
+#include "frame_block.glsl"
 
 float relief_edge_level(vec3 a, vec3 b, vec3 eye) {
   vec3 middle = (a + b) * 0.5;
   float size = length(b - a);
   float distance = max(length(middle - eye), size * 0.5);  // the sphere may contain the eye
-  float pixels = size / distance * u_pixels_per_radian;
-  return clamp(pixels / u_target_edge_px, 1.0, u_max_level);
+  float pixels = size / distance * frame.pixels_per_radian;
+  return clamp(pixels / frame.target_edge_px, 1.0, frame.max_level);
 }
 
 // False when the box lies wholly outside one of the frustum's planes (a.xyz . p + a.w < 0 outside).

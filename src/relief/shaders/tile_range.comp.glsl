@@ -2,8 +2,9 @@
 // The lowest and highest sample of one tile layer (its culling bounds), written to the tile's slot in
 // a buffer, so the CPU never waits for a tile to read it back.
 layout(local_size_x = 64) in;
-layout(binding = 4) uniform sampler2DArray u_tiles;
-layout(std430, binding = 6) buffer Ranges { vec2 slot_range[]; };
+#include "bindings.glsl"
+layout(binding = RELIEF_UNIT_TILES) uniform sampler2DArray u_tiles;
+layout(std430, binding = RELIEF_BUFFER_TILE_RANGES) buffer Ranges { vec2 slot_range[]; };
 uniform int u_slot;
 
 shared vec2 partial[64];

@@ -7,14 +7,14 @@ out vec4 out_colour;
 
 void main() {
   float ground = terrain_height(heightmap_uv(v_world.xz));
-  float depth = max(v_world.y - ground, 0.0) / max(u_height_scale, 1e-6);
+  float depth = max(v_world.y - ground, 0.0) / max(frame.height_scale, 1e-6);
   vec3 shallow = vec3(0.10, 0.42, 0.46);
   vec3 deep = vec3(0.02, 0.10, 0.22);
   vec3 body = mix(shallow, deep, 1.0 - exp(-depth / 40.0));
-  vec3 view = normalize(u_eye - v_world);
+  vec3 view = normalize(frame.eye - v_world);
   float fresnel = 0.02 + 0.98 * pow(1.0 - max(view.y, 0.0), 5.0);
   vec3 reflected = sky_colour(reflect(-view, vec3(0.0, 1.0, 0.0)));
-  vec3 colour = mix(body * (0.35 + 0.65 * max(u_sun_direction.y, 0.0)), reflected, fresnel);
+  vec3 colour = mix(body * (0.35 + 0.65 * max(frame.sun_direction.y, 0.0)), reflected, fresnel);
   float alpha = clamp(0.55 + depth / 30.0, 0.0, 0.97);
-  out_colour = vec4(apply_fog(colour, v_world), mix(alpha, 1.0, fresnel));
+  out_colour = vec4(apply_fog(colour, v_world - frame.eye), mix(alpha, 1.0, fresnel));
 }

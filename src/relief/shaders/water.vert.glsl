@@ -3,11 +3,10 @@
 #include "terrain_common.glsl"
 
 layout(location = 0) in vec2 a_grid;
-uniform mat4 u_view_projection;
 out vec3 v_world;
 
 void main() {
   vec2 world_xz = u_origin + a_grid * u_extent;
-  v_world = vec3(world_xz.x, u_sea_level * u_height_scale, world_xz.y);
-  gl_Position = u_view_projection * vec4(v_world, 1.0);
+  v_world = vec3(world_xz.x, frame.sea_level * frame.height_scale, world_xz.y);
+  gl_Position = frame.view_projection * vec4(v_world, 1.0);
 }

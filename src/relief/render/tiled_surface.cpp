@@ -1,0 +1,119 @@
+#include "relief/render/tiled_surface.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+#include "relief/core/error.hpp"
+#include "relief/gl/debug.hpp"
+#include "relief/render/terrain_renderer.hpp"
+
+namespace relief::render {
+
+TiledSurface::TiledSurface(const gl::ShaderLibrary& library, const SurfaceSettings& settings,
+                           std::unique_ptr<TilePolicy> policy)
+    : settings_(settings),
+      policy_(std::move(policy)),
+      generator_(library),
+      tiles_(library, settings.tile_samples, settings.capacity),
+      cache_(settings.capacity),
+      programs_(library, {{GL_VERTEX_SHADER, "surface.vert.glsl"},
+                          {GL_TESS_CONTROL_SHADER, "surface.tesc.glsl"},
+                          {GL_TESS_EVALUATION_SHADER, "surface.tese.glsl"},
+                          {GL_FRAGMENT_SHADER, "surface.frag.glsl"}}),
+      tile_buffer_(gl::Buffer::dynamic(settings.capacity * sizeof(gpu::SurfaceTile))),
+      patch_vertices_(std::span<const float>(tile_patch_corners(settings.patches_per_tile))) {
+  const auto patch_vertex_count = static_cast<int>(patch_vertices_.size() / (2 * sizeof(float)));
+  patch_array_.attach_vertices(0, patch_vertices_, 2 * sizeof(float));
+  patch_array_.float_attribute(0, 0, 2, 0);
+  GLint max_level = 64;
+  glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
+  max_level_ = std::min(max_level, 64);
+  patch_draws_ = patch_draws(patch_vertex_count / 4, 4, max_level_);
+}
+
+void TiledSurface::clear() {
+  cache_ = TileCache(settings_.capacity);
+  drawn_.clear();
+}
+
+void TiledSurface::update(const glm::dvec3& eye, bool fill) {
+  const std::vector<TileKey> leaves = policy_->wanted_tiles(eye);
+  generated_last_update_ = 0;
+  for (;;) {
+    const TileCache::Update update =
+        cache_.update(leaves, policy_->top_level(), fill ? settings_.capacity : settings_.budget);
+    for (const auto& [key, slot] : update.generate) {
+      policy_->generate(generator_, key, settings_.tile_samples);
+      tiles_.store(generator_.texture(), slot);
+      cache_.mark_ready(key);
+      ++generated_last_update_;
+    }
+    drawn_ = update.draw;
+    if (!fill || update.generate.empty()) break;
+  }
+  pending_tiles_ = static_cast<std::size_t>(
+      std::count_if(leaves.begin(), leaves.end(), [&](const TileKey& key) { return !cache_.ready(key); }));
+  gl::check_errors("tiled surface update");
+}
+
+HeightField TiledSurface::read_tile(const TileKey& key) const {
+  const std::optional<std::size_t> slot = cache_.slot(key);
+  if (!slot || !cache_.ready(key))
+    throw Error("tile " + std::to_string(key.level) + "/" + std::to_string(key.x) + "/" +
+                std::to_string(key.z) + " is not resident");
+  return tiles_.read(*slot);
+}
+
+std::optional<glm::vec2> TiledSurface::tile_range(const TileKey& key) const {
+  const std::optional<std::size_t> slot = cache_.slot(key);
+  if (!slot || !cache_.ready(key)) return std::nullopt;
+  return tiles_.range(*slot);
+}
+
+void TiledSurface::draw(const Draw& draw) {
+  last_triangle_count_ = 0;
+  if (drawn_.empty()) return;
+  std::vector<gpu::SurfaceTile> records;
+  records.reserve(drawn_.size());
+  for (const TileKey& key : drawn_) {
+    gpu::SurfaceTile record = policy_->record(key, draw.eye, settings_.tile_samples);
+    record.origin_size_layer.w = static_cast<float>(*cache_.slot(key));
+    if (!draw.skirts) record.anchor_skirt.w = 0.0f;
+    records.push_back(record);
+  }
+  tile_buffer_.update(0, records.size() * sizeof(gpu::SurfaceTile), records.data());
+  const gl::Program& program = programs_.get(
+      ground_defines(draw.wireframe) + gl::shader_defines({{"RELIEF_SURFACE", policy_->geometry()},
+                                                           {"RELIEF_WATER", draw.water ? 1 : 0},
+                                                           {"RELIEF_SHOW_LEVELS", draw.show_levels ? 1 : 0},
+                                                           {"RELIEF_CULL", draw.cull ? 1 : 0}}));
+  program.set("u_tile_samples", settings_.tile_samples);
+  if (draw.set_uniforms) draw.set_uniforms(program);
+  tiles_.bind();
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_SURFACE_TILES, tile_buffer_.id());
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  program.use();
+  patch_array_.bind();
+  glPatchParameteri(GL_PATCH_VERTICES, 4);
+  std::optional<gl::PrimitiveCounter> counter;
+  if (draw.count_triangles) counter.emplace();
+  draw_patches_instanced(patch_draws_, static_cast<GLsizei>(records.size()));
+  if (counter) last_triangle_count_ = counter->finish();
+  glBindVertexArray(0);
+  gl::check_errors("tiled surface drawing");
+}
+
+bool TiledSurface::reload_shaders() {
+  const bool drawing = programs_.reload_if_changed();
+  const bool generator = generator_.reload_shaders();
+  if (generator) clear();  // its tiles were made by the old program
+  return drawing || generator;
+}
+
+std::string TiledSurface::shader_error() const {
+  if (std::string error = programs_.last_error(); !error.empty()) return error;
+  return generator_.shader_error();
+}
+
+}  // namespace relief::render

@@ -1,0 +1,39 @@
+// Binding slots and the shaders' std430 records, declared once for GLSL and C++: C++ includes this file
+// through relief/render/gpu_layout.hpp (which static_asserts the sizes), GLSL as an included file. Only
+// what both languages read alike goes here: macros, and structs of vec4/ivec4/mat4 members.
+#ifndef RELIEF_BINDINGS_GLSL
+#define RELIEF_BINDINGS_GLSL
+
+// Texture units.
+#define RELIEF_UNIT_PERMUTATION 1   // noise.glsl: the permutation table
+#define RELIEF_UNIT_HEIGHTMAP 2     // the window's height map (terrain_common.glsl)
+#define RELIEF_UNIT_TILES 4         // a tiled surface's R32F array of tiles (surface_common.glsl)
+#define RELIEF_UNIT_MASK_OVERLAY 5  // the viewer's mask view over the window terrain
+
+// Shader storage buffers.
+#define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch
+#define RELIEF_BUFFER_SURFACE_TILES 5   // the drawn tiles of a tiled surface, SurfaceTile each
+#define RELIEF_BUFFER_TILE_RANGES 6     // lowest and highest sample per tile slot
+#define RELIEF_BUFFER_CELL_GRADIENTS 7  // noise.glsl: the cell gradients' two-bit fields
+#define RELIEF_BUFFER_MESH_INSTANCES 8  // mesh.vert.glsl: one record per drawn mesh instance
+
+// Uniform blocks.
+#define RELIEF_BLOCK_FRAME 0  // FrameUniforms (frame_block.glsl)
+
+// The surface kinds a tiled surface is compiled for (RELIEF_SURFACE).
+#define RELIEF_SURFACE_FLAT 0
+#define RELIEF_SURFACE_SPHERE 1
+
+// One drawn tile of a tiled surface, as its shaders read it. Positions are relative to the eye,
+// computed in double on the CPU, so nothing jitters far from the origin.
+struct SurfaceTile {
+  // xyz: the tile's low corner relative to the eye (flat: y is 0, heights are absolute); w: skirt depth
+  // in metres, hung from the tile's edges to close the gaps to coarser neighbours
+  vec4 anchor_skirt;
+  // flat: unused, unused, size in metres, array layer; sphere: the low corner's face coordinates, the
+  // size in face coordinates, array layer
+  vec4 origin_size_layer;
+  ivec4 face;  // x: the cube face (sphere)
+};
+
+#endif

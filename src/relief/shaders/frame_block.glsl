@@ -1,0 +1,40 @@
+// The values every pass of a frame reads (camera, sun, fog, ground bands, sea level, level-of-detail
+// rule), in one std140 uniform block at binding RELIEF_BLOCK_FRAME, written once a frame from C++
+// (render/frame_uniforms.cpp). Declared once for both languages: C++ includes this file through
+// relief/render/gpu_layout.hpp, which static_asserts every offset. Each vec3 is followed by a float so
+// that both layouts agree without padding members.
+#ifndef RELIEF_FRAME_BLOCK_GLSL
+#define RELIEF_FRAME_BLOCK_GLSL
+#include "bindings.glsl"
+
+#ifdef __cplusplus
+struct FrameUniforms {
+#else
+layout(std140, binding = RELIEF_BLOCK_FRAME) uniform FrameUniforms {
+#endif
+  mat4 view_projection;
+  mat4 inverse_view_projection;
+  vec4 frustum[6];       // left, right, bottom, top, near, far: (n, d), n . p + d >= 0 inside
+  vec3 eye;              // world position; the origin where positions are eye-relative
+  float fog_density;     // per fog distance
+  vec3 sun_direction;    // towards the sun, unit length
+  float ambient;         // share of sky light
+  float sea_level;       // metres, before the height scale
+  float height_scale;
+  float fog_distance;    // metres per unit of fog density
+  float eye_height;      // eye-relative surfaces: the eye's height above zero (heights stay absolute)
+  float beach_height;    // the ground bands (ground.glsl)
+  float rock_height;
+  float snow_height;
+  float rock_slope_cos;  // cos of the slope beyond which the ground is rock
+  float pixels_per_radian;  // tessellation.glsl: viewport height / (2 tan(fov / 2))
+  float target_edge_px;     // wanted on-screen length of a tessellated edge
+  float max_level;          // GL_MAX_TESS_GEN_LEVEL, at most 64
+  float unused;
+#ifdef __cplusplus
+};
+#else
+} frame;
+#endif
+
+#endif

@@ -1,0 +1,64 @@
+#version 450 core
+// A tiled surface's pixels: normals from the tile's samples (its apron covers the edges), the ground
+// colours of ground.glsl, water where the ground is below sea level (RELIEF_WATER 1), fog towards the
+// horizon; RELIEF_SHOW_LEVELS 1 tints by tessellation level. The sphere adds the planet's shading
+// (planet_shading.glsl: polar ice, night side, the atmosphere's rim).
+#include "lighting.glsl"
+#include "ground.glsl"
+#include "surface_common.glsl"
+#if RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
+#include "planet_shading.glsl"
+#endif
+
+in vec3 v_relative;
+in vec3 v_tile;
+in float v_ground;
+in float v_level;
+#if RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
+in vec3 v_up;
+in vec3 v_tangent_u;
+in vec3 v_tangent_v;
+#else
+flat in float v_spacing;
+#endif
+out vec4 out_colour;
+
+void main() {
+#if RELIEF_WIREFRAME
+  out_colour = vec4(0.05, 0.05, 0.05, 1.0);
+#else
+  float diffuse = 1.0;
+#if RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
+  // The normal per pixel from the tile's neighbouring samples and the sphere's tangents: the surface is
+  // up * height over the tangent plane.
+  vec3 up = normalize(v_up);
+  vec2 rise = tile_height_step(v_tile) * frame.height_scale;
+  vec3 normal = normalize(cross(v_tangent_u + up * rise.x, v_tangent_v + up * rise.y));
+  if (dot(normal, up) < 0.0) normal = -normal;
+  vec3 colour = planet_colour(normal, up, v_ground, normalize(-v_relative));
+  diffuse = max(dot(normal, frame.sun_direction), 0.0);
+#else
+  vec2 slope = tile_height_step(v_tile) / v_spacing;
+  vec3 normal = normalize(vec3(-slope.x * frame.height_scale, 1.0, -slope.y * frame.height_scale));
+  vec3 colour;
+#if RELIEF_WATER
+  if (v_ground < frame.sea_level) {
+    // Water: coloured by depth, Fresnel reflection of the sky (as water.frag.glsl).
+    float depth = frame.sea_level - v_ground;
+    vec3 body = mix(vec3(0.10, 0.42, 0.46), vec3(0.02, 0.10, 0.22), 1.0 - exp(-depth / 40.0));
+    vec3 view = normalize(-v_relative);
+    float fresnel = 0.02 + 0.98 * pow(1.0 - max(view.y, 0.0), 5.0);
+    vec3 reflected = sky_colour(reflect(-view, vec3(0.0, 1.0, 0.0)));
+    colour = mix(body * (0.35 + 0.65 * max(frame.sun_direction.y, 0.0)), reflected, fresnel);
+  } else
+#endif
+  {
+    colour = lit_ground(ground_colour(v_ground, normal.y), normal, diffuse);
+  }
+#endif
+#if RELIEF_SHOW_LEVELS
+  colour = mix(colour, level_colour(v_level, frame.max_level, diffuse), 0.6);
+#endif
+  out_colour = vec4(apply_fog(colour, v_relative), 1.0);  // positions are eye-relative
+#endif
+}
