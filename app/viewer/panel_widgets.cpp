@@ -366,6 +366,11 @@ void edit_shading(ShadingSettings& s) {
   tooltip("Slopes steeper than this [0, 90] degrees are rock at any height");
   ImGui::SliderFloat("fog", &s.fog_density, 0.0f, 10.0f);
   tooltip("Aerial perspective [0, 10], relative to the window's extent; 0 is none");
+  ImGui::Checkbox("shadows", &s.shadows);
+  tooltip("The sun's shadows from the terrain's horizons (computed with the map, not per frame)");
+  ImGui::SameLine();
+  ImGui::Checkbox("ambient occlusion", &s.ambient_occlusion);
+  tooltip("Sky light taken by the surrounding relief: valleys and gullies darker than ridges");
 }
 
 }  // namespace relief::app

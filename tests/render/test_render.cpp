@@ -82,6 +82,7 @@ TEST_F(GlTest, SunFacingSlopesAreBrighter) {
   preset.shading.fog_density = 0.0f;
   preset.shading.rock_slope_deg = 90.0f;  // no slope-dependent colour: only the light differs
   preset.shading.sun_elevation_deg = 25.0f;
+  preset.shading.shadows = false;  // the diffuse term alone: a shadowed east slope is dark from either side
   const int width = 256, height = 256;
   const render::Camera camera = top_down(preset);
   const float aspect = 1.0f;

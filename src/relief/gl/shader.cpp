@@ -232,6 +232,9 @@ void Program::set(const std::string& name, float value) const {
 void Program::set(const std::string& name, const glm::vec2& value) const {
   glProgramUniform2fv(id_, location(name), 1, glm::value_ptr(value));
 }
+void Program::set(const std::string& name, const glm::ivec2& value) const {
+  glProgramUniform2iv(id_, location(name), 1, glm::value_ptr(value));
+}
 void Program::set(const std::string& name, const glm::vec3& value) const {
   glProgramUniform3fv(id_, location(name), 1, glm::value_ptr(value));
 }

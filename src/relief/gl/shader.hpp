@@ -66,6 +66,7 @@ class Program {
   void set(const std::string& name, unsigned value) const;
   void set(const std::string& name, float value) const;
   void set(const std::string& name, const glm::vec2& value) const;
+  void set(const std::string& name, const glm::ivec2& value) const;
   void set(const std::string& name, const glm::vec3& value) const;
   void set(const std::string& name, const glm::vec4& value) const;
   void set(const std::string& name, const glm::mat4& value) const;

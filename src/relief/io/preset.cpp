@@ -466,6 +466,8 @@ void read_shading(ObjectReader& r, ShadingSettings& s) {
   r.number("snow_height", s.snow_height, 0.0f, 1e5f);
   r.number("rock_slope_deg", s.rock_slope_deg, 0.0f, 90.0f);
   r.number("fog_density", s.fog_density, 0.0f, 100.0f);
+  r.boolean("shadows", s.shadows);
+  r.boolean("ambient_occlusion", s.ambient_occlusion);
 }
 
 void read_lod(ObjectReader& r, LodSettings& lod) {
@@ -738,7 +740,9 @@ json to_json(const TerrainPreset& p) {
         {"rock_height", float_value(p.shading.rock_height)},
         {"snow_height", float_value(p.shading.snow_height)},
         {"rock_slope_deg", float_value(p.shading.rock_slope_deg)},
-        {"fog_density", float_value(p.shading.fog_density)}}},
+        {"fog_density", float_value(p.shading.fog_density)},
+        {"shadows", p.shading.shadows},
+        {"ambient_occlusion", p.shading.ambient_occlusion}}},
       {"lod",
        {{"mode", std::string(to_string(p.lod.mode))},
         {"target_edge_px", float_value(p.lod.target_edge_px)},

@@ -27,6 +27,8 @@ struct ShadingSettings {
   float snow_height = 400.0f;       // rock gives way to snow
   float rock_slope_deg = 48.0f;     // slopes steeper than this are rock at any height
   float fog_density = 0.35f;        // aerial perspective, relative to the window extent (0 = none)
+  bool shadows = true;              // the sun's shadows from the terrain's horizons
+  bool ambient_occlusion = true;    // sky light taken by the surrounding relief (valleys darker)
 
   bool operator==(const ShadingSettings&) const = default;
 };

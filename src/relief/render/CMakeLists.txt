@@ -12,6 +12,7 @@ add_library(relief_render
   tile_array.cpp
   tiled_surface.cpp
   frame_uniforms.cpp
+  horizon_pass.cpp
   endless_terrain.cpp
   planet_terrain.cpp
   planet_camera.cpp

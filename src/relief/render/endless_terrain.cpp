@@ -107,6 +107,8 @@ void EndlessTerrain::draw(const Frame& frame) {
   draw.eye = frame.eye;
   draw.wireframe = frame.view.wireframe;
   draw.water = frame.shading.water;
+  draw.shadows = frame.shading.shadows;
+  draw.ambient_occlusion = frame.shading.ambient_occlusion;
   draw.cull = frame.view.cull;
   draw.show_levels = frame.view.show_levels;
   draw.count_triangles = frame.view.count_triangles;

@@ -53,6 +53,9 @@ class FlatTilePolicy final : public TilePolicy {
   void generate(HeightmapGenerator& generator, const TileKey& key, int tile_samples) override;
   gpu::SurfaceTile record(const TileKey& key, const glm::dvec3& eye, int tile_samples) const override;
   int geometry() const override { return RELIEF_SURFACE_FLAT; }
+  double sample_spacing(const TileKey& key, int tile_samples) const override {
+    return settings_.layout.tile_size(key.level) / (tile_samples - 1);
+  }
 
  private:
   EndlessSettings settings_;

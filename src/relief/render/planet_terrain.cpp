@@ -260,6 +260,8 @@ void PlanetTerrain::draw(const Frame& frame) {
   draw.eye = frame.eye;
   draw.wireframe = frame.wireframe;
   draw.water = frame.shading.water;
+  draw.shadows = frame.shading.shadows;
+  draw.ambient_occlusion = frame.shading.ambient_occlusion;
   draw.cull = frame.cull;
   draw.skirts = frame.skirts;
   draw.count_triangles = frame.count_triangles;

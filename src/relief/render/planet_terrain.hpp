@@ -52,6 +52,9 @@ class SphereTilePolicy final : public TilePolicy {
   void generate(HeightmapGenerator& generator, const TileKey& key, int tile_samples) override;
   gpu::SurfaceTile record(const TileKey& key, const glm::dvec3& eye, int tile_samples) const override;
   int geometry() const override { return RELIEF_SURFACE_SPHERE; }
+  double sample_spacing(const TileKey& key, int tile_samples) const override {
+    return layout_.metres(key.level) / (tile_samples - 1);
+  }
 
  private:
   PlanetLayout layout_;

@@ -49,6 +49,7 @@ TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size
                      {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
       sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
       water_vertices_(std::span<const float>(water_quad)),
+      horizons_(library),
       library_(&library) {
   water_array_.attach_vertices(0, water_vertices_, 2 * sizeof(float));
   water_array_.float_attribute(0, 0, 2, 0);
@@ -103,8 +104,9 @@ bool TerrainRenderer::reload_shaders() {
   const bool sky = sky_program_.reload_if_changed();
   const bool tess = tess_programs_ && tess_programs_->reload_if_changed();
   const bool ranges = ranges_program_ && ranges_program_->reload_if_changed();
+  const bool horizons = horizons_.reload_shaders();
   if (ranges) ranges_generation_ = -1;
-  return terrain || water || sky || tess || ranges;
+  return terrain || water || sky || tess || ranges || horizons;
 }
 
 std::string TerrainRenderer::shader_error() const {
@@ -189,7 +191,8 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
 }
 
 void TerrainRenderer::draw_tessellated(const Frame& frame) {
-  const gl::Program& terrain = tess_programs_->get(tess_defines(frame.view) + mask_defines(frame.mask));
+  const gl::Program& terrain =
+      tess_programs_->get(tess_defines(frame.view) + mask_defines(frame.mask) + light_defines(frame.shading));
   set_window_uniforms(terrain, frame);
   set_mask_uniforms(terrain, frame.mask);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_PATCH_RANGES, patch_ranges_->id());
@@ -203,6 +206,8 @@ void TerrainRenderer::draw_tessellated(const Frame& frame) {
 void TerrainRenderer::set_window_uniforms(const gl::Program& program, const Frame& frame) const {
   program.set("u_origin", glm::vec2(frame.window.origin_x, frame.window.origin_z));
   program.set("u_extent", frame.window.extent);
+  if (frame.shading.shadows || frame.shading.ambient_occlusion)
+    program.set("u_horizon_extent", horizons_.covered_extent());
 }
 
 void draw_patches_instanced(const PatchDraws& draws, GLsizei instances) {
@@ -222,6 +227,11 @@ void draw_background(const gl::Program& program, const gl::VertexArray& empty_ar
 
 std::string ground_defines(bool wireframe) {
   return gl::shader_defines({{"RELIEF_WIREFRAME", wireframe ? 1 : 0}});
+}
+
+std::string light_defines(const ShadingSettings& shading) {
+  return gl::shader_defines({{"RELIEF_SHADOWS", shading.shadows ? 1 : 0},
+                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0}});
 }
 
 ShadingSettings planet_bands(ShadingSettings shading) {
@@ -253,14 +263,18 @@ void TerrainRenderer::draw(const Frame& frame) {
   apply_and_clear(terrain_state);
 
   if (tessellated) prepare_patches(frame);
+  if (frame.shading.shadows || frame.shading.ambient_occlusion) {
+    horizons_.update(*frame.heightmap, frame.heightmap_generation, frame.window);
+    horizons_.bind();
+  }
   frame.heightmap->bind(RELIEF_UNIT_HEIGHTMAP);
   std::optional<gl::PrimitiveCounter> counter;
   if (frame.view.count_triangles) counter.emplace();
   if (tessellated) {
     draw_tessellated(frame);
   } else {
-    const gl::Program& terrain =
-        terrain_programs_.get(ground_defines(frame.view.wireframe) + mask_defines(frame.mask));
+    const gl::Program& terrain = terrain_programs_.get(
+        ground_defines(frame.view.wireframe) + mask_defines(frame.mask) + light_defines(frame.shading));
     set_window_uniforms(terrain, frame);
     set_mask_uniforms(terrain, frame.mask);
     terrain.use();

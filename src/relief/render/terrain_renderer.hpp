@@ -9,6 +9,7 @@
 #include "relief/io/preset.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/frame_uniforms.hpp"
+#include "relief/render/horizon_pass.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
 namespace relief::render {
@@ -89,6 +90,7 @@ class TerrainRenderer {
   std::size_t triangle_count_ = 0;
   gl::Buffer water_vertices_;
   gl::VertexArray water_array_;
+  HorizonMap horizons_;          // shadows and ambient occlusion, made again with the height map
   gl::VertexArray empty_array_;  // the sky triangle needs no attributes, but core profile needs a VAO
 
   // tess mode, made on first use
@@ -116,6 +118,8 @@ void draw_background(const gl::Program& program, const gl::VertexArray& empty_ar
 // ground.glsl's switch (colour bands by height and slope, read from the frame block): RELIEF_WIREFRAME
 // 1 draws the mesh's lines in one colour. The window terrain and the tiled surfaces colour ground alike.
 std::string ground_defines(bool wireframe);
+// horizon.glsl's switches: RELIEF_SHADOWS and RELIEF_AMBIENT_OCCLUSION from the shading settings.
+std::string light_defines(const ShadingSettings& shading);
 
 // Each of `draws` (patches of 4 vertices) as one instanced draw of `instances`: the tiles' patches in
 // draws small enough for Mesa's 16-bit tessellator output (tessellation_lod.hpp); gl_InstanceID is the

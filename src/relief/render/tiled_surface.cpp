@@ -10,12 +10,24 @@
 
 namespace relief::render {
 
+namespace {
+gl::TextureDesc horizon_array_desc(const SurfaceSettings& settings) {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_RGBA8;
+  desc.width = desc.height = settings.tile_samples + 2;
+  desc.layers = static_cast<int>(settings.capacity) * 2;
+  return desc;
+}
+}  // namespace
+
 TiledSurface::TiledSurface(const gl::ShaderLibrary& library, const SurfaceSettings& settings,
                            std::unique_ptr<TilePolicy> policy)
     : settings_(settings),
       policy_(std::move(policy)),
       generator_(library),
       tiles_(library, settings.tile_samples, settings.capacity),
+      horizon_pass_(library),
+      horizons_(horizon_array_desc(settings)),
       cache_(settings.capacity),
       programs_(library, {{GL_VERTEX_SHADER, "surface.vert.glsl"},
                           {GL_TESS_CONTROL_SHADER, "surface.tesc.glsl"},
@@ -46,6 +58,10 @@ void TiledSurface::update(const glm::dvec3& eye, bool fill) {
     for (const auto& [key, slot] : update.generate) {
       policy_->generate(generator_, key, settings_.tile_samples);
       tiles_.store(generator_.texture(), slot);
+      HorizonPass::Source source;
+      source.spacing = static_cast<float>(policy_->sample_spacing(key, settings_.tile_samples));
+      tiles_.bind();
+      horizon_pass_.run_tile(static_cast<int>(slot), source, horizons_, static_cast<int>(slot) * 2);
       cache_.mark_ready(key);
       ++generated_last_update_;
     }
@@ -83,14 +99,18 @@ void TiledSurface::draw(const Draw& draw) {
     records.push_back(record);
   }
   tile_buffer_.update(0, records.size() * sizeof(gpu::SurfaceTile), records.data());
-  const gl::Program& program = programs_.get(
-      ground_defines(draw.wireframe) + gl::shader_defines({{"RELIEF_SURFACE", policy_->geometry()},
-                                                           {"RELIEF_WATER", draw.water ? 1 : 0},
-                                                           {"RELIEF_SHOW_LEVELS", draw.show_levels ? 1 : 0},
-                                                           {"RELIEF_CULL", draw.cull ? 1 : 0}}));
+  const gl::Program& program =
+      programs_.get(ground_defines(draw.wireframe) +
+                    gl::shader_defines({{"RELIEF_SURFACE", policy_->geometry()},
+                                        {"RELIEF_WATER", draw.water ? 1 : 0},
+                                        {"RELIEF_SHOW_LEVELS", draw.show_levels ? 1 : 0},
+                                        {"RELIEF_CULL", draw.cull ? 1 : 0},
+                                        {"RELIEF_SHADOWS", draw.shadows ? 1 : 0},
+                                        {"RELIEF_AMBIENT_OCCLUSION", draw.ambient_occlusion ? 1 : 0}}));
   program.set("u_tile_samples", settings_.tile_samples);
   if (draw.set_uniforms) draw.set_uniforms(program);
   tiles_.bind();
+  horizons_.bind(RELIEF_UNIT_HORIZONS);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_SURFACE_TILES, tile_buffer_.id());
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   program.use();
@@ -104,15 +124,22 @@ void TiledSurface::draw(const Draw& draw) {
   gl::check_errors("tiled surface drawing");
 }
 
+std::size_t TiledSurface::memory_bytes() const {
+  const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
+  return tiles_.memory_bytes() + settings_.capacity * 2 * side * side * 4;
+}
+
 bool TiledSurface::reload_shaders() {
   const bool drawing = programs_.reload_if_changed();
   const bool generator = generator_.reload_shaders();
-  if (generator) clear();  // its tiles were made by the old program
-  return drawing || generator;
+  const bool horizons = horizon_pass_.reload_shaders();
+  if (generator || horizons) clear();  // its tiles were made by the old programs
+  return drawing || generator || horizons;
 }
 
 std::string TiledSurface::shader_error() const {
   if (std::string error = programs_.last_error(); !error.empty()) return error;
+  if (std::string error = horizon_pass_.shader_error(); !error.empty()) return error;
   return generator_.shader_error();
 }
 

@@ -13,6 +13,7 @@
 #include "relief/gl/shader.hpp"
 #include "relief/render/gpu_layout.hpp"
 #include "relief/render/heightmap_generator.hpp"
+#include "relief/render/horizon_pass.hpp"
 #include "relief/render/tessellation_lod.hpp"
 #include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
@@ -35,6 +36,8 @@ class TilePolicy {
   virtual gpu::SurfaceTile record(const TileKey& key, const glm::dvec3& eye, int tile_samples) const = 0;
   // RELIEF_SURFACE_FLAT or RELIEF_SURFACE_SPHERE.
   virtual int geometry() const = 0;
+  // Metres between the tile's samples on the ground (for its horizons).
+  virtual double sample_spacing(const TileKey& key, int tile_samples) const = 0;
 };
 
 struct SurfaceSettings {
@@ -48,7 +51,8 @@ struct SurfaceSettings {
 // (TileArray), kept in an LRU cache of fixed size and generated a bounded number per update; a tile not
 // generated yet is drawn from its nearest ready ancestor. All drawn tiles go in one instanced draw of
 // tessellated patches (surface.*.glsl), eye-relative, with skirts hanging from every tile edge to close
-// the gaps where tiles of different levels meet.
+// the gaps where tiles of different levels meet. Each tile's horizons (shadows, ambient occlusion) are
+// made with it, from its own samples: relief beyond the tile casts no shadow into it.
 class TiledSurface {
  public:
   TiledSurface(const gl::ShaderLibrary& library, const SurfaceSettings& settings,
@@ -68,6 +72,8 @@ class TiledSurface {
     bool show_levels = false;  // tint by tessellation level
     bool skirts = true;        // off only to show that the hole tests can fail
     bool count_triangles = false;
+    bool shadows = true;            // from the tiles' horizons
+    bool ambient_occlusion = true;  // from the tiles' horizons
     // Uniforms of the policy's geometry (the planet's centre, say), set on the program before the draw.
     std::function<void(const gl::Program&)> set_uniforms;
   };
@@ -85,7 +91,8 @@ class TiledSurface {
   std::size_t pending_tiles() const { return pending_tiles_; }
   std::size_t generated_last_update() const { return generated_last_update_; }
   std::size_t last_triangle_count() const { return last_triangle_count_; }
-  std::size_t memory_bytes() const { return tiles_.memory_bytes(); }
+  // The tiles' heights and their horizons (8 bytes a sample) on the GPU.
+  std::size_t memory_bytes() const;
   int max_level() const { return max_level_; }
   // A ready tile's samples, apron included (waits for the GPU); throws relief::Error if not resident.
   HeightField read_tile(const TileKey& key) const;
@@ -101,6 +108,8 @@ class TiledSurface {
   std::unique_ptr<TilePolicy> policy_;
   HeightmapGenerator generator_;
   TileArray tiles_;
+  HorizonPass horizon_pass_;
+  gl::Texture horizons_;  // two RGBA8 layers per slot: the horizons of the tile in it
   TileCache cache_;
   std::vector<TileKey> drawn_;
   std::size_t generated_last_update_ = 0;

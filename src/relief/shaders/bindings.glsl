@@ -9,6 +9,7 @@
 #define RELIEF_UNIT_HEIGHTMAP 2     // the window's height map (terrain_common.glsl)
 #define RELIEF_UNIT_TILES 4         // a tiled surface's R32F array of tiles (surface_common.glsl)
 #define RELIEF_UNIT_MASK_OVERLAY 5  // the viewer's mask view over the window terrain
+#define RELIEF_UNIT_HORIZONS 6      // horizons for shadows and ambient occlusion (horizon.glsl)
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch
@@ -16,6 +17,8 @@
 #define RELIEF_BUFFER_TILE_RANGES 6     // lowest and highest sample per tile slot
 #define RELIEF_BUFFER_CELL_GRADIENTS 7  // noise.glsl: the cell gradients' two-bit fields
 #define RELIEF_BUFFER_MESH_INSTANCES 8  // mesh.vert.glsl: one record per drawn mesh instance
+#define RELIEF_BUFFER_HORIZON_HULL 9    // horizon.comp.glsl: scratch, the hull of each line swept
+#define RELIEF_BUFFER_HORIZON_SINES 10  // horizon.comp.glsl: the sines of each direction before packing
 
 // Uniform blocks.
 #define RELIEF_BLOCK_FRAME 0  // FrameUniforms (frame_block.glsl)

@@ -1,4 +1,5 @@
-// Ground colours by height and slope, shared by the window terrain and the endless tiles.
+// Ground colours by height and slope, shared by the window terrain and the tiled surfaces.
+#include "horizon.glsl"
 // Programs including it define RELIEF_WIREFRAME (1: the lines of the mesh in one dark colour, no shading):
 // a compile-time switch, not a uniform, because llvmpipe pays for both sides of a branch on a uniform.
 
@@ -32,11 +33,12 @@ vec3 ground_colour(float height, float slope_cos) {
 }
 
 
-// Lambert diffuse from the sun plus an ambient share of sky light.
-vec3 lit_ground(vec3 albedo, vec3 normal, out float diffuse) {
-  diffuse = max(dot(normal, frame.sun_direction), 0.0);
+// Lambert diffuse from the sun plus an ambient share of sky light, each scaled by how much of it reaches
+// the point (horizon.glsl: shadows and ambient occlusion).
+vec3 lit_ground(vec3 albedo, vec3 normal, SurfaceLight light, out float diffuse) {
+  diffuse = max(dot(normal, frame.sun_direction), 0.0) * light.sun;
   vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5) * 1.6;
-  return albedo * (sun_colour * diffuse * (1.0 - frame.ambient) + sky_light * frame.ambient);
+  return albedo * (sun_colour * diffuse * (1.0 - frame.ambient) + sky_light * frame.ambient * light.sky);
 }
 
 // Blue (level 1) through green to red (the maximum), lit like the ground.

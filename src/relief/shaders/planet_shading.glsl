@@ -1,8 +1,9 @@
-// The planet's colour at a surface point (surface.frag.glsl with RELIEF_SURFACE_SPHERE): `up` the sphere's outward direction
-// there, `normal` the surface's, `ground` its height (metres), `view` the unit vector towards the eye.
+// The planet's colour at a surface point (surface.frag.glsl with RELIEF_SURFACE_SPHERE): `up` the
+// sphere's outward direction there, `normal` the surface's, `ground` its height (metres), `view` the
+// unit vector towards the eye, `light` what reaches it of the sun and sky (horizon.glsl).
 // RELIEF_WATER 1: below the planet's sea level is water.
 uniform float u_planet_rim;  // 1 from space, fading to 0 near the ground, where the limb is the horizon
-vec3 planet_colour(vec3 normal, vec3 up, float ground, vec3 view) {
+vec3 planet_colour(vec3 normal, vec3 up, float ground, vec3 view, SurfaceLight light) {
   vec3 colour;
   float diffuse;
 #if RELIEF_WATER
@@ -19,7 +20,7 @@ vec3 planet_colour(vec3 normal, vec3 up, float ground, vec3 view) {
     float latitude = abs(asin(clamp(up.y, -1.0, 1.0)));
     albedo = mix(albedo, snow, band(1.15, 1.25, latitude + ground / 20000.0));  // polar ice, lower on high ground
     // Night side: little ambient light from a sky that is not lit.
-    colour = lit_ground(albedo, normal, diffuse) * (0.15 + 0.85 * smoothstep(-0.1, 0.2, dot(up, frame.sun_direction)));
+    colour = lit_ground(albedo, normal, light, diffuse) * (0.15 + 0.85 * smoothstep(-0.1, 0.2, dot(up, frame.sun_direction)));
   }
   // The atmosphere: its scattering blue, thicker towards the limb and on the sunlit side.
   float rim = pow(1.0 - max(dot(view, up), 0.0), 3.0);

@@ -24,6 +24,19 @@ vec3 mask_ramp(float t) {
 }
 #endif
 
+#if RELIEF_SHADOWS || RELIEF_AMBIENT_OCCLUSION
+// The horizon map may have fewer samples than the height map (HorizonMap's stride): its own texel
+// centres on the same world points, the last at u_horizon_extent from the origin.
+uniform float u_horizon_extent;
+vec2 horizon_uv(vec2 world_xz) {
+  vec2 size = vec2(textureSize(u_horizons, 0).xy);
+  vec2 t = (world_xz - u_origin) / u_horizon_extent;
+  return (t * (size - 1.0) + 0.5) / size;
+}
+#else
+vec2 horizon_uv(vec2 world_xz) { return vec2(0.0); }
+#endif
+
 vec3 terrain_normal(vec2 uv) {
   vec2 size = vec2(textureSize(u_heightmap, 0));
   vec2 texel = 1.0 / size;
@@ -51,7 +64,7 @@ void main() {
   albedo = mix(albedo, mask_ramp(t), 0.85);
 #endif
   float diffuse;
-  vec3 lit = lit_ground(albedo, normal, diffuse);
+  vec3 lit = lit_ground(albedo, normal, horizon_light(horizon_uv(v_world.xz), 0.0), diffuse);
 #ifdef RELIEF_TESSELLATED
 #if RELIEF_SHOW_LEVELS
   lit = mix(lit, level_colour(v_level, frame.max_level, diffuse), 0.6);

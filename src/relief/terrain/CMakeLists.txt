@@ -9,7 +9,8 @@ add_library(relief_terrain
   thermal.cpp
   drainage.cpp
   fft.cpp
-  terrain_statistics.cpp)
+  terrain_statistics.cpp
+  horizon.cpp)
 add_library(relief::terrain ALIAS relief_terrain)
 target_link_libraries(relief_terrain PUBLIC relief::core relief::noise PRIVATE relief_warnings)
 # The GPU pass repeats the reference's float operations one for one (no fused multiply-adds there either).

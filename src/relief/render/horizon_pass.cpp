@@ -1,0 +1,125 @@
+#include "relief/render/horizon_pass.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "relief/core/error.hpp"
+#include "relief/gl/debug.hpp"
+#include "relief/render/gpu_layout.hpp"
+
+namespace relief::render {
+
+HorizonPass::HorizonPass(const gl::ShaderLibrary& library)
+    : programs_(library, {{GL_COMPUTE_SHADER, "horizon.comp.glsl"}}) {}
+
+void HorizonPass::sweep(const gl::Program& program, const Source& source, const gl::Texture& out, int layer) {
+  const int size = out.width();
+  const auto lines = static_cast<std::size_t>(2 * size - 1);
+  const std::size_t hull_bytes = lines * static_cast<std::size_t>(size) * 2 * sizeof(float);
+  const std::size_t sine_bytes = static_cast<std::size_t>(terrain::horizon_directions) *
+                                 static_cast<std::size_t>(size) * static_cast<std::size_t>(size) *
+                                 sizeof(float);
+  if (!hull_ || hull_->size() < hull_bytes) hull_ = std::make_unique<gl::Buffer>(hull_bytes, nullptr);
+  if (!sines_ || sines_->size() < sine_bytes) sines_ = std::make_unique<gl::Buffer>(sine_bytes, nullptr);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_HORIZON_HULL, hull_->id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_HORIZON_SINES, sines_->id());
+  program.set("u_size", size);
+  program.set("u_stride", source.stride);
+  program.use();
+  const float metres = source.spacing * static_cast<float>(source.stride);
+  for (int k = 0; k < terrain::horizon_directions; ++k) {
+    const terrain::LatticeStep step = terrain::horizon_step(k);
+    program.set("u_step", glm::ivec2(step.x, step.y));
+    program.set("u_direction", k);
+    program.set("u_step_metres", metres * ((step.x != 0 && step.y != 0) ? std::sqrt(2.0f) : 1.0f));
+    const int count = (step.x != 0 ? size : 0) + (step.y != 0 ? (step.x != 0 ? size - 1 : size) : 0);
+    glDispatchCompute(static_cast<GLuint>((count + 63) / 64), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // the next direction reuses the hull scratch
+  }
+  const gl::Program& pack =
+      programs_.get(gl::shader_defines({{"RELIEF_HORIZON_PACK", 1}, {"RELIEF_HORIZON_TILES", 0}}));
+  pack.set("u_size", size);
+  pack.set("u_output_layer", layer);
+  glBindImageTexture(0, out.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  pack.use();
+  glDispatchCompute(static_cast<GLuint>((size + 7) / 8), static_cast<GLuint>((size + 7) / 8), 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  gl::check_errors("horizon pass");
+}
+
+void HorizonPass::run(const gl::Texture& heightmap, const Source& source, const gl::Texture& out, int layer) {
+  heightmap.bind(RELIEF_UNIT_HEIGHTMAP);
+  sweep(programs_.get(gl::shader_defines({{"RELIEF_HORIZON_PACK", 0}, {"RELIEF_HORIZON_TILES", 0}})), source,
+        out, layer);
+}
+
+void HorizonPass::run_tile(int source_layer, const Source& source, const gl::Texture& out, int layer) {
+  const gl::Program& program =
+      programs_.get(gl::shader_defines({{"RELIEF_HORIZON_PACK", 0}, {"RELIEF_HORIZON_TILES", 1}}));
+  program.set("u_source_layer", source_layer);
+  sweep(program, source, out, layer);
+}
+
+std::array<Grid<float>, terrain::horizon_directions> read_horizons(const gl::Texture& texture, int layer) {
+  std::array<Grid<float>, terrain::horizon_directions> result;
+  const int w = texture.width(), h = texture.height();
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+  for (int half = 0; half < 2; ++half) {
+    glGetTextureSubImage(texture.id(), 0, 0, 0, layer + half, w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                         static_cast<GLsizei>(bytes.size()), bytes.data());
+    for (int c = 0; c < 4; ++c) {
+      Grid<float>& grid = result[static_cast<std::size_t>(half * 4 + c)];
+      grid = Grid<float>(w, h);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          grid.at(x, y) =
+              static_cast<float>(bytes[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                        static_cast<std::size_t>(x)) *
+                                           4 +
+                                       static_cast<std::size_t>(c)]) /
+              255.0f;
+    }
+  }
+  return result;
+}
+
+void HorizonMap::update(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window) {
+  if (&heightmap == source_ && generation == generation_ && window == window_) return;
+  // Above 2049 samples a side the horizons take every stride-th sample: a quarter of the memory and
+  // time at 4097, and a shadow's edge still within two samples. They then cover (out_size - 1) * stride
+  // samples of the window (covered_extent), the last few beyond it clamped.
+  const int size = heightmap.width();
+  const int stride = (size - 1 + 2047) / 2048;
+  const int out_size = (size - 1) / stride + 1;
+  if (!texture_ || texture_->width() != out_size || texture_->height() != out_size) {
+    gl::TextureDesc desc;
+    desc.internal_format = GL_RGBA8;
+    desc.width = desc.height = out_size;
+    desc.layers = 2;
+    texture_ = std::make_unique<gl::Texture>(desc);
+  }
+  HorizonPass::Source source;
+  source.spacing = window.extent / static_cast<float>(size - 1);
+  source.stride = stride;
+  pass_.run(heightmap, source, *texture_, 0);
+  source_ = &heightmap;
+  generation_ = generation;
+  window_ = window;
+  stride_ = stride;
+  covered_extent_ =
+      window.extent * static_cast<float>((out_size - 1) * stride) / static_cast<float>(size - 1);
+}
+
+void HorizonMap::bind() const {
+  if (texture_) texture_->bind(RELIEF_UNIT_HORIZONS);
+}
+
+bool HorizonMap::reload_shaders() {
+  const bool changed = pass_.reload_shaders();
+  if (changed) generation_ = -1;
+  return changed;
+}
+
+}  // namespace relief::render
