@@ -109,6 +109,8 @@ void EndlessTerrain::draw(const Frame& frame) {
   draw.water = frame.shading.water;
   draw.shadows = frame.shading.shadows;
   draw.ambient_occlusion = frame.shading.ambient_occlusion;
+  draw.sun_direction = sun_direction(frame.shading);
+  draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.view.cull;
   draw.show_levels = frame.view.show_levels;
   draw.count_triangles = frame.view.count_triangles;

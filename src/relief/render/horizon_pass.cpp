@@ -11,7 +11,35 @@
 namespace relief::render {
 
 HorizonPass::HorizonPass(const gl::ShaderLibrary& library)
-    : programs_(library, {{GL_COMPUTE_SHADER, "horizon.comp.glsl"}}) {}
+    : programs_(library, {{GL_COMPUTE_SHADER, "horizon.comp.glsl"}}),
+      light_program_(library, {{GL_COMPUTE_SHADER, "surface_light.comp.glsl"}}) {}
+
+void HorizonPass::light(const gl::Texture& horizons, const gl::Texture& light, int first_slot, int slots,
+                        const glm::vec3& sun_direction, float height_scale) {
+  if (slots <= 0) return;
+  const gl::Program& program = light_program_.program();
+  program.set("u_sun_direction", sun_direction);
+  program.set("u_height_scale", height_scale);
+  program.set("u_first_slot", first_slot);
+  horizons.bind(RELIEF_UNIT_HORIZONS);
+  glBindImageTexture(0, light.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG8);
+  program.use();
+  glDispatchCompute(static_cast<GLuint>((light.width() + 7) / 8),
+                    static_cast<GLuint>((light.height() + 7) / 8), static_cast<GLuint>(slots));
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  gl::check_errors("surface light pass");
+}
+
+bool HorizonPass::reload_shaders() {
+  const bool sweep = programs_.reload_if_changed();
+  const bool light = light_program_.reload_if_changed();
+  return sweep || light;
+}
+
+std::string HorizonPass::shader_error() const {
+  if (std::string error = programs_.last_error(); !error.empty()) return error;
+  return light_program_.last_error();
+}
 
 void HorizonPass::sweep(const gl::Program& program, const Source& source, const gl::Texture& out, int layer) {
   const int size = out.width();
@@ -85,8 +113,21 @@ std::array<Grid<float>, terrain::horizon_directions> read_horizons(const gl::Tex
   return result;
 }
 
-void HorizonMap::update(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window) {
-  if (&heightmap == source_ && generation == generation_ && window == window_) return;
+void HorizonMap::update(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window,
+                        const glm::vec3& sun_direction, float height_scale) {
+  if (&heightmap != source_ || generation != generation_ || !(window == window_)) {
+    make_horizons(heightmap, generation, window);
+    lit_height_scale_ = -1.0f;
+  }
+  if (sun_direction != lit_sun_ || height_scale != lit_height_scale_) {
+    pass_.light(*texture_, *light_, 0, 1, sun_direction, height_scale);
+    lit_sun_ = sun_direction;
+    lit_height_scale_ = height_scale;
+  }
+}
+
+void HorizonMap::make_horizons(const gl::Texture& heightmap, int generation,
+                               const noise::WorldWindow& window) {
   // Above 2049 samples a side the horizons take every stride-th sample: a quarter of the memory and
   // time at 4097, and a shadow's edge still within two samples. They then cover (out_size - 1) * stride
   // samples of the window (covered_extent), the last few beyond it clamped.
@@ -99,6 +140,9 @@ void HorizonMap::update(const gl::Texture& heightmap, int generation, const nois
     desc.width = desc.height = out_size;
     desc.layers = 2;
     texture_ = std::make_unique<gl::Texture>(desc);
+    desc.internal_format = GL_RG8;
+    desc.layers = 1;
+    light_ = std::make_unique<gl::Texture>(desc);
   }
   HorizonPass::Source source;
   source.spacing = window.extent / static_cast<float>(size - 1);
@@ -113,7 +157,7 @@ void HorizonMap::update(const gl::Texture& heightmap, int generation, const nois
 }
 
 void HorizonMap::bind() const {
-  if (texture_) texture_->bind(RELIEF_UNIT_HORIZONS);
+  if (light_) light_->bind(RELIEF_UNIT_LIGHT);
 }
 
 bool HorizonMap::reload_shaders() {

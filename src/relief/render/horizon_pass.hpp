@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cstddef>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
 
 #include "relief/core/grid.hpp"
 #include "relief/gl/objects.hpp"
@@ -27,12 +30,18 @@ class HorizonPass {
   void run(const gl::Texture& heightmap, const Source& source, const gl::Texture& out, int layer);
   // Layer `source_layer` of the tile array bound at RELIEF_UNIT_TILES into layers of `out`.
   void run_tile(int source_layer, const Source& source, const gl::Texture& out, int layer);
-  bool reload_shaders() { return programs_.reload_if_changed(); }
-  std::string shader_error() const { return programs_.last_error(); }
+  // The light maps (surface_light.comp.glsl) of slots [first_slot, first_slot + slots): layer s of the
+  // RG8 array `light` from layers 2s, 2s + 1 of `horizons`, for the sun towards `sun_direction` and the
+  // drawn height scale.
+  void light(const gl::Texture& horizons, const gl::Texture& light, int first_slot, int slots,
+             const glm::vec3& sun_direction, float height_scale);
+  bool reload_shaders();
+  std::string shader_error() const;
 
  private:
   void sweep(const gl::Program& program, const Source& source, const gl::Texture& out, int layer);
   gl::ProgramVariants programs_;
+  gl::ReloadableProgram light_program_;
   std::unique_ptr<gl::Buffer> hull_;  // scratch, grown to the largest map so far
   std::unique_ptr<gl::Buffer> sines_;
 };
@@ -40,13 +49,15 @@ class HorizonPass {
 // Reads the eight direction grids of layers [layer, layer + 1] back (waits for the GPU): for tests.
 std::array<Grid<float>, terrain::horizon_directions> read_horizons(const gl::Texture& texture, int layer);
 
-// The window terrain's horizons, from true heights (horizon.glsl applies the height scale): made again
-// when the height map or its window change; bound at RELIEF_UNIT_HORIZONS for terrain.frag.glsl.
+// The window terrain's horizons, from true heights, made again when the height map or its window
+// change, and their light map for the sun and height scale, made again when those change; the light
+// map is bound at RELIEF_UNIT_LIGHT for terrain.frag.glsl.
 class HorizonMap {
  public:
   explicit HorizonMap(const gl::ShaderLibrary& library) : pass_(library) {}
   // The horizons of `heightmap` (its contents numbered by `generation`) over `window`.
-  void update(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window);
+  void update(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window,
+              const glm::vec3& sun_direction, float height_scale);
   void bind() const;
   const gl::Texture* texture() const { return texture_.get(); }
   int stride() const { return stride_; }
@@ -56,8 +67,12 @@ class HorizonMap {
   bool reload_shaders();
 
  private:
+  void make_horizons(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window);
   HorizonPass pass_;
   std::unique_ptr<gl::Texture> texture_;
+  std::unique_ptr<gl::Texture> light_;
+  glm::vec3 lit_sun_{0.0f};
+  float lit_height_scale_ = -1.0f;
   const gl::Texture* source_ = nullptr;
   int generation_ = -1;
   noise::WorldWindow window_{};

@@ -262,6 +262,8 @@ void PlanetTerrain::draw(const Frame& frame) {
   draw.water = frame.shading.water;
   draw.shadows = frame.shading.shadows;
   draw.ambient_occlusion = frame.shading.ambient_occlusion;
+  draw.sun_direction = sun_direction(frame.shading);
+  draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.cull;
   draw.skirts = frame.skirts;
   draw.count_triangles = frame.count_triangles;

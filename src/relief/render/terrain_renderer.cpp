@@ -264,7 +264,8 @@ void TerrainRenderer::draw(const Frame& frame) {
 
   if (tessellated) prepare_patches(frame);
   if (frame.shading.shadows || frame.shading.ambient_occlusion) {
-    horizons_.update(*frame.heightmap, frame.heightmap_generation, frame.window);
+    horizons_.update(*frame.heightmap, frame.heightmap_generation, frame.window, sun_direction(frame.shading),
+                     frame.shading.height_scale);
     horizons_.bind();
   }
   frame.heightmap->bind(RELIEF_UNIT_HEIGHTMAP);

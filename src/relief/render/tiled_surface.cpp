@@ -18,6 +18,14 @@ gl::TextureDesc horizon_array_desc(const SurfaceSettings& settings) {
   desc.layers = static_cast<int>(settings.capacity) * 2;
   return desc;
 }
+
+gl::TextureDesc light_array_desc(const SurfaceSettings& settings) {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_RG8;
+  desc.width = desc.height = settings.tile_samples + 2;
+  desc.layers = static_cast<int>(settings.capacity);
+  return desc;
+}
 }  // namespace
 
 TiledSurface::TiledSurface(const gl::ShaderLibrary& library, const SurfaceSettings& settings,
@@ -28,6 +36,7 @@ TiledSurface::TiledSurface(const gl::ShaderLibrary& library, const SurfaceSettin
       tiles_(library, settings.tile_samples, settings.capacity),
       horizon_pass_(library),
       horizons_(horizon_array_desc(settings)),
+      light_(light_array_desc(settings)),
       cache_(settings.capacity),
       programs_(library, {{GL_VERTEX_SHADER, "surface.vert.glsl"},
                           {GL_TESS_CONTROL_SHADER, "surface.tesc.glsl"},
@@ -47,6 +56,8 @@ TiledSurface::TiledSurface(const gl::ShaderLibrary& library, const SurfaceSettin
 void TiledSurface::clear() {
   cache_ = TileCache(settings_.capacity);
   drawn_.clear();
+  unlit_slots_.clear();
+  lit_height_scale_ = -1.0f;  // every slot's light is made again with its new tile
 }
 
 void TiledSurface::update(const glm::dvec3& eye, bool fill) {
@@ -62,6 +73,7 @@ void TiledSurface::update(const glm::dvec3& eye, bool fill) {
       source.spacing = static_cast<float>(policy_->sample_spacing(key, settings_.tile_samples));
       tiles_.bind();
       horizon_pass_.run_tile(static_cast<int>(slot), source, horizons_, static_cast<int>(slot) * 2);
+      unlit_slots_.push_back(slot);
       cache_.mark_ready(key);
       ++generated_last_update_;
     }
@@ -99,6 +111,19 @@ void TiledSurface::draw(const Draw& draw) {
     records.push_back(record);
   }
   tile_buffer_.update(0, records.size() * sizeof(gpu::SurfaceTile), records.data());
+  if (draw.shadows || draw.ambient_occlusion) {
+    if (draw.sun_direction != lit_sun_ || draw.height_scale != lit_height_scale_) {
+      horizon_pass_.light(horizons_, light_, 0, static_cast<int>(settings_.capacity), draw.sun_direction,
+                          draw.height_scale);
+      lit_sun_ = draw.sun_direction;
+      lit_height_scale_ = draw.height_scale;
+    } else {
+      for (std::size_t slot : unlit_slots_)
+        horizon_pass_.light(horizons_, light_, static_cast<int>(slot), 1, draw.sun_direction,
+                            draw.height_scale);
+    }
+    unlit_slots_.clear();
+  }
   const gl::Program& program =
       programs_.get(ground_defines(draw.wireframe) +
                     gl::shader_defines({{"RELIEF_SURFACE", policy_->geometry()},
@@ -110,7 +135,7 @@ void TiledSurface::draw(const Draw& draw) {
   program.set("u_tile_samples", settings_.tile_samples);
   if (draw.set_uniforms) draw.set_uniforms(program);
   tiles_.bind();
-  horizons_.bind(RELIEF_UNIT_HORIZONS);
+  light_.bind(RELIEF_UNIT_LIGHT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_SURFACE_TILES, tile_buffer_.id());
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   program.use();
@@ -126,14 +151,17 @@ void TiledSurface::draw(const Draw& draw) {
 
 std::size_t TiledSurface::memory_bytes() const {
   const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
-  return tiles_.memory_bytes() + settings_.capacity * 2 * side * side * 4;
+  return tiles_.memory_bytes() + settings_.capacity * side * side * (8 + 2);
 }
 
 bool TiledSurface::reload_shaders() {
   const bool drawing = programs_.reload_if_changed();
   const bool generator = generator_.reload_shaders();
   const bool horizons = horizon_pass_.reload_shaders();
-  if (generator || horizons) clear();  // its tiles were made by the old programs
+  if (generator || horizons) {
+    clear();  // its tiles were made by the old programs
+    lit_height_scale_ = -1.0f;
+  }
   return drawing || generator || horizons;
 }
 

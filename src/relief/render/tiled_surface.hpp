@@ -72,8 +72,10 @@ class TiledSurface {
     bool show_levels = false;  // tint by tessellation level
     bool skirts = true;        // off only to show that the hole tests can fail
     bool count_triangles = false;
-    bool shadows = true;            // from the tiles' horizons
-    bool ambient_occlusion = true;  // from the tiles' horizons
+    bool shadows = true;                        // from the tiles' horizons
+    bool ambient_occlusion = true;              // from the tiles' horizons
+    glm::vec3 sun_direction{0.0f, 1.0f, 0.0f};  // towards the sun: the tiles' light maps follow it
+    float height_scale = 1.0f;
     // Uniforms of the policy's geometry (the planet's centre, say), set on the program before the draw.
     std::function<void(const gl::Program&)> set_uniforms;
   };
@@ -91,7 +93,7 @@ class TiledSurface {
   std::size_t pending_tiles() const { return pending_tiles_; }
   std::size_t generated_last_update() const { return generated_last_update_; }
   std::size_t last_triangle_count() const { return last_triangle_count_; }
-  // The tiles' heights and their horizons (8 bytes a sample) on the GPU.
+  // The tiles' heights, horizons (8 bytes a sample) and light maps (2 bytes) on the GPU.
   std::size_t memory_bytes() const;
   int max_level() const { return max_level_; }
   // A ready tile's samples, apron included (waits for the GPU); throws relief::Error if not resident.
@@ -110,6 +112,10 @@ class TiledSurface {
   TileArray tiles_;
   HorizonPass horizon_pass_;
   gl::Texture horizons_;  // two RGBA8 layers per slot: the horizons of the tile in it
+  gl::Texture light_;     // one RG8 layer per slot: its light for lit_sun_ and lit_height_scale_
+  std::vector<std::size_t> unlit_slots_;  // stored since the last draw
+  glm::vec3 lit_sun_{0.0f};
+  float lit_height_scale_ = -1.0f;
   TileCache cache_;
   std::vector<TileKey> drawn_;
   std::size_t generated_last_update_ = 0;

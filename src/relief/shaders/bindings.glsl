@@ -9,7 +9,8 @@
 #define RELIEF_UNIT_HEIGHTMAP 2     // the window's height map (terrain_common.glsl)
 #define RELIEF_UNIT_TILES 4         // a tiled surface's R32F array of tiles (surface_common.glsl)
 #define RELIEF_UNIT_MASK_OVERLAY 5  // the viewer's mask view over the window terrain
-#define RELIEF_UNIT_HORIZONS 6      // horizons for shadows and ambient occlusion (horizon.glsl)
+#define RELIEF_UNIT_HORIZONS 6      // horizons, two RGBA8 layers per map or tile (surface_light.comp.glsl)
+#define RELIEF_UNIT_LIGHT 7         // the light map made from them, RG8 (horizon.glsl)
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch

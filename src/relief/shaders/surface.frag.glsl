@@ -35,7 +35,7 @@ void main() {
   vec2 rise = tile_height_step(v_tile) * frame.height_scale;
   vec3 normal = normalize(cross(v_tangent_u + up * rise.x, v_tangent_v + up * rise.y));
   if (dot(normal, up) < 0.0) normal = -normal;
-  vec3 colour = planet_colour(normal, up, v_ground, normalize(-v_relative), horizon_light(v_tile.xy, v_tile.z * 2.0));
+  vec3 colour = planet_colour(normal, up, v_ground, normalize(-v_relative), horizon_light(v_tile.xy, v_tile.z));
   diffuse = max(dot(normal, frame.sun_direction), 0.0);
 #else
   vec2 slope = tile_height_step(v_tile) / v_spacing;
@@ -53,7 +53,7 @@ void main() {
   } else
 #endif
   {
-    colour = lit_ground(ground_colour(v_ground, normal.y), normal, horizon_light(v_tile.xy, v_tile.z * 2.0), diffuse);
+    colour = lit_ground(ground_colour(v_ground, normal.y), normal, horizon_light(v_tile.xy, v_tile.z), diffuse);
   }
 #endif
 #if RELIEF_SHOW_LEVELS

@@ -29,7 +29,7 @@ vec3 mask_ramp(float t) {
 // centres on the same world points, the last at u_horizon_extent from the origin.
 uniform float u_horizon_extent;
 vec2 horizon_uv(vec2 world_xz) {
-  vec2 size = vec2(textureSize(u_horizons, 0).xy);
+  vec2 size = vec2(textureSize(u_light, 0).xy);
   vec2 t = (world_xz - u_origin) / u_horizon_extent;
   return (t * (size - 1.0) + 0.5) / size;
 }
