@@ -371,6 +371,12 @@ void edit_shading(ShadingSettings& s) {
   ImGui::SameLine();
   ImGui::Checkbox("ambient occlusion", &s.ambient_occlusion);
   tooltip("Sky light taken by the surrounding relief: valleys and gullies darker than ridges");
+  ImGui::Checkbox("atmosphere", &s.atmosphere);
+  tooltip(
+      "Physically based sky, sunlight through the air and aerial perspective, tone mapped; off: the "
+      "classic gradient sky and haze");
+  ImGui::SliderFloat("exposure", &s.exposure_ev, -4.0f, 4.0f, "%.1f EV");
+  tooltip("Atmosphere: brightness before tone mapping [-10, 10] stops");
 }
 
 }  // namespace relief::app

@@ -150,7 +150,9 @@ TEST_F(GlTest, ARidgeCastsAShadowOfTheRightLength) {
 }
 
 // Parallel ridges and valleys (a cosine across x), no shadows: ambient occlusion darkens the valley
-// floors by more than the ridge crests, where nearly the whole sky is open.
+// floors by more than the ridge crests, where nearly the whole sky is open. In both lights: the classic
+// one with a large ambient share, and the atmosphere's with the sun just set, so the sky is all the
+// light there is.
 TEST_F(GlTest, AmbientOcclusionAloneDarkensValleysMoreThanRidges) {
   const int size = 257;
   const noise::WorldWindow window{0.0, 0.0, 2560.0f};
@@ -165,21 +167,27 @@ TEST_F(GlTest, AmbientOcclusionAloneDarkensValleysMoreThanRidges) {
   shading.water = false;
   shading.fog_density = 0.0f;
   shading.shadows = false;
-  shading.sun_elevation_deg = 80.0f;
-  shading.ambient = 0.6f;  // the sky's share large, so its occlusion shows
   const float fov = 30.0f, camera_height = 1280.0f / std::tan(glm::radians(fov / 2.0f));
   const render::Camera camera = straight_down(1280.0f, 1280.0f, camera_height, fov);
   render::TerrainRenderer renderer(shaders(), size);
-  const ImageRgba8 occluded = draw(renderer, generator.texture(), window, shading, camera, 320, 320);
-  shading.ambient_occlusion = false;
-  const ImageRgba8 open = draw(renderer, generator.texture(), window, shading, camera, 320, 320);
-  auto ratio = [&](float world_x) {
-    const int x = int(column_of(camera, 1.0f, world_x, 1280.0f, 320));
-    return luminance(occluded.pixel(x, 160)) / luminance(open.pixel(x, 160));
-  };
-  const double ridge = ratio(1280.0f), valley = ratio(1280.0f + wavelength / 2.0f);
-  RecordProperty("ridge_ratio", std::to_string(ridge));
-  RecordProperty("valley_ratio", std::to_string(valley));
-  EXPECT_LT(valley, ridge - 0.05) << "ridge " << ridge << ", valley " << valley;
-  EXPECT_GT(ridge, 0.95);  // a crest sees almost all the sky
+  for (const bool atmosphere : {false, true}) {
+    shading.atmosphere = atmosphere;
+    shading.sun_elevation_deg = atmosphere ? -2.0f : 80.0f;
+    shading.exposure_ev = atmosphere ? 5.0f : 0.0f;  // twilight, brought up to mid-grey
+    shading.ambient = atmosphere ? 0.22f : 0.6f;     // classic: the sky's share large, so its occlusion shows
+    shading.ambient_occlusion = true;
+    const ImageRgba8 occluded = draw(renderer, generator.texture(), window, shading, camera, 320, 320);
+    shading.ambient_occlusion = false;
+    const ImageRgba8 open = draw(renderer, generator.texture(), window, shading, camera, 320, 320);
+    auto ratio = [&](float world_x) {
+      const int x = int(column_of(camera, 1.0f, world_x, 1280.0f, 320));
+      return luminance(occluded.pixel(x, 160)) / luminance(open.pixel(x, 160));
+    };
+    const double ridge = ratio(1280.0f), valley = ratio(1280.0f + wavelength / 2.0f);
+    const std::string name = atmosphere ? "atmosphere" : "classic";
+    RecordProperty(name + "_ridge_ratio", std::to_string(ridge));
+    RecordProperty(name + "_valley_ratio", std::to_string(valley));
+    EXPECT_LT(valley, ridge - 0.05) << name << ": ridge " << ridge << ", valley " << valley;
+    EXPECT_GT(ridge, 0.95) << name;  // a crest sees almost all the sky
+  }
 }

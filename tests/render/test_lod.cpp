@@ -166,11 +166,14 @@ TEST_F(GlTest, CullingKeepsEveryVisiblePatch) {
 }
 
 // The tessellated terrain looks like the reference grid from the preset's camera, with at least 4x fewer
-// triangles.
+// triangles. A comparison of geometry, so in the classic light: the atmosphere's far ground behind the
+// window contrasts more with the terrain's silhouette, where the two meshes differ by a pixel, than the
+// classic sky the bound was set on.
 TEST_F(GlTest, TessellationLooksLikeTheGridWithFewerTriangles) {
   TerrainPreset preset;
   preset.heightmap_size = 1024;
   preset.grid_size = 1024;
+  preset.shading.atmosphere = false;
   render::TerrainScene scene(shaders(), preset);
   const render::Camera camera = render::orbit_camera(preset.camera, preset.window);
   render::TerrainRenderer::View view;

@@ -468,6 +468,8 @@ void read_shading(ObjectReader& r, ShadingSettings& s) {
   r.number("fog_density", s.fog_density, 0.0f, 100.0f);
   r.boolean("shadows", s.shadows);
   r.boolean("ambient_occlusion", s.ambient_occlusion);
+  r.boolean("atmosphere", s.atmosphere);
+  r.number("exposure_ev", s.exposure_ev, -10.0f, 10.0f);
 }
 
 void read_lod(ObjectReader& r, LodSettings& lod) {
@@ -742,7 +744,9 @@ json to_json(const TerrainPreset& p) {
         {"rock_slope_deg", float_value(p.shading.rock_slope_deg)},
         {"fog_density", float_value(p.shading.fog_density)},
         {"shadows", p.shading.shadows},
-        {"ambient_occlusion", p.shading.ambient_occlusion}}},
+        {"ambient_occlusion", p.shading.ambient_occlusion},
+        {"atmosphere", p.shading.atmosphere},
+        {"exposure_ev", float_value(p.shading.exposure_ev)}}},
       {"lod",
        {{"mode", std::string(to_string(p.lod.mode))},
         {"target_edge_px", float_value(p.lod.target_edge_px)},

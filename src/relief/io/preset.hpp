@@ -29,6 +29,8 @@ struct ShadingSettings {
   float fog_density = 0.35f;        // aerial perspective, relative to the window extent (0 = none)
   bool shadows = true;              // the sun's shadows from the terrain's horizons
   bool ambient_occlusion = true;    // sky light taken by the surrounding relief (valleys darker)
+  bool atmosphere = true;           // physically based sky and aerial perspective, HDR tone mapped
+  float exposure_ev = 0.0f;         // atmosphere: exposure before tone mapping, in stops
 
   bool operator==(const ShadingSettings&) const = default;
 };

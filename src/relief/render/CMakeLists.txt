@@ -13,6 +13,7 @@ add_library(relief_render
   tiled_surface.cpp
   frame_uniforms.cpp
   horizon_pass.cpp
+  atmosphere.cpp
   endless_terrain.cpp
   planet_terrain.cpp
   planet_camera.cpp

@@ -66,7 +66,8 @@ EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSe
     : settings_(settings),
       policy_(nullptr),
       surface_(library, surface_settings(settings), make_policy(settings, policy_)),
-      sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}) {}
+      atmosphere_(library),
+      sky_programs_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}) {}
 
 void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, double eye_z, bool fill) {
   if (!policy_->terrain() || !(*policy_->terrain() == terrain)) {
@@ -99,6 +100,7 @@ void EndlessTerrain::draw(const Frame& frame) {
   desc.max_level = static_cast<float>(surface_.max_level());
   desc.viewport_height = bound_viewport_height();
   frame_block_.set(frame_uniforms(desc));
+  if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
 
   PipelineState state;  // skirts are seen from both sides: no culling
   state.wireframe = frame.view.wireframe;
@@ -109,6 +111,7 @@ void EndlessTerrain::draw(const Frame& frame) {
   draw.water = frame.shading.water;
   draw.shadows = frame.shading.shadows;
   draw.ambient_occlusion = frame.shading.ambient_occlusion;
+  draw.atmosphere = frame.shading.atmosphere;
   draw.sun_direction = sun_direction(frame.shading);
   draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.view.cull;
@@ -118,7 +121,7 @@ void EndlessTerrain::draw(const Frame& frame) {
 
   if (frame.view.sky) {
     apply(PipelineState{});
-    draw_background(sky_program_.program(), empty_array_);
+    draw_background(sky_programs_.get(light_defines(frame.shading)), empty_array_);
   }
   glBindVertexArray(0);
   gl::check_errors("endless terrain drawing");
@@ -126,13 +129,15 @@ void EndlessTerrain::draw(const Frame& frame) {
 
 bool EndlessTerrain::reload_shaders() {
   const bool surface = surface_.reload_shaders();
-  const bool sky = sky_program_.reload_if_changed();
-  return surface || sky;
+  const bool sky = sky_programs_.reload_if_changed();
+  const bool air = atmosphere_.reload_shaders();
+  return surface || sky || air;
 }
 
 std::string EndlessTerrain::shader_error() const {
   if (std::string error = surface_.shader_error(); !error.empty()) return error;
-  return sky_program_.last_error();
+  if (std::string error = sky_programs_.last_error(); !error.empty()) return error;
+  return atmosphere_.shader_error();
 }
 
 ImageRgba8 render_endless_image(EndlessTerrain& terrain, const EndlessTerrain::Frame& frame, int width,

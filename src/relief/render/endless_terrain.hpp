@@ -12,6 +12,7 @@
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/noise/layered_terrain.hpp"
+#include "relief/render/atmosphere.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/frame_uniforms.hpp"
 #include "relief/render/heightmap_generator.hpp"
@@ -104,7 +105,8 @@ class EndlessTerrain {
   FlatTilePolicy* policy_;  // owned by surface_
   TiledSurface surface_;
   FrameBlock frame_block_;
-  gl::ReloadableProgram sky_program_;
+  Atmosphere atmosphere_;
+  gl::ProgramVariants sky_programs_;  // by lighting
   gl::VertexArray empty_array_;
 };
 

@@ -119,7 +119,8 @@ void Forest::draw(const Frame& frame) {
   for (int level = 0; level < 3; ++level)
     for (std::size_t k = 0; k < species_.size(); ++k) firsts[level].push_back(append(levels[level][k]));
   renderer_.upload(all);
-  MeshRenderer::Frame mesh_frame{frame.rotation_view_projection, frame.shading, frame.fog_distance};
+  MeshRenderer::Frame mesh_frame{frame.rotation_view_projection, frame.shading, frame.fog_distance,
+                                 static_cast<float>(frame.eye.y)};
   MeshSurface granite;
   granite.material = materials_.granite;
   drawn_boulders_ = rocks[0].size() + rocks[1].size();

@@ -5,6 +5,7 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "relief/render/atmosphere.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/tessellation_lod.hpp"
 
@@ -31,6 +32,14 @@ gpu::FrameUniforms frame_uniforms(const FrameDesc& desc) {
   u.pixels_per_radian = desc.viewport_height / (2.0f * std::tan(glm::radians(desc.fov_deg) * 0.5f));
   u.target_edge_px = desc.target_edge_px;
   u.max_level = desc.max_level;
+  const glm::vec3 centre =
+      desc.planet_centre
+          ? *desc.planet_centre
+          : glm::vec3(0.0f,
+                      -static_cast<float>(desc.planet_radius_m + static_cast<double>(desc.eye.y) +
+                                          static_cast<double>(desc.eye_height)),
+                      0.0f);
+  set_atmosphere(u, desc.planet_radius_m, centre, desc.shading.fog_density, desc.shading.exposure_ev);
   return u;
 }
 

@@ -3,6 +3,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
 
 #include "relief/gl/objects.hpp"
 #include "relief/io/preset.hpp"
@@ -21,6 +22,10 @@ struct FrameDesc {
   float target_edge_px = 6.0f;
   float max_level = 64.0f;
   float viewport_height = 720.0f;  // pixels
+  // The planet under the atmosphere: its radius and its centre from the eye; without, the flat
+  // terrain's Earth-sized one straight below the eye (its height eye.y + eye_height).
+  double planet_radius_m = 6360000.0;
+  std::optional<glm::vec3> planet_centre;
 };
 
 // The frame block's contents: the frustum planes, the inverse projection, the sun's direction and the

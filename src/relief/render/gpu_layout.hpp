@@ -25,6 +25,8 @@ static_assert(offsetof(FrameUniforms, eye) == 224 && offsetof(FrameUniforms, fog
 static_assert(offsetof(FrameUniforms, sun_direction) == 240 && offsetof(FrameUniforms, ambient) == 252);
 static_assert(offsetof(FrameUniforms, sea_level) == 256 && offsetof(FrameUniforms, eye_height) == 268);
 static_assert(offsetof(FrameUniforms, beach_height) == 272 && offsetof(FrameUniforms, rock_slope_cos) == 284);
-static_assert(offsetof(FrameUniforms, pixels_per_radian) == 288 && sizeof(FrameUniforms) == 304);
+static_assert(offsetof(FrameUniforms, pixels_per_radian) == 288);
+static_assert(offsetof(FrameUniforms, planet_centre) == 304 && offsetof(FrameUniforms, bottom_radius) == 316);
+static_assert(offsetof(FrameUniforms, exposure) == 332 && sizeof(FrameUniforms) == 336);
 
 }  // namespace relief::render::gpu

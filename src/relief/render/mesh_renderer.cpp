@@ -42,7 +42,8 @@ void GpuMesh::draw_instanced(GLsizei instances) const {
 }
 
 MeshRenderer::MeshRenderer(const gl::ShaderLibrary& library)
-    : programs_(library, {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "mesh.frag.glsl"}}) {}
+    : programs_(library, {{GL_VERTEX_SHADER, "mesh.vert.glsl"}, {GL_FRAGMENT_SHADER, "mesh.frag.glsl"}}),
+      atmosphere_(library) {}
 
 void set_material_uniforms(const gl::Program& program,
                            const std::optional<noise::SolidTextureParams>& material) {
@@ -85,7 +86,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface, std::si
                         const Frame& frame) {
   if (count == 0) return;
   const gl::Program& program =
-      programs_.get(material_defines(surface.material) +
+      programs_.get(material_defines(surface.material) + light_defines(frame.shading) +
                     gl::shader_defines({{"RELIEF_TEXTURED", surface.picture ? 1 : 0},
                                         {"RELIEF_TWO_SIDED", surface.two_sided ? 1 : 0}}));
   // The meshes' own frame block: the light and fog of `frame`, positions relative to the eye.
@@ -93,7 +94,9 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface, std::si
   desc.view_projection = frame.view_projection;
   desc.shading = frame.shading;
   desc.fog_distance = frame.fog_distance;
+  desc.eye_height = frame.eye_height;
   frame_block_.set(frame_uniforms(desc));
+  if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
   program.set("u_view_projection", frame.view_projection);
   program.set("u_base_colour", surface.base_colour);
   set_material_uniforms(program, surface.material);

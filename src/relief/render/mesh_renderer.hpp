@@ -13,6 +13,7 @@
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/noise/solid_texture.hpp"
+#include "relief/render/atmosphere.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/frame_uniforms.hpp"
 
@@ -61,6 +62,7 @@ class MeshRenderer {
     glm::mat4 view_projection{1.0f};  // of the rotation-only view
     ShadingSettings shading;
     float fog_distance = 1e9f;
+    float eye_height = 0.0f;  // metres above sea level: the atmosphere's air around the eye
   };
   // Uploads `instances` and draws them all.
   void draw(const GpuMesh& mesh, const MeshSurface& surface, const std::vector<MeshInstance>& instances,
@@ -73,6 +75,7 @@ class MeshRenderer {
  private:
   gl::ProgramVariants programs_;  // by picture, two-sidedness and material
   FrameBlock frame_block_;
+  Atmosphere atmosphere_;
   std::unique_ptr<gl::Buffer> instances_;  // grown to the largest draw so far
 };
 

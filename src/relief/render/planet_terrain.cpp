@@ -166,8 +166,9 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
       layout_(planet_layout(planet, settings)),
       policy_(nullptr),
       surface_(library, surface_settings(settings), make_policy(layout_, planet, policy_)),
-      space_program_(library,
-                     {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}) {}
+      atmosphere_(library),
+      space_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}),
+      sky_programs_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}) {}
 
 void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
   if (planet == planet_) return;
@@ -184,13 +185,16 @@ void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
 bool PlanetTerrain::reload_shaders() {
   const bool surface = surface_.reload_shaders();
   const bool space = space_program_.reload_if_changed();
+  const bool sky = sky_programs_.reload_if_changed() | atmosphere_.reload_shaders();
   if (surface) lowest_ground_.reset();
-  return surface || space;
+  return surface || space || sky;
 }
 
 std::string PlanetTerrain::shader_error() const {
   if (std::string error = surface_.shader_error(); !error.empty()) return error;
-  return space_program_.last_error();
+  if (std::string error = space_program_.last_error(); !error.empty()) return error;
+  if (std::string error = sky_programs_.last_error(); !error.empty()) return error;
+  return atmosphere_.shader_error();
 }
 
 void PlanetTerrain::update(const glm::dvec3& eye, bool fill) {
@@ -251,7 +255,10 @@ void PlanetTerrain::draw(const Frame& frame) {
   desc.target_edge_px = settings_.target_edge_px;
   desc.max_level = static_cast<float>(surface_.max_level());
   desc.viewport_height = bound_viewport_height();
+  desc.planet_radius_m = planet_.radius;
+  desc.planet_centre = glm::vec3(-frame.eye);
   frame_block_.set(frame_uniforms(desc));
+  if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
 
   PipelineState state;  // skirts are seen from both sides: no culling
   state.wireframe = frame.wireframe;
@@ -262,6 +269,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   draw.water = frame.shading.water;
   draw.shadows = frame.shading.shadows;
   draw.ambient_occlusion = frame.shading.ambient_occlusion;
+  draw.atmosphere = frame.shading.atmosphere;
   draw.sun_direction = sun_direction(frame.shading);
   draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.cull;
@@ -279,7 +287,11 @@ void PlanetTerrain::draw(const Frame& frame) {
   surface_.draw(draw);
   if (frame.background) {
     apply(PipelineState{});
-    draw_planet_background(space_program_.program(), empty_array_, centre, planet_.radius);
+    if (frame.shading.atmosphere) {
+      draw_background(sky_programs_.get(light_defines(frame.shading)), empty_array_);
+    } else {
+      draw_planet_background(space_program_.program(), empty_array_, centre, planet_.radius);
+    }
   }
   glBindVertexArray(0);
   gl::check_errors("planet tiles drawing");

@@ -12,6 +12,7 @@
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
 #include "relief/noise/planet.hpp"
+#include "relief/render/atmosphere.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/frame_uniforms.hpp"
 #include "relief/render/heightmap_generator.hpp"
@@ -126,7 +127,9 @@ class PlanetTerrain {
   TiledSurface surface_;
   FrameBlock frame_block_;
   std::optional<double> lowest_ground_;  // metres, from the face tiles: see occluder_radius
-  gl::ReloadableProgram space_program_;
+  Atmosphere atmosphere_;
+  gl::ReloadableProgram space_program_;  // the classic background (without the atmosphere)
+  gl::ProgramVariants sky_programs_;     // the atmosphere's, from the ground and from space
   gl::VertexArray empty_array_;
 };
 

@@ -45,9 +45,10 @@ void set_mask_uniforms(const gl::Program& program, const TerrainRenderer::MaskOv
 TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size)
     : terrain_programs_(library,
                         {{GL_VERTEX_SHADER, "terrain.vert.glsl"}, {GL_FRAGMENT_SHADER, "terrain.frag.glsl"}}),
-      water_program_(library,
-                     {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
-      sky_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
+      water_programs_(library,
+                      {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
+      sky_programs_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
+      atmosphere_(library),
       water_vertices_(std::span<const float>(water_quad)),
       horizons_(library),
       library_(&library) {
@@ -100,21 +101,25 @@ std::size_t TerrainRenderer::triangle_count() const {
 
 bool TerrainRenderer::reload_shaders() {
   const bool terrain = terrain_programs_.reload_if_changed();
-  const bool water = water_program_.reload_if_changed();
-  const bool sky = sky_program_.reload_if_changed();
+  const bool water = water_programs_.reload_if_changed();
+  const bool sky = sky_programs_.reload_if_changed();
+  const bool air = atmosphere_.reload_shaders();
   const bool tess = tess_programs_ && tess_programs_->reload_if_changed();
   const bool ranges = ranges_program_ && ranges_program_->reload_if_changed();
   const bool horizons = horizons_.reload_shaders();
   if (ranges) ranges_generation_ = -1;
-  return terrain || water || sky || tess || ranges || horizons;
+  return terrain || water || sky || tess || ranges || horizons || air;
 }
 
 std::string TerrainRenderer::shader_error() const {
   if (const std::string error = terrain_programs_.last_error(); !error.empty()) return error;
   if (const std::string error = tess_programs_ ? tess_programs_->last_error() : ""; !error.empty())
     return error;
-  for (const gl::ReloadableProgram* program : std::initializer_list<const gl::ReloadableProgram*>{
-           &water_program_, &sky_program_, ranges_program_.get()})
+  for (const gl::ProgramVariants* programs : {&water_programs_, &sky_programs_})
+    if (std::string error = programs->last_error(); !error.empty()) return error;
+  if (std::string error = atmosphere_.shader_error(); !error.empty()) return error;
+  for (const gl::ReloadableProgram* program :
+       std::initializer_list<const gl::ReloadableProgram*>{ranges_program_.get()})
     if (program && !program->last_error().empty()) return program->last_error();
   return {};
 }
@@ -231,7 +236,8 @@ std::string ground_defines(bool wireframe) {
 
 std::string light_defines(const ShadingSettings& shading) {
   return gl::shader_defines({{"RELIEF_SHADOWS", shading.shadows ? 1 : 0},
-                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0}});
+                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0},
+                             {"RELIEF_ATMOSPHERE", shading.atmosphere ? 1 : 0}});
 }
 
 ShadingSettings planet_bands(ShadingSettings shading) {
@@ -254,6 +260,7 @@ void TerrainRenderer::draw(const Frame& frame) {
   desc.max_level = static_cast<float>(max_tess_level_);
   desc.viewport_height = bound_viewport_height();
   frame_block_.set(frame_uniforms(desc));
+  if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
 
   // Ground seen from below is never wanted, and culling it saves llvmpipe a quarter of the frame:
   // slopes facing away from the camera are dropped before rasterisation.
@@ -290,10 +297,10 @@ void TerrainRenderer::draw(const Frame& frame) {
 
   // The sky goes after the terrain, at the far plane: the depth test leaves only the pixels no terrain
   // covers to its (costly) shader.
-  if (frame.view.sky) draw_background(sky_program_.program(), empty_array_);
+  if (frame.view.sky) draw_background(sky_programs_.get(light_defines(frame.shading)), empty_array_);
 
   if (frame.shading.water && !frame.view.wireframe) {
-    const gl::Program& water = water_program_.program();
+    const gl::Program& water = water_programs_.get(light_defines(frame.shading));
     set_window_uniforms(water, frame);
     water.use();
     PipelineState water_state;

@@ -7,6 +7,7 @@
 #include "relief/gl/program_variants.hpp"
 #include "relief/gl/shader.hpp"
 #include "relief/io/preset.hpp"
+#include "relief/render/atmosphere.hpp"
 #include "relief/render/camera.hpp"
 #include "relief/render/frame_uniforms.hpp"
 #include "relief/render/horizon_pass.hpp"
@@ -80,8 +81,9 @@ class TerrainRenderer {
 
   FrameBlock frame_block_;
   gl::ProgramVariants terrain_programs_;  // grid: by wireframe
-  gl::ReloadableProgram water_program_;
-  gl::ReloadableProgram sky_program_;
+  gl::ProgramVariants water_programs_;    // by lighting (light_defines)
+  gl::ProgramVariants sky_programs_;
+  Atmosphere atmosphere_;
   int grid_size_ = 0;
   std::unique_ptr<gl::Buffer> grid_vertices_;
   std::unique_ptr<gl::Buffer> grid_indices_;
@@ -118,7 +120,8 @@ void draw_background(const gl::Program& program, const gl::VertexArray& empty_ar
 // ground.glsl's switch (colour bands by height and slope, read from the frame block): RELIEF_WIREFRAME
 // 1 draws the mesh's lines in one colour. The window terrain and the tiled surfaces colour ground alike.
 std::string ground_defines(bool wireframe);
-// horizon.glsl's switches: RELIEF_SHADOWS and RELIEF_AMBIENT_OCCLUSION from the shading settings.
+// The lighting's switches from the shading settings: RELIEF_SHADOWS and RELIEF_AMBIENT_OCCLUSION
+// (horizon.glsl), RELIEF_ATMOSPHERE (lighting.glsl).
 std::string light_defines(const ShadingSettings& shading);
 
 // Each of `draws` (patches of 4 vertices) as one instanced draw of `instances`: the tiles' patches in

@@ -11,6 +11,9 @@
 #define RELIEF_UNIT_MASK_OVERLAY 5  // the viewer's mask view over the window terrain
 #define RELIEF_UNIT_HORIZONS 6      // horizons, two RGBA8 layers per map or tile (surface_light.comp.glsl)
 #define RELIEF_UNIT_LIGHT 7         // the light map made from them, RG8 (horizon.glsl)
+#define RELIEF_UNIT_TRANSMITTANCE 8  // atmosphere.glsl: transmittance to the top of the air, by (r, mu)
+#define RELIEF_UNIT_SKY_VIEW 9       // atmosphere.glsl: the sky's radiance around the eye, this frame
+#define RELIEF_UNIT_SKY_AMBIENT 10   // atmosphere.glsl: the sky's irradiance on level ground, 1 x 1
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch

@@ -31,6 +31,13 @@ layout(std140, binding = RELIEF_BLOCK_FRAME) uniform FrameUniforms {
   float target_edge_px;     // wanted on-screen length of a tessellated edge
   float max_level;          // GL_MAX_TESS_GEN_LEVEL, at most 64
   float unused;
+  // The atmosphere (atmosphere.glsl): flat terrain lies on a planet of bottom_radius, the eye above it.
+  vec3 planet_centre;       // metres from the eye
+  float bottom_radius;      // km: the planet's sea-level sphere
+  float top_radius;         // km: where the atmosphere ends
+  float atmosphere_scale;   // the air's layer heights relative to Earth's (thinner on small planets)
+  float haze;               // aerosol (Mie) density relative to a clear day
+  float exposure;           // multiplies the radiance before tone mapping
 #ifdef __cplusplus
 };
 #else

@@ -33,12 +33,19 @@ vec3 ground_colour(float height, float slope_cos) {
 }
 
 
-// Lambert diffuse from the sun plus an ambient share of sky light, each scaled by how much of it reaches
-// the point (horizon.glsl: shadows and ambient occlusion).
-vec3 lit_ground(vec3 albedo, vec3 normal, SurfaceLight light, out float diffuse) {
+// Lambert diffuse from the sun plus the sky's light, each scaled by how much of it reaches the point
+// (horizon.glsl: shadows and ambient occlusion); `albedo` a display colour, `to_point` the point minus
+// the eye. With the atmosphere the sun is the light the air lets through to the point's height and
+// `ambient` scales the sky's light (0.22, the default, as it is); without, `ambient` is the sky's
+// share of the light.
+vec3 lit_ground(vec3 albedo, vec3 normal, vec3 to_point, SurfaceLight light, out float diffuse) {
   diffuse = max(dot(normal, frame.sun_direction), 0.0) * light.sun;
-  vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5) * 1.6;
-  return albedo * (sun_colour * diffuse * (1.0 - frame.ambient) + sky_light * frame.ambient * light.sky);
+#if RELIEF_ATMOSPHERE
+  return albedo_from_display(albedo) / 3.14159265 *
+         (sun_light(to_point) * diffuse + sky_light() * light.sky * (frame.ambient / 0.22));
+#else
+  return albedo * (sun_light(to_point) * diffuse * (1.0 - frame.ambient) + sky_light() * frame.ambient * light.sky);
+#endif
 }
 
 // Blue (level 1) through green to red (the maximum), lit like the ground.

@@ -1,22 +1,84 @@
-// The light of a frame, shared by every surface pass (terrain, tiles, water, sky, meshes): the sun, the
-// sky's gradient and the haze, read from the frame block.
+// The light of a frame, shared by every surface pass (terrain, tiles, water, sky, meshes): the sun's and
+// the sky's light at a point, the sky's colour, aerial perspective and the output's encoding.
+// RELIEF_ATMOSPHERE 1: the physically based atmosphere of atmosphere.glsl, radiance in units of the
+// sun's irradiance, tone mapped (an ACES fit) and encoded as sRGB for the display. 0: the classic look,
+// a gradient sky and exponential haze in display colours (no tone mapping).
 #include "frame_block.glsl"
+#if RELIEF_ATMOSPHERE
+#include "atmosphere.glsl"
+#endif
 
 const vec3 sun_colour = vec3(1.0, 0.96, 0.88);
 const vec3 sky_zenith = vec3(0.22, 0.42, 0.75);
 const vec3 sky_horizon = vec3(0.70, 0.80, 0.92);
 
+// A colour picked on screen (an albedo, a water tint) in the space the light works in: linear with the
+// atmosphere, as it is without.
+vec3 albedo_from_display(vec3 colour) {
+#if RELIEF_ATMOSPHERE
+  return pow(colour, vec3(2.2));
+#else
+  return colour;
+#endif
+}
+
+// The sun's light reaching the point `to_point` (metres from the eye), before its cosine.
+vec3 sun_light(vec3 to_point) {
+#if RELIEF_ATMOSPHERE
+  vec3 p = atmosphere_position(to_point);
+  float r = length(p);
+  return sun_irradiance(r, dot(p / r, frame.sun_direction));
+#else
+  return sun_colour;
+#endif
+}
+
+// The sky's light on level ground, before ambient occlusion.
+vec3 sky_light() {
+#if RELIEF_ATMOSPHERE
+  return sky_irradiance();
+#else
+  return mix(sky_horizon, sky_zenith, 0.5) * 1.6;
+#endif
+}
+
 vec3 sky_colour(vec3 direction) {
+#if RELIEF_ATMOSPHERE
+  return sky_radiance(direction);
+#else
   float up = clamp(direction.y, 0.0, 1.0);
   vec3 sky = mix(sky_horizon, sky_zenith, pow(up, 0.6));
   float sun = max(dot(direction, frame.sun_direction), 0.0);
   return sky + sun_colour * (pow(sun, 800.0) * 4.0 + pow(sun, 12.0) * 0.15);
+#endif
 }
 
-// Aerial perspective at `to_point` (the point minus the eye): the haze takes the horizon colour, warmer
-// towards the sun. Cheaper than sky_colour (no pow), which matters on software renderers where this
-// runs for every terrain pixel.
+// Aerial perspective at `to_point` (the point minus the eye). With the atmosphere: the point's light
+// dimmed by the air's transmittance on the way, plus the light the air scatters in, taken as the sky's
+// radiance in that direction times the share of the whole ray's opacity that this part of it holds.
+// Without: haze of the horizon colour, warmer towards the sun (no pow: it runs for every pixel).
 vec3 apply_fog(vec3 colour, vec3 to_point) {
+#if RELIEF_ATMOSPHERE
+  vec3 eye = -frame.planet_centre * 0.001;
+  float r = length(eye);
+  float d = length(to_point) * 0.001;
+  vec3 direction = to_point / max(d * 1000.0, 1e-6);
+  float mu = dot(direction, eye / r);
+  if (r > frame.top_radius) {  // from space: the air begins where the ray enters it
+    float start = distance_to_sphere(r, mu, frame.top_radius, false);
+    if (start < 0.0 || start >= d) return colour;
+    float r_start = sqrt(start * start + 2.0 * r * mu * start + r * r);
+    mu = (r * mu + start) / r_start;
+    r = r_start;
+    d -= start;
+  }
+  vec3 transmittance = transmittance_between(r, mu, d);
+  vec3 whole = ray_hits_ground(r, mu)
+                   ? transmittance_between(r, mu, distance_to_sphere(r, mu, frame.bottom_radius, false))
+                   : transmittance_to_top(r, mu);
+  vec3 share = (vec3(1.0) - transmittance) / max(vec3(1.0) - whole, vec3(1e-4));
+  return colour * transmittance + sky_radiance(direction) * min(share, vec3(1.0));
+#else
   float distance = length(to_point);
   float fog = 1.0 - exp2(-1.442695 * distance / frame.fog_distance * frame.fog_density);
   float towards_sun = max(dot(to_point / max(distance, 1e-6), frame.sun_direction), 0.0);
@@ -24,4 +86,68 @@ vec3 apply_fog(vec3 colour, vec3 to_point) {
   towards_sun *= towards_sun;
   vec3 haze = sky_horizon + sun_colour * (towards_sun * 0.25);
   return mix(colour, haze, fog);
+#endif
+}
+
+// Water of tint `body` (a display colour) seen along `view` (unit, towards the eye) with surface normal
+// `up`: its body lit by the sun and the sky, the sky's reflection over it by Schlick's Fresnel term.
+vec3 water_surface(vec3 body, vec3 view, vec3 up, vec3 to_point) {
+  float fresnel = 0.02 + 0.98 * pow(1.0 - max(dot(view, up), 0.0), 5.0);
+  vec3 reflected = sky_colour(reflect(-view, up));
+  float sun_cos = max(dot(up, frame.sun_direction), 0.0);
+#if RELIEF_ATMOSPHERE
+  vec3 lit = albedo_from_display(body) / 3.14159265 * (sun_light(to_point) * sun_cos + sky_light());
+#else
+  vec3 lit = body * (0.35 + 0.65 * sun_cos);
+#endif
+  return mix(lit, reflected, fresnel);
+}
+
+// The sun's disc seen along `direction` from the eye, where nothing hides it: its radiance (the
+// irradiance spread over the disc's solid angle) dimmed by the air, with the atmosphere; a glow without.
+vec3 sun_disc(vec3 direction) {
+#if RELIEF_ATMOSPHERE
+  float inside = smoothstep(cos(sun_angular_radius * 1.2), cos(sun_angular_radius * 0.8), dot(direction, frame.sun_direction));
+  vec3 eye = -frame.planet_centre * 0.001;
+  float r = length(eye);
+  float mu = dot(direction, eye / r);
+  if (inside <= 0.0 || ray_hits_ground(r, mu)) return vec3(0.0);
+  return transmittance_to_top(r, mu) * inside / (pi * sun_angular_radius * sun_angular_radius);
+#else
+  return vec3(0.0);  // sky_colour's glow holds it
+#endif
+}
+
+// What the background shows along `direction` below the horizon, beyond the drawn terrain: the
+// planet's surface far away, a plain of albedo 0.3 lit by the sun and the sky, through the air between.
+// Above the horizon, nothing.
+vec3 far_ground(vec3 direction) {
+#if RELIEF_ATMOSPHERE
+  vec3 eye = -frame.planet_centre * 0.001;
+  float r = length(eye);
+  float mu = dot(direction, eye / r);
+  if (!ray_hits_ground(r, mu)) return vec3(0.0);
+  float d = distance_to_sphere(r, mu, frame.bottom_radius, false);
+  vec3 ground = eye + direction * d;
+  vec3 up = normalize(ground);
+  float r_ground = frame.bottom_radius + 1e-3;
+  vec3 lit = 0.3 / pi * (sun_irradiance(r_ground, dot(up, frame.sun_direction)) * max(dot(up, frame.sun_direction), 0.0) +
+                         sky_irradiance());
+  return lit * transmittance_between(min(r, frame.top_radius), mu, d);
+#else
+  return vec3(0.0);
+#endif
+}
+
+// The pixel written for `colour`: with the atmosphere, exposed, tone mapped (Narkowicz's fit of the ACES
+// curve) and encoded as sRGB; without, as it is.
+vec4 display(vec3 colour, float alpha) {
+#if RELIEF_ATMOSPHERE
+  vec3 x = max(colour * frame.exposure, vec3(0.0));
+  vec3 mapped = clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+  vec3 srgb = mix(mapped * 12.92, 1.055 * pow(mapped, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), mapped));
+  return vec4(srgb, alpha);
+#else
+  return vec4(colour, alpha);
+#endif
 }

@@ -20,7 +20,7 @@ void main() {
 #if RELIEF_TEXTURED
   vec4 picture = texture(u_picture, v_uv);
   if (picture.a < 0.5) discard;
-  out_colour = vec4(apply_fog(picture.rgb, v_relative), 1.0);
+  out_colour = display(apply_fog(albedo_from_display(picture.rgb), v_relative), 1.0);
 #else
   vec3 normal = normalize(v_normal);
 #if RELIEF_TWO_SIDED
@@ -32,8 +32,13 @@ void main() {
   vec3 base = u_base_colour;
 #endif
   float diffuse = max(dot(normal, frame.sun_direction), 0.0);
-  vec3 sky_light = mix(sky_horizon, sky_zenith, 0.5 + 0.5 * normal.y);
-  vec3 colour = base * (sun_colour * diffuse * (1.0 - frame.ambient) + sky_light * frame.ambient * 1.4);
-  out_colour = vec4(apply_fog(colour, v_relative), 1.0);
+#if RELIEF_ATMOSPHERE
+  vec3 colour = albedo_from_display(base) / 3.14159265 *
+                (sun_light(v_relative) * diffuse + sky_light() * (0.6 + 0.4 * normal.y) * (frame.ambient / 0.22));
+#else
+  vec3 sky = mix(sky_horizon, sky_zenith, 0.5 + 0.5 * normal.y);
+  vec3 colour = base * (sun_colour * diffuse * (1.0 - frame.ambient) + sky * frame.ambient * 1.4);
+#endif
+  out_colour = display(apply_fog(colour, v_relative), 1.0);
 #endif
 }

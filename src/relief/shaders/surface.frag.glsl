@@ -35,7 +35,7 @@ void main() {
   vec2 rise = tile_height_step(v_tile) * frame.height_scale;
   vec3 normal = normalize(cross(v_tangent_u + up * rise.x, v_tangent_v + up * rise.y));
   if (dot(normal, up) < 0.0) normal = -normal;
-  vec3 colour = planet_colour(normal, up, v_ground, normalize(-v_relative), horizon_light(v_tile.xy, v_tile.z));
+  vec3 colour = planet_colour(normal, up, v_ground, v_relative, horizon_light(v_tile.xy, v_tile.z));
   diffuse = max(dot(normal, frame.sun_direction), 0.0);
 #else
   vec2 slope = tile_height_step(v_tile) / v_spacing;
@@ -46,19 +46,16 @@ void main() {
     // Water: coloured by depth, Fresnel reflection of the sky (as water.frag.glsl).
     float depth = frame.sea_level - v_ground;
     vec3 body = mix(vec3(0.10, 0.42, 0.46), vec3(0.02, 0.10, 0.22), 1.0 - exp(-depth / 40.0));
-    vec3 view = normalize(-v_relative);
-    float fresnel = 0.02 + 0.98 * pow(1.0 - max(view.y, 0.0), 5.0);
-    vec3 reflected = sky_colour(reflect(-view, vec3(0.0, 1.0, 0.0)));
-    colour = mix(body * (0.35 + 0.65 * max(frame.sun_direction.y, 0.0)), reflected, fresnel);
+    colour = water_surface(body, normalize(-v_relative), vec3(0.0, 1.0, 0.0), v_relative);
   } else
 #endif
   {
-    colour = lit_ground(ground_colour(v_ground, normal.y), normal, horizon_light(v_tile.xy, v_tile.z), diffuse);
+    colour = lit_ground(ground_colour(v_ground, normal.y), normal, v_relative, horizon_light(v_tile.xy, v_tile.z), diffuse);
   }
 #endif
 #if RELIEF_SHOW_LEVELS
   colour = mix(colour, level_colour(v_level, frame.max_level, diffuse), 0.6);
 #endif
-  out_colour = vec4(apply_fog(colour, v_relative), 1.0);  // positions are eye-relative
+  out_colour = display(apply_fog(colour, v_relative), 1.0);  // positions are eye-relative
 #endif
 }

@@ -64,12 +64,12 @@ void main() {
   albedo = mix(albedo, mask_ramp(t), 0.85);
 #endif
   float diffuse;
-  vec3 lit = lit_ground(albedo, normal, horizon_light(horizon_uv(v_world.xz), 0.0), diffuse);
+  vec3 lit = lit_ground(albedo, normal, v_world - frame.eye, horizon_light(horizon_uv(v_world.xz), 0.0), diffuse);
 #ifdef RELIEF_TESSELLATED
 #if RELIEF_SHOW_LEVELS
   lit = mix(lit, level_colour(v_level, frame.max_level, diffuse), 0.6);
 #endif
 #endif
-  out_colour = vec4(apply_fog(lit, v_world - frame.eye), 1.0);
+  out_colour = display(apply_fog(lit, v_world - frame.eye), 1.0);
 #endif
 }

@@ -13,8 +13,7 @@ void main() {
   vec3 body = mix(shallow, deep, 1.0 - exp(-depth / 40.0));
   vec3 view = normalize(frame.eye - v_world);
   float fresnel = 0.02 + 0.98 * pow(1.0 - max(view.y, 0.0), 5.0);
-  vec3 reflected = sky_colour(reflect(-view, vec3(0.0, 1.0, 0.0)));
-  vec3 colour = mix(body * (0.35 + 0.65 * max(frame.sun_direction.y, 0.0)), reflected, fresnel);
+  vec3 colour = water_surface(body, view, vec3(0.0, 1.0, 0.0), v_world - frame.eye);
   float alpha = clamp(0.55 + depth / 30.0, 0.0, 0.97);
-  out_colour = vec4(apply_fog(colour, v_world - frame.eye), mix(alpha, 1.0, fresnel));
+  out_colour = display(apply_fog(colour, v_world - frame.eye), mix(alpha, 1.0, fresnel));
 }
