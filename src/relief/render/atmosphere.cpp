@@ -22,6 +22,7 @@ Atmosphere::Atmosphere(const gl::ShaderLibrary& library)
       sky_programs_(library, {{GL_COMPUTE_SHADER, "atmosphere_sky_view.comp.glsl"}}),
       transmittance_(table_desc(256, 64)),
       sky_view_(table_desc(192, 108)),
+      background_view_(table_desc(192, 108)),
       sky_ambient_(table_desc(1, 1)) {}
 
 void Atmosphere::prepare(const gpu::FrameUniforms& frame) {
@@ -49,6 +50,7 @@ void Atmosphere::prepare(const gpu::FrameUniforms& frame) {
     transmittance_.bind(RELIEF_UNIT_TRANSMITTANCE);
     const gl::Program& table = sky_programs_.get(gl::shader_defines({{"RELIEF_SKY_AMBIENT", 0}}));
     glBindImageTexture(0, sky_view_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(1, background_view_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     table.use();
     glDispatchCompute((192 + 7) / 8, (108 + 7) / 8, 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -70,6 +72,7 @@ void Atmosphere::bind() const {
   transmittance_.bind(RELIEF_UNIT_TRANSMITTANCE);
   sky_view_.bind(RELIEF_UNIT_SKY_VIEW);
   sky_ambient_.bind(RELIEF_UNIT_SKY_AMBIENT);
+  background_view_.bind(RELIEF_UNIT_BACKGROUND_VIEW);
 }
 
 bool Atmosphere::reload_shaders() {

@@ -29,6 +29,7 @@ class Atmosphere {
   gl::ProgramVariants sky_programs_;  // the sky view, and the irradiance from it
   gl::Texture transmittance_;
   gl::Texture sky_view_;
+  gl::Texture background_view_;  // the sky view and the far ground below the horizon (the background)
   gl::Texture sky_ambient_;
   // What the tables were made for.
   float air_[4] = {-1.0f, -1.0f, -1.0f, -1.0f};  // bottom, top, scale, haze

@@ -19,8 +19,21 @@
 namespace relief::render {
 
 namespace {
-// Wound like the terrain's strips, counter-clockwise seen from above, so back-face culling keeps it.
-constexpr std::array<float, 12> water_quad = {0, 0, 1, 1, 1, 0, 0, 0, 0, 1, 1, 1};
+// The water plane as cells x cells quads of two triangles, wound like the terrain's strips
+// (counter-clockwise seen from above, so back-face culling keeps them): fine enough for the air
+// (air_out.glsl) to be worked out at its vertices.
+std::vector<float> water_grid(int cells) {
+  std::vector<float> corners;
+  const float step = 1.0f / static_cast<float>(cells);
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i) {
+      const float u0 = static_cast<float>(i) * step, v0 = static_cast<float>(j) * step;
+      const float u1 = u0 + step, v1 = v0 + step;
+      for (float value : {u0, v0, u1, v1, u1, v0, u0, v0, u0, v1, u1, v1}) corners.push_back(value);
+    }
+  return corners;
+}
+constexpr int water_cells = 48;
 constexpr std::uint32_t restart_index = 0xffffffffu;  // GL_PRIMITIVE_RESTART_FIXED_INDEX for 32-bit indices
 
 // The tessellated program's switches: the view's wireframe, level overlay and culling.
@@ -49,7 +62,7 @@ TerrainRenderer::TerrainRenderer(const gl::ShaderLibrary& library, int grid_size
                       {{GL_VERTEX_SHADER, "water.vert.glsl"}, {GL_FRAGMENT_SHADER, "water.frag.glsl"}}),
       sky_programs_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}),
       atmosphere_(library),
-      water_vertices_(std::span<const float>(water_quad)),
+      water_vertices_(std::span<const float>(water_grid(water_cells))),
       horizons_(library),
       library_(&library) {
   water_array_.attach_vertices(0, water_vertices_, 2 * sizeof(float));
@@ -308,7 +321,7 @@ void TerrainRenderer::draw(const Frame& frame) {
     water_state.blend = true;
     apply(water_state);
     water_array_.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    glDrawArrays(GL_TRIANGLES, 0, 6 * water_cells * water_cells);
     apply(PipelineState{});
   }
   glBindVertexArray(0);

@@ -84,6 +84,7 @@ vec2 transmittance_uv(float r, float mu) {
 layout(binding = RELIEF_UNIT_TRANSMITTANCE) uniform sampler2D u_transmittance;
 layout(binding = RELIEF_UNIT_SKY_VIEW) uniform sampler2D u_sky_view;
 layout(binding = RELIEF_UNIT_SKY_AMBIENT) uniform sampler2D u_sky_ambient;
+layout(binding = RELIEF_UNIT_BACKGROUND_VIEW) uniform sampler2D u_background_view;
 
 // Transmittance from radius r along mu to the top of the air (rays through the ground excepted: see
 // transmittance_between).
@@ -135,9 +136,8 @@ vec2 sky_view_uv(float r, float view_zenith_cos, float light_view_cos, bool hits
   return vec2(0.5 / texels.x + u * (1.0 - 1.0 / texels.x), 0.5 / texels.y + v * (1.0 - 1.0 / texels.y));
 }
 
-// The sky's radiance seen from the eye along unit `direction` (the sun's disc not included): the light
-// the air scatters towards the eye on the way to space or to the ground.
-vec3 sky_radiance(vec3 direction) {
+// A table of the sky-view mapping seen from the eye along unit `direction`.
+vec3 sky_radiance_from(sampler2D table, vec3 direction) {
   vec3 eye = -frame.planet_centre * 0.001;
   float r = length(eye);
   vec3 up = eye / r;
@@ -146,8 +146,12 @@ vec3 sky_radiance(vec3 direction) {
   vec3 direction_flat = direction - up * mu, sun_flat = sun - up * dot(sun, up);
   float light_view_cos = dot(direction_flat, sun_flat) / max(length(direction_flat) * length(sun_flat), 1e-6);
   float r_view = max(r, frame.bottom_radius + 1e-4);
-  return textureLod(u_sky_view, sky_view_uv(r_view, mu, light_view_cos, ray_hits_ground(r_view, mu)), 0.0).rgb;
+  return textureLod(table, sky_view_uv(r_view, mu, light_view_cos, ray_hits_ground(r_view, mu)), 0.0).rgb;
 }
+
+// The sky's radiance seen from the eye along unit `direction` (the sun's disc not included): the light
+// the air scatters towards the eye on the way to space or to the ground.
+vec3 sky_radiance(vec3 direction) { return sky_radiance_from(u_sky_view, direction); }
 
 // The sky's irradiance on level ground near the eye, cosine-weighted over the upper hemisphere.
 vec3 sky_irradiance() { return texelFetch(u_sky_ambient, ivec2(0), 0).rgb; }

@@ -30,6 +30,7 @@ void main() {
 #else
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(rgba16f, binding = 0) writeonly uniform image2D u_table;
+layout(rgba16f, binding = 1) writeonly uniform image2D u_background;  // the table plus the far ground
 
 void main() {
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -64,11 +65,13 @@ void main() {
     start = distance_to_sphere(r, mu, frame.top_radius, false);
     if (start < 0.0) {
       imageStore(u_table, texel, vec4(0.0, 0.0, 0.0, 1.0));
+      imageStore(u_background, texel, vec4(0.0, 0.0, 0.0, 1.0));
       return;
     }
   }
-  float end = ray_hits_ground(r, mu) ? distance_to_sphere(r, mu, frame.bottom_radius, false)
-                                     : distance_to_sphere(r, mu, frame.top_radius, true);
+  bool ground = ray_hits_ground(r, mu);
+  float end = ground ? distance_to_sphere(r, mu, frame.bottom_radius, false)
+                     : distance_to_sphere(r, mu, frame.top_radius, true);
   const int steps = 24;
   float step_length = max(end - start, 0.0) / float(steps);
   float cos_angle = dot(direction, sun);
@@ -88,5 +91,16 @@ void main() {
     transmittance *= step_transmittance;
   }
   imageStore(u_table, texel, vec4(radiance, 1.0));
+  // The background below the horizon: the far ground, a plain of albedo 0.3 under the sun (the sky's
+  // light on it taken as a tenth of the sun's, before this frame's irradiance exists), behind the air.
+  vec3 far_ground = vec3(0.0);
+  if (ground) {
+    vec3 p = vec3(0.0, r, 0.0) + direction * end;
+    vec3 up_there = normalize(p);
+    float sun_cos = dot(up_there, sun);
+    vec3 irradiance = sun_irradiance(frame.bottom_radius + 1e-3, sun_cos) * max(sun_cos, 0.0);
+    far_ground = transmittance * 0.3 / pi * irradiance * 1.1;
+  }
+  imageStore(u_background, texel, vec4(radiance + far_ground, 1.0));
 }
 #endif

@@ -14,6 +14,7 @@
 #define RELIEF_UNIT_TRANSMITTANCE 8  // atmosphere.glsl: transmittance to the top of the air, by (r, mu)
 #define RELIEF_UNIT_SKY_VIEW 9       // atmosphere.glsl: the sky's radiance around the eye, this frame
 #define RELIEF_UNIT_SKY_AMBIENT 10   // atmosphere.glsl: the sky's irradiance on level ground, 1 x 1
+#define RELIEF_UNIT_BACKGROUND_VIEW 11  // atmosphere.glsl: the sky view with the far ground under it
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch

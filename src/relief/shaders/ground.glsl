@@ -4,12 +4,18 @@
 // a compile-time switch, not a uniform, because llvmpipe pays for both sides of a branch on a uniform.
 
 
-const vec3 sand = vec3(0.76, 0.70, 0.50);
-const vec3 grass = vec3(0.24, 0.42, 0.15);
-const vec3 forest = vec3(0.13, 0.28, 0.10);
-const vec3 rock = vec3(0.42, 0.38, 0.34);
-const vec3 snow = vec3(0.94, 0.95, 0.98);
-const vec3 seabed = vec3(0.50, 0.46, 0.34);
+// Display colours; with the atmosphere the bands blend their linear values (folded at compile time).
+#if RELIEF_ATMOSPHERE
+#define RELIEF_GROUND_COLOUR(r, g, b) pow(vec3(r, g, b), vec3(2.2))
+#else
+#define RELIEF_GROUND_COLOUR(r, g, b) vec3(r, g, b)
+#endif
+const vec3 sand = RELIEF_GROUND_COLOUR(0.76, 0.70, 0.50);
+const vec3 grass = RELIEF_GROUND_COLOUR(0.24, 0.42, 0.15);
+const vec3 forest = RELIEF_GROUND_COLOUR(0.13, 0.28, 0.10);
+const vec3 rock = RELIEF_GROUND_COLOUR(0.42, 0.38, 0.34);
+const vec3 snow = RELIEF_GROUND_COLOUR(0.94, 0.95, 0.98);
+const vec3 seabed = RELIEF_GROUND_COLOUR(0.50, 0.46, 0.34);
 
 // smoothstep that stays defined when a preset makes the band empty or reversed (GLSL leaves
 // smoothstep(a, b, x) undefined for a >= b).
@@ -34,17 +40,15 @@ vec3 ground_colour(float height, float slope_cos) {
 
 
 // Lambert diffuse from the sun plus the sky's light, each scaled by how much of it reaches the point
-// (horizon.glsl: shadows and ambient occlusion); `albedo` a display colour, `to_point` the point minus
-// the eye. With the atmosphere the sun is the light the air lets through to the point's height and
-// `ambient` scales the sky's light (0.22, the default, as it is); without, `ambient` is the sky's
-// share of the light.
-vec3 lit_ground(vec3 albedo, vec3 normal, vec3 to_point, SurfaceLight light, out float diffuse) {
+// (horizon.glsl: shadows and ambient occlusion); `albedo` of ground_colour (linear with the
+// atmosphere), `sun` the sun's light at the point (Air.sun). With the atmosphere `ambient` scales the
+// sky's light (0.22, the default, as it is); without, it is the sky's share of the light.
+vec3 lit_ground(vec3 albedo, vec3 normal, vec3 sun, SurfaceLight light, out float diffuse) {
   diffuse = max(dot(normal, frame.sun_direction), 0.0) * light.sun;
 #if RELIEF_ATMOSPHERE
-  return albedo_from_display(albedo) / 3.14159265 *
-         (sun_light(to_point) * diffuse + sky_light() * light.sky * (frame.ambient / 0.22));
+  return albedo / 3.14159265 * (sun * diffuse + sky_light() * light.sky * (frame.ambient / 0.22));
 #else
-  return albedo * (sun_light(to_point) * diffuse * (1.0 - frame.ambient) + sky_light() * frame.ambient * light.sky);
+  return albedo * (sun * diffuse * (1.0 - frame.ambient) + sky_light() * frame.ambient * light.sky);
 #endif
 }
 

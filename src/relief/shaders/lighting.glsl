@@ -53,50 +53,70 @@ vec3 sky_colour(vec3 direction) {
 #endif
 }
 
-// Aerial perspective at `to_point` (the point minus the eye). With the atmosphere: the point's light
-// dimmed by the air's transmittance on the way, plus the light the air scatters in, taken as the sky's
-// radiance in that direction times the share of the whole ray's opacity that this part of it holds.
-// Without: haze of the horizon colour, warmer towards the sun (no pow: it runs for every pixel).
-vec3 apply_fog(vec3 colour, vec3 to_point) {
+// The air between the eye and a point `to_point` (the point minus the eye): what it lets through of the
+// point's light, what it adds, and the sun's light reaching the point. Smooth over a surface, so the
+// stage that places vertices works it out (air_out.glsl) and fragments interpolate it (air_in.glsl).
+struct Air {
+  vec3 transmittance;
+  vec3 in_scattered;
+  vec3 sun;  // the sun's light at the point, before its cosine
+};
+
+// With the atmosphere: the transmittance of the path, and as the light scattered in, the sky's radiance
+// in that direction times the share of the whole ray's opacity that this part of it holds. Without: a
+// haze of the horizon colour, warmer towards the sun.
+Air air_at(vec3 to_point) {
+  Air air;
 #if RELIEF_ATMOSPHERE
+  air.sun = sun_light(to_point);
   vec3 eye = -frame.planet_centre * 0.001;
   float r = length(eye);
   float d = length(to_point) * 0.001;
   vec3 direction = to_point / max(d * 1000.0, 1e-6);
   float mu = dot(direction, eye / r);
+  air.transmittance = vec3(1.0);
+  air.in_scattered = vec3(0.0);
   if (r > frame.top_radius) {  // from space: the air begins where the ray enters it
     float start = distance_to_sphere(r, mu, frame.top_radius, false);
-    if (start < 0.0 || start >= d) return colour;
+    if (start < 0.0 || start >= d) return air;
     float r_start = sqrt(start * start + 2.0 * r * mu * start + r * r);
     mu = (r * mu + start) / r_start;
     r = r_start;
     d -= start;
   }
-  vec3 transmittance = transmittance_between(r, mu, d);
+  air.transmittance = transmittance_between(r, mu, d);
   vec3 whole = ray_hits_ground(r, mu)
                    ? transmittance_between(r, mu, distance_to_sphere(r, mu, frame.bottom_radius, false))
                    : transmittance_to_top(r, mu);
-  vec3 share = (vec3(1.0) - transmittance) / max(vec3(1.0) - whole, vec3(1e-4));
-  return colour * transmittance + sky_radiance(direction) * min(share, vec3(1.0));
+  vec3 share = (vec3(1.0) - air.transmittance) / max(vec3(1.0) - whole, vec3(1e-4));
+  air.in_scattered = sky_radiance(direction) * min(share, vec3(1.0));
 #else
+  air.sun = sun_colour;
   float distance = length(to_point);
   float fog = 1.0 - exp2(-1.442695 * distance / frame.fog_distance * frame.fog_density);
   float towards_sun = max(dot(to_point / max(distance, 1e-6), frame.sun_direction), 0.0);
   towards_sun *= towards_sun;
   towards_sun *= towards_sun;
-  vec3 haze = sky_horizon + sun_colour * (towards_sun * 0.25);
-  return mix(colour, haze, fog);
+  air.transmittance = vec3(1.0 - fog);
+  air.in_scattered = (sky_horizon + sun_colour * (towards_sun * 0.25)) * fog;
 #endif
+  return air;
 }
 
+vec3 through_air(vec3 colour, Air air) { return colour * air.transmittance + air.in_scattered; }
+
+// Aerial perspective worked out here, per fragment (where no vertex stage can: the sky's far ground).
+vec3 apply_fog(vec3 colour, vec3 to_point) { return through_air(colour, air_at(to_point)); }
+
 // Water of tint `body` (a display colour) seen along `view` (unit, towards the eye) with surface normal
-// `up`: its body lit by the sun and the sky, the sky's reflection over it by Schlick's Fresnel term.
-vec3 water_surface(vec3 body, vec3 view, vec3 up, vec3 to_point) {
+// `up`, under sunlight `sun`: its body lit by the sun and the sky, the sky's reflection over it by
+// Schlick's Fresnel term.
+vec3 water_surface(vec3 body, vec3 view, vec3 up, vec3 sun) {
   float fresnel = 0.02 + 0.98 * pow(1.0 - max(dot(view, up), 0.0), 5.0);
   vec3 reflected = sky_colour(reflect(-view, up));
   float sun_cos = max(dot(up, frame.sun_direction), 0.0);
 #if RELIEF_ATMOSPHERE
-  vec3 lit = albedo_from_display(body) / 3.14159265 * (sun_light(to_point) * sun_cos + sky_light());
+  vec3 lit = albedo_from_display(body) / 3.14159265 * (sun * sun_cos + sky_light());
 #else
   vec3 lit = body * (0.35 + 0.65 * sun_cos);
 #endif
@@ -118,24 +138,14 @@ vec3 sun_disc(vec3 direction) {
 #endif
 }
 
-// What the background shows along `direction` below the horizon, beyond the drawn terrain: the
-// planet's surface far away, a plain of albedo 0.3 lit by the sun and the sky, through the air between.
-// Above the horizon, nothing.
-vec3 far_ground(vec3 direction) {
+// What the background shows along `direction`: the sky, and below the horizon the planet's surface far
+// away beyond the drawn terrain (a plain of albedo 0.3 lit by the sun and the sky, seen through the air),
+// from the sky-view pass's background table; the sun's disc not included.
+vec3 background_radiance(vec3 direction) {
 #if RELIEF_ATMOSPHERE
-  vec3 eye = -frame.planet_centre * 0.001;
-  float r = length(eye);
-  float mu = dot(direction, eye / r);
-  if (!ray_hits_ground(r, mu)) return vec3(0.0);
-  float d = distance_to_sphere(r, mu, frame.bottom_radius, false);
-  vec3 ground = eye + direction * d;
-  vec3 up = normalize(ground);
-  float r_ground = frame.bottom_radius + 1e-3;
-  vec3 lit = 0.3 / pi * (sun_irradiance(r_ground, dot(up, frame.sun_direction)) * max(dot(up, frame.sun_direction), 0.0) +
-                         sky_irradiance());
-  return lit * transmittance_between(min(r, frame.top_radius), mu, d);
+  return sky_radiance_from(u_background_view, direction);
 #else
-  return vec3(0.0);
+  return sky_colour(direction);
 #endif
 }
 
@@ -145,7 +155,10 @@ vec4 display(vec3 colour, float alpha) {
 #if RELIEF_ATMOSPHERE
   vec3 x = max(colour * frame.exposure, vec3(0.0));
   vec3 mapped = clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
-  vec3 srgb = mix(mapped * 12.92, 1.055 * pow(mapped, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), mapped));
+  // The sRGB curve by Ian Taylor's fit of three square roots, within half a grey level of the exact
+  // curve and several times cheaper than pow() on a software renderer.
+  vec3 s1 = sqrt(mapped), s2 = sqrt(s1), s3 = sqrt(s2);
+  vec3 srgb = clamp(0.662002687 * s1 + 0.684122060 * s2 - 0.323583601 * s3 - 0.0225411470 * mapped, 0.0, 1.0);
   return vec4(srgb, alpha);
 #else
   return vec4(colour, alpha);

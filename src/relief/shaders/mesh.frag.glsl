@@ -8,6 +8,7 @@
 #include "lighting.glsl"
 #include "noise.glsl"
 #include "materials.glsl"
+#include "air_in.glsl"
 in vec3 v_relative;
 in vec3 v_normal;
 in vec3 v_object;
@@ -20,7 +21,7 @@ void main() {
 #if RELIEF_TEXTURED
   vec4 picture = texture(u_picture, v_uv);
   if (picture.a < 0.5) discard;
-  out_colour = display(apply_fog(albedo_from_display(picture.rgb), v_relative), 1.0);
+  out_colour = display(through_air(albedo_from_display(picture.rgb), vertex_air()), 1.0);
 #else
   vec3 normal = normalize(v_normal);
 #if RELIEF_TWO_SIDED
@@ -34,11 +35,11 @@ void main() {
   float diffuse = max(dot(normal, frame.sun_direction), 0.0);
 #if RELIEF_ATMOSPHERE
   vec3 colour = albedo_from_display(base) / 3.14159265 *
-                (sun_light(v_relative) * diffuse + sky_light() * (0.6 + 0.4 * normal.y) * (frame.ambient / 0.22));
+                (vertex_air().sun * diffuse + sky_light() * (0.6 + 0.4 * normal.y) * (frame.ambient / 0.22));
 #else
   vec3 sky = mix(sky_horizon, sky_zenith, 0.5 + 0.5 * normal.y);
   vec3 colour = base * (sun_colour * diffuse * (1.0 - frame.ambient) + sky * frame.ambient * 1.4);
 #endif
-  out_colour = display(apply_fog(colour, v_relative), 1.0);
+  out_colour = display(through_air(colour, vertex_air()), 1.0);
 #endif
 }

@@ -1,7 +1,8 @@
 #version 450 core
 // Meshes (trees, rocks, the material showcase), instanced: each instance a position, a uniform scale
 // and a turn about the vertical axis, read from a storage buffer.
-#include "bindings.glsl"
+#include "lighting.glsl"
+#include "air_out.glsl"
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
@@ -25,5 +26,6 @@ void main() {
   v_relative = instance.position_scale.xyz + turn * (a_position * instance.position_scale.w);
   v_normal = turn * a_normal;
   v_uv = a_uv;
+  pass_air(v_relative);
   gl_Position = u_view_projection * vec4(v_relative, 1.0);
 }

@@ -8,5 +8,5 @@ out vec4 out_colour;
 void main() {
   vec4 far_point = frame.inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
   vec3 direction = normalize(far_point.xyz / far_point.w - frame.eye);
-  out_colour = display(sky_colour(direction) + sun_disc(direction) + far_ground(direction), 1.0);
+  out_colour = display(background_radiance(direction) + sun_disc(direction), 1.0);
 }

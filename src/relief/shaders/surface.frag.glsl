@@ -6,6 +6,7 @@
 #include "lighting.glsl"
 #include "ground.glsl"
 #include "surface_common.glsl"
+#include "air_in.glsl"
 #if RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
 #include "planet_shading.glsl"
 #endif
@@ -28,6 +29,7 @@ void main() {
   out_colour = vec4(0.05, 0.05, 0.05, 1.0);
 #else
   float diffuse = 1.0;
+  Air air = vertex_air();
 #if RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
   // The normal per pixel from the tile's neighbouring samples and the sphere's tangents: the surface is
   // up * height over the tangent plane.
@@ -35,7 +37,7 @@ void main() {
   vec2 rise = tile_height_step(v_tile) * frame.height_scale;
   vec3 normal = normalize(cross(v_tangent_u + up * rise.x, v_tangent_v + up * rise.y));
   if (dot(normal, up) < 0.0) normal = -normal;
-  vec3 colour = planet_colour(normal, up, v_ground, v_relative, horizon_light(v_tile.xy, v_tile.z));
+  vec3 colour = planet_colour(normal, up, v_ground, v_relative, air.sun, horizon_light(v_tile.xy, v_tile.z));
   diffuse = max(dot(normal, frame.sun_direction), 0.0);
 #else
   vec2 slope = tile_height_step(v_tile) / v_spacing;
@@ -46,16 +48,16 @@ void main() {
     // Water: coloured by depth, Fresnel reflection of the sky (as water.frag.glsl).
     float depth = frame.sea_level - v_ground;
     vec3 body = mix(vec3(0.10, 0.42, 0.46), vec3(0.02, 0.10, 0.22), 1.0 - exp(-depth / 40.0));
-    colour = water_surface(body, normalize(-v_relative), vec3(0.0, 1.0, 0.0), v_relative);
+    colour = water_surface(body, normalize(-v_relative), vec3(0.0, 1.0, 0.0), air.sun);
   } else
 #endif
   {
-    colour = lit_ground(ground_colour(v_ground, normal.y), normal, v_relative, horizon_light(v_tile.xy, v_tile.z), diffuse);
+    colour = lit_ground(ground_colour(v_ground, normal.y), normal, air.sun, horizon_light(v_tile.xy, v_tile.z), diffuse);
   }
 #endif
 #if RELIEF_SHOW_LEVELS
   colour = mix(colour, level_colour(v_level, frame.max_level, diffuse), 0.6);
 #endif
-  out_colour = display(apply_fog(colour, v_relative), 1.0);  // positions are eye-relative
+  out_colour = display(through_air(colour, air), 1.0);
 #endif
 }

@@ -6,6 +6,8 @@
 #include "surface_common.glsl"
 #include "tessellation.glsl"
 #include "patch_levels.glsl"
+#include "lighting.glsl"
+#include "air_patch_out.glsl"
 
 layout(vertices = 4) out;
 in vec2 vs_grid[];
@@ -69,6 +71,7 @@ bool patch_hidden(SurfaceTile tile, SurfacePoint p[4]) {
 
 void main() {
   tc_grid[gl_InvocationID] = vs_grid[gl_InvocationID];
+  pass_corner_air(surface_point(tiles[vs_tile[gl_InvocationID]], vs_grid[gl_InvocationID], 0.0, false).relative);
   if (gl_InvocationID != 0) return;
   tc_tile = vs_tile[0];
   SurfaceTile tile = tiles[tc_tile];

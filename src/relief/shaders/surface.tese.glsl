@@ -2,6 +2,9 @@
 // Places a tile vertex: inside [0, 1] on the surface; in the skirt ring, on the tile's edge lowered by
 // the skirt depth, a curtain that hides the gaps where a tile meets a coarser neighbour.
 #include "surface_common.glsl"
+#include "lighting.glsl"
+#include "air_out.glsl"
+#include "air_patch_in.glsl"
 
 layout(quads, fractional_even_spacing, cw) in;
 in vec2 tc_grid[];
@@ -37,5 +40,6 @@ void main() {
 #else
   v_spacing = tile_spacing(tile);
 #endif
+  pass_patch_air(t);
   gl_Position = frame.view_projection * vec4(v_relative, 1.0);
 }

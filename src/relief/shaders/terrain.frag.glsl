@@ -4,6 +4,7 @@
 #include "terrain_common.glsl"
 
 #include "ground.glsl"
+#include "air_in.glsl"
 
 in vec3 v_world;
 out vec4 out_colour;
@@ -61,15 +62,16 @@ void main() {
   mask = log(max(mask, 1e-30)) * 0.43429448;  // log10
 #endif
   float t = clamp((mask - u_mask_range.x) / max(u_mask_range.y - u_mask_range.x, 1e-30), 0.0, 1.0);
-  albedo = mix(albedo, mask_ramp(t), 0.85);
+  albedo = mix(albedo, albedo_from_display(mask_ramp(t)), 0.85);
 #endif
   float diffuse;
-  vec3 lit = lit_ground(albedo, normal, v_world - frame.eye, horizon_light(horizon_uv(v_world.xz), 0.0), diffuse);
+  Air air = vertex_air();
+  vec3 lit = lit_ground(albedo, normal, air.sun, horizon_light(horizon_uv(v_world.xz), 0.0), diffuse);
 #ifdef RELIEF_TESSELLATED
 #if RELIEF_SHOW_LEVELS
   lit = mix(lit, level_colour(v_level, frame.max_level, diffuse), 0.6);
 #endif
 #endif
-  out_colour = display(apply_fog(lit, v_world - frame.eye), 1.0);
+  out_colour = display(through_air(lit, air), 1.0);
 #endif
 }

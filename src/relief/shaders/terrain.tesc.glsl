@@ -5,6 +5,7 @@
 #include "terrain_common.glsl"
 #include "tessellation.glsl"
 #include "patch_levels.glsl"
+#include "air_patch_out.glsl"
 
 layout(vertices = 4) out;
 in vec2 vs_grid[];
@@ -21,6 +22,7 @@ vec3 corner_world(vec2 grid) {
 
 void main() {
   tc_grid[gl_InvocationID] = vs_grid[gl_InvocationID];
+  pass_corner_air(corner_world(vs_grid[gl_InvocationID]) - frame.eye);
   if (gl_InvocationID != 0) return;
   // Corners 0 (0, 0), 1 (1, 0), 2 (1, 1), 3 (0, 1) in (u, v); outer level k is the edge u = 0, v = 0,
   // u = 1, v = 1 for k = 0, 1, 2, 3.

@@ -2,6 +2,8 @@
 // Places each tessellated vertex by bilinear interpolation of the patch corners in grid units (so a
 // shared edge gives both patches the same points) and lifts it by the height map.
 #include "terrain_common.glsl"
+#include "air_out.glsl"
+#include "air_patch_in.glsl"
 
 layout(quads, fractional_even_spacing, cw) in;
 in vec2 tc_grid[];
@@ -16,5 +18,6 @@ void main() {
   float height = textureLod(u_heightmap, heightmap_uv(world_xz), 0.0).r * frame.height_scale;
   v_world = vec3(world_xz.x, height, world_xz.y);
   v_level = tc_level;
+  pass_patch_air(u);
   gl_Position = frame.view_projection * vec4(v_world, 1.0);
 }

@@ -1,6 +1,7 @@
 #version 450 core
 // Water coloured by depth (from the height map), with Fresnel reflection of the sky and a sun glint.
 #include "terrain_common.glsl"
+#include "air_in.glsl"
 
 in vec3 v_world;
 out vec4 out_colour;
@@ -13,7 +14,8 @@ void main() {
   vec3 body = mix(shallow, deep, 1.0 - exp(-depth / 40.0));
   vec3 view = normalize(frame.eye - v_world);
   float fresnel = 0.02 + 0.98 * pow(1.0 - max(view.y, 0.0), 5.0);
-  vec3 colour = water_surface(body, view, vec3(0.0, 1.0, 0.0), v_world - frame.eye);
+  Air air = vertex_air();
+  vec3 colour = water_surface(body, view, vec3(0.0, 1.0, 0.0), air.sun);
   float alpha = clamp(0.55 + depth / 30.0, 0.0, 0.97);
-  out_colour = display(apply_fog(colour, v_world - frame.eye), mix(alpha, 1.0, fresnel));
+  out_colour = display(through_air(colour, air), mix(alpha, 1.0, fresnel));
 }
