@@ -75,7 +75,7 @@ void main() {
 )";
   const gl::ShaderLibrary library(folder.path);
   const gl::Program program(library, {{GL_COMPUTE_SHADER, "rule.comp.glsl"}});
-  const render::TessellationRule rule{612.5f, 5.0f, 64.0f};
+  render::TessellationRule rule{612.5f, 5.0f, 64.0f};
   render::Camera camera;
   camera.position = {100.0f, 300.0f, 200.0f};
   camera.yaw_deg = 40.0f;
@@ -94,7 +94,11 @@ void main() {
   }
   gl::Buffer input{std::span<const float>(packed)};
   gl::Buffer output(count * 2 * sizeof(float), nullptr);
+  rule.view_projection = camera.projection(1.5f) * camera.view();
+  rule.viewport_px = {960.0f, 640.0f};
   render::gpu::FrameUniforms uniforms{};
+  uniforms.view_projection = rule.view_projection;
+  uniforms.viewport_px = rule.viewport_px;
   uniforms.pixels_per_radian = rule.pixels_per_radian;
   uniforms.target_edge_px = rule.target_edge_px;
   uniforms.max_level = rule.max_level;

@@ -32,6 +32,7 @@ gpu::FrameUniforms frame_uniforms(const FrameDesc& desc) {
   u.pixels_per_radian = desc.viewport_height / (2.0f * std::tan(glm::radians(desc.fov_deg) * 0.5f));
   u.target_edge_px = desc.target_edge_px;
   u.max_level = desc.max_level;
+  u.viewport_px = glm::vec2(desc.viewport_width, desc.viewport_height);
   const glm::vec3 centre =
       desc.planet_centre
           ? *desc.planet_centre
@@ -43,10 +44,10 @@ gpu::FrameUniforms frame_uniforms(const FrameDesc& desc) {
   return u;
 }
 
-float bound_viewport_height() {
+glm::vec2 bound_viewport_size() {
   GLint viewport[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, viewport);
-  return static_cast<float>(viewport[3]);
+  return {static_cast<float>(viewport[2]), static_cast<float>(viewport[3])};
 }
 
 FrameBlock::FrameBlock() : buffer_(gl::Buffer::dynamic(sizeof(gpu::FrameUniforms))) {}

@@ -22,6 +22,7 @@ struct FrameDesc {
   float target_edge_px = 6.0f;
   float max_level = 64.0f;
   float viewport_height = 720.0f;  // pixels
+  float viewport_width = 1280.0f;
   // The planet under the atmosphere: its radius and its centre from the eye; without, the flat
   // terrain's Earth-sized one straight below the eye (its height eye.y + eye_height).
   double planet_radius_m = 6360000.0;
@@ -32,8 +33,8 @@ struct FrameDesc {
 // ground bands worked out once on the CPU.
 gpu::FrameUniforms frame_uniforms(const FrameDesc& desc);
 
-// The height of the viewport bound now, for FrameDesc::viewport_height.
-float bound_viewport_height();
+// The size of the viewport bound now, for FrameDesc::viewport_width and viewport_height.
+glm::vec2 bound_viewport_size();
 
 // The frame's uniform block on the GPU: set() writes it and binds it at RELIEF_BLOCK_FRAME, where every
 // pass of the frame reads it (frame_block.glsl). Each renderer owns one and sets it at the start of its

@@ -5,11 +5,13 @@
 // two languages cannot drift apart; the asserts below check that C++ lays them out as std430/std140 do.
 #include <cstddef>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 namespace relief::render::gpu {
 
+using vec2 = glm::vec2;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using ivec4 = glm::ivec4;
@@ -27,6 +29,7 @@ static_assert(offsetof(FrameUniforms, sea_level) == 256 && offsetof(FrameUniform
 static_assert(offsetof(FrameUniforms, beach_height) == 272 && offsetof(FrameUniforms, rock_slope_cos) == 284);
 static_assert(offsetof(FrameUniforms, pixels_per_radian) == 288);
 static_assert(offsetof(FrameUniforms, planet_centre) == 304 && offsetof(FrameUniforms, bottom_radius) == 316);
-static_assert(offsetof(FrameUniforms, exposure) == 332 && sizeof(FrameUniforms) == 336);
+static_assert(offsetof(FrameUniforms, exposure) == 332 && offsetof(FrameUniforms, viewport_px) == 336);
+static_assert(sizeof(FrameUniforms) == 352);
 
 }  // namespace relief::render::gpu

@@ -254,7 +254,9 @@ void PlanetTerrain::draw(const Frame& frame) {
   desc.fov_deg = camera.fov_deg;
   desc.target_edge_px = settings_.target_edge_px;
   desc.max_level = static_cast<float>(surface_.max_level());
-  desc.viewport_height = bound_viewport_height();
+  const glm::vec2 viewport = bound_viewport_size();
+  desc.viewport_width = viewport.x;
+  desc.viewport_height = viewport.y;
   desc.planet_radius_m = planet_.radius;
   desc.planet_centre = glm::vec3(-frame.eye);
   frame_block_.set(frame_uniforms(desc));

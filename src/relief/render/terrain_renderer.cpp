@@ -270,8 +270,13 @@ void TerrainRenderer::draw(const Frame& frame) {
   desc.fog_distance = frame.window.extent;
   desc.fov_deg = frame.camera.fov_deg;
   desc.target_edge_px = frame.lod.target_edge_px;
-  desc.max_level = static_cast<float>(max_tess_level_);
-  desc.viewport_height = bound_viewport_height();
+  // No finer than the height map's samples along a patch's edge: vertices between samples add nothing
+  // the bilinear surface does not already show (and close up they were most of the triangles).
+  desc.max_level = static_cast<float>(std::clamp(
+      (frame.heightmap->width() - 1) / std::max(frame.lod.patches, 1), 1, std::max(max_tess_level_, 1)));
+  const glm::vec2 viewport = bound_viewport_size();
+  desc.viewport_width = viewport.x;
+  desc.viewport_height = viewport.y;
   frame_block_.set(frame_uniforms(desc));
   if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
 

@@ -10,7 +10,15 @@ float tessellation_edge_level(const glm::vec3& a, const glm::vec3& b, const glm:
   const glm::vec3 middle = (a + b) * 0.5f;
   const float size = glm::length(b - a);
   const float distance = std::max(glm::length(middle - eye), size * 0.5f);
-  const float pixels = size / distance * rule.pixels_per_radian;
+  const float sphere_pixels = size / distance * rule.pixels_per_radian;
+  const glm::vec4 clip_a = rule.view_projection * glm::vec4(a, 1.0f),
+                  clip_b = rule.view_projection * glm::vec4(b, 1.0f);
+  float pixels = sphere_pixels;
+  if (clip_a.w > 0.0f && clip_b.w > 0.0f) {
+    const glm::vec2 on_screen =
+        (glm::vec2(clip_a) / clip_a.w - glm::vec2(clip_b) / clip_b.w) * 0.5f * rule.viewport_px;
+    pixels = std::max(glm::length(on_screen), tessellation_sphere_floor * sphere_pixels);
+  }
   return std::clamp(pixels / rule.target_edge_px, 1.0f, rule.max_level);
 }
 

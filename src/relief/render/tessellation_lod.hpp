@@ -2,6 +2,7 @@
 
 #include <array>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <vector>
@@ -14,10 +15,16 @@ struct TessellationRule {
   float pixels_per_radian = 1.0f;  // viewport height / (2 tan(fov / 2))
   float target_edge_px = 8.0f;     // wanted on-screen length of a tessellated edge
   float max_level = 64.0f;
+  glm::mat4 view_projection{1.0f};
+  glm::vec2 viewport_px{1.0f, 1.0f};
 };
 
-// The edge seen as a sphere of its length around its midpoint: its size in pixels over the target, in
-// [1, max_level]. Symmetric in a and b.
+// The share of the edge's size as a sphere that its projected length never falls below.
+inline constexpr float tessellation_sphere_floor = 0.25f;
+
+// The edge's length on screen (both ends projected), at least tessellation_sphere_floor of its size as
+// a sphere of its length around its midpoint (alone where an end is behind the eye), in pixels over
+// the target, in [1, max_level]. Symmetric in a and b.
 float tessellation_edge_level(const glm::vec3& a, const glm::vec3& b, const glm::vec3& eye,
                               const TessellationRule& rule);
 

@@ -150,6 +150,10 @@ void TiledSurface::draw(const Draw& draw) {
   gl::check_errors("tiled surface drawing");
 }
 
+int TiledSurface::max_level() const {
+  return std::clamp((settings_.tile_samples - 1) / settings_.patches_per_tile, 1, max_level_);
+}
+
 std::size_t TiledSurface::memory_bytes() const {
   const auto side = static_cast<std::size_t>(settings_.tile_samples + 2);
   return tiles_.memory_bytes() + settings_.capacity * side * side * (8 + 2);

@@ -96,7 +96,9 @@ class TiledSurface {
   std::size_t last_triangle_count() const { return last_triangle_count_; }
   // The tiles' heights, horizons (8 bytes a sample) and light maps (2 bytes) on the GPU.
   std::size_t memory_bytes() const;
-  int max_level() const { return max_level_; }
+  // The tessellation level limit: the driver's, or the samples along a patch's edge if fewer, since
+  // vertices between samples add nothing the bilinear surface does not already show.
+  int max_level() const;
   // A ready tile's samples, apron included (waits for the GPU); throws relief::Error if not resident.
   HeightField read_tile(const TileKey& key) const;
   // A ready tile's (lowest, highest) sample (waits for the GPU), or nothing.

@@ -38,6 +38,8 @@ layout(std140, binding = RELIEF_BLOCK_FRAME) uniform FrameUniforms {
   float atmosphere_scale;   // the air's layer heights relative to Earth's (thinner on small planets)
   float haze;               // aerosol (Mie) density relative to a clear day
   float exposure;           // multiplies the radiance before tone mapping
+  vec2 viewport_px;         // the viewport's width and height (tessellation.glsl's projected lengths)
+  vec2 unused_end;
 #ifdef __cplusplus
 };
 #else
