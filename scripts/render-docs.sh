@@ -57,6 +57,14 @@ for snow in 200 400 1000; do render "snow-height-$snow" "{\"shading\": {\"snow_h
 for slope in 30 48 80; do render "rock-slope-$slope" "{\"shading\": {\"rock_slope_deg\": $slope}}"; done
 for scale in 0.5 1 2; do render "height-scale-$scale" "{\"shading\": {\"height_scale\": $scale}}"; done
 for fog in 0 0.35 1.5; do render "fog-$fog" "{\"shading\": {\"fog_density\": $fog}}"; done
+# Light and sky (docs/manual.md "Light, shadows and sky"): each effect off and on under a low sun.
+low_sun='"sun_elevation_deg": 12, "sun_azimuth_deg": 250'
+render "light-all-off" "{\"shading\": {$low_sun, \"shadows\": false, \"ambient_occlusion\": false, \"atmosphere\": false}}"
+render "light-shadows" "{\"shading\": {$low_sun, \"ambient_occlusion\": false, \"atmosphere\": false}}"
+render "light-ambient-occlusion" "{\"shading\": {$low_sun, \"shadows\": false, \"atmosphere\": false}}"
+render "light-all-on" "{\"shading\": {$low_sun}}"
+for ev in -1 0 1; do render "exposure-$ev" "{\"shading\": {\"exposure_ev\": $ev}}"; done
+for elevation in 2 10 45; do render "atmosphere-sun-$elevation" "{\"shading\": {\"sun_elevation_deg\": $elevation}}" --pitch 8 --distance 0.6; done
 render "lod-grid" '{}' --samples 1
 render "lod-tess" '{"lod": {"mode": "tess"}}' --samples 1
 render "lod-levels" '{"lod": {"mode": "tess"}}' --samples 1 --show-levels

@@ -99,8 +99,8 @@ void set_atmosphere(gpu::FrameUniforms& frame, double radius_m, const glm::vec3&
   frame.top_radius = static_cast<float>(radius_km + 100.0 * scale);
   frame.atmosphere_scale = static_cast<float>(scale);
   // The fog density of the classic look becomes aerosols: 0.35 (the default) a hazy summer day, about
-  // twenty times a clear day's near the ground, thinning with their 1.2 km scale height.
-  frame.haze = 1.0f + 60.0f * std::max(fog_density, 0.0f);
+  // ten times a clear day's near the ground, thinning with their 1.2 km scale height.
+  frame.haze = 1.0f + 25.0f * std::max(fog_density, 0.0f);
   // Radiance is in units of the sun's irradiance: sunlit grass near 0.03, exposed to the middle of the
   // tone curve.
   frame.exposure = 8.0f * std::exp2(exposure_ev);
