@@ -157,7 +157,7 @@ TEST_F(GlTest, ALowSunReddensTheLight) {
 }
 
 // A still frame makes no tables; moving the sun makes the sky view again, not the transmittance;
-// more haze makes both.
+// more haze makes both; the air volume follows the camera (and is left out where not asked for).
 TEST_F(GlTest, AtmosphereTablesAreMadeOnlyWhenTheAirOrTheViewChange) {
   render::Atmosphere atmosphere(shaders());
   render::FrameBlock block;
@@ -168,10 +168,16 @@ TEST_F(GlTest, AtmosphereTablesAreMadeOnlyWhenTheAirOrTheViewChange) {
   atmosphere.prepare(block.uniforms());
   EXPECT_EQ(atmosphere.transmittance_builds(), 1);
   EXPECT_EQ(atmosphere.sky_view_builds(), 1);
-  desc.eye.x = 900.0f;  // across flat ground: the same sky
+  EXPECT_EQ(atmosphere.air_volume_builds(), 1);
+  desc.eye.x = 900.0f;  // across flat ground: the same sky, the air volume again
   block.set(render::frame_uniforms(desc));
   atmosphere.prepare(block.uniforms());
   EXPECT_EQ(atmosphere.sky_view_builds(), 1);
+  EXPECT_EQ(atmosphere.air_volume_builds(), 2);
+  desc.eye.x = 1800.0f;
+  block.set(render::frame_uniforms(desc));
+  atmosphere.prepare(block.uniforms(), false);
+  EXPECT_EQ(atmosphere.air_volume_builds(), 2);
   desc.shading.sun_elevation_deg = 10.0f;
   block.set(render::frame_uniforms(desc));
   atmosphere.prepare(block.uniforms());

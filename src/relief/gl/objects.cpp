@@ -69,7 +69,12 @@ Texture::Texture(const TextureDesc& desc) : desc_(desc) {
     throw Error("texture size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
                 " must be positive");
   }
-  if (desc.layers > 0) {
+  if (desc.layers > 0 && desc.depth > 0) throw Error("a texture is an array or 3D, not both");
+  if (desc.depth > 0) {
+    glCreateTextures(GL_TEXTURE_3D, 1, &id_);
+    glTextureStorage3D(id_, 1, desc.internal_format, desc.width, desc.height, desc.depth);
+    glTextureParameteri(id_, GL_TEXTURE_WRAP_R, static_cast<GLint>(desc.wrap));
+  } else if (desc.layers > 0) {
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &id_);
     glTextureStorage3D(id_, 1, desc.internal_format, desc.width, desc.height, desc.layers);
   } else {
@@ -98,7 +103,7 @@ Texture& Texture::operator=(Texture&& other) noexcept {
 }
 
 void Texture::upload(GLenum format, GLenum type, const void* pixels) {
-  if (desc_.layers > 0) throw Error("Texture::upload fills 2D textures only");
+  if (desc_.layers > 0 || desc_.depth > 0) throw Error("Texture::upload fills 2D textures only");
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(id_, 0, 0, 0, desc_.width, desc_.height, format, type, pixels);
 }

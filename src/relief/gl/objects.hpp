@@ -100,6 +100,7 @@ struct TextureDesc {
   GLenum mag_filter = GL_LINEAR;
   GLenum wrap = GL_CLAMP_TO_EDGE;
   int layers = 0;  // > 0: a 2D array texture of this many layers
+  int depth = 0;   // > 0: a 3D texture this deep (layers must be 0)
 };
 
 class Texture {

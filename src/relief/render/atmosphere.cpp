@@ -8,6 +8,14 @@
 namespace relief::render {
 
 namespace {
+gl::TextureDesc volume_desc() {
+  gl::TextureDesc desc;
+  desc.internal_format = GL_RGBA16F;
+  desc.width = desc.height = 32;
+  desc.depth = 32;
+  return desc;
+}
+
 gl::TextureDesc table_desc(int width, int height) {
   gl::TextureDesc desc;
   desc.internal_format = GL_RGBA16F;
@@ -23,9 +31,12 @@ Atmosphere::Atmosphere(const gl::ShaderLibrary& library)
       transmittance_(table_desc(256, 64)),
       sky_view_(table_desc(192, 108)),
       background_view_(table_desc(192, 108)),
+      air_program_(library, {{GL_COMPUTE_SHADER, "atmosphere_air.comp.glsl"}}),
+      air_transmittance_(volume_desc()),
+      air_in_scattered_(volume_desc()),
       sky_ambient_(table_desc(1, 1)) {}
 
-void Atmosphere::prepare(const gpu::FrameUniforms& frame) {
+void Atmosphere::prepare(const gpu::FrameUniforms& frame, bool air_volume) {
   const float air[4] = {frame.bottom_radius, frame.top_radius, frame.atmosphere_scale, frame.haze};
   if (!std::equal(std::begin(air), std::end(air), std::begin(air_))) {
     const gl::Program& program = transmittance_program_.program();
@@ -62,7 +73,23 @@ void Atmosphere::prepare(const gpu::FrameUniforms& frame) {
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     std::copy(std::begin(view), std::end(view), std::begin(view_));
     sky_view_valid_ = true;
+    air_valid_ = false;
     ++sky_view_builds_;
+  }
+  // The air volume follows the camera: made again when the view, the eye or its reach change.
+  if (air_volume && (!air_valid_ || frame.view_projection != air_frame_.view_projection ||
+                     frame.eye != air_frame_.eye || frame.air_distance != air_frame_.air_distance)) {
+    transmittance_.bind(RELIEF_UNIT_TRANSMITTANCE);
+    sky_view_.bind(RELIEF_UNIT_SKY_VIEW);
+    const gl::Program& volume = air_program_.program();
+    glBindImageTexture(0, air_transmittance_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(1, air_in_scattered_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    volume.use();
+    glDispatchCompute(32 / 4, 32 / 4, 32 / 4);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    air_frame_ = frame;
+    air_valid_ = true;
+    ++air_volume_builds_;
   }
   bind();
   gl::check_errors("atmosphere tables");
@@ -73,18 +100,23 @@ void Atmosphere::bind() const {
   sky_view_.bind(RELIEF_UNIT_SKY_VIEW);
   sky_ambient_.bind(RELIEF_UNIT_SKY_AMBIENT);
   background_view_.bind(RELIEF_UNIT_BACKGROUND_VIEW);
+  air_transmittance_.bind(RELIEF_UNIT_AIR_TRANSMITTANCE);
+  air_in_scattered_.bind(RELIEF_UNIT_AIR_IN_SCATTERED);
 }
 
 bool Atmosphere::reload_shaders() {
   const bool transmittance = transmittance_program_.reload_if_changed();
   const bool sky = sky_programs_.reload_if_changed();
+  const bool air = air_program_.reload_if_changed();
   if (transmittance) air_[0] = -1.0f;
   if (sky) sky_view_valid_ = false;
-  return transmittance || sky;
+  if (air) air_valid_ = false;
+  return transmittance || sky || air;
 }
 
 std::string Atmosphere::shader_error() const {
   if (std::string error = transmittance_program_.last_error(); !error.empty()) return error;
+  if (std::string error = air_program_.last_error(); !error.empty()) return error;
   return sky_programs_.last_error();
 }
 

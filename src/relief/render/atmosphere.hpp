@@ -16,13 +16,15 @@ namespace relief::render {
 class Atmosphere {
  public:
   explicit Atmosphere(const gl::ShaderLibrary& library);
-  void prepare(const gpu::FrameUniforms& frame);
+  // `air_volume`: make the frame's air volume too (for RELIEF_AIR_VOLUME 1 surfaces).
+  void prepare(const gpu::FrameUniforms& frame, bool air_volume = true);
   void bind() const;
   bool reload_shaders();
   std::string shader_error() const;
   // Tables made so far (for tests: a still frame makes none).
   int transmittance_builds() const { return transmittance_builds_; }
   int sky_view_builds() const { return sky_view_builds_; }
+  int air_volume_builds() const { return air_volume_builds_; }
 
  private:
   gl::ReloadableProgram transmittance_program_;
@@ -30,6 +32,11 @@ class Atmosphere {
   gl::Texture transmittance_;
   gl::Texture sky_view_;
   gl::Texture background_view_;  // the sky view and the far ground below the horizon (the background)
+  gl::ReloadableProgram air_program_;
+  gl::Texture air_transmittance_;  // the frame's air volume (atmosphere_air.comp.glsl)
+  gl::Texture air_in_scattered_;
+  gpu::FrameUniforms air_frame_{};  // what the air volume was made for
+  bool air_valid_ = false;
   gl::Texture sky_ambient_;
   // What the tables were made for.
   float air_[4] = {-1.0f, -1.0f, -1.0f, -1.0f};  // bottom, top, scale, haze
@@ -37,6 +44,7 @@ class Atmosphere {
   bool sky_view_valid_ = false;
   int transmittance_builds_ = 0;
   int sky_view_builds_ = 0;
+  int air_volume_builds_ = 0;
 };
 
 // The atmosphere's part of a frame block: a planet of `radius_m` metres whose centre is at

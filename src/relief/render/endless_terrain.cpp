@@ -95,6 +95,7 @@ void EndlessTerrain::draw(const Frame& frame) {
   desc.eye_height = static_cast<float>(frame.eye.y);
   desc.shading = frame.shading;
   desc.fog_distance = frame.fog_distance;
+  desc.air_distance = camera.far_plane;
   desc.fov_deg = camera.fov_deg;
   desc.target_edge_px = settings_.target_edge_px;
   desc.max_level = static_cast<float>(surface_.max_level());

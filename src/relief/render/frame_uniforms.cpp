@@ -33,6 +33,7 @@ gpu::FrameUniforms frame_uniforms(const FrameDesc& desc) {
   u.target_edge_px = desc.target_edge_px;
   u.max_level = desc.max_level;
   u.viewport_px = glm::vec2(desc.viewport_width, desc.viewport_height);
+  u.air_distance = desc.air_distance;
   const glm::vec3 centre =
       desc.planet_centre
           ? *desc.planet_centre

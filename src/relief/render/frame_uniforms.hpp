@@ -26,6 +26,7 @@ struct FrameDesc {
   // The planet under the atmosphere: its radius and its centre from the eye; without, the flat
   // terrain's Earth-sized one straight below the eye (its height eye.y + eye_height).
   double planet_radius_m = 6360000.0;
+  float air_distance = 20000.0f;  // metres the frame's air volume reaches: the far plane
   std::optional<glm::vec3> planet_centre;
 };
 

@@ -251,6 +251,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   desc.view_projection = camera.projection(frame.aspect) * view;
   desc.shading = planet_bands(frame.shading);
   desc.fog_distance = static_cast<float>(std::max(altitude * 20.0, 4096.0));
+  desc.air_distance = camera.far_plane;
   desc.fov_deg = camera.fov_deg;
   desc.target_edge_px = settings_.target_edge_px;
   desc.max_level = static_cast<float>(surface_.max_level());
@@ -260,7 +261,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   desc.planet_radius_m = planet_.radius;
   desc.planet_centre = glm::vec3(-frame.eye);
   frame_block_.set(frame_uniforms(desc));
-  if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
+  if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms(), false);
 
   PipelineState state;  // skirts are seen from both sides: no culling
   state.wireframe = frame.wireframe;
@@ -272,6 +273,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   draw.shadows = frame.shading.shadows;
   draw.ambient_occlusion = frame.shading.ambient_occlusion;
   draw.atmosphere = frame.shading.atmosphere;
+  draw.air_volume = false;
   draw.sun_direction = sun_direction(frame.shading);
   draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.cull;

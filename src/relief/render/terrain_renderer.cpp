@@ -247,10 +247,11 @@ std::string ground_defines(bool wireframe) {
   return gl::shader_defines({{"RELIEF_WIREFRAME", wireframe ? 1 : 0}});
 }
 
-std::string light_defines(const ShadingSettings& shading) {
+std::string light_defines(const ShadingSettings& shading, bool air_volume) {
   return gl::shader_defines({{"RELIEF_SHADOWS", shading.shadows ? 1 : 0},
                              {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0},
-                             {"RELIEF_ATMOSPHERE", shading.atmosphere ? 1 : 0}});
+                             {"RELIEF_ATMOSPHERE", shading.atmosphere ? 1 : 0},
+                             {"RELIEF_AIR_VOLUME", air_volume ? 1 : 0}});
 }
 
 ShadingSettings planet_bands(ShadingSettings shading) {
@@ -268,6 +269,7 @@ void TerrainRenderer::draw(const Frame& frame) {
   desc.eye = frame.camera.position;
   desc.shading = frame.shading;
   desc.fog_distance = frame.window.extent;
+  desc.air_distance = frame.camera.far_plane;
   desc.fov_deg = frame.camera.fov_deg;
   desc.target_edge_px = frame.lod.target_edge_px;
   // No finer than the height map's samples along a patch's edge: vertices between samples add nothing

@@ -122,7 +122,8 @@ void draw_background(const gl::Program& program, const gl::VertexArray& empty_ar
 std::string ground_defines(bool wireframe);
 // The lighting's switches from the shading settings: RELIEF_SHADOWS and RELIEF_AMBIENT_OCCLUSION
 // (horizon.glsl), RELIEF_ATMOSPHERE (lighting.glsl).
-std::string light_defines(const ShadingSettings& shading);
+// RELIEF_AIR_VOLUME: surfaces read the air from the frame's volume (Atmosphere::prepare made it).
+std::string light_defines(const ShadingSettings& shading, bool air_volume = true);
 
 // Each of `draws` (patches of 4 vertices) as one instanced draw of `instances`: the tiles' patches in
 // draws small enough for Mesa's 16-bit tessellator output (tessellation_lod.hpp); gl_InstanceID is the

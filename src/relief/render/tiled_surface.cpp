@@ -132,7 +132,8 @@ void TiledSurface::draw(const Draw& draw) {
                                         {"RELIEF_CULL", draw.cull ? 1 : 0},
                                         {"RELIEF_SHADOWS", draw.shadows ? 1 : 0},
                                         {"RELIEF_AMBIENT_OCCLUSION", draw.ambient_occlusion ? 1 : 0},
-                                        {"RELIEF_ATMOSPHERE", draw.atmosphere ? 1 : 0}}));
+                                        {"RELIEF_ATMOSPHERE", draw.atmosphere ? 1 : 0},
+                                        {"RELIEF_AIR_VOLUME", draw.air_volume ? 1 : 0}}));
   program.set("u_tile_samples", settings_.tile_samples);
   if (draw.set_uniforms) draw.set_uniforms(program);
   tiles_.bind();

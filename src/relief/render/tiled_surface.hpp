@@ -74,7 +74,9 @@ class TiledSurface {
     bool count_triangles = false;
     bool shadows = true;            // from the tiles' horizons
     bool ambient_occlusion = true;  // from the tiles' horizons
-    bool atmosphere = true;  // lighting.glsl's physically based atmosphere (its tables bound by the caller)
+    bool atmosphere = true;
+    bool air_volume = true;  // the air from the frame's volume (the planet works it out per vertex)  //
+                             // lighting.glsl's physically based atmosphere (its tables bound by the caller)
     glm::vec3 sun_direction{0.0f, 1.0f, 0.0f};  // towards the sun: the tiles' light maps follow it
     float height_scale = 1.0f;
     // Uniforms of the policy's geometry (the planet's centre, say), set on the program before the draw.

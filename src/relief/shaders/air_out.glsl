@@ -11,4 +11,4 @@ void pass_air_value(Air air) {
   v_air_sun = air.sun;
 }
 
-void pass_air(vec3 to_point) { pass_air_value(air_at(to_point)); }
+void pass_air(vec3 to_point) { pass_air_value(surface_air(to_point)); }

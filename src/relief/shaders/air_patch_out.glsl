@@ -6,7 +6,7 @@ out vec3 tc_air_in_scattered[];
 out vec3 tc_air_sun[];
 
 void pass_corner_air(vec3 to_point) {
-  Air air = air_at(to_point);
+  Air air = surface_air(to_point);
   tc_air_transmittance[gl_InvocationID] = air.transmittance;
   tc_air_in_scattered[gl_InvocationID] = air.in_scattered;
   tc_air_sun[gl_InvocationID] = air.sun;

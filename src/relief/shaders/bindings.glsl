@@ -15,6 +15,8 @@
 #define RELIEF_UNIT_SKY_VIEW 9       // atmosphere.glsl: the sky's radiance around the eye, this frame
 #define RELIEF_UNIT_SKY_AMBIENT 10   // atmosphere.glsl: the sky's irradiance on level ground, 1 x 1
 #define RELIEF_UNIT_BACKGROUND_VIEW 11  // atmosphere.glsl: the sky view with the far ground under it
+#define RELIEF_UNIT_AIR_TRANSMITTANCE 12  // lighting.glsl: the air volume of this frame, transmittance
+#define RELIEF_UNIT_AIR_IN_SCATTERED 13   // and the light scattered in
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch

@@ -39,7 +39,8 @@ layout(std140, binding = RELIEF_BLOCK_FRAME) uniform FrameUniforms {
   float haze;               // aerosol (Mie) density relative to a clear day
   float exposure;           // multiplies the radiance before tone mapping
   vec2 viewport_px;         // the viewport's width and height (tessellation.glsl's projected lengths)
-  vec2 unused_end;
+  float air_distance;       // metres the air volume reaches (the far plane): atmosphere_air.comp.glsl
+  float unused_end;
 #ifdef __cplusplus
 };
 #else

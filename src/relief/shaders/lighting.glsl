@@ -105,6 +105,36 @@ Air air_at(vec3 to_point) {
 
 vec3 through_air(vec3 colour, Air air) { return colour * air.transmittance + air.in_scattered; }
 
+const ivec3 air_volume_size = ivec3(32, 32, 32);
+
+// RELIEF_AIR_VOLUME 1 (with the atmosphere): surfaces read their air from the frame's air volume. The
+// planet leaves it 0: seen from orbit its ground lies in the last few of the volume's slices, far apart,
+// where the air changes most; it works the air out at its (few, coarse) vertices instead.
+#if RELIEF_ATMOSPHERE && RELIEF_AIR_VOLUME && !defined(RELIEF_AIR_VOLUME_PASS)
+layout(binding = RELIEF_UNIT_AIR_TRANSMITTANCE) uniform sampler3D u_air_transmittance;
+layout(binding = RELIEF_UNIT_AIR_IN_SCATTERED) uniform sampler3D u_air_in_scattered;
+#endif
+
+// The air at `to_point` as the stages that place vertices need it: with the atmosphere read from the
+// frame's air volume (atmosphere_air.comp.glsl) where the point projects, the sunlight worked out (one
+// table read); without, air_at (a few operations).
+Air surface_air(vec3 to_point) {
+#if RELIEF_ATMOSPHERE && RELIEF_AIR_VOLUME && !defined(RELIEF_AIR_VOLUME_PASS)
+  vec4 clip = frame.view_projection * vec4(to_point + frame.eye, 1.0);
+  vec2 screen = clip.w > 0.0 ? clamp(clip.xy / clip.w * 0.5 + 0.5, 0.0, 1.0) : vec2(0.5);
+  float depth = sqrt(clamp(length(to_point) / frame.air_distance, 0.0, 1.0));
+  // Texel centres hold (i + 0.5) / 32 of the slice, whose distance is that squared.
+  vec3 uvw = vec3(screen, depth);
+  Air air;
+  air.transmittance = textureLod(u_air_transmittance, uvw, 0.0).rgb;
+  air.in_scattered = textureLod(u_air_in_scattered, uvw, 0.0).rgb;
+  air.sun = sun_light(to_point);
+  return air;
+#else
+  return air_at(to_point);
+#endif
+}
+
 // Aerial perspective worked out here, per fragment (where no vertex stage can: the sky's far ground).
 vec3 apply_fog(vec3 colour, vec3 to_point) { return through_air(colour, air_at(to_point)); }
 
