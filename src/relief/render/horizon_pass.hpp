@@ -26,8 +26,11 @@ class HorizonPass {
     float spacing = 1.0f;  // metres between source samples
     int stride = 1;        // source samples per output sample; `out` is (side - 1) / stride + 1 across
   };
-  // The window's height map (bound to RELIEF_UNIT_HEIGHTMAP) into layers [layer, layer + 1] of `out`.
-  void run(const gl::Texture& heightmap, const Source& source, const gl::Texture& out, int layer);
+  // The window's height map (bound to RELIEF_UNIT_HEIGHTMAP) into layers [layer, layer + 1] of `out`:
+  // directions [first, first + count) swept into their channels (a map can be swept over several
+  // calls, a few directions each, none in between with another map).
+  void run(const gl::Texture& heightmap, const Source& source, const gl::Texture& out, int layer,
+           int first = 0, int count = terrain::horizon_directions);
   // Layer `source_layer` of the tile array bound at RELIEF_UNIT_TILES into layers of `out`.
   void run_tile(int source_layer, const Source& source, const gl::Texture& out, int layer);
   // The light maps (surface_light.comp.glsl) of slots [first_slot, first_slot + slots): layer s of the
@@ -39,11 +42,11 @@ class HorizonPass {
   std::string shader_error() const;
 
  private:
-  void sweep(const gl::Program& program, const Source& source, const gl::Texture& out, int layer);
+  void sweep(const gl::Program& program, const Source& source, const gl::Texture& out, int layer, int first,
+             int count);
   gl::ProgramVariants programs_;
   gl::ReloadableProgram light_program_;
   std::unique_ptr<gl::Buffer> hull_;  // scratch, grown to the largest map so far
-  std::unique_ptr<gl::Buffer> sines_;
 };
 
 // Reads the eight direction grids of layers [layer, layer + 1] back (waits for the GPU): for tests.
@@ -65,9 +68,19 @@ class HorizonMap {
   // stride leaves a remainder).
   float covered_extent() const { return covered_extent_; }
   bool reload_shaders();
+  // A live view (the viewer): sweep a new map's horizons a few directions per update, into a second
+  // texture, and keep drawing the last map's light until they are done, so no frame takes the whole
+  // sweep (a 4097² map's took most of a second on llvmpipe). 8: all at once (the default).
+  void set_directions_per_update(int directions) { directions_per_update_ = directions; }
 
  private:
   void make_horizons(const gl::Texture& heightmap, int generation, const noise::WorldWindow& window);
+  int directions_per_update_ = terrain::horizon_directions;
+  std::unique_ptr<gl::Texture> pending_;  // the horizons being swept
+  const gl::Texture* job_source_ = nullptr;
+  int job_generation_ = -1;
+  noise::WorldWindow job_window_{};
+  int job_next_ = terrain::horizon_directions;  // the next direction to sweep; 8: no job
   HorizonPass pass_;
   std::unique_ptr<gl::Texture> texture_;
   std::unique_ptr<gl::Texture> light_;

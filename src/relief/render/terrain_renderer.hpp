@@ -72,6 +72,8 @@ class TerrainRenderer {
 
   bool reload_shaders();
   std::string shader_error() const;
+  // A live view: a new map's shadows and occlusion are swept a direction a frame (HorizonMap).
+  void set_live(bool live) { horizons_.set_directions_per_update(live ? 1 : terrain::horizon_directions); }
 
  private:
   void set_window_uniforms(const gl::Program& program, const Frame& frame) const;

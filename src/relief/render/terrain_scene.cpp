@@ -31,6 +31,7 @@ TerrainScene::TerrainScene(const gl::ShaderLibrary& library, const TerrainPreset
       cpu_generation_(cpu_generation),
       renderer_(library, preset.grid_size) {
   validate(preset_);
+  renderer_.set_live(live_stages);  // live: no frame sweeps a whole map's horizons
   regenerate();  // the first map is made at once, live or not: there is nothing to draw before it
 }
 

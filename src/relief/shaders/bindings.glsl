@@ -25,7 +25,6 @@
 #define RELIEF_BUFFER_CELL_GRADIENTS 7  // noise.glsl: the cell gradients' two-bit fields
 #define RELIEF_BUFFER_MESH_INSTANCES 8  // mesh.vert.glsl: one record per drawn mesh instance
 #define RELIEF_BUFFER_HORIZON_HULL 9    // horizon.comp.glsl: scratch, the hull of each line swept
-#define RELIEF_BUFFER_HORIZON_SINES 10  // horizon.comp.glsl: the sines of each direction before packing
 
 // Uniform blocks.
 #define RELIEF_BLOCK_FRAME 0  // FrameUniforms (frame_block.glsl)

@@ -2,15 +2,10 @@
 // Heightfield horizons, the GPU twin of terrain/horizon.cpp (the same sweep, operation for operation):
 // one invocation per line of samples in direction u_direction, walked back from its far end keeping the
 // upper convex hull of the samples ahead in a scratch buffer; the tangent from each sample to the hull
-// is its horizon. RELIEF_HORIZON_PACK 1 instead packs the eight directions' sines into two RGBA8 layers
-// (directions 0-3, 4-7). RELIEF_HORIZON_TILES 1 reads a layer of a tiled surface's array, 0 the window's
-// height map.
+// is its horizon, written into its channel of two RGBA8 layers (directions 0-3, 4-7).
+// RELIEF_HORIZON_TILES 1 reads a layer of a tiled surface's array, 0 the window's height map.
 #include "bindings.glsl"
-#if RELIEF_HORIZON_PACK
-layout(local_size_x = 8, local_size_y = 8) in;
-#else
 layout(local_size_x = 64) in;
-#endif
 #if RELIEF_HORIZON_TILES
 layout(binding = RELIEF_UNIT_TILES) uniform sampler2DArray u_source;
 uniform int u_source_layer;
@@ -20,26 +15,14 @@ layout(binding = RELIEF_UNIT_HEIGHTMAP) uniform sampler2D u_source;
 float source_height(ivec2 p) { return texelFetch(u_source, p, 0).r; }
 #endif
 layout(std430, binding = RELIEF_BUFFER_HORIZON_HULL) buffer Hull { vec2 hull[]; };  // index, height
-layout(std430, binding = RELIEF_BUFFER_HORIZON_SINES) buffer Sines { float sines[]; };  // [k][y][x]
-layout(rgba8, binding = 0) writeonly uniform image2DArray u_horizons;
+layout(rgba8, binding = 0) uniform image2DArray u_horizons;  // directions 0-3 in one layer, 4-7 in the next
 uniform int u_size;          // samples per side of the horizon grid
 uniform int u_stride;        // source samples per horizon sample
 uniform ivec2 u_step;        // horizon_step(direction)
 uniform int u_direction;
 uniform float u_step_metres;  // between neighbours along the step
-uniform int u_output_layer;   // the first of the two layers packed
+uniform int u_output_layer;   // the first of the two layers written
 
-#if RELIEF_HORIZON_PACK
-void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  if (p.x >= u_size || p.y >= u_size) return;
-  int plane = u_size * u_size, at = p.y * u_size + p.x;
-  imageStore(u_horizons, ivec3(p, u_output_layer),
-             vec4(sines[at], sines[plane + at], sines[2 * plane + at], sines[3 * plane + at]));
-  imageStore(u_horizons, ivec3(p, u_output_layer + 1),
-             vec4(sines[4 * plane + at], sines[5 * plane + at], sines[6 * plane + at], sines[7 * plane + at]));
-}
-#else
 void main() {
   int line = int(gl_GlobalInvocationID.x);
   // Lines' far ends: the column at the step's end (every row), then the row at its end (every column
@@ -71,9 +54,13 @@ void main() {
       vec2 first = hull[base + top - 1];
       slope = max((first.y - here) / (float(i - int(first.x)) * u_step_metres), 0.0);
     }
-    sines[u_direction * u_size * u_size + p.y * u_size + p.x] = slope / sqrt(1.0 + slope * slope);
+    // Each texel lies on one line of the direction, and the directions are separate dispatches: this
+    // read-modify-write of the texel's channel races with nothing.
+    ivec3 texel = ivec3(p, u_output_layer + (u_direction >> 2));
+    vec4 sines = imageLoad(u_horizons, texel);
+    sines[u_direction & 3] = slope / sqrt(1.0 + slope * slope);
+    imageStore(u_horizons, texel, sines);
     hull[base + top] = vec2(float(i), here);
     ++top;
   }
 }
-#endif
