@@ -78,7 +78,8 @@ TEST_F(GlTest, EndlessTerrainStaysWithinItsBudgetOnAFlight) {
     generated += terrain.generated_last_update();
   }
   EXPECT_GT(generated, 100u);  // it kept generating as the camera moved
-  EXPECT_EQ(terrain.memory_bytes(), settings.capacity * 131u * 131u * (4u + 8u + 2u));  // heights, horizons, light
+  EXPECT_EQ(terrain.memory_bytes(),
+            settings.capacity * 131u * 131u * (4u + 8u + 2u));  // heights, horizons, light
   RecordProperty("memory_bytes", std::to_string(terrain.memory_bytes()));
 }
 

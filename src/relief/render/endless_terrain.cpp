@@ -90,33 +90,17 @@ void EndlessTerrain::draw(const Frame& frame) {
   Camera camera = frame.camera;
   camera.position = glm::vec3(0.0f, 0.0f, 0.0f);  // eye-relative: the eye is the origin
   const glm::mat4 view_projection = camera.projection(frame.aspect) * camera.view();
-  FrameDesc desc;
-  desc.view_projection = view_projection;
+  FrameDesc desc = surface_.frame_desc(view_projection, camera, frame.shading, settings_.target_edge_px);
   desc.eye_height = static_cast<float>(frame.eye.y);
-  desc.shading = frame.shading;
   desc.fog_distance = frame.fog_distance;
-  desc.air_distance = camera.far_plane;
-  desc.fov_deg = camera.fov_deg;
-  desc.target_edge_px = settings_.target_edge_px;
-  desc.max_level = static_cast<float>(surface_.max_level());
-  const glm::vec2 viewport = bound_viewport_size();
-  desc.viewport_width = viewport.x;
-  desc.viewport_height = viewport.y;
   frame_block_.set(frame_uniforms(desc));
   if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());
 
   PipelineState state;  // skirts are seen from both sides: no culling
   state.wireframe = frame.view.wireframe;
   apply_and_clear(state);
-  TiledSurface::Draw draw;
-  draw.eye = frame.eye;
+  TiledSurface::Draw draw = TiledSurface::lit_draw(frame.eye, frame.shading);
   draw.wireframe = frame.view.wireframe;
-  draw.water = frame.shading.water;
-  draw.shadows = frame.shading.shadows;
-  draw.ambient_occlusion = frame.shading.ambient_occlusion;
-  draw.atmosphere = frame.shading.atmosphere;
-  draw.sun_direction = sun_direction(frame.shading);
-  draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.view.cull;
   draw.show_levels = frame.view.show_levels;
   draw.count_triangles = frame.view.count_triangles;

@@ -247,17 +247,9 @@ void PlanetTerrain::draw(const Frame& frame) {
                             : near_ground ? local_up
                                           : glm::vec3(0.0f, 1.0f, 0.0f);
   const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), forward, view_up);
-  FrameDesc desc;
-  desc.view_projection = camera.projection(frame.aspect) * view;
-  desc.shading = planet_bands(frame.shading);
+  FrameDesc desc = surface_.frame_desc(camera.projection(frame.aspect) * view, camera,
+                                       planet_bands(frame.shading), settings_.target_edge_px);
   desc.fog_distance = static_cast<float>(std::max(altitude * 20.0, 4096.0));
-  desc.air_distance = camera.far_plane;
-  desc.fov_deg = camera.fov_deg;
-  desc.target_edge_px = settings_.target_edge_px;
-  desc.max_level = static_cast<float>(surface_.max_level());
-  const glm::vec2 viewport = bound_viewport_size();
-  desc.viewport_width = viewport.x;
-  desc.viewport_height = viewport.y;
   desc.planet_radius_m = planet_.radius;
   desc.planet_centre = glm::vec3(-frame.eye);
   frame_block_.set(frame_uniforms(desc));
@@ -266,16 +258,9 @@ void PlanetTerrain::draw(const Frame& frame) {
   PipelineState state;  // skirts are seen from both sides: no culling
   state.wireframe = frame.wireframe;
   apply_and_clear(state);
-  TiledSurface::Draw draw;
-  draw.eye = frame.eye;
+  TiledSurface::Draw draw = TiledSurface::lit_draw(frame.eye, frame.shading);
   draw.wireframe = frame.wireframe;
-  draw.water = frame.shading.water;
-  draw.shadows = frame.shading.shadows;
-  draw.ambient_occlusion = frame.shading.ambient_occlusion;
-  draw.atmosphere = frame.shading.atmosphere;
   draw.air_volume = false;
-  draw.sun_direction = sun_direction(frame.shading);
-  draw.height_scale = frame.shading.height_scale;
   draw.cull = frame.cull;
   draw.skirts = frame.skirts;
   draw.count_triangles = frame.count_triangles;

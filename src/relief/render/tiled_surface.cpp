@@ -160,6 +160,33 @@ std::size_t TiledSurface::memory_bytes() const {
   return tiles_.memory_bytes() + settings_.capacity * side * side * (8 + 2);
 }
 
+TiledSurface::Draw TiledSurface::lit_draw(const glm::dvec3& eye, const ShadingSettings& shading) {
+  Draw draw;
+  draw.eye = eye;
+  draw.water = shading.water;
+  draw.shadows = shading.shadows;
+  draw.ambient_occlusion = shading.ambient_occlusion;
+  draw.atmosphere = shading.atmosphere;
+  draw.sun_direction = sun_direction(shading);
+  draw.height_scale = shading.height_scale;
+  return draw;
+}
+
+FrameDesc TiledSurface::frame_desc(const glm::mat4& view_projection, const Camera& camera,
+                                   const ShadingSettings& shading, float target_edge_px) const {
+  FrameDesc desc;
+  desc.view_projection = view_projection;
+  desc.shading = shading;
+  desc.air_distance = camera.far_plane;
+  desc.fov_deg = camera.fov_deg;
+  desc.target_edge_px = target_edge_px;
+  desc.max_level = static_cast<float>(max_level());
+  const glm::vec2 viewport = bound_viewport_size();
+  desc.viewport_width = viewport.x;
+  desc.viewport_height = viewport.y;
+  return desc;
+}
+
 bool TiledSurface::reload_shaders() {
   const bool drawing = programs_.reload_if_changed();
   const bool generator = generator_.reload_shaders();

@@ -11,6 +11,8 @@
 #include "relief/gl/objects.hpp"
 #include "relief/gl/program_variants.hpp"
 #include "relief/gl/shader.hpp"
+#include "relief/render/camera.hpp"
+#include "relief/render/frame_uniforms.hpp"
 #include "relief/render/gpu_layout.hpp"
 #include "relief/render/heightmap_generator.hpp"
 #include "relief/render/horizon_pass.hpp"
@@ -85,6 +87,12 @@ class TiledSurface {
   // Draws the tiles of the last update with the frame block bound now (FrameBlock), into the
   // framebuffer bound, with the pipeline state already applied.
   void draw(const Draw& draw);
+  // A draw from `eye` lit as `shading` says (water, shadows, occlusion, atmosphere, sun, height scale).
+  static Draw lit_draw(const glm::dvec3& eye, const ShadingSettings& shading);
+  // The frame block's description for a draw of this surface: the view, the camera's lens and reach,
+  // the level rule (this surface's limit) and the viewport bound now.
+  FrameDesc frame_desc(const glm::mat4& view_projection, const Camera& camera, const ShadingSettings& shading,
+                       float target_edge_px) const;
 
   TilePolicy& policy() { return *policy_; }
   const TilePolicy& policy() const { return *policy_; }
