@@ -185,9 +185,10 @@ void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
 bool PlanetTerrain::reload_shaders() {
   const bool surface = surface_.reload_shaders();
   const bool space = space_program_.reload_if_changed();
-  const bool sky = sky_programs_.reload_if_changed() | atmosphere_.reload_shaders();
+  const bool sky = sky_programs_.reload_if_changed();
+  const bool air = atmosphere_.reload_shaders();
   if (surface) lowest_ground_.reset();
-  return surface || space || sky;
+  return surface || space || sky || air;
 }
 
 std::string PlanetTerrain::shader_error() const {
