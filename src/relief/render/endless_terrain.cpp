@@ -45,34 +45,16 @@ gpu::SurfaceTile FlatTilePolicy::record(const TileKey& key, const glm::dvec3& ey
   return tile;
 }
 
-namespace {
-SurfaceSettings surface_settings(const EndlessSettings& settings) {
-  SurfaceSettings surface;
-  surface.tile_samples = settings.tile_samples;
-  surface.capacity = settings.capacity;
-  surface.budget = settings.budget;
-  surface.patches_per_tile = settings.patches_per_tile;
-  return surface;
-}
-
-std::unique_ptr<FlatTilePolicy> make_policy(const EndlessSettings& settings, FlatTilePolicy*& raw) {
-  auto policy = std::make_unique<FlatTilePolicy>(settings);
-  raw = policy.get();
-  return policy;
-}
-}  // namespace
-
 EndlessTerrain::EndlessTerrain(const gl::ShaderLibrary& library, const EndlessSettings& settings)
     : settings_(settings),
-      policy_(nullptr),
-      surface_(library, surface_settings(settings), make_policy(settings, policy_)),
+      surface_(library, surface_settings_of(settings), std::make_unique<FlatTilePolicy>(settings)),
       atmosphere_(library),
       sky_programs_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}) {}
 
 void EndlessTerrain::update(const noise::LayeredTerrain& terrain, double eye_x, double eye_z, bool fill) {
-  if (!policy_->terrain() || !(*policy_->terrain() == terrain)) {
+  if (!policy().terrain() || !(*policy().terrain() == terrain)) {
     noise::validate(terrain);
-    policy_->set_terrain(terrain);
+    policy().set_terrain(terrain);
     surface_.clear();
     fill = true;
   }
@@ -108,7 +90,7 @@ void EndlessTerrain::draw(const Frame& frame) {
 
   if (frame.view.sky) {
     apply(PipelineState{});
-    draw_background(sky_programs_.get(light_defines(frame.shading)), empty_array_);
+    draw_background(sky_programs_.get(air_defines(frame.shading)), empty_array_);
   }
   glBindVertexArray(0);
   gl::check_errors("endless terrain drawing");

@@ -101,8 +101,8 @@ class EndlessTerrain {
   std::string shader_error() const;
 
  private:
+  FlatTilePolicy& policy() { return static_cast<FlatTilePolicy&>(surface_.policy()); }
   EndlessSettings settings_;
-  FlatTilePolicy* policy_;  // owned by surface_
   TiledSurface surface_;
   FrameBlock frame_block_;
   Atmosphere atmosphere_;

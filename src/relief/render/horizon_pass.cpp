@@ -157,7 +157,6 @@ void HorizonMap::make_horizons(const gl::Texture& heightmap, int generation,
   source_ = &heightmap;
   generation_ = generation;
   window_ = window;
-  stride_ = stride;
   covered_extent_ =
       window.extent * static_cast<float>((out_size - 1) * stride) / static_cast<float>(size - 1);
   lit_height_scale_ = -1.0f;  // the light of the new horizons

@@ -63,7 +63,6 @@ class HorizonMap {
               const glm::vec3& sun_direction, float height_scale);
   void bind() const;
   const gl::Texture* texture() const { return texture_.get(); }
-  int stride() const { return stride_; }
   // Metres of the window from its origin to the horizons' last sample (the window's extent unless the
   // stride leaves a remainder).
   float covered_extent() const { return covered_extent_; }
@@ -89,7 +88,6 @@ class HorizonMap {
   const gl::Texture* source_ = nullptr;
   int generation_ = -1;
   noise::WorldWindow window_{};
-  int stride_ = 1;
   float covered_extent_ = 1.0f;
 };
 

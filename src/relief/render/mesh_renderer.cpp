@@ -86,7 +86,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshSurface& surface, std::si
                         const Frame& frame) {
   if (count == 0) return;
   const gl::Program& program =
-      programs_.get(material_defines(surface.material) + light_defines(frame.shading) +
+      programs_.get(material_defines(surface.material) + air_defines(frame.shading) +
                     gl::shader_defines({{"RELIEF_TEXTURED", surface.picture ? 1 : 0},
                                         {"RELIEF_TWO_SIDED", surface.two_sided ? 1 : 0}}));
   // The meshes' own frame block: the light and fog of `frame`, positions relative to the eye.

@@ -141,21 +141,6 @@ PlanetLayout planet_layout(const noise::PlanetParams& planet, const PlanetTerrai
   return layout;
 }
 
-SurfaceSettings surface_settings(const PlanetTerrain::Settings& settings) {
-  SurfaceSettings surface;
-  surface.tile_samples = settings.tile_samples;
-  surface.capacity = settings.capacity;
-  surface.budget = settings.budget;
-  surface.patches_per_tile = settings.patches_per_tile;
-  return surface;
-}
-
-std::unique_ptr<SphereTilePolicy> make_policy(const PlanetLayout& layout, const noise::PlanetParams& planet,
-                                              SphereTilePolicy*& raw) {
-  auto policy = std::make_unique<SphereTilePolicy>(layout, planet);
-  raw = policy.get();
-  return policy;
-}
 }  // namespace
 
 PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::PlanetParams& planet,
@@ -164,8 +149,7 @@ PlanetTerrain::PlanetTerrain(const gl::ShaderLibrary& library, const noise::Plan
       ground_(planet),
       settings_(settings),
       layout_(planet_layout(planet, settings)),
-      policy_(nullptr),
-      surface_(library, surface_settings(settings), make_policy(layout_, planet, policy_)),
+      surface_(library, surface_settings_of(settings), std::make_unique<SphereTilePolicy>(layout_, planet)),
       atmosphere_(library),
       space_program_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "space.frag.glsl"}}),
       sky_programs_(library, {{GL_VERTEX_SHADER, "sky.vert.glsl"}, {GL_FRAGMENT_SHADER, "sky.frag.glsl"}}) {}
@@ -177,7 +161,7 @@ void PlanetTerrain::set_planet(const noise::PlanetParams& planet) {
     throw Error("PlanetTerrain::set_planet: the radius is fixed when it is made");
   planet_ = planet;
   ground_ = noise::PlanetEvaluator(planet);
-  policy_->set_planet(planet);
+  policy().set_planet(planet);
   surface_.clear();
   lowest_ground_.reset();
 }
@@ -278,7 +262,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   if (frame.background) {
     apply(PipelineState{});
     if (frame.shading.atmosphere) {
-      draw_background(sky_programs_.get(light_defines(frame.shading)), empty_array_);
+      draw_background(sky_programs_.get(air_defines(frame.shading)), empty_array_);
     } else {
       draw_planet_background(space_program_.program(), empty_array_, centre, planet_.radius);
     }

@@ -119,11 +119,11 @@ class PlanetTerrain {
 
  private:
   void find_lowest_ground();
+  SphereTilePolicy& policy() { return static_cast<SphereTilePolicy&>(surface_.policy()); }
   noise::PlanetParams planet_;
   noise::PlanetEvaluator ground_;  // the height under the eye, for the near plane
   Settings settings_;
   PlanetLayout layout_;
-  SphereTilePolicy* policy_;  // owned by surface_
   TiledSurface surface_;
   FrameBlock frame_block_;
   std::optional<double> lowest_ground_;  // metres, from the face tiles: see occluder_radius

@@ -247,11 +247,15 @@ std::string ground_defines(bool wireframe) {
   return gl::shader_defines({{"RELIEF_WIREFRAME", wireframe ? 1 : 0}});
 }
 
+std::string air_defines(const ShadingSettings& shading, bool air_volume) {
+  return gl::shader_defines(
+      {{"RELIEF_ATMOSPHERE", shading.atmosphere ? 1 : 0}, {"RELIEF_AIR_VOLUME", air_volume ? 1 : 0}});
+}
+
 std::string light_defines(const ShadingSettings& shading, bool air_volume) {
   return gl::shader_defines({{"RELIEF_SHADOWS", shading.shadows ? 1 : 0},
-                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0},
-                             {"RELIEF_ATMOSPHERE", shading.atmosphere ? 1 : 0},
-                             {"RELIEF_AIR_VOLUME", air_volume ? 1 : 0}});
+                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0}}) +
+         air_defines(shading, air_volume);
 }
 
 ShadingSettings planet_bands(ShadingSettings shading) {
@@ -317,10 +321,10 @@ void TerrainRenderer::draw(const Frame& frame) {
 
   // The sky goes after the terrain, at the far plane: the depth test leaves only the pixels no terrain
   // covers to its (costly) shader.
-  if (frame.view.sky) draw_background(sky_programs_.get(light_defines(frame.shading)), empty_array_);
+  if (frame.view.sky) draw_background(sky_programs_.get(air_defines(frame.shading)), empty_array_);
 
   if (frame.shading.water && !frame.view.wireframe) {
-    const gl::Program& water = water_programs_.get(light_defines(frame.shading));
+    const gl::Program& water = water_programs_.get(air_defines(frame.shading));
     set_window_uniforms(water, frame);
     water.use();
     PipelineState water_state;

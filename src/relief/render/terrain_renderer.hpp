@@ -126,6 +126,9 @@ std::string ground_defines(bool wireframe);
 // (horizon.glsl), RELIEF_ATMOSPHERE (lighting.glsl).
 // RELIEF_AIR_VOLUME: surfaces read the air from the frame's volume (Atmosphere::prepare made it).
 std::string light_defines(const ShadingSettings& shading, bool air_volume = true);
+// The atmosphere's switches alone (RELIEF_ATMOSPHERE, RELIEF_AIR_VOLUME): for the passes without ground
+// (sky, water, meshes), so toggling shadows builds none of theirs again.
+std::string air_defines(const ShadingSettings& shading, bool air_volume = true);
 
 // Each of `draws` (patches of 4 vertices) as one instanced draw of `instances`: the tiles' patches in
 // draws small enough for Mesa's 16-bit tessellator output (tessellation_lod.hpp); gl_InstanceID is the

@@ -49,6 +49,12 @@ struct SurfaceSettings {
   int patches_per_tile = 4;    // per side, plus the ring of skirt patches
 };
 
+// The tiled surface's part of a surface's own settings (EndlessSettings, PlanetTerrain::Settings).
+template <class Settings>
+SurfaceSettings surface_settings_of(const Settings& settings) {
+  return {settings.tile_samples, settings.capacity, settings.budget, settings.patches_per_tile};
+}
+
 // A surface drawn from tiles: the tiles of a TilePolicy generated into one R32F array texture
 // (TileArray), kept in an LRU cache of fixed size and generated a bounded number per update; a tile not
 // generated yet is drawn from its nearest ready ancestor. All drawn tiles go in one instanced draw of

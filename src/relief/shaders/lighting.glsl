@@ -135,9 +135,6 @@ Air surface_air(vec3 to_point) {
 #endif
 }
 
-// Aerial perspective worked out here, per fragment (where no vertex stage can: the sky's far ground).
-vec3 apply_fog(vec3 colour, vec3 to_point) { return through_air(colour, air_at(to_point)); }
-
 // Water of tint `body` (a display colour) seen along `view` (unit, towards the eye) with surface normal
 // `up`, under sunlight `sun`: its body lit by the sun and the sky, the sky's reflection over it by
 // Schlick's Fresnel term.
