@@ -16,12 +16,11 @@
 #include "relief/core/error.hpp"
 #include "relief/gl/context.hpp"
 #include "relief/io/png.hpp"
-#include "relief/render/endless_terrain.hpp"
 #include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
 #include "relief/render/planet_camera.hpp"
-#include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/render/world.hpp"
 #include "terrain_pipeline.hpp"
 
 namespace relief::app {
@@ -82,101 +81,6 @@ glm::dvec3 parse_triple(const std::string& option, const std::string& text) {
   return value;
 }
 
-// The planet from space: without --preset the built-in planet terrain (continents and ranges a few
-// thousand km across, GenerationOptions::planet_terrain); the camera defaults to 2.6 radii from the
-// centre, looking at it.
-int run_planet_render(const RenderOptions& options, TerrainPreset preset) {
-  noise::PlanetParams planet;
-  planet.radius = options.radius;
-  planet.terrain = options.generation.planet_terrain(preset);
-  noise::validate(planet);
-  if (!options.geo.empty() && (!options.camera_pos.empty() || !options.look_at.empty()))
-    throw Error(
-        "--geo places the camera by latitude, longitude and altitude: leave out --camera-pos and --look-at");
-  gl::HeadlessContext context;
-  require_image_fits(options);
-  gl::ShaderLibrary shaders;
-  render::PlanetTerrain terrain(shaders, planet, {});
-  render::PlanetTerrain::Frame frame;
-  if (!options.geo.empty()) {
-    const glm::dvec3 geo = parse_triple("--geo", options.geo);
-    if (std::abs(geo.x) > 90.0)
-      throw Error("--geo latitude " + format_number(geo.x) + " is outside [-90, 90]");
-    if (std::abs(geo.y) > 180.0)
-      throw Error("--geo longitude " + format_number(geo.y) + " is outside [-180, 180]");
-    if (!(geo.z >= 0.5)) throw Error("--geo altitude " + format_number(geo.z) + " m is below 0.5 m");
-    const float pitch = options.pitch.value_or(10.0f);
-    if (pitch < -20.0f || pitch > 90.0f)
-      throw Error("--pitch " + format_number(pitch) + " is outside [-20, 90] with --geo");
-    render::PlanetCamera camera(planet.radius, [&](const glm::dvec3& direction) {
-      return terrain.surface_height(direction, preset.shading);
-    });
-    camera.place(glm::radians(geo.x), glm::radians(geo.y), geo.z, glm::radians(90.0 - double(pitch)));
-    camera.turn(glm::radians(double(options.yaw.value_or(0.0f))), 0.0);
-    frame = render::planet_frame(camera, preset.camera.fov_deg);
-  } else {
-    frame.eye = options.camera_pos.empty() ? glm::dvec3(0.0, 0.9, 2.4) * planet.radius
-                                           : parse_triple("--camera-pos", options.camera_pos);
-    const glm::dvec3 target =
-        options.look_at.empty() ? glm::dvec3(0.0) : parse_triple("--look-at", options.look_at);
-    if (glm::length(frame.eye) <= planet.radius) {
-      throw Error("--camera-pos is inside the planet (radius " + std::to_string(planet.radius) + " m)");
-    }
-    frame.camera = render::camera_looking_from(frame.eye, target, preset.camera.fov_deg);
-  }
-  frame.shading = preset.shading;
-  frame.wireframe = options.wireframe;
-  terrain.update(frame.eye, true);
-  const ImageRgba8 image =
-      render::render_planet_terrain_image(terrain, frame, options.width, options.height, options.samples);
-  const std::filesystem::path out(options.out);
-  io::write_png_rgba8(out, image);
-  std::printf("%s\n", out.string().c_str());
-  return 0;
-}
-
-int run_infinite_render(const RenderOptions& options, const TerrainPreset& preset) {
-  const glm::dvec3 eye = options.camera_pos.empty() ? glm::dvec3(0.0, 600.0, 0.0)
-                                                    : parse_triple("--camera-pos", options.camera_pos);
-  const glm::dvec3 target = options.look_at.empty() ? eye + glm::dvec3(0.0, -0.35, -1.0)
-                                                    : parse_triple("--look-at", options.look_at);
-  render::EndlessTerrain::Frame frame;
-  frame.eye = eye;
-  frame.camera = render::camera_looking_from(eye, target, preset.camera.fov_deg);
-  frame.shading = preset.shading;
-  frame.fog_distance = preset.window.extent;
-  frame.view.wireframe = options.wireframe;
-  frame.view.show_levels = options.show_levels;
-  gl::HeadlessContext context;
-  require_image_fits(options);
-  gl::ShaderLibrary shaders;
-  render::EndlessSettings settings;
-  settings.target_edge_px = preset.lod.target_edge_px;
-  settings.cpu_generation = options.path.resolve(context.info().renderer).path == GenerationPath::cpu;
-  render::EndlessTerrain terrain(shaders, settings);
-  terrain.update(preset.terrain, eye.x, eye.z, true);
-  std::unique_ptr<render::Forest> forest;
-  if (options.trees) {
-    forest = std::make_unique<render::Forest>(shaders, vegetation::load_species(options.species_dir),
-                                              preset.materials);
-    render::EndlessForest placer;
-    placer.update(terrain, *forest,
-                  render::forest_rules(*forest, preset, static_cast<float>(options.tree_density)),
-                  terrain.drawn_tiles());
-    std::fprintf(stderr, "%zu trees, %zu boulders on %zu tiles\n", forest->trees().size(),
-                 forest->boulders().size(), placer.placed_tiles());
-  }
-  const ImageRgba8 image =
-      render::render_endless_image(terrain, frame, options.width, options.height, options.samples,
-                                   [&](const render::EndlessTerrain::Frame& sized) {
-                                     if (forest) render::draw_forest(*forest, sized);
-                                   });
-  const std::filesystem::path out(options.out);
-  io::write_png_rgba8(out, image);
-  std::printf("%s\n", out.string().c_str());
-  return 0;
-}
-
 int run_render(const RenderOptions& options) {
   const std::filesystem::path out(options.out);
   require_output_destinations({out});
@@ -226,42 +130,84 @@ int run_render(const RenderOptions& options) {
                  options.planet ? "--planet" : "--infinite");
   if (options.planet && options.path.path == "cpu")
     throw Error("--path cpu: the --planet tiles are generated on the GPU; leave --path out");
-  if (options.planet) return run_planet_render(options, preset);
-  if (options.infinite) return run_infinite_render(options, preset);
-  if (options.camera_pos.empty() != options.look_at.empty())
+  if (!options.planet && !options.geo.empty())
+    throw Error("--geo places the camera on the planet: add --planet");
+  if (!options.geo.empty() && (!options.camera_pos.empty() || !options.look_at.empty()))
+    throw Error(
+        "--geo places the camera by latitude, longitude and altitude: leave out --camera-pos and --look-at");
+  if (!options.planet && !options.infinite && options.camera_pos.empty() != options.look_at.empty())
     throw Error("--camera-pos and --look-at go together over the preset's window: give both");
   if (!(options.tree_density >= 0.0 && options.tree_density <= 20.0))
     throw Error("--tree-density " + format_number(options.tree_density) + " is outside [0, 20]");
+  std::optional<glm::dvec3> geo;
+  if (!options.geo.empty()) {
+    geo = parse_triple("--geo", options.geo);
+    if (std::abs(geo->x) > 90.0)
+      throw Error("--geo latitude " + format_number(geo->x) + " is outside [-90, 90]");
+    if (std::abs(geo->y) > 180.0)
+      throw Error("--geo longitude " + format_number(geo->y) + " is outside [-180, 180]");
+    if (!(geo->z >= 0.5)) throw Error("--geo altitude " + format_number(geo->z) + " m is below 0.5 m");
+    const float pitch = options.pitch.value_or(10.0f);
+    if (pitch < -20.0f || pitch > 90.0f)
+      throw Error("--pitch " + format_number(pitch) + " is outside [-20, 90] with --geo");
+  }
+  const std::optional<glm::dvec3> eye =
+      options.camera_pos.empty()
+          ? std::nullopt
+          : std::optional<glm::dvec3>(parse_triple("--camera-pos", options.camera_pos));
+  if (options.planet && eye && glm::length(*eye) <= options.radius)
+    throw Error("--camera-pos is inside the planet (radius " + format_number(options.radius) + " m)");
   const std::vector<vegetation::LSystem> species =
       options.trees ? vegetation::load_species(options.species_dir) : std::vector<vegetation::LSystem>{};
+
   gl::HeadlessContext context;
   require_image_fits(options);
-  gl::require_image_size(gl::query_render_limits(),
-                         options.heightmap_size ? "--heightmap-size" : "heightmap_size",
-                         preset.heightmap_size, gl::ImageAxis::width);
+  render::WorldDesc desc;
+  desc.kind = options.planet     ? render::WorldKind::planet
+              : options.infinite ? render::WorldKind::endless
+                                 : render::WorldKind::window;
+  if (desc.kind == render::WorldKind::window)
+    gl::require_image_size(gl::query_render_limits(),
+                           options.heightmap_size ? "--heightmap-size" : "heightmap_size",
+                           preset.heightmap_size, gl::ImageAxis::width);
+  desc.preset = preset;
+  desc.cpu_generation = options.path.resolve(context.info().renderer).path == GenerationPath::cpu;
+  desc.stage_progress = stage_progress_for(preset, options.pipeline);
+  desc.planet_radius = options.radius;
+  // Without --preset the planet wears a terrain of its scale (continents and ranges thousands of km
+  // across); the preset's layers are made for a window of a few km.
+  if (options.planet) desc.planet_terrain = options.generation.planet_terrain(preset);
   gl::ShaderLibrary shaders;
-  const terrain::StageProgress progress = stage_progress_for(preset, options.pipeline);
-  const PathOptions::Choice path = options.path.resolve(context.info().renderer);
-  render::TerrainScene scene(shaders, preset, progress, false, path.path == GenerationPath::cpu);
-  const render::Camera camera =
-      options.camera_pos.empty()
-          ? render::orbit_camera(preset.camera, preset.window)
-          : render::camera_looking_from(parse_triple("--camera-pos", options.camera_pos),
-                                        parse_triple("--look-at", options.look_at), preset.camera.fov_deg);
-  render::TerrainRenderer::View view;
+  const std::unique_ptr<render::World> world = render::make_world(shaders, desc);
+
+  // Over the endless terrain and the planet either of --camera-pos and --look-at may be left out.
+  render::WorldView view = world->default_view(preset, eye);
+  if (!options.look_at.empty())
+    view = render::view_looking_from(view.eye, parse_triple("--look-at", options.look_at),
+                                     preset.camera.fov_deg);
+  if (geo) {
+    render::PlanetCamera camera(options.radius, [&](const glm::dvec3& direction) {
+      return world->ground_below(direction).value_or(0.0);
+    });
+    camera.place(glm::radians(geo->x), glm::radians(geo->y), geo->z,
+                 glm::radians(90.0 - double(options.pitch.value_or(10.0f))));
+    camera.turn(glm::radians(double(options.yaw.value_or(0.0f))), 0.0);
+    view = render::planet_view(camera, preset.camera.fov_deg);
+  }
   view.wireframe = options.wireframe;
   view.show_levels = options.show_levels;
+  world->update(view, true);
   std::unique_ptr<render::Forest> forest;
   if (options.trees) {
     forest = std::make_unique<render::Forest>(shaders, species, preset.materials);
-    render::place_forest(*forest, preset, scene.generator().read_back(),
-                         static_cast<float>(options.tree_density));
+    world->plant(*forest, render::forest_rules(*forest, preset, static_cast<float>(options.tree_density)),
+                 true, true);
     std::fprintf(stderr, "%zu trees of %zu species, %zu boulders\n", forest->trees().size(), species.size(),
                  forest->boulders().size());
+    view.forest = forest.get();
   }
-  const ImageRgba8 image =
-      render::render_image(scene, camera, options.width, options.height, options.samples, view, forest.get());
-  io::write_png_rgba8(out, image);
+  io::write_png_rgba8(
+      out, render::render_world_image(*world, view, options.width, options.height, options.samples));
   std::printf("%s\n", out.string().c_str());
   return 0;
 }

@@ -20,6 +20,7 @@ add_library(relief_render
   mesh_renderer.cpp
   forest.cpp
   offscreen_target.cpp
-  terrain_scene.cpp)
+  terrain_scene.cpp
+  world.cpp)
 add_library(relief::render ALIAS relief_render)
 target_link_libraries(relief_render PUBLIC relief::gl relief::io relief::noise relief::terrain relief::vegetation PRIVATE relief_warnings)
