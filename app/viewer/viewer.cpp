@@ -29,11 +29,10 @@
 #include "relief/io/heightmap_file.hpp"
 #include "relief/io/png.hpp"
 #include "relief/noise/terrain_batch.hpp"
-#include "relief/render/endless_terrain.hpp"
 #include "relief/render/forest.hpp"
 #include "relief/render/offscreen_target.hpp"
-#include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/render/world.hpp"
 #include "relief/terrain/stage.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
@@ -230,29 +229,22 @@ int run_viewer(const ViewerOptions& options) {
   // The window's stages erode live, on a worker thread, and its maps are made in the background, so the
   // window never waits for them.
   const PathOptions::Choice path = options.path.resolve(context.info().renderer);
-  const bool window_mode = !options.infinite && !options.planet;
-  render::TerrainScene scene(shaders, options.preset, {}, window_mode, path.path == GenerationPath::cpu);
-  std::unique_ptr<render::EndlessTerrain> endless;
-  // The planet: its tiles made a few per frame (coarse first, so the whole planet shows at once and
-  // detail arrives), and a camera in double that is an orbit camera far out and a fly camera near the
-  // ground.
-  std::unique_ptr<render::PlanetTerrain> planet;
+  render::WorldDesc desc;
+  desc.kind = options.planet     ? render::WorldKind::planet
+              : options.infinite ? render::WorldKind::endless
+                                 : render::WorldKind::window;
+  desc.preset = options.preset;
+  desc.live = true;
+  desc.cpu_generation = path.path == GenerationPath::cpu;
+  desc.planet_radius = options.radius;
+  if (options.planet) desc.planet_terrain = options.planet_terrain;
+  const std::unique_ptr<render::World> world = render::make_world(shaders, desc);
+  // The window's generation pipeline (live maps, erosion, masks, export); null over the tiled worlds.
+  render::TerrainScene* const scene = world->window_scene();
+  // The planet: a camera in double that is an orbit camera far out and a fly camera near the ground.
+  // The flat worlds: CameraController, whose float position the endless terrain keeps near `origin`.
   std::unique_ptr<PlanetController> planet_camera;
-  if (options.planet) {
-    noise::PlanetParams planet_params;
-    planet_params.radius = options.radius;
-    planet_params.terrain = options.planet_terrain;
-    noise::validate(planet_params);
-    planet =
-        std::make_unique<render::PlanetTerrain>(shaders, planet_params, render::PlanetTerrain::Settings{});
-  }
-  glm::dvec3 origin(0.0);  // endless mode: where the controller's (float) origin is in the world
-  if (options.infinite) {
-    render::EndlessSettings settings;
-    settings.target_edge_px = options.preset.lod.target_edge_px;
-    settings.cpu_generation = path.path == GenerationPath::cpu;
-    endless = std::make_unique<render::EndlessTerrain>(shaders, settings);
-  }
+  glm::dvec3 origin(0.0);
 
   ViewerState state;
   state.edited = options.preset;
@@ -262,10 +254,9 @@ int run_viewer(const ViewerOptions& options) {
   // Trees: the species are grown once (when first asked for); their placement follows the panel.
   std::unique_ptr<render::Forest> forest;
   std::vector<vegetation::LSystem> species;
-  int placed_generation = -1;
   state.trees.enabled = options.trees;
   auto ensure_forest = [&] {
-    if (!state.trees.enabled || planet) return false;
+    if (!state.trees.enabled || !world->grows_trees()) return false;
     if (forest) return true;
     try {
       species = vegetation::load_species(options.species_dir);
@@ -282,22 +273,9 @@ int run_viewer(const ViewerOptions& options) {
   auto boulder_rules = [&] {
     return render::default_boulder_rules(state.edited.shading, state.trees.boulder_density);
   };
-  // Over the preset's window: placed again when the rules or the terrain change.
-  auto grow_forest = [&] {
-    if (!window_mode || !ensure_forest()) return;
-    if (!state.trees.changed && placed_generation == scene.generation_count()) return;
-    const TerrainPreset& preset = scene.preset();
-    const vegetation::Ground ground(scene.drawn_heights(), preset.window);
-    const auto& w = preset.window;
-    forest->set_trees(vegetation::place_trees(ground, state.trees.rules, w.origin_x, w.origin_z, w.extent));
-    forest->set_boulders(vegetation::place_trees(ground, boulder_rules(), w.origin_x, w.origin_z, w.extent));
-    placed_generation = scene.generation_count();
-    state.trees.changed = false;
-  };
-  render::EndlessForest endless_forest;  // over the endless terrain: per tile, a few tiles a frame
-  if (planet) {
+  if (world->kind() == render::WorldKind::planet) {
     planet_camera = std::make_unique<PlanetController>(options.radius, [&](const glm::dvec3& direction) {
-      return planet->surface_height(direction, state.edited.shading);
+      return world->ground_below(direction).value_or(0.0);
     });
   }
   auto frame_camera = [&](const TerrainPreset& preset) {
@@ -305,7 +283,7 @@ int run_viewer(const ViewerOptions& options) {
     state.camera.frame(preset.camera, preset.window);
   };
   frame_camera(options.preset);
-  if (planet) state.edited.terrain = planet->planet().terrain;
+  state.edited.terrain = world->preset().terrain;  // the planet's own
   state.last_edited = state.edited;
   state.history.emplace(state.edited);
   // Opening a preset, from the menu or the dialog: framed, one step of the history, and clean.
@@ -329,22 +307,28 @@ int run_viewer(const ViewerOptions& options) {
                                     {}});
   };
 
-  // What the camera stands on: the drawn map in the window, the noise itself over the endless terrain
-  // (tiles are that noise, sampled), nothing in planet mode (PlanetCamera keeps its own altitude).
-  std::optional<noise::TerrainEvaluator> endless_ground;
-  noise::LayeredTerrain endless_ground_terrain;
+  // What the flat camera stands on (beyond the window's edge the edge's height: flying out and down
+  // must not pass under the terrain).
   const GroundQuery ground = [&](float x, float z) -> std::optional<float> {
-    // Beyond the window's edge the edge's height: flying out and down must not pass under the terrain.
-    if (window_mode) return scene.surface_height(x, z);
-    if (!endless) return std::nullopt;
-    if (!endless_ground || !(endless_ground_terrain == state.edited.terrain)) {
-      endless_ground.emplace(state.edited.terrain);
-      endless_ground_terrain = state.edited.terrain;
+    const std::optional<double> height =
+        world->ground_below(origin + glm::dvec3(static_cast<double>(x), 0.0, static_cast<double>(z)));
+    if (!height) return std::nullopt;
+    return static_cast<float>(*height);
+  };
+
+  // What the camera sees, in the world's terms; the aspect is set where the view is drawn.
+  auto current_view = [&] {
+    render::WorldView view;
+    if (planet_camera) {
+      view = render::planet_view(planet_camera->camera(), static_cast<float>(PlanetController::view_fov_deg));
+    } else {
+      view.camera = state.camera.camera();
+      view.eye = origin + glm::dvec3(view.camera.position);
     }
-    const double wx = origin.x + static_cast<double>(x), wz = origin.z + static_cast<double>(z);
-    const ShadingSettings& s = state.edited.shading;
-    const float height = endless_ground->at(wx, wz) * s.height_scale;
-    return s.water ? std::max(height, s.sea_level * s.height_scale) : height;
+    view.wireframe = state.wireframe;
+    view.show_levels = state.show_levels;
+    view.forest = forest && state.trees.enabled && world->grows_trees() ? forest.get() : nullptr;
+    return view;
   };
 
   IMGUI_CHECKVERSION();
@@ -381,16 +365,8 @@ int run_viewer(const ViewerOptions& options) {
     shader_check_seconds += static_cast<double>(seconds);
     if (shaders.on_disk() && shader_check_seconds > 0.25) {
       shader_check_seconds = 0.0;
-      if (planet) {
-        planet->reload_shaders();
-        shader_error = planet->shader_error();
-      } else if (endless) {
-        endless->reload_shaders();
-        shader_error = endless->shader_error();
-      } else {
-        scene.reload_shaders();
-        shader_error = scene.shader_error();
-      }
+      world->reload_shaders();
+      shader_error = world->shader_error();
     }
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -428,7 +404,7 @@ int run_viewer(const ViewerOptions& options) {
       redo = in.shortcut(GLFW_KEY_Z, ctrl | shift) || in.shortcut(GLFW_KEY_Y, ctrl);
       save = in.shortcut(GLFW_KEY_S, ctrl);
       open = in.shortcut(GLFW_KEY_O, ctrl);
-      export_map = in.shortcut(GLFW_KEY_E, ctrl) && window_mode;
+      export_map = in.shortcut(GLFW_KEY_E, ctrl) && scene;
       export_picture = in.shortcut(GLFW_KEY_E, ctrl | shift);
       if (in.shortcut(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
@@ -484,7 +460,7 @@ int run_viewer(const ViewerOptions& options) {
             open_save_dialog(state.preset_file.empty() ? "preset.json"
                                                        : state.preset_file.filename().string());
           ImGui::Separator();
-          export_map |= ImGui::MenuItem("Export height map...", "Ctrl+E", false, window_mode);
+          export_map |= ImGui::MenuItem("Export height map...", "Ctrl+E", false, scene != nullptr);
           export_picture |= ImGui::MenuItem("Export render...", "Ctrl+Shift+E");
           ImGui::Separator();
           if (ImGui::MenuItem("Reset to defaults...")) state.confirm_defaults = true;
@@ -518,7 +494,8 @@ int run_viewer(const ViewerOptions& options) {
       if (library.is_shipped(state.preset_file))
         tooltip("A preset shipped with Relief: Save writes a copy into your preset folder");
       // One line of fixed height for the map's state, whatever it is, so nothing below moves.
-      const render::TerrainScene::GenerationStatus generation = scene.generation_status();
+      const render::TerrainScene::GenerationStatus generation =
+          scene ? scene->generation_status() : render::TerrainScene::GenerationStatus{};
       if (generation.running) {
         char text[96];
         std::snprintf(text, sizeof text, "generating %d x %d: %.0f %%", generation.size, generation.size,
@@ -527,18 +504,18 @@ int run_viewer(const ViewerOptions& options) {
                            ImVec2(-ImGui::GetFontSize() * 5.0f, 0.0f), text);
         ImGui::SameLine();
         if (ImGui::Button("cancel")) {
-          scene.cancel_generation();
-          p = scene.preset();
+          scene->cancel_generation();
+          p = scene->preset();
           state.last_edited = p;
           state.history->record(p, "cancel generation");
         }
-      } else if (window_mode && !(p == scene.preset())) {
+      } else if (scene && !(p == scene->preset())) {
         ImGui::ProgressBar(0.0f, ImVec2(-1.0f, 0.0f), "change pending: let go to generate");
-      } else if (window_mode) {
+      } else if (scene) {
         char text[96];
         std::snprintf(text, sizeof text, "map %d x %d made in %.0f ms on the %s",
-                      scene.preset().heightmap_size, scene.preset().heightmap_size,
-                      scene.last_generation_ms(), scene.cpu_generation() ? "CPU" : "GPU");
+                      scene->preset().heightmap_size, scene->preset().heightmap_size,
+                      scene->last_generation_ms(), scene->cpu_generation() ? "CPU" : "GPU");
         ImGui::ProgressBar(1.0f, ImVec2(-1.0f, 0.0f), text);
         tooltip(
             "--path: the SIMD CPU path where the GL renderer is software (the default, auto), else the GPU");
@@ -555,21 +532,21 @@ int run_viewer(const ViewerOptions& options) {
 
       if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
         edit_layers(state.selected_layer, p.terrain);
-      if (window_mode && ImGui::CollapsingHeader("Erosion")) {
-        if (terrain::StageWorker* worker = scene.stage_worker(); worker && !scene.preset().stages.empty())
-          stage_controls(*worker, scene);
+      if (scene && ImGui::CollapsingHeader("Erosion")) {
+        if (terrain::StageWorker* worker = scene->stage_worker(); worker && !scene->preset().stages.empty())
+          stage_controls(*worker, *scene);
         // The masks the stages made, over the ground: what erosion did where.
-        const std::string shown = scene.shown_mask().empty() ? "none" : scene.shown_mask();
+        const std::string shown = scene->shown_mask().empty() ? "none" : scene->shown_mask();
         if (ImGui::BeginCombo("show mask", shown.c_str())) {
-          if (ImGui::Selectable("none", scene.shown_mask().empty())) scene.show_mask("");
-          for (const auto& [name, mask] : scene.masks())
-            if (ImGui::Selectable(name.c_str(), name == scene.shown_mask())) scene.show_mask(name);
+          if (ImGui::Selectable("none", scene->shown_mask().empty())) scene->show_mask("");
+          for (const auto& [name, mask] : scene->masks())
+            if (ImGui::Selectable(name.c_str(), name == scene->shown_mask())) scene->show_mask(name);
           ImGui::EndCombo();
         }
         tooltip("Colour the ground by a mask of the last finished run: blue least, red most");
         edit_stages(state.stages_draft, p);
       }
-      if (window_mode && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
+      if (scene && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::DragScalar("origin x (m)", ImGuiDataType_Double, &p.window.origin_x, 10.0f);
         tooltip("World x of the window's first sample, metres");
         ImGui::DragScalar("origin z (m)", ImGuiDataType_Double, &p.window.origin_z, 10.0f);
@@ -595,7 +572,7 @@ int run_viewer(const ViewerOptions& options) {
                    "Samples per side of the generated map (2^k + 1 keeps the spacing exact)");
         size_combo("grid", p.grid_size, "Vertices per side of the drawn grid (grid mode)");
       }
-      if (!planet && ImGui::CollapsingHeader("Trees")) {
+      if (world->grows_trees() && ImGui::CollapsingHeader("Trees")) {
         ViewerState::Trees& t = state.trees;
         t.changed |= ImGui::Checkbox("grow trees and boulders", &t.enabled);
         for (std::size_t k = 0; k < t.rules.species.size(); ++k) {
@@ -772,7 +749,7 @@ int run_viewer(const ViewerOptions& options) {
             write_preset(library.save_target(*chosen));
             break;
           case DialogPurpose::export_heightmap:
-            export_heightmap(state, scene, *chosen, path, context.info().renderer);
+            if (scene) export_heightmap(state, *scene, *chosen, path, context.info().renderer);
             break;
           case DialogPurpose::export_render: {
             for (const auto& [name, value] :
@@ -780,27 +757,9 @@ int run_viewer(const ViewerOptions& options) {
               if (value < 16 || value > 8192)
                 throw Error(std::string("render ") + name + " " + std::to_string(value) +
                             " is outside [16, 8192]");
-            const render::Camera view = state.camera.camera();
-            ImageRgba8 image;
-            if (window_mode) {
-              image = render::render_image(scene, view, state.render_width, state.render_height, 4,
-                                           {state.wireframe, state.show_levels},
-                                           forest && state.trees.enabled ? forest.get() : nullptr);
-            } else if (endless) {
-              render::EndlessTerrain::Frame f;
-              f.camera = view;
-              f.eye = origin + glm::dvec3(view.position);
-              f.shading = p.shading;
-              f.fog_distance = p.window.extent;
-              image = render::render_endless_image(*endless, f, state.render_width, state.render_height, 4);
-            } else {
-              render::PlanetTerrain::Frame f = render::planet_frame(
-                  planet_camera->camera(), static_cast<float>(PlanetController::view_fov_deg));
-              f.shading = p.shading;
-              image =
-                  render::render_planet_terrain_image(*planet, f, state.render_width, state.render_height, 4);
-            }
-            io::write_png_rgba8(*chosen, image);
+            io::write_png_rgba8(*chosen,
+                                render::render_world_image(*world, current_view(), state.render_width,
+                                                           state.render_height, 4));
             state.status = "rendered " + chosen->string();
             break;
           }
@@ -859,10 +818,10 @@ int run_viewer(const ViewerOptions& options) {
       state.history->record(p, what);
     }
     TerrainPreset handed = p;
-    if (editing && window_mode) {
+    if (editing && scene) {
       const bool paused = clock - state.last_change_time > pause_before_preview_seconds;
       if (!paused) {
-        handed = scene.preset();
+        handed = scene->preset();
         // Settings that need no new map (shading) follow the slider at once.
         handed.shading = p.shading;
         handed.lod = p.lod;
@@ -875,18 +834,29 @@ int run_viewer(const ViewerOptions& options) {
       }
     }
     // A band of a GPU generation may take half a usual frame: frames stay under 1.5 x the median.
-    scene.band_budget_ms = std::max(8.0, 0.5 * median_of(state.frame_ms));
+    if (scene) scene->band_budget_ms = std::max(8.0, 0.5 * median_of(state.frame_ms));
     try {
-      scene.set_preset(handed);  // regenerates only when a generation parameter changed
+      world->set_preset(handed);  // the window regenerates only when a generation parameter changed
     } catch (const Error& error) {
       state.status = error.what();
-      p = scene.preset();
+      p = world->preset();
       state.last_edited = p;
     }
-    if (scene.update()) {
+    // Keep the flat controller's floats within a few km of its origin; the world position is double.
+    if (world->kind() == render::WorldKind::endless) {
+      const glm::vec3 local = state.camera.camera().position;
+      if (std::abs(local.x) > 2048.0f || std::abs(local.z) > 2048.0f) {
+        const glm::vec3 moved(local.x, 0.0f, local.z);
+        state.camera.shift(moved);
+        origin += glm::dvec3(moved);
+      }
+    }
+    // The world's work before the frame (tiles, the live map and erosion); tile generation draws into
+    // framebuffers of its own, restored after.
+    if (world->update(current_view(), frame == 0) && scene && scene->stage_worker()) {
       // Erosion reached the drawn map: said at each tenth, and the trees stand on the final ground.
-      const terrain::StageWorker::Status status = scene.stage_worker()->status();
-      if (!scene.preset().stages.empty()) {
+      const terrain::StageWorker::Status status = scene->stage_worker()->status();
+      if (!scene->preset().stages.empty()) {
         const int tenth = status.running ? static_cast<int>(status.fraction * 10.0) : 10;
         if (tenth != erosion_tenth_drawn) {
           std::printf("erosion: drew the heights at %.0f %% (%ld steps, %.1f ms a step)\n",
@@ -897,16 +867,21 @@ int run_viewer(const ViewerOptions& options) {
       }
       if (!status.running) state.trees.changed = true;
     }
-    const bool generating = scene.generation_status().running;
+    if (ensure_forest()) {
+      world->plant(*forest, {state.trees.rules, boulder_rules()}, state.trees.changed);
+      state.trees.changed = false;
+    }
+    const bool generating = scene && scene->generation_status().running;
     if (generating) {
       generation_said = false;
-    } else if (!generation_said && scene.generation_count() > 1) {
-      std::printf("generation: %d x %d map drawn (%.1f ms)\n", scene.preset().heightmap_size,
-                  scene.preset().heightmap_size, scene.last_generation_ms());
+    } else if (scene && !generation_said && scene->generation_count() > 1) {
+      std::printf("generation: %d x %d map drawn (%.1f ms)\n", scene->preset().heightmap_size,
+                  scene->preset().heightmap_size, scene->last_generation_ms());
       std::fflush(stdout);
       generation_said = true;
     }
-    const bool eroding = scene.stage_worker() && scene.stage_worker()->status().running;
+    const bool eroding = scene && scene->stage_worker() && scene->stage_worker()->status().running;
+    const render::WorldStats stats = world->stats();
 
     // The status bar: one line at the bottom, outside the panel, so messages move nothing.
     {
@@ -935,9 +910,6 @@ int run_viewer(const ViewerOptions& options) {
         const render::PlanetCamera& view = planet_camera->camera();
         line += " | " + latitude_longitude_text(view.latitude(), view.longitude()) + ", " +
                 distance_text(view.altitude()) + " above the ground";
-        std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", planet->drawn_tiles(),
-                      planet->pending_tiles());
-        line += text;
         if (planet_camera->flying()) line += " | flying " + distance_text(planet_camera->fly_speed()) + "/s";
       } else {
         const glm::vec3 eye = state.camera.camera().position;
@@ -945,12 +917,12 @@ int run_viewer(const ViewerOptions& options) {
         line += " | eye " + distance_text((eye.y) / scale) + " above sea level";
         if (const auto above = state.camera.height_above_ground())
           line += ", " + distance_text(*above / scale) + " above the ground";
-        if (endless) {
-          std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", endless->drawn_tiles(),
-                        endless->pending_tiles());
-          line += text;
-        }
         if (state.camera.flying()) line += " | flying " + distance_text(state.camera.fly_speed()) + "/s";
+      }
+      if (stats.tiled) {
+        std::snprintf(text, sizeof text, " | tiles %zu drawn, %zu pending", stats.drawn_tiles,
+                      stats.pending_tiles);
+        line += text;
       }
       if (!state.status.empty()) line += " | " + state.status;
       ImGui::TextUnformatted(line.c_str());
@@ -970,86 +942,29 @@ int run_viewer(const ViewerOptions& options) {
       glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       const float aspect = static_cast<float>(view_w) / static_cast<float>(view_h);
-      // Updates (tile generation) first: they draw into framebuffers of their own.
-      if (planet) {
-        if (!(p.terrain == planet->planet().terrain)) {
-          try {
-            noise::PlanetParams changed = planet->planet();
-            changed.terrain = p.terrain;
-            planet->set_planet(changed);
-          } catch (const Error& error) {
-            state.status = error.what();
-          }
-        }
-        planet->update(planet_camera->camera().eye());
-      } else if (endless) {
-        // Keep the controller's floats within a few km of its origin; the world position is double.
-        const glm::vec3 local = state.camera.camera().position;
-        if (std::abs(local.x) > 2048.0f || std::abs(local.z) > 2048.0f) {
-          const glm::vec3 moved(local.x, 0.0f, local.z);
-          state.camera.shift(moved);
-          origin += glm::dvec3(moved);
-        }
-        const glm::dvec3 eye = origin + glm::dvec3(state.camera.camera().position);
-        endless->update(p.terrain, eye.x, eye.z, frame == 0);
-        if (ensure_forest()) {
-          if (state.trees.changed) {
-            endless_forest = render::EndlessForest();
-            state.trees.changed = false;
-          }
-          endless_forest.update(*endless, *forest, {state.trees.rules, boulder_rules()});
-        }
-      } else {
-        grow_forest();
-      }
       glViewport(view_x, view_y, view_w, view_h);
       glEnable(GL_SCISSOR_TEST);
       glScissor(view_x, view_y, view_w, view_h);
       frame_timer.begin();
-      if (planet) {
-        const render::PlanetCamera& view = planet_camera->camera();
-        render::PlanetTerrain::Frame view_frame =
-            render::planet_frame(view, static_cast<float>(PlanetController::view_fov_deg));
-        view_frame.aspect = aspect;
-        view_frame.shading = p.shading;
-        view_frame.wireframe = state.wireframe;
-        planet->draw(view_frame);
-        state.triangles = planet->last_triangle_count();
-        state.mode_info = "planet of radius " + distance_text(options.radius) + ": " +
-                          std::to_string(planet->resident_tiles()) + " tiles in memory (" +
-                          std::to_string(planet->memory_bytes() >> 20) + " MiB)";
-      } else if (endless) {
-        render::EndlessTerrain::Frame view_frame;
-        view_frame.camera = state.camera.camera();
-        view_frame.eye = origin + glm::dvec3(view_frame.camera.position);
-        view_frame.aspect = aspect;
-        view_frame.shading = p.shading;
-        view_frame.fog_distance = p.window.extent;
-        view_frame.view.wireframe = state.wireframe;
-        view_frame.view.show_levels = state.show_levels;
-        endless->draw(view_frame);
-        if (forest && state.trees.enabled) render::draw_forest(*forest, view_frame);
-        state.triangles = endless->last_triangle_count();
-        state.mode_info = "endless terrain at " + distance_text(view_frame.eye.x) + ", " +
-                          distance_text(view_frame.eye.z) + ": " + std::to_string(endless->resident_tiles()) +
-                          " of " + std::to_string(endless->settings().capacity) + " tiles in memory";
-      } else {
-        // Tess counts what it drew with a query that waits for the GPU: every 30th frame only.
-        const bool tess = scene.preset().lod.mode == LodMode::tess;
-        render::TerrainRenderer::View view{state.wireframe, state.show_levels};
-        view.count_triangles = tess && frame % 30 == 0;
-        scene.draw(state.camera.camera(), aspect, view);
-        if (!tess) state.triangles = scene.renderer().triangle_count();
-        if (view.count_triangles) state.triangles = scene.renderer().last_triangle_count();
-        if (forest && state.trees.enabled) {
-          render::draw_forest(*forest, scene, state.camera.camera(), aspect);
-          char info[160];
-          std::snprintf(info, sizeof info,
-                        "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
-                        forest->trees().size(), forest->boulders().size(), forest->drawn(0), forest->drawn(1),
-                        forest->drawn(2));
-          state.trees.info = info;
-        }
+      render::WorldView view = current_view();
+      view.aspect = aspect;
+      // Counting what a tessellated draw made is a query that waits for the GPU: every 30th frame only.
+      view.count_triangles = frame % 30 == 0;
+      world->draw(view);
+      state.triangles = world->stats().triangles;
+      if (stats.tiled) {
+        char info[160];
+        std::snprintf(info, sizeof info, "%s: %zu of %zu tiles in memory (%zu MiB)", stats.name,
+                      stats.resident_tiles, stats.tile_capacity, stats.memory_bytes >> 20);
+        state.mode_info = info;
+      }
+      if (view.forest) {
+        char info[160];
+        std::snprintf(info, sizeof info,
+                      "%zu trees, %zu boulders; drawn %zu full, %zu simplified, %zu billboards",
+                      forest->trees().size(), forest->boulders().size(), forest->drawn(0), forest->drawn(1),
+                      forest->drawn(2));
+        state.trees.info = info;
       }
       frame_timer.end();
       glDisable(GL_SCISSOR_TEST);
@@ -1079,7 +994,7 @@ int run_viewer(const ViewerOptions& options) {
           planet_camera ? planet_camera->flying() : state.camera.flying(),
           planet_camera ? planet_camera->fly_speed() : static_cast<double>(state.camera.fly_speed()),
           state.panel_visible, view_size.x, view_size.y, state.history->dirty(), state.history->size(),
-          generating, p.terrain.layers[0].noise.seed, scene.preset().heightmap_size, editing);
+          generating, p.terrain.layers[0].noise.seed, world->preset().heightmap_size, editing);
       if (planet_camera)
         std::printf("trace: planet latitude %.6f longitude %.6f altitude %.2f\n",
                     glm::degrees(planet_camera->camera().latitude()),

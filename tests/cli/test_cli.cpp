@@ -420,7 +420,9 @@ TEST_F(Cli, RenderGrowsTreesAndShowsMaterials) {
                    "--look-at", "300,200,-300", "--samples", "1", "--width", "96", "--height", "54", "--out",
                    in_work("endless.png")});
   ASSERT_EQ(result.exit_code, 0) << result;
-  EXPECT_NE(result.err.find("boulders on"), std::string::npos) << result;
+  // Both worlds report what they planted through the one path: some trees, of every species.
+  EXPECT_NE(result.err.find("trees of 5 species"), std::string::npos) << result;
+  EXPECT_NE(result.err.rfind("0 trees", 0), 0u) << result;
   result = relief({"render", "--scene", "materials", "--samples", "1", "--width", "96", "--height", "54",
                    "--out", in_work("materials.png")});
   ASSERT_EQ(result.exit_code, 0) << result;

@@ -47,7 +47,7 @@ class WindowWorld final : public World {
 
   WorldKind kind() const override { return WorldKind::window; }
   void set_preset(const TerrainPreset& preset) override { scene_.set_preset(preset); }
-  const noise::LayeredTerrain& terrain() const override { return scene_.preset().terrain; }
+  const TerrainPreset& preset() const override { return scene_.preset(); }
   bool update(const WorldView&, bool) override { return scene_.update(); }
   bool grows_trees() const override { return true; }
 
@@ -121,7 +121,7 @@ class EndlessWorld final : public World {
     if (!(preset.terrain == preset_.terrain)) noise::validate(preset.terrain);
     preset_ = preset;
   }
-  const noise::LayeredTerrain& terrain() const override { return preset_.terrain; }
+  const TerrainPreset& preset() const override { return preset_; }
   bool update(const WorldView& view, bool fill) override {
     terrain_.update(preset_.terrain, view.eye.x, view.eye.z, fill);
     return terrain_.generated_last_update() > 0;
@@ -210,7 +210,7 @@ class PlanetWorld final : public World {
     }
     preset_ = preset;
   }
-  const noise::LayeredTerrain& terrain() const override { return planet_.planet().terrain; }
+  const TerrainPreset& preset() const override { return preset_; }
   bool update(const WorldView& view, bool fill) override {
     planet_.update(view.eye, fill);
     return planet_.generated_last_update() > 0;

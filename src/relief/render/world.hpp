@@ -70,8 +70,9 @@ class World {
   // regenerates only when a generation parameter changed; the tiled worlds start their tiles again
   // when the terrain changed. Throws relief::Error for a terrain the world cannot draw, keeping the last.
   virtual void set_preset(const TerrainPreset& preset) = 0;
-  // The terrain drawn: the preset's, or the planet's own when it was made with one.
-  virtual const noise::LayeredTerrain& terrain() const = 0;
+  // The preset drawn (the last set_preset that was taken); the planet's holds its own terrain when it was
+  // made with one.
+  virtual const TerrainPreset& preset() const = 0;
   // The work a frame allows before it is drawn: tiles within the budget (every wanted tile with `fill`,
   // for a first frame or a jump), the window's live map and erosion. True when the drawn ground changed.
   virtual bool update(const WorldView& view, bool fill = false) = 0;
