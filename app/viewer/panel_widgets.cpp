@@ -375,6 +375,11 @@ void edit_shading(ShadingSettings& s) {
   tooltip(
       "Physically based sky, sunlight through the air and aerial perspective, tone mapped; off: the "
       "classic gradient sky and haze");
+  ImGui::SameLine();
+  ImGui::Checkbox("materials", &s.materials);
+  tooltip(
+      "Ground materials by altitude, slope, convexity and the erosion masks, with detail at every "
+      "distance and snow that settles on flat high ground; off: the colour bands");
   ImGui::SliderFloat("exposure", &s.exposure_ev, -4.0f, 4.0f, "%.1f EV");
   tooltip("Atmosphere: brightness before tone mapping [-10, 10] stops");
 }

@@ -469,6 +469,7 @@ void read_shading(ObjectReader& r, ShadingSettings& s) {
   r.boolean("shadows", s.shadows);
   r.boolean("ambient_occlusion", s.ambient_occlusion);
   r.boolean("atmosphere", s.atmosphere);
+  r.boolean("materials", s.materials);
   r.number("exposure_ev", s.exposure_ev, -10.0f, 10.0f);
 }
 
@@ -746,6 +747,7 @@ json to_json(const TerrainPreset& p) {
         {"shadows", p.shading.shadows},
         {"ambient_occlusion", p.shading.ambient_occlusion},
         {"atmosphere", p.shading.atmosphere},
+        {"materials", p.shading.materials},
         {"exposure_ev", float_value(p.shading.exposure_ev)}}},
       {"lod",
        {{"mode", std::string(to_string(p.lod.mode))},

@@ -30,6 +30,7 @@ struct ShadingSettings {
   bool shadows = true;              // the sun's shadows from the terrain's horizons
   bool ambient_occlusion = true;    // sky light taken by the surrounding relief (valleys darker)
   bool atmosphere = true;           // physically based sky and aerial perspective, HDR tone mapped
+  bool materials = true;            // ground materials with detail (ground.glsl); off: colour bands
   float exposure_ev = 0.0f;         // atmosphere: exposure before tone mapping, in stops
 
   bool operator==(const ShadingSettings&) const = default;

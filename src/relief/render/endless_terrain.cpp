@@ -74,6 +74,7 @@ void EndlessTerrain::draw(const Frame& frame) {
   const glm::mat4 view_projection = camera.projection(frame.aspect) * camera.view();
   FrameDesc desc = surface_.frame_desc(view_projection, camera, frame.shading, settings_.target_edge_px);
   desc.eye_height = static_cast<float>(frame.eye.y);
+  desc.world_eye = frame.eye;
   desc.fog_distance = frame.fog_distance;
   frame_block_.set(frame_uniforms(desc));
   if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms());

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -34,6 +35,8 @@ gpu::FrameUniforms frame_uniforms(const FrameDesc& desc) {
   u.max_level = desc.max_level;
   u.viewport_px = glm::vec2(desc.viewport_width, desc.viewport_height);
   u.air_distance = desc.air_distance;
+  const glm::dvec3 wrapped = glm::mod(desc.world_eye, glm::dvec3(RELIEF_GROUND_DETAIL_PERIOD));
+  u.detail_origin = glm::vec3(wrapped);
   const glm::vec3 centre =
       desc.planet_centre
           ? *desc.planet_centre

@@ -28,6 +28,9 @@ struct FrameDesc {
   double planet_radius_m = 6360000.0;
   float air_distance = 20000.0f;  // metres the frame's air volume reaches: the far plane
   std::optional<glm::vec3> planet_centre;
+  // Eye-relative surfaces: the eye's world position, whose remainder by the ground detail's period the
+  // shaders add to relative positions (FrameUniforms::detail_origin). Absolute surfaces leave it at 0.
+  glm::dvec3 world_eye{0.0};
 };
 
 // The frame block's contents: the frustum planes, the inverse projection, the sun's direction and the

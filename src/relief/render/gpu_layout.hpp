@@ -30,6 +30,6 @@ static_assert(offsetof(FrameUniforms, beach_height) == 272 && offsetof(FrameUnif
 static_assert(offsetof(FrameUniforms, pixels_per_radian) == 288);
 static_assert(offsetof(FrameUniforms, planet_centre) == 304 && offsetof(FrameUniforms, bottom_radius) == 316);
 static_assert(offsetof(FrameUniforms, exposure) == 332 && offsetof(FrameUniforms, viewport_px) == 336);
-static_assert(sizeof(FrameUniforms) == 352);
+static_assert(offsetof(FrameUniforms, detail_origin) == 352 && sizeof(FrameUniforms) == 368);
 
 }  // namespace relief::render::gpu

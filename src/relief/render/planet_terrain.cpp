@@ -237,6 +237,7 @@ void PlanetTerrain::draw(const Frame& frame) {
   desc.fog_distance = static_cast<float>(std::max(altitude * 20.0, 4096.0));
   desc.planet_radius_m = planet_.radius;
   desc.planet_centre = glm::vec3(-frame.eye);
+  desc.world_eye = frame.eye;
   frame_block_.set(frame_uniforms(desc));
   if (frame.shading.atmosphere) atmosphere_.prepare(frame_block_.uniforms(), false);
 

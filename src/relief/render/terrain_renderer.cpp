@@ -44,11 +44,15 @@ std::string tess_defines(const TerrainRenderer::View& view) {
 }
 
 // RELIEF_MASK_OVERLAY: 0 none, 1 a linear ramp, 2 a ramp of log10.
-std::string mask_defines(const TerrainRenderer::MaskOverlay& mask) {
-  return gl::shader_defines({{"RELIEF_MASK_OVERLAY", !mask.texture ? 0 : mask.logarithmic ? 2 : 1}});
+std::string mask_defines(const TerrainRenderer::Frame& frame) {
+  const TerrainRenderer::MaskOverlay& mask = frame.mask;
+  return gl::shader_defines({{"RELIEF_MASK_OVERLAY", !mask.texture ? 0 : mask.logarithmic ? 2 : 1},
+                             {"RELIEF_GROUND_MASKS", frame.ground_masks && frame.shading.materials ? 1 : 0}});
 }
 
-void set_mask_uniforms(const gl::Program& program, const TerrainRenderer::MaskOverlay& mask) {
+void set_mask_uniforms(const gl::Program& program, const TerrainRenderer::Frame& frame) {
+  if (frame.ground_masks) frame.ground_masks->bind(RELIEF_UNIT_GROUND_MASKS);
+  const TerrainRenderer::MaskOverlay& mask = frame.mask;
   if (!mask.texture) return;
   mask.texture->bind(RELIEF_UNIT_MASK_OVERLAY);
   program.set("u_mask_range", glm::vec2(mask.low, mask.high));
@@ -210,9 +214,9 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
 
 void TerrainRenderer::draw_tessellated(const Frame& frame) {
   const gl::Program& terrain =
-      tess_programs_->get(tess_defines(frame.view) + mask_defines(frame.mask) + light_defines(frame.shading));
+      tess_programs_->get(tess_defines(frame.view) + mask_defines(frame) + light_defines(frame.shading));
   set_window_uniforms(terrain, frame);
-  set_mask_uniforms(terrain, frame.mask);
+  set_mask_uniforms(terrain, frame);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_PATCH_RANGES, patch_ranges_->id());
   terrain.use();
   patch_array_.bind();
@@ -254,7 +258,8 @@ std::string air_defines(const ShadingSettings& shading, bool air_volume) {
 
 std::string light_defines(const ShadingSettings& shading, bool air_volume) {
   return gl::shader_defines({{"RELIEF_SHADOWS", shading.shadows ? 1 : 0},
-                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0}}) +
+                             {"RELIEF_AMBIENT_OCCLUSION", shading.ambient_occlusion ? 1 : 0},
+                             {"RELIEF_MATERIALS", shading.materials ? 1 : 0}}) +
          air_defines(shading, air_volume);
 }
 
@@ -306,9 +311,9 @@ void TerrainRenderer::draw(const Frame& frame) {
     draw_tessellated(frame);
   } else {
     const gl::Program& terrain = terrain_programs_.get(
-        ground_defines(frame.view.wireframe) + mask_defines(frame.mask) + light_defines(frame.shading));
+        ground_defines(frame.view.wireframe) + mask_defines(frame) + light_defines(frame.shading));
     set_window_uniforms(terrain, frame);
-    set_mask_uniforms(terrain, frame.mask);
+    set_mask_uniforms(terrain, frame);
     terrain.use();
     grid_array_.bind();
     glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);

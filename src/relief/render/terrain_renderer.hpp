@@ -58,6 +58,8 @@ class TerrainRenderer {
     float aspect = 16.0f / 9.0f;
     View view;
     MaskOverlay mask;
+    // The ground materials' masks (RGBA8: sediment, wetness, scree, water depth; TerrainScene), or none.
+    const gl::Texture* ground_masks = nullptr;
   };
   // Draws into the framebuffer and viewport currently bound.
   void draw(const Frame& frame);

@@ -1,7 +1,12 @@
 #include "relief/render/terrain_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstdint>
+#include <string_view>
+#include <utility>
+#include <vector>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
@@ -194,7 +199,7 @@ void TerrainScene::finish_generation(HeightField layer_map, double milliseconds)
   start_stages();
   ++generation_count_;
   ++heights_version_;
-  mask_stale_ = true;
+  mask_stale_ = ground_masks_stale_ = true;
 }
 
 void TerrainScene::regenerate() {
@@ -239,7 +244,7 @@ void TerrainScene::regenerate() {
   drawn_preset_ = preset_;
   ++generation_count_;
   ++heights_version_;
-  mask_stale_ = true;
+  mask_stale_ = ground_masks_stale_ = true;
 }
 
 std::optional<float> TerrainScene::surface_height(double x, double z) const {
@@ -262,7 +267,7 @@ void TerrainScene::start_stages() {
   if (preset_.stages.empty() || layer_heights_.empty()) return;
   const double spacing = static_cast<double>(preset_.window.extent) / (preset_.heightmap_size - 1);
   masks_.clear();
-  mask_stale_ = true;
+  mask_stale_ = ground_masks_stale_ = true;
   worker_.start(terrain::TerrainMaps{layer_heights_, spacing, spacing, {}, world_sea_level(preset_)},
                 preset_.stages);
 }
@@ -281,7 +286,7 @@ bool TerrainScene::update() {
   }
   if (auto masks = worker_.take_masks()) {
     masks_ = std::move(*masks);
-    mask_stale_ = true;
+    mask_stale_ = ground_masks_stale_ = true;
   }
   return fits || generated;
 }
@@ -302,6 +307,46 @@ bool TerrainScene::reload_shaders() {
 std::string TerrainScene::shader_error() const {
   std::string error = generator_.shader_error();
   return error.empty() ? renderer_.shader_error() : error;
+}
+
+// The masks the ground's materials read (ground.glsl), one RGBA8 texel per sample: sediment, wetness,
+// scree (the thermal stage's talus) and water depth, each x / (x + k) for metres (k of 0.5, 0.3 and
+// 1 m), so that thin layers keep their precision; none without any of them.
+void TerrainScene::update_ground_masks() {
+  constexpr std::array<std::pair<std::string_view, float>, 4> channels = {
+      {{"sediment", 0.5f}, {"wetness", 0.0f}, {"talus", 0.3f}, {"water_depth", 1.0f}}};
+  const HeightField* found[4] = {};
+  int width = 0, height = 0;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const auto mask = masks_.find(channels[c].first);
+    if (mask == masks_.end() || mask->second.width() < 1) continue;
+    found[c] = &mask->second;
+    width = mask->second.width();
+    height = mask->second.height();
+  }
+  if (width == 0) {
+    ground_masks_.reset();
+    return;
+  }
+  std::vector<std::uint8_t> texels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    if (!found[c] || found[c]->width() != width || found[c]->height() != height) continue;
+    const float k = channels[c].second;
+    const auto values = found[c]->values();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const float v = std::isfinite(values[i]) ? std::max(values[i], 0.0f) : 0.0f;
+      const float encoded = k > 0.0f ? v / (v + k) : std::min(v, 1.0f);
+      texels[i * 4 + c] = static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
+    }
+  }
+  gl::TextureDesc desc;
+  desc.internal_format = GL_RGBA8;
+  desc.width = width;
+  desc.height = height;
+  if (!ground_masks_ || ground_masks_->width() != width || ground_masks_->height() != height)
+    ground_masks_.emplace(desc);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  ground_masks_->upload(GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
 }
 
 void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRenderer::View& view) {
@@ -343,6 +388,11 @@ void TerrainScene::draw(const Camera& camera, float aspect, const TerrainRendere
     }
   }
   frame.mask = mask_overlay_;
+  if (ground_masks_stale_) {
+    ground_masks_stale_ = false;
+    update_ground_masks();
+  }
+  frame.ground_masks = ground_masks_ ? &*ground_masks_ : nullptr;
   frame.lod = preset_.lod;
   frame.window = drawn_preset_.window;  // the drawn map's window: a new one shows once its map is made
   frame.shading = preset_.shading;

@@ -128,6 +128,9 @@ class TerrainScene {
   std::optional<gl::Texture> mask_texture_;  // of shown_mask_, made when first drawn
   TerrainRenderer::MaskOverlay mask_overlay_;
   bool mask_stale_ = true;
+  void update_ground_masks();
+  std::optional<gl::Texture> ground_masks_;  // the materials' masks (update_ground_masks), if any
+  bool ground_masks_stale_ = true;
   int heights_version_ = 0;  // changes with every new height map, live erosion's included
   bool live_stages_ = false;
   bool cpu_generation_ = false;

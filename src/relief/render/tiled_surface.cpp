@@ -132,6 +132,7 @@ void TiledSurface::draw(const Draw& draw) {
                                         {"RELIEF_CULL", draw.cull ? 1 : 0},
                                         {"RELIEF_SHADOWS", draw.shadows ? 1 : 0},
                                         {"RELIEF_AMBIENT_OCCLUSION", draw.ambient_occlusion ? 1 : 0},
+                                        {"RELIEF_MATERIALS", draw.materials ? 1 : 0},
                                         {"RELIEF_ATMOSPHERE", draw.atmosphere ? 1 : 0},
                                         {"RELIEF_AIR_VOLUME", draw.air_volume ? 1 : 0}}));
   program.set("u_tile_samples", settings_.tile_samples);
@@ -167,6 +168,7 @@ TiledSurface::Draw TiledSurface::lit_draw(const glm::dvec3& eye, const ShadingSe
   draw.shadows = shading.shadows;
   draw.ambient_occlusion = shading.ambient_occlusion;
   draw.atmosphere = shading.atmosphere;
+  draw.materials = shading.materials;
   draw.sun_direction = sun_direction(shading);
   draw.height_scale = shading.height_scale;
   return draw;

@@ -82,6 +82,7 @@ class TiledSurface {
     bool count_triangles = false;
     bool shadows = true;            // from the tiles' horizons
     bool ambient_occlusion = true;  // from the tiles' horizons
+    bool materials = true;          // ground.glsl's materials and detail; off: the colour bands
     bool atmosphere = true;
     bool air_volume = true;  // the air from the frame's volume (the planet works it out per vertex)  //
                              // lighting.glsl's physically based atmosphere (its tables bound by the caller)

@@ -17,6 +17,7 @@
 #define RELIEF_UNIT_BACKGROUND_VIEW 11  // atmosphere.glsl: the sky view with the far ground under it
 #define RELIEF_UNIT_AIR_TRANSMITTANCE 12  // lighting.glsl: the air volume of this frame, transmittance
 #define RELIEF_UNIT_AIR_IN_SCATTERED 13   // and the light scattered in
+#define RELIEF_UNIT_GROUND_MASKS 14       // the window's material masks (ground.glsl)
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch
@@ -44,5 +45,10 @@ struct SurfaceTile {
   vec4 origin_size_layer;
   ivec4 face;  // x: the cube face (sphere)
 };
+
+
+// The period of the ground's detail noise in metres (ground.glsl): every octave's wavelength divides it,
+// and eye-relative surfaces get the eye modulo it (FrameUniforms::detail_origin).
+#define RELIEF_GROUND_DETAIL_PERIOD 8192.0
 
 #endif

@@ -40,6 +40,10 @@ layout(std140, binding = RELIEF_BLOCK_FRAME) uniform FrameUniforms {
   float exposure;           // multiplies the radiance before tone mapping
   vec2 viewport_px;         // the viewport's width and height (tessellation.glsl's projected lengths)
   float air_distance;       // metres the air volume reaches (the far plane): atmosphere_air.comp.glsl
+  float unused_air;
+  // Eye-relative surfaces: the eye's position modulo the ground detail's period (ground.glsl), worked
+  // out in double, so the detail at eye + relative is that of the world position at any distance.
+  vec3 detail_origin;
   float unused_end;
 #ifdef __cplusplus
 };

@@ -1,10 +1,11 @@
-// The planet's colour at a surface point (surface.frag.glsl with RELIEF_SURFACE_SPHERE): `up` the
-// sphere's outward direction there, `normal` the surface's, `ground` its height (metres), `to_point`
-// the point minus the eye, `sun` the sunlight there (Air.sun), `light` what reaches it of the sun and
-// sky (horizon.glsl).
+// The planet's colour at a surface point (surface.frag.glsl with RELIEF_SURFACE_SPHERE): `point` the
+// ground there (ground.glsl), `to_point` the point minus the eye, `sun` the sunlight there (Air.sun),
+// `light` what reaches it of the sun and sky (horizon.glsl).
 // RELIEF_WATER 1: below the planet's sea level is water.
 uniform float u_planet_rim;  // 1 from space, fading to 0 near the ground, where the limb is the horizon
-vec3 planet_colour(vec3 normal, vec3 up, float ground, vec3 to_point, vec3 sun, SurfaceLight light) {
+vec3 planet_colour(GroundPoint point, vec3 to_point, vec3 sun, SurfaceLight light) {
+  vec3 normal = point.normal, up = point.up;
+  float ground = point.height;
   vec3 colour;
   float diffuse;
   vec3 view = normalize(-to_point);
@@ -16,7 +17,7 @@ vec3 planet_colour(vec3 normal, vec3 up, float ground, vec3 to_point, vec3 sun, 
   } else
 #endif
   {
-    vec3 albedo = ground_colour(ground, dot(normal, up));
+    vec3 albedo = ground_albedo(point);
     float latitude = abs(asin(clamp(up.y, -1.0, 1.0)));
     albedo = mix(albedo, snow, band(1.15, 1.25, latitude + ground / 20000.0));  // polar ice, lower on high ground
     // Night side: little ambient light from a sky that is not lit (the sky's light is the eye's).

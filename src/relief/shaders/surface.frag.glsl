@@ -24,6 +24,23 @@ flat in float v_spacing;
 #endif
 out vec4 out_colour;
 
+// The material's inputs at this pixel (ground.glsl); `spacing` the metres between the tile's samples.
+GroundPoint surface_ground(vec3 normal, vec3 up, float spacing) {
+  GroundPoint ground;
+  ground.position = v_relative + frame.detail_origin;
+  ground.height = v_ground;
+  ground.normal = normal;
+  ground.up = up;
+#if RELIEF_MATERIALS
+  ground.exposure = tile_height_over_neighbours(v_tile) / spacing;
+#else
+  ground.exposure = 0.0;
+#endif
+  ground.masks = vec4(0.0);
+  ground.footprint = length(fwidth(v_relative));
+  return ground;
+}
+
 void main() {
 #if RELIEF_WIREFRAME
   out_colour = vec4(0.05, 0.05, 0.05, 1.0);
@@ -37,7 +54,8 @@ void main() {
   vec2 rise = tile_height_step(v_tile) * frame.height_scale;
   vec3 normal = normalize(cross(v_tangent_u + up * rise.x, v_tangent_v + up * rise.y));
   if (dot(normal, up) < 0.0) normal = -normal;
-  vec3 colour = planet_colour(normal, up, v_ground, v_relative, air.sun, horizon_light(v_tile.xy, v_tile.z));
+  GroundPoint ground = surface_ground(normal, up, length(v_tangent_u));
+  vec3 colour = planet_colour(ground, v_relative, air.sun, horizon_light(v_tile.xy, v_tile.z));
   diffuse = max(dot(normal, frame.sun_direction), 0.0);
 #else
   vec2 slope = tile_height_step(v_tile) / v_spacing;
@@ -52,7 +70,8 @@ void main() {
   } else
 #endif
   {
-    colour = lit_ground(ground_colour(v_ground, normal.y), normal, air.sun, horizon_light(v_tile.xy, v_tile.z), diffuse);
+    colour = lit_ground(ground_albedo(surface_ground(normal, vec3(0.0, 1.0, 0.0), v_spacing)), normal, air.sun,
+                        horizon_light(v_tile.xy, v_tile.z), diffuse);
   }
 #endif
 #if RELIEF_SHOW_LEVELS

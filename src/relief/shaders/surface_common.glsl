@@ -36,6 +36,15 @@ vec2 tile_height_step(vec3 uv) {
               texture(u_tiles, uv + vec3(0.0, texel, 0.0)).r - texture(u_tiles, uv - vec3(0.0, texel, 0.0)).r) * 0.5;
 }
 
+// The exposure of ground.glsl's GroundPoint at texture point `uv`: the height over its four
+// neighbours' mean (metres; divided by the spacing where it is used).
+float tile_height_over_neighbours(vec3 uv) {
+  float texel = 1.0 / float(u_tile_samples + 2);
+  float around = texture(u_tiles, uv + vec3(texel, 0.0, 0.0)).r + texture(u_tiles, uv - vec3(texel, 0.0, 0.0)).r +
+                 texture(u_tiles, uv + vec3(0.0, texel, 0.0)).r + texture(u_tiles, uv - vec3(0.0, texel, 0.0)).r;
+  return texture(u_tiles, uv).r - 0.25 * around;
+}
+
 float tile_spacing(SurfaceTile tile) { return tile.origin_size_layer.z / float(u_tile_samples - 1); }
 
 // A point of the surface.
