@@ -46,6 +46,7 @@ TEST_F(GlTest, DistantTerrainTendsToTheHorizonSkyColour) {
   frame.shading.beach_height = 0.0f;
   frame.shading.rock_height = frame.shading.snow_height = 1e5f;
   frame.shading.rock_slope_deg = 90.0f;
+  frame.shading.materials = false;  // one grass colour: the materials' patches would be measured too
   const int width = 320, height = 180;
   const ImageRgba8 image = render::render_endless_image(terrain, frame, width, height, 1);
   // The horizon: the first row from the top that is ground (the sky above it is smooth; ground is not
