@@ -18,7 +18,7 @@ relief_add_test(test_gl_hydraulic LABEL gl SOURCES gl/test_hydraulic_gpu.cpp LIB
 relief_add_test(test_gl_stream_power LABEL gl SOURCES gl/test_stream_power_gpu.cpp LIBS relief::render)
 relief_add_test(test_io LABEL unit SOURCES io/test_png.cpp io/test_heightmap_file.cpp io/test_input_file.cpp io/test_readers_hostile.cpp LIBS relief::io)
 relief_add_test(test_gl_shader LABEL gl SOURCES gl/test_shader.cpp LIBS relief::gl)
-relief_add_test(test_render LABEL gl SOURCES render/test_render.cpp render/test_golden.cpp render/test_light.cpp render/test_atmosphere.cpp render/test_lod.cpp render/test_endless.cpp render/test_planet.cpp render/test_forest.cpp render/test_materials.cpp render/test_shader_variants.cpp render/test_world.cpp LIBS relief::render)
+relief_add_test(test_render LABEL gl SOURCES render/test_render.cpp render/test_golden.cpp render/test_light.cpp render/test_atmosphere.cpp render/test_lod.cpp render/test_endless.cpp render/test_planet.cpp render/test_forest.cpp render/test_materials.cpp render/test_shader_variants.cpp render/test_world.cpp render/test_ground_materials.cpp LIBS relief::render)
 if(RELIEF_BUILD_VIEWER)
   relief_add_test(test_viewer LABEL gl SOURCES viewer/test_viewer.cpp LIBS relief::io)
   target_compile_definitions(test_viewer PRIVATE RELIEF_BINARY="$<TARGET_FILE:relief>")

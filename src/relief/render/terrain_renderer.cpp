@@ -46,7 +46,9 @@ std::string tess_defines(const TerrainRenderer::View& view) {
 // RELIEF_MASK_OVERLAY: 0 none, 1 a linear ramp, 2 a ramp of log10.
 std::string mask_defines(const TerrainRenderer::Frame& frame) {
   const TerrainRenderer::MaskOverlay& mask = frame.mask;
-  return gl::shader_defines({{"RELIEF_MASK_OVERLAY", !mask.texture ? 0 : mask.logarithmic ? 2 : 1},
+  return gl::shader_defines({{"RELIEF_MASK_OVERLAY", !mask.texture      ? 0
+                                                     : mask.logarithmic ? 2
+                                                                        : 1},
                              {"RELIEF_GROUND_MASKS", frame.ground_masks && frame.shading.materials ? 1 : 0}});
 }
 
@@ -310,8 +312,8 @@ void TerrainRenderer::draw(const Frame& frame) {
   if (tessellated) {
     draw_tessellated(frame);
   } else {
-    const gl::Program& terrain = terrain_programs_.get(
-        ground_defines(frame.view.wireframe) + mask_defines(frame) + light_defines(frame.shading));
+    const gl::Program& terrain = terrain_programs_.get(ground_defines(frame.view.wireframe) +
+                                                       mask_defines(frame) + light_defines(frame.shading));
     set_window_uniforms(terrain, frame);
     set_mask_uniforms(terrain, frame);
     terrain.use();

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 #include <string_view>
 #include <utility>
 #include <vector>
-#include <cmath>
-#include <glm/gtc/matrix_transform.hpp>
-#include <limits>
 
 #include "relief/core/error.hpp"
 #include "relief/noise/heightmap.hpp"

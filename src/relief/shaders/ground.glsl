@@ -142,8 +142,9 @@ vec3 ground_albedo(GroundPoint g) {
                    steep * band(0.0, frame.beach_height, h));
   colour = mix(colour, stone, bare);
   // The pipeline's masks: fresh sediment, scree and wet ground.
-  colour = mix(colour, silt * (1.0 + detail.y * 0.2), clamp(g.masks.x / (g.masks.x + 0.5), 0.0, 1.0) * 0.8);
-  colour = mix(colour, scree * (1.0 + detail.y * 0.6), clamp(g.masks.z / (g.masks.z + 0.3), 0.0, 1.0));
+  // A few decimetres of either cover the ground beneath.
+  colour = mix(colour, silt * (1.0 + detail.y * 0.2), 1.0 - exp(-g.masks.x / 0.4));
+  colour = mix(colour, scree * (1.0 + detail.y * 0.6), 1.0 - exp(-g.masks.z / 0.3));
   colour *= 1.0 - 0.45 * clamp(g.masks.y, 0.0, 1.0);
   // Snow settles where the ground is flat enough to hold it, deeper in hollows; wind strips ridges.
   float hold = band(frame.rock_slope_cos - 0.1, frame.rock_slope_cos + 0.12, slope_cos + detail.y * 0.08 - ridge * 0.1);
