@@ -1220,21 +1220,23 @@ int run_bench(const BenchOptions& given) {
       log("%-26s %dx%d lod %s msaa %d: %.2f ms (GPU %.2f ms), %zu triangles\n", "frame, default scene", width,
           height, mode.c_str(), c.samples, t.wall_ms, t.gpu_ms, triangles);
     }
-    // What each effect of the light costs: the tessellated frame with one effect off at a time, and with
-    // all three off (the classic look). The difference to the full frame is the effect's cost.
+    // What each effect costs: the tessellated frame with one effect off at a time, and with all four off
+    // (the classic look). The difference to the full frame is the effect's cost.
     struct EffectCase {
       const char* name;  // the figure's word for what is off
-      bool shadows, ambient_occlusion, atmosphere;
+      bool shadows, ambient_occlusion, atmosphere, materials;
     };
-    for (const EffectCase& e :
-         {EffectCase{"no_shadows", false, true, true}, EffectCase{"no_ambient_occlusion", true, false, true},
-          EffectCase{"no_atmosphere", true, true, false},
-          EffectCase{"no_light_effects", false, false, false}}) {
+    for (const EffectCase& e : {EffectCase{"no_shadows", false, true, true, true},
+                                EffectCase{"no_ambient_occlusion", true, false, true, true},
+                                EffectCase{"no_atmosphere", true, true, false, true},
+                                EffectCase{"no_materials", true, true, true, false},
+                                EffectCase{"no_light_effects", false, false, false, false}}) {
       TerrainPreset effect_preset = preset;
       effect_preset.lod.mode = LodMode::tess;
       effect_preset.shading.shadows = e.shadows;
       effect_preset.shading.ambient_occlusion = e.ambient_occlusion;
       effect_preset.shading.atmosphere = e.atmosphere;
+      effect_preset.shading.materials = e.materials;
       scene.set_preset(effect_preset);
       const Timing t = time_frames(scene, width, height, 1, options.quick ? 3 : 15);
       report["frame_effects"].push_back({{"width", width},
@@ -1243,6 +1245,7 @@ int run_bench(const BenchOptions& given) {
                                          {"shadows", e.shadows},
                                          {"ambient_occlusion", e.ambient_occlusion},
                                          {"atmosphere", e.atmosphere},
+                                         {"materials", e.materials},
                                          {"median_ms", t.wall_ms},
                                          {"frames", t.runs}});
       time_figure("frame." + pixels(width, height) + ".tess.msaa1." + e.name + ".ms", t.wall_ms);
