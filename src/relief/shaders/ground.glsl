@@ -73,34 +73,45 @@ float detail_value(vec2 p, int mask, uint salt) {
   float d = detail_lattice(c + ivec2(0, 1), mask, salt), e = detail_lattice(c + ivec2(1, 1), mask, salt);
   return mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
 }
-// Octaves of wavelength 1024 m down to 1 m (a factor of 4 apart), each faded out as it shrinks below
-// two pixels, so the far ground neither shimmers nor turns flat: .x the coarse octaves (256 m and up:
-// patches of vegetation and rock colour), .y the fine ones (grain, tufts, stones).
-vec2 detail_octaves(vec2 p, float footprint, uint salt) {
-  vec2 sum = vec2(0.0);
-  float wavelength = 1024.0;
-  for (int k = 0; k < 6; ++k) {
+// Octaves `first` to `last` of wavelength 1024 m down to 1 m (a factor of 4 apart), each faded out as it
+// shrinks below two pixels, so the far ground neither shimmers nor turns flat. Octaves 0 and 1 (1024
+// and 256 m) are the coarse detail: patches of vegetation and rock colour; 2 to 5 the fine: grain,
+// tufts, stones. The loop ends at the first octave a pixel cannot show.
+float detail_octaves(vec2 p, float footprint, uint salt, int first, int last) {
+  float sum = 0.0;
+  float wavelength = 1024.0 / float(1 << (2 * first));
+  for (int k = first; k <= last; ++k) {
     float fade = clamp(wavelength / (2.0 * footprint) - 1.0, 0.0, 1.0);
     if (fade <= 0.0) break;
     int cells = int(detail_period / wavelength);
-    float value = detail_value(p / wavelength, cells - 1, salt + uint(k) * 0x9e3779b9u) * fade;
-    if (k < 2) sum.x += value * (k == 0 ? 0.65 : 0.35);
-    else sum.y += value * (0.5 / float(k - 1));
+    float weight = k == 0 ? 0.65 : k == 1 ? 0.35 : 0.5 / float(k - 1);
+    sum += detail_value(p / wavelength, cells - 1, salt + uint(k) * 0x9e3779b9u) * fade * weight;
     wavelength *= 0.25;
   }
   return sum;
 }
-// Triplanar: the detail of the three axis planes through the point, weighted by how squarely the
-// surface faces each (the fourth power of the normal's components), so steep faces show it
-// unstretched; planes of little weight are skipped, so gentle ground pays for one.
-vec2 ground_detail(vec3 p, vec3 normal, float footprint) {
-  vec3 w = pow(abs(normal), vec3(4.0));
+// Triplanar: the octaves on the three axis planes through the point, weighted by how squarely
+// `facing` meets each (the fourth power of its components), so steep faces show the detail
+// unstretched; planes of little weight are left out.
+float triplanar_octaves(vec3 p, vec3 facing, float footprint, int first, int last) {
+  vec3 w = pow(abs(facing), vec3(4.0));
   w /= w.x + w.y + w.z;
-  vec2 sum = vec2(0.0);
-  if (w.y > 0.02) sum += w.y * detail_octaves(p.xz, footprint, 0x1b873593u);
-  if (w.x > 0.02) sum += w.x * detail_octaves(p.zy, footprint, 0xcc9e2d51u);
-  if (w.z > 0.02) sum += w.z * detail_octaves(p.xy, footprint, 0xe6546b64u);
+  float sum = 0.0;
+  if (w.y > 0.02) sum += w.y * detail_octaves(p.xz, footprint, 0x1b873593u, first, last);
+  if (w.x > 0.02) sum += w.x * detail_octaves(p.zy, footprint, 0xcc9e2d51u, first, last);
+  if (w.z > 0.02) sum += w.z * detail_octaves(p.xy, footprint, 0xe6546b64u, first, last);
   return sum;
+}
+// .x the coarse detail, .y the fine. The flat worlds lay the coarse detail on the ground's plane (it
+// is colour patches, seen from above); the sphere's, triplanar by its vertical; the fine, triplanar by
+// the surface's normal.
+vec2 ground_detail(vec3 p, vec3 normal, vec3 up, float footprint) {
+#if defined(RELIEF_SURFACE) && RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
+  float coarse = triplanar_octaves(p, up, footprint, 0, 1);
+#else
+  float coarse = detail_octaves(p.xz, footprint, 0x1b873593u, 0, 1);
+#endif
+  return vec2(coarse, triplanar_octaves(p, normal, footprint, 2, 5));
 }
 
 const vec3 grass_dry = RELIEF_GROUND_COLOUR(0.45, 0.46, 0.24);
@@ -120,7 +131,7 @@ vec3 ground_albedo(GroundPoint g) {
 #if !RELIEF_MATERIALS
   return ground_colour(g.height, slope_cos);
 #else
-  vec2 detail = ground_detail(g.position, g.normal, g.footprint);
+  vec2 detail = ground_detail(g.position, g.normal, g.up, g.footprint);
   float h = g.height - frame.sea_level;
   float ridge = clamp(g.exposure * 2.0, -1.0, 1.0);
   // Band lines wander by tens of metres, so no contour line shows.
