@@ -63,6 +63,19 @@ render "light-all-off" "{\"shading\": {$low_sun, \"shadows\": false, \"ambient_o
 render "light-shadows" "{\"shading\": {$low_sun, \"ambient_occlusion\": false, \"atmosphere\": false}}"
 render "light-ambient-occlusion" "{\"shading\": {$low_sun, \"shadows\": false, \"atmosphere\": false}}"
 render "light-all-on" "{\"shading\": {$low_sun}}"
+# Ground materials: the colour bands against the materials, over the window, near the endless terrain's
+# ground, and on an eroded terrain whose hydraulic stage left rivers.
+render "materials-off" '{"shading": {"materials": false}}' --distance 0.45 --pitch 28
+render "materials-on" '{}' --distance 0.45 --pitch 28
+render "materials-near-off" '{"shading": {"materials": false}}' --infinite --camera-pos 1500,135,-700 --look-at 1000,60,-1200
+render "materials-near-on" '{}' --infinite --camera-pos 1500,135,-700 --look-at 1000,60,-1200
+sed 's/"materials": true/"materials": false/' presets/default-rivers.json >"$work/rivers-bands.json"
+for look in bands materials; do
+  preset=presets/default-rivers.json
+  [[ $look == bands ]] && preset=$work/rivers-bands.json
+  "$relief" render --preset "$preset" --out "$out/materials-rivers-$look.png" --width 400 --height 225 --distance 0.5 \
+    --pitch 35 >/dev/null 2>&1 && echo "docs: $out/materials-rivers-$look.png"
+done
 for ev in -1 0 1; do render "exposure-$ev" "{\"shading\": {\"exposure_ev\": $ev}}"; done
 for elevation in 2 10 45; do render "atmosphere-sun-$elevation" "{\"shading\": {\"sun_elevation_deg\": $elevation}}" --pitch 8 --distance 0.6; done
 render "lod-grid" '{}' --samples 1

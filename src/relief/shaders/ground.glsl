@@ -153,8 +153,8 @@ vec3 ground_albedo(GroundPoint g) {
                    steep * band(0.0, frame.beach_height, h));
   colour = mix(colour, stone, bare);
   // The pipeline's masks: fresh sediment, scree and wet ground.
-  // A few decimetres of either cover the ground beneath.
-  colour = mix(colour, silt * (1.0 + detail.y * 0.2), 1.0 - exp(-g.masks.x / 0.4));
+  // Sediment a metre or two deep and scree a few decimetres deep cover the ground beneath.
+  colour = mix(colour, silt * (1.0 + detail.y * 0.2), 1.0 - exp(-g.masks.x / 1.5));
   colour = mix(colour, scree * (1.0 + detail.y * 0.6), 1.0 - exp(-g.masks.z / 0.3));
   colour *= 1.0 - 0.45 * clamp(g.masks.y, 0.0, 1.0);
   // Snow settles where the ground is flat enough to hold it, deeper in hollows; wind strips ridges.
