@@ -40,6 +40,21 @@ double drawn_surface(double ground, const ShadingSettings& shading) {
                        : ground * scale;
 }
 
+// The stats of a tiled world (EndlessTerrain, PlanetTerrain: the same accessors over their surface).
+template <typename Tiled>
+WorldStats tiled_stats(const char* name, const Tiled& tiled, std::size_t capacity, std::size_t triangles) {
+  WorldStats stats;
+  stats.name = name;
+  stats.triangles = triangles;
+  stats.tiled = true;
+  stats.drawn_tiles = tiled.drawn_tiles();
+  stats.pending_tiles = tiled.pending_tiles();
+  stats.resident_tiles = tiled.resident_tiles();
+  stats.tile_capacity = capacity;
+  stats.memory_bytes = tiled.memory_bytes();
+  return stats;
+}
+
 class WindowWorld final : public World {
  public:
   WindowWorld(const gl::ShaderLibrary& library, const WorldDesc& desc)
@@ -141,16 +156,7 @@ class EndlessWorld final : public World {
   bool reload_shaders() override { return terrain_.reload_shaders(); }
   std::string shader_error() const override { return terrain_.shader_error(); }
   WorldStats stats() const override {
-    WorldStats stats;
-    stats.name = "endless terrain";
-    stats.triangles = triangles_;
-    stats.tiled = true;
-    stats.drawn_tiles = terrain_.drawn_tiles();
-    stats.pending_tiles = terrain_.pending_tiles();
-    stats.resident_tiles = terrain_.resident_tiles();
-    stats.tile_capacity = terrain_.settings().capacity;
-    stats.memory_bytes = terrain_.memory_bytes();
-    return stats;
+    return tiled_stats("endless terrain", terrain_, terrain_.settings().capacity, triangles_);
   }
   // The tiles are the noise sampled, so the camera stands on the noise itself, exact between samples.
   std::optional<double> ground_below(const glm::dvec3& point) const override {
@@ -230,16 +236,7 @@ class PlanetWorld final : public World {
   bool reload_shaders() override { return planet_.reload_shaders(); }
   std::string shader_error() const override { return planet_.shader_error(); }
   WorldStats stats() const override {
-    WorldStats stats;
-    stats.name = "planet";
-    stats.triangles = triangles_;
-    stats.tiled = true;
-    stats.drawn_tiles = planet_.drawn_tiles();
-    stats.pending_tiles = planet_.pending_tiles();
-    stats.resident_tiles = planet_.resident_tiles();
-    stats.tile_capacity = PlanetTerrain::Settings{}.capacity;
-    stats.memory_bytes = planet_.memory_bytes();
-    return stats;
+    return tiled_stats("planet", planet_, PlanetTerrain::Settings{}.capacity, triangles_);
   }
   std::optional<double> ground_below(const glm::dvec3& point) const override {
     const double distance = glm::length(point);
