@@ -102,16 +102,19 @@ float triplanar_octaves(vec3 p, vec3 facing, float footprint, int first, int las
   if (w.z > 0.02) sum += w.z * detail_octaves(p.xy, footprint, 0xe6546b64u, first, last);
   return sum;
 }
-// .x the coarse detail, .y the fine. The flat worlds lay the coarse detail on the ground's plane (it
-// is colour patches, seen from above); the sphere's, triplanar by its vertical; the fine, triplanar by
-// the surface's normal.
+// .x the coarse detail, .y the fine. The octaves down to 16 m lie on the ground's plane in the flat
+// worlds (colour patches and mottling, seen from afar; triplanar by the vertical on the sphere); only
+// the two finest (4 m and 1 m), which show where a pixel is under 2 m, are triplanar by the normal.
+// Afar, the triplanar loops end at their first octave, so the overview pays for one plane.
 vec2 ground_detail(vec3 p, vec3 normal, vec3 up, float footprint) {
 #if defined(RELIEF_SURFACE) && RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
   float coarse = triplanar_octaves(p, up, footprint, 0, 1);
+  float mid = triplanar_octaves(p, up, footprint, 2, 3);
 #else
   float coarse = detail_octaves(p.xz, footprint, 0x1b873593u, 0, 1);
+  float mid = detail_octaves(p.xz, footprint, 0x85ebca6bu, 2, 3);
 #endif
-  return vec2(coarse, triplanar_octaves(p, normal, footprint, 2, 5));
+  return vec2(coarse, mid + triplanar_octaves(p, normal, footprint, 4, 5));
 }
 
 const vec3 grass_dry = RELIEF_GROUND_COLOUR(0.45, 0.46, 0.24);
