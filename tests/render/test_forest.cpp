@@ -7,7 +7,9 @@
 #include "../gl/gl_test_environment.hpp"
 #include "image_compare.hpp"
 #include "relief/render/forest.hpp"
+#include "relief/render/offscreen_target.hpp"
 #include "relief/render/terrain_scene.hpp"
+#include "relief/terrain/horizon.hpp"
 
 namespace relief {
 namespace {
@@ -53,6 +55,79 @@ TEST_F(GlTest, TreesStandOnTheDrawnGroundAtThreeLevelsOfDetail) {
   RecordProperty("pixels_with_trees", std::to_string(changed));
   EXPECT_GT(changed, 500) << "the trees do not show";
   EXPECT_EQ(compare_images(wooded, again).max, 0) << "two renders of the same forest differ";
+}
+
+// A 100 m wall at x = 40 m on a flat 64 m map: an instance 10 m west of it has its eastern horizon
+// (direction 2, azimuth 90 degrees) at atan(100 / 10), nothing to the west; one east of it the reverse.
+TEST(Forest, InstancesTakeTheTerrainsHorizonsAtTheirBase) {
+  HeightField heights(65, 65);
+  for (int j = 0; j < 65; ++j) heights.at(40, j) = 100.0f;
+  const noise::WorldWindow window{0.0, 0.0, 64.0f};
+  std::vector<vegetation::TreeInstance> instances(2);
+  instances[0].x = 30.0;
+  instances[0].z = 32.0;
+  instances[1].x = 52.0;
+  instances[1].z = 32.0;
+  render::add_terrain_horizons(instances, heights, window);
+  const auto expected = [](double distance) {
+    return static_cast<int>(std::lround(100.0 / std::hypot(100.0, distance) * 255.0));
+  };
+  for (const auto& instance : instances) EXPECT_TRUE(instance.shaded);
+  EXPECT_EQ(instances[0].horizons[2], expected(10.0));
+  EXPECT_EQ(instances[0].horizons[6], 0);
+  EXPECT_EQ(instances[1].horizons[6], expected(12.0));
+  EXPECT_EQ(instances[1].horizons[2], 0);
+}
+
+// The same boulder, lit by a sun low in the east: in the open, and behind an eastern horizon above the
+// sun (the terrain's shadow), and with that shadow switched off in the shading.
+TEST_F(GlTest, BouldersInTheTerrainsShadowAreDarker) {
+  render::Forest forest(
+      shaders(), {vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/dead-tree.lsys")});
+  vegetation::TreeInstance rock;
+  rock.scale = 2.0f;
+  rock.shaded = true;
+  const glm::dvec3 eye(4.0, 1.5, 0.0);  // east of it, the sun behind the eye
+  render::Camera camera = render::camera_looking_from(eye, glm::dvec3(0.0, 0.8, 0.0), 50.0f);
+  camera.position = glm::vec3(0.0f);
+  render::Forest::Frame frame;
+  frame.eye = eye;
+  frame.rotation_view_projection = camera.projection(1.0f) * camera.view();
+  frame.shading.sun_azimuth_deg = 90.0f;
+  frame.shading.sun_elevation_deg = 15.0f;
+  frame.shading.atmosphere = false;
+  frame.shading.ambient_occlusion = false;  // the sun's share alone
+  auto rendered_luminance = [&](std::uint8_t eastern_horizon, bool shadows) {
+    rock.horizons = {};
+    rock.horizons[1] = rock.horizons[2] = rock.horizons[3] = eastern_horizon;
+    forest.set_boulders({rock});
+    frame.shading.shadows = shadows;
+    render::OffscreenTarget target(96, 96, 1);
+    gl::FramebufferScope restore;
+    target.bind();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    forest.draw(frame);
+    const ImageRgba8 image = target.read_pixels();
+    double sum = 0.0;
+    int count = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const auto* p = image.pixel(x, y);
+        if (p[3] == 0) continue;
+        sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+        ++count;
+      }
+    EXPECT_GT(count, 200) << "the boulder does not show";
+    return sum / std::max(count, 1);
+  };
+  const double open = rendered_luminance(0, true);
+  const double shadowed =
+      rendered_luminance(static_cast<std::uint8_t>(std::lround(std::sin(0.5) * 255.0)), true);
+  const double shadows_off =
+      rendered_luminance(static_cast<std::uint8_t>(std::lround(std::sin(0.5) * 255.0)), false);
+  EXPECT_LT(shadowed, 0.75 * open) << open << " " << shadowed;
+  EXPECT_NEAR(shadows_off, open, 0.02 * open) << "the shadow switch is ignored";
 }
 
 TEST_F(GlTest, BillboardPicturesAreTheTreeOnATransparentGround) {

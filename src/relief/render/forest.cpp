@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <glm/geometric.hpp>
 
 #include "relief/core/error.hpp"
 #include "relief/render/tessellation_lod.hpp"
 #include "relief/terrain/boulder.hpp"
+#include "relief/terrain/horizon.hpp"
 #include "relief/vegetation/turtle.hpp"
 
 namespace relief::render {
@@ -26,6 +29,19 @@ MeshSurface leaf_surface() {
 }
 
 namespace {
+// mesh.vert.glsl's MeshInstance::turn: the turn, the horizons packed four to a float's bits, and which
+// of the terrain's light the instance takes (1: its shadow, 2: its occlusion).
+glm::vec4 instance_turn(const vegetation::TreeInstance& instance, const ShadingSettings& shading) {
+  auto packed = [&](std::size_t first) {
+    std::uint32_t bits = 0;
+    for (std::size_t b = 0; b < 4; ++b) bits |= std::uint32_t{instance.horizons[first + b]} << (8 * b);
+    return std::bit_cast<float>(bits);
+  };
+  const std::uint32_t flags =
+      instance.shaded ? (shading.shadows ? 1u : 0u) | (shading.ambient_occlusion ? 2u : 0u) : 0u;
+  return {instance.turn, packed(0), packed(4), std::bit_cast<float>(flags)};
+}
+
 MeshSurface billboard_surface(const gl::Texture& picture) {
   MeshSurface surface;
   surface.two_sided = true;
@@ -90,7 +106,7 @@ void Forest::draw(const Frame& frame) {
     if (outside) continue;
     const int level = distance < distances.full ? 0 : distance < distances.simplified ? 1 : 2;
     levels[level][static_cast<std::size_t>(tree.species)].push_back(
-        {glm::vec4(relative, tree.scale), glm::vec4(tree.turn, 0.0f, 0.0f, 0.0f)});
+        {glm::vec4(relative, tree.scale), instance_turn(tree, frame.shading)});
   }
   // Boulders: near ones finer; each a metre across times its scale.
   std::vector<MeshInstance> rocks[2];
@@ -104,7 +120,7 @@ void Forest::draw(const Frame& frame) {
       outside = outside || glm::dot(glm::vec3(plane), relative) + plane.w < -1.2f * rock.scale;
     if (outside) continue;
     rocks[distance < 60.0 ? 0 : 1].push_back(
-        {glm::vec4(relative, rock.scale), glm::vec4(rock.turn, 0.0f, 0.0f, 0.0f)});
+        {glm::vec4(relative, rock.scale), instance_turn(rock, frame.shading)});
   }
   // Every instance of the frame in one upload; each draw takes its range (bark and leaves share one).
   std::vector<MeshInstance> all;
@@ -190,8 +206,35 @@ void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField
   const ForestRules rules = forest_rules(forest, preset, density_factor);
   const vegetation::Ground ground(heights, preset.window);
   const auto& w = preset.window;
-  forest.set_trees(vegetation::place_trees(ground, rules.trees, w.origin_x, w.origin_z, w.extent));
-  forest.set_boulders(vegetation::place_trees(ground, rules.boulders, w.origin_x, w.origin_z, w.extent));
+  std::vector<vegetation::TreeInstance> trees =
+      vegetation::place_trees(ground, rules.trees, w.origin_x, w.origin_z, w.extent);
+  std::vector<vegetation::TreeInstance> boulders =
+      vegetation::place_trees(ground, rules.boulders, w.origin_x, w.origin_z, w.extent);
+  add_terrain_horizons(trees, heights, w);
+  add_terrain_horizons(boulders, heights, w);
+  forest.set_trees(std::move(trees));
+  forest.set_boulders(std::move(boulders));
+}
+
+void add_terrain_horizons(std::vector<vegetation::TreeInstance>& instances, const HeightField& heights,
+                          const noise::WorldWindow& window) {
+  if (instances.empty() || heights.width() < 2 || heights.height() < 2) return;
+  const int stride = heights.width() > 2049 || heights.height() > 2049 ? 2 : 1;
+  const double spacing = static_cast<double>(window.extent) / (heights.width() - 1);
+  const auto horizons = terrain::compute_horizons(heights, static_cast<float>(spacing), stride);
+  const int columns = horizons[0].width(), rows = horizons[0].height();
+  for (vegetation::TreeInstance& instance : instances) {
+    // The nearest horizon sample to the base.
+    const double step = spacing * stride;
+    const int i =
+        std::clamp(static_cast<int>(std::lround((instance.x - window.origin_x) / step)), 0, columns - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::lround((instance.z - window.origin_z) / step)), 0, rows - 1);
+    for (int k = 0; k < terrain::horizon_directions; ++k)
+      instance.horizons[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(
+          std::lround(std::clamp(horizons[static_cast<std::size_t>(k)].at(i, j), 0.0f, 1.0f) * 255.0f));
+    instance.shaded = true;
+  }
 }
 
 void EndlessForest::update(const EndlessTerrain& terrain, Forest& forest, const ForestRules& rules,
@@ -211,8 +254,11 @@ void EndlessForest::update(const EndlessTerrain& terrain, Forest& forest, const 
     // The tile proper, without its apron: neighbours place their own.
     const double size = terrain.settings().layout.tile_size(key.level);
     const double x0 = static_cast<double>(key.x) * size, z0 = static_cast<double>(key.z) * size;
-    kept.emplace(key, Placed{vegetation::place_trees(ground, rules.trees, x0, z0, size),
-                             vegetation::place_trees(ground, rules.boulders, x0, z0, size)});
+    Placed placed_here{vegetation::place_trees(ground, rules.trees, x0, z0, size),
+                       vegetation::place_trees(ground, rules.boulders, x0, z0, size)};
+    add_terrain_horizons(placed_here.trees, heights, terrain.tile_window(key));
+    add_terrain_horizons(placed_here.boulders, heights, terrain.tile_window(key));
+    kept.emplace(key, std::move(placed_here));
     ++placed;
   }
   // The forest's lists change only when a tile came or went: most frames keep them as they are.

@@ -88,6 +88,12 @@ vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shadi
 void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
                   float density_factor = 1.0f);
 
+// Gives each instance the terrain's horizons at its base (TreeInstance::horizons), from the horizons of
+// `heights` over `window` (the map the instances were placed on; above 2049 samples a side every other
+// sample), so that trees and boulders take the terrain's shadows and occlusion as its ground does.
+void add_terrain_horizons(std::vector<vegetation::TreeInstance>& instances, const HeightField& heights,
+                          const noise::WorldWindow& window);
+
 // Draws a forest over the endless terrain's frame (the same lens and eye).
 void draw_forest(Forest& forest, const EndlessTerrain::Frame& frame);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,6 +35,11 @@ struct TreeInstance {
   float scale = 1.0f;
   float turn = 0.0f;  // radians about +y
   int species = 0;    // index into PlacementSettings::species
+  // The terrain's horizons at the base, as sines in 255ths for the eight lattice directions
+  // (terrain/horizon.hpp), when `shaded` (render::add_terrain_horizons): the instance then takes the
+  // terrain's shadow and occlusion. Unshaded instances stand in the open.
+  std::array<std::uint8_t, 8> horizons{};
+  bool shaded = false;
 };
 
 // The ground the trees stand on: a height map over a world window (texel i at origin + extent i /
