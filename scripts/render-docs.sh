@@ -108,3 +108,15 @@ for name in erosion-before erosion-after; do
   "$relief" render --preset "$work/$name.json" --out "$out/$name.png" --width 640 --height 360 --quiet >/dev/null
   echo "docs: $out/$name.png"
 done
+
+# Before and after (docs/manual.md "Light, shadows and sky"): this build's half. The before half was
+# rendered by commit fa37bad with the same commands and is kept as it is.
+ba=$out/before-after
+sed -e 's/"sun_azimuth_deg": [0-9.]*/"sun_azimuth_deg": 250.0/' -e 's/"sun_elevation_deg": [0-9.]*/"sun_elevation_deg": 14.0/' \
+  presets/alpine.json >"$work/alpine-low-sun.json"
+"$relief" render --out "$ba/after-default.png" --width 480 --height 270 >/dev/null
+"$relief" render --preset "$work/alpine-low-sun.json" --out "$ba/after-alpine-low-sun.png" --width 480 --height 270 >/dev/null
+"$relief" render --infinite --camera-pos 0,650,0 --look-at 600,450,-1000 --out "$ba/after-endless.png" --width 480 --height 270 >/dev/null
+"$relief" render --planet --out "$ba/after-planet-orbit.png" --width 480 --height 270 >/dev/null
+"$relief" render --planet --geo 40,65,1500 --yaw 70 --pitch 12 --out "$ba/after-planet-hills.png" --width 480 --height 270 >/dev/null
+echo "docs: $ba/after-*.png"
