@@ -84,7 +84,8 @@ float detail_octaves(vec2 p, float footprint, uint salt, int first, int last) {
     float fade = clamp(wavelength / (2.0 * footprint) - 1.0, 0.0, 1.0);
     if (fade <= 0.0) break;
     int cells = int(detail_period / wavelength);
-    float weight = k == 0 ? 0.65 : k == 1 ? 0.35 : 0.5 / float(k - 1);
+    // The metre-scale octaves as strong as the 16 m one: near the eye they are the ground's texture.
+    float weight = k == 0 ? 0.65 : k == 1 ? 0.35 : k == 2 ? 0.4 : 0.3;
     sum += detail_value(p / wavelength, cells - 1, salt + uint(k) * 0x9e3779b9u) * fade * weight;
     wavelength *= 0.25;
   }
@@ -139,7 +140,8 @@ vec3 ground_albedo(GroundPoint g) {
   float ridge = clamp(g.exposure * 2.0, -1.0, 1.0);
   // Band lines wander by tens of metres, so no contour line shows.
   float wander = detail.x * frame.rock_height * 0.25;
-  vec3 soil = mix(seabed, sand, band(-20.0, 0.0, h));
+  // Sand and seabed mottled by the fine detail (ripples, pebbles, wet patches).
+  vec3 soil = mix(seabed, sand, band(-20.0, 0.0, h)) * (1.0 + detail.y * 0.4 + detail.x * 0.15);
   // Vegetation in patches: drier on ridges and where the coarse detail says so, woods in hollows.
   vec3 vegetation = mix(grass, grass_dry, clamp(0.25 + detail.x * 0.8 + ridge * 0.25, 0.0, 0.7));
   vegetation = mix(vegetation, forest, clamp(0.45 - detail.x * 1.5 - ridge * 0.5, 0.0, 1.0) * 0.8 *
