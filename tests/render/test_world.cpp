@@ -8,6 +8,7 @@
 #include "../gl/gl_test_environment.hpp"
 #include "relief/core/error.hpp"
 #include "relief/render/endless_terrain.hpp"
+#include "relief/render/forest.hpp"
 #include "relief/render/planet_terrain.hpp"
 #include "relief/render/terrain_scene.hpp"
 #include "relief/render/world.hpp"
@@ -129,4 +130,41 @@ TEST_F(GlTest, AWorldOfABadPlanetRadiusIsRefused) {
   render::WorldDesc desc = desc_of(render::WorldKind::planet, small_preset());
   desc.planet_radius = -1.0;
   EXPECT_THROW(render::make_world(shaders(), desc), Error);
+}
+
+// Trees and boulders cast shadows on the ground (Forest::render_shadows, tree_shadows.glsl): a 6 m
+// boulder north of the eye under a sun 30 degrees up in the east darkens the ground west of it (the
+// left of the view), nothing east of it, against the same view with the shading's shadows off.
+TEST_F(GlTest, ABoulderCastsItsShadowOnTheGroundAwayFromTheSun) {
+  TerrainPreset preset = small_preset();
+  preset.terrain.layers[0].noise.amplitude = 1.0f;  // all but flat
+  preset.shading.water = false;
+  preset.shading.sun_azimuth_deg = 90.0f;
+  preset.shading.sun_elevation_deg = 30.0f;
+  const auto world = render::make_world(shaders(), desc_of(render::WorldKind::endless, preset));
+  render::Forest forest(
+      shaders(), {vegetation::load_lsystem(std::string(RELIEF_SOURCE_DIR) + "/species/dead-tree.lsys")});
+  vegetation::TreeInstance rock;
+  rock.z = -20.0;
+  rock.y = *world->ground_below(glm::dvec3(rock.x, 0.0, rock.z));
+  rock.scale = 6.0f;
+  forest.set_boulders({rock});
+  render::WorldView view =
+      render::view_looking_from(glm::dvec3(0.0, rock.y + 25.0, 10.0), glm::dvec3(0.0, rock.y, -20.0), 60.0f);
+  view.forest = &forest;
+  world->update(view, true);
+  const ImageRgba8 shadowed = render::render_world_image(*world, view, 160, 120, 1);
+  preset.shading.shadows = false;
+  world->set_preset(preset);
+  const ImageRgba8 unshadowed = render::render_world_image(*world, view, 160, 120, 1);
+  int darker_left = 0, darker_right = 0;
+  for (int y = 0; y < shadowed.height; ++y)
+    for (int x = 0; x < shadowed.width; ++x) {
+      const auto* a = shadowed.pixel(x, y);
+      const auto* b = unshadowed.pixel(x, y);
+      const int lit = b[0] + b[1] + b[2], dark = a[0] + a[1] + a[2];
+      if (dark < lit * 8 / 10) (x < shadowed.width / 2 ? darker_left : darker_right) += 1;
+    }
+  EXPECT_GT(darker_left, 150) << darker_left << " " << darker_right;
+  EXPECT_LT(darker_right, darker_left / 10) << darker_left << " " << darker_right;
 }

@@ -21,6 +21,7 @@ add_library(relief_render
   forest.cpp
   offscreen_target.cpp
   terrain_scene.cpp
-  world.cpp)
+  world.cpp
+  tree_shadows.cpp)
 add_library(relief::render ALIAS relief_render)
 target_link_libraries(relief_render PUBLIC relief::gl relief::io relief::noise relief::terrain relief::vegetation PRIVATE relief_warnings)

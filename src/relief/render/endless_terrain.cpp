@@ -87,6 +87,7 @@ void EndlessTerrain::draw(const Frame& frame) {
   draw.cull = frame.view.cull;
   draw.show_levels = frame.view.show_levels;
   draw.count_triangles = frame.view.count_triangles;
+  draw.tree_shadows = frame.view.tree_shadows;
   surface_.draw(draw);
 
   if (frame.view.sky) {

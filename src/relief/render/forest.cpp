@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "relief/core/error.hpp"
 #include "relief/render/tessellation_lod.hpp"
@@ -160,6 +161,86 @@ void Forest::draw(const Frame& frame) {
       }
     }
   }
+}
+
+TreeShadows Forest::render_shadows(const glm::dvec3& eye, const ShadingSettings& shading) {
+  const glm::vec3 sun = sun_direction(shading);
+  if (!shading.shadows || sun.y <= 0.02f) return {};
+  Frame frame;
+  frame.eye = eye;
+  frame.shading = shading;
+  frame.height_scale = shading.height_scale;
+  // The instances near the eye, relative to it, at the level of detail the frame draws them at
+  // (billboards are beyond the shadow radius).
+  const auto scale = static_cast<double>(frame.height_scale);
+  auto near_eye = [&](const vegetation::TreeInstance& instance, glm::vec3& relative) {
+    relative = glm::vec3(glm::dvec3(instance.x, instance.y * scale, instance.z) - frame.eye);
+    return static_cast<double>(glm::length(glm::vec2(relative.x, relative.z))) <= shadow_radius;
+  };
+  std::vector<std::vector<MeshInstance>> levels[2];
+  for (auto& level : levels) level.assign(species_.size(), {});
+  std::vector<MeshInstance> rocks;
+  glm::vec3 sum(0.0f), relative;
+  std::size_t count = 0;
+  for (const vegetation::TreeInstance& tree : trees_) {
+    if (tree.species < 0 || static_cast<std::size_t>(tree.species) >= species_.size()) continue;
+    if (!near_eye(tree, relative)) continue;
+    const double distance = static_cast<double>(glm::length(relative) / tree.scale);
+    levels[distance < distances.full ? 0 : 1][static_cast<std::size_t>(tree.species)].push_back(
+        {glm::vec4(relative, tree.scale), glm::vec4(tree.turn, 0.0f, 0.0f, 0.0f)});
+    sum += relative;
+    ++count;
+  }
+  for (const vegetation::TreeInstance& rock : boulders_) {
+    if (!near_eye(rock, relative)) continue;
+    rocks.push_back({glm::vec4(relative, rock.scale), glm::vec4(rock.turn, 0.0f, 0.0f, 0.0f)});
+    sum += relative;
+    ++count;
+  }
+  if (count == 0) return {};
+  // An orthographic view along the sun, centred on the instances' mean, reaching past the highest tree
+  // and the lowest ground near the eye.
+  const glm::vec3 centre = sum / static_cast<float>(count);
+  const auto radius = static_cast<float>(shadow_radius);
+  const float reach = radius + 2000.0f;
+  const glm::vec3 up = std::abs(sun.y) > 0.99f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  const glm::mat4 light_view = glm::lookAt(centre + sun * reach, centre, up);
+  const glm::mat4 light_projection = glm::ortho(-radius, radius, -radius, radius, 1.0f, 2.0f * reach);
+  const glm::mat4 light = light_projection * light_view;
+
+  if (!shadow_map_) shadow_map_ = std::make_unique<TreeShadowMap>();
+  std::vector<MeshInstance> all;
+  auto append = [&](const std::vector<MeshInstance>& part) {
+    const std::size_t first = all.size();
+    all.insert(all.end(), part.begin(), part.end());
+    return first;
+  };
+  const std::size_t rock_first = append(rocks);
+  std::vector<std::size_t> firsts[2];
+  for (int level = 0; level < 2; ++level)
+    for (std::size_t k = 0; k < species_.size(); ++k) firsts[level].push_back(append(levels[level][k]));
+  gl::FramebufferScope restore;
+  shadow_map_->begin();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  renderer_.upload(all);
+  MeshRenderer::Frame mesh_frame{light, frame.shading, frame.fog_distance, static_cast<float>(frame.eye.y)};
+  mesh_frame.shading.atmosphere = false;  // depth alone: no air to prepare
+  MeshSurface granite;
+  granite.material = materials_.granite;
+  renderer_.draw(*boulder_[1], granite, rock_first, rocks.size(), mesh_frame);
+  for (int level = 0; level < 2; ++level)
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      const std::size_t first = firsts[level][k], n = levels[level][k].size();
+      if (n == 0) continue;
+      const Species& s = species_[k];
+      renderer_.draw(*s.bark[level], bark_surface(materials_.bark), first, n, mesh_frame);
+      renderer_.draw(*s.leaves[level], leaf_surface(), first, n, mesh_frame);
+    }
+  // [-1, 1] clip space onto the map's [0, 1]; a small bias keeps the ground under a tree's base lit.
+  const glm::mat4 to_map = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0.5f, 0.5f - 2e-4f)) *
+                           glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+  return {&shadow_map_->depth(), to_map * light};
 }
 
 vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shading, double density) {

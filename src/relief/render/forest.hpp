@@ -14,6 +14,7 @@
 #include "relief/render/endless_terrain.hpp"
 #include "relief/render/mesh_renderer.hpp"
 #include "relief/render/tile_quadtree.hpp"
+#include "relief/render/tree_shadows.hpp"
 #include "relief/vegetation/lsystem.hpp"
 #include "relief/vegetation/placement.hpp"
 #include "relief/vegetation/tree_mesh.hpp"
@@ -61,6 +62,12 @@ class Forest {
     float height_scale = 1.0f;  // the terrain's display exaggeration: bases move with it
   };
   void draw(const Frame& frame);
+  // The shadows the trees and boulders within `shadow_radius` (horizontally) of `eye` cast under the
+  // shading's sun (bases at its height scale): their depth map seen from the sun, for the ground
+  // (TreeShadows); none with the shading's shadows off, the sun below the horizon or nothing near.
+  // The framebuffer and viewport are restored.
+  TreeShadows render_shadows(const glm::dvec3& eye, const ShadingSettings& shading);
+  double shadow_radius = 150.0;  // metres
 
   // What the last draw drew, per level (full, simplified, billboard), summed over species.
   std::size_t drawn(int level) const { return drawn_[level]; }
@@ -78,6 +85,7 @@ class Forest {
   std::size_t drawn_[3] = {0, 0, 0};
   std::size_t drawn_boulders_ = 0;
   std::size_t last_triangles_ = 0;
+  std::unique_ptr<TreeShadowMap> shadow_map_;  // made at the first shadowed frame
 };
 
 // Boulders: density per hectare on ground up to 50 degrees steep, above water (metres of the preset).

@@ -216,9 +216,11 @@ void TerrainRenderer::prepare_patches(const Frame& frame) {
 
 void TerrainRenderer::draw_tessellated(const Frame& frame) {
   const gl::Program& terrain =
-      tess_programs_->get(tess_defines(frame.view) + mask_defines(frame) + light_defines(frame.shading));
+      tess_programs_->get(tess_defines(frame.view) + mask_defines(frame) + light_defines(frame.shading) +
+                          tree_shadow_defines(frame.view.tree_shadows));
   set_window_uniforms(terrain, frame);
   set_mask_uniforms(terrain, frame);
+  set_tree_shadows(terrain, frame.view.tree_shadows);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, RELIEF_BUFFER_PATCH_RANGES, patch_ranges_->id());
   terrain.use();
   patch_array_.bind();
@@ -312,10 +314,12 @@ void TerrainRenderer::draw(const Frame& frame) {
   if (tessellated) {
     draw_tessellated(frame);
   } else {
-    const gl::Program& terrain = terrain_programs_.get(ground_defines(frame.view.wireframe) +
-                                                       mask_defines(frame) + light_defines(frame.shading));
+    const gl::Program& terrain =
+        terrain_programs_.get(ground_defines(frame.view.wireframe) + mask_defines(frame) +
+                              light_defines(frame.shading) + tree_shadow_defines(frame.view.tree_shadows));
     set_window_uniforms(terrain, frame);
     set_mask_uniforms(terrain, frame);
+    set_tree_shadows(terrain, frame.view.tree_shadows);
     terrain.use();
     grid_array_.bind();
     glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);

@@ -12,6 +12,7 @@
 #include "relief/render/frame_uniforms.hpp"
 #include "relief/render/horizon_pass.hpp"
 #include "relief/render/tessellation_lod.hpp"
+#include "relief/render/tree_shadows.hpp"
 
 namespace relief::render {
 
@@ -38,6 +39,7 @@ class TerrainRenderer {
     bool cull = true;              // tess: frustum culling of patches (off to compare)
     bool sky = true;               // off: the background stays as cleared (tests look for holes with it)
     bool count_triangles = false;  // count what the terrain draw produced (a query that waits)
+    const TreeShadows* tree_shadows = nullptr;  // the forest's shadows on the ground, if any
   };
 
   // A mask of the terrain pipeline drawn over the ground (the viewer's mask view): a colour ramp from

@@ -419,10 +419,17 @@ ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, in
   OffscreenTarget target(width, height, samples);
   gl::FramebufferScope restore;
   target.bind();
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  draw_scene(scene, camera, static_cast<float>(width) / static_cast<float>(height), view, forest);
+  return target.read_pixels();
+}
+
+void draw_scene(TerrainScene& scene, const Camera& camera, float aspect, TerrainRenderer::View view,
+                Forest* forest) {
+  TreeShadows shadows;
+  if (forest) shadows = forest->render_shadows(glm::dvec3(camera.position), scene.preset().shading);
+  view.tree_shadows = &shadows;
   scene.draw(camera, aspect, view);
   if (forest) draw_forest(*forest, scene, camera, aspect);
-  return target.read_pixels();
 }
 
 }  // namespace relief::render

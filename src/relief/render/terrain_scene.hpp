@@ -147,6 +147,11 @@ class Forest;
 // Draws a forest over what `scene` drew with the same camera (eye-relative, the terrain's height scale).
 void draw_forest(Forest& forest, const TerrainScene& scene, const Camera& camera, float aspect);
 
+// Draws the scene into the framebuffer bound and, with a forest, its trees and their shadows on the
+// ground (those need the shading's shadows on).
+void draw_scene(TerrainScene& scene, const Camera& camera, float aspect, TerrainRenderer::View view,
+                Forest* forest);
+
 // Renders one frame offscreen and returns it, rows top to bottom; with a forest, its trees too.
 ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, int height, int samples = 4,
                         const TerrainRenderer::View& view = {}, Forest* forest = nullptr);

@@ -134,8 +134,10 @@ void TiledSurface::draw(const Draw& draw) {
                                         {"RELIEF_AMBIENT_OCCLUSION", draw.ambient_occlusion ? 1 : 0},
                                         {"RELIEF_MATERIALS", draw.materials ? 1 : 0},
                                         {"RELIEF_ATMOSPHERE", draw.atmosphere ? 1 : 0},
-                                        {"RELIEF_AIR_VOLUME", draw.air_volume ? 1 : 0}}));
+                                        {"RELIEF_AIR_VOLUME", draw.air_volume ? 1 : 0}}) +
+                    tree_shadow_defines(draw.tree_shadows));
   program.set("u_tile_samples", settings_.tile_samples);
+  set_tree_shadows(program, draw.tree_shadows);
   if (draw.set_uniforms) draw.set_uniforms(program);
   tiles_.bind();
   light_.bind(RELIEF_UNIT_LIGHT);

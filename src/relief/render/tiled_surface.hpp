@@ -19,6 +19,7 @@
 #include "relief/render/tessellation_lod.hpp"
 #include "relief/render/tile_array.hpp"
 #include "relief/render/tile_quadtree.hpp"
+#include "relief/render/tree_shadows.hpp"
 
 namespace relief::render {
 
@@ -90,6 +91,7 @@ class TiledSurface {
     float height_scale = 1.0f;
     // Uniforms of the policy's geometry (the planet's centre, say), set on the program before the draw.
     std::function<void(const gl::Program&)> set_uniforms;
+    const TreeShadows* tree_shadows = nullptr;  // flat surfaces: the forest's shadows on the ground
   };
   // Draws the tiles of the last update with the frame block bound now (FrameBlock), into the
   // framebuffer bound, with the pipeline state already applied.

@@ -86,15 +86,13 @@ class WindowWorld final : public World {
   void draw(const WorldView& view) override {
     Camera camera = view.camera;
     camera.position = glm::vec3(view.eye);
-    const TerrainRenderer::View terrain_view{view.wireframe, view.show_levels, true, true,
-                                             view.count_triangles};
-    scene_.draw(camera, view.aspect, terrain_view);
+    TerrainRenderer::View terrain_view{view.wireframe, view.show_levels, true, true, view.count_triangles};
+    draw_scene(scene_, camera, view.aspect, terrain_view, view.forest);
     // Grid draws know their triangles; a tessellated draw counts them only when asked (a waiting query).
     if (scene_.preset().lod.mode != LodMode::tess)
       triangles_ = scene_.renderer().triangle_count();
     else if (view.count_triangles)
       triangles_ = scene_.renderer().last_triangle_count();
-    if (view.forest) draw_forest(*view.forest, scene_, camera, view.aspect);
   }
 
   bool reload_shaders() override { return scene_.reload_shaders(); }
@@ -153,7 +151,10 @@ class EndlessWorld final : public World {
     planted_forest_ = &forest;
   }
   void draw(const WorldView& view) override {
-    const EndlessTerrain::Frame frame = frame_of(view);
+    EndlessTerrain::Frame frame = frame_of(view);
+    TreeShadows shadows;
+    if (view.forest) shadows = view.forest->render_shadows(view.eye, preset_.shading);
+    frame.view.tree_shadows = &shadows;
     terrain_.draw(frame);
     if (view.count_triangles) triangles_ = terrain_.last_triangle_count();
     if (view.forest) draw_forest(*view.forest, frame);

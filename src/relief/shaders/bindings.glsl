@@ -18,6 +18,7 @@
 #define RELIEF_UNIT_AIR_TRANSMITTANCE 12  // lighting.glsl: the air volume of this frame, transmittance
 #define RELIEF_UNIT_AIR_IN_SCATTERED 13   // and the light scattered in
 #define RELIEF_UNIT_GROUND_MASKS 14       // the window's material masks (ground.glsl)
+#define RELIEF_UNIT_TREE_SHADOWS 15       // the trees' shadow map (tree_shadows.glsl)
 
 // Shader storage buffers.
 #define RELIEF_BUFFER_PATCH_RANGES 3    // the window's lowest and highest height per patch

@@ -7,6 +7,7 @@
 #include "ground.glsl"
 #include "surface_common.glsl"
 #include "air_in.glsl"
+#include "tree_shadows.glsl"
 #if RELIEF_SURFACE == RELIEF_SURFACE_SPHERE
 #include "planet_shading.glsl"
 #endif
@@ -70,8 +71,10 @@ void main() {
   } else
 #endif
   {
+    SurfaceLight light = horizon_light(v_tile.xy, v_tile.z);
+    light.sun *= tree_shadow(v_relative);
     colour = lit_ground(ground_albedo(surface_ground(normal, vec3(0.0, 1.0, 0.0), v_spacing)), normal, air.sun,
-                        horizon_light(v_tile.xy, v_tile.z), diffuse);
+                        light, diffuse);
   }
 #endif
 #if RELIEF_SHOW_LEVELS

@@ -5,6 +5,7 @@
 
 #include "ground.glsl"
 #include "air_in.glsl"
+#include "tree_shadows.glsl"
 
 in vec3 v_world;
 out vec4 out_colour;
@@ -95,7 +96,9 @@ void main() {
 #endif
   float diffuse;
   Air air = vertex_air();
-  vec3 lit = lit_ground(albedo, normal, air.sun, horizon_light(horizon_uv(v_world.xz), 0.0), diffuse);
+  SurfaceLight light = horizon_light(horizon_uv(v_world.xz), 0.0);
+  light.sun *= tree_shadow(v_world - frame.eye);
+  vec3 lit = lit_ground(albedo, normal, air.sun, light, diffuse);
 #if RELIEF_GROUND_MASKS
   // Rivers and lakes of the hydraulic stage: its water over the ground, coloured by depth and
   // reflecting the sky as the sea does; films thinner than a few centimetres only wet the ground.
