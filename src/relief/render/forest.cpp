@@ -163,19 +163,32 @@ void Forest::draw(const Frame& frame) {
   }
 }
 
-TreeShadows Forest::render_shadows(const glm::dvec3& eye, const ShadingSettings& shading) {
+TreeShadows Forest::render_shadows(const glm::dvec3& eye, const ShadingSettings& shading,
+                                   const glm::mat4& rotation_view_projection) {
   const glm::vec3 sun = sun_direction(shading);
   if (!shading.shadows || sun.y <= 0.02f) return {};
+  // A shadow reaches an instance's height over tan(sun elevation) from it: the view's frustum widened
+  // by that (for instances up to 40 m) keeps every instance whose shadow can be seen.
+  const std::array<glm::vec4, 6> planes = frustum_planes(rotation_view_projection);
+  const float reach_of_shadow = 40.0f * std::sqrt(1.0f - sun.y * sun.y) / sun.y + 40.0f;
+  auto may_be_seen = [&](const glm::vec3& relative) {
+    for (const glm::vec4& plane : planes)
+      if (glm::dot(glm::vec3(plane), relative) + plane.w < -reach_of_shadow) return false;
+    return true;
+  };
   Frame frame;
   frame.eye = eye;
   frame.shading = shading;
   frame.height_scale = shading.height_scale;
-  // The instances near the eye, relative to it, at the level of detail the frame draws them at
-  // (billboards are beyond the shadow radius).
+  // The instances near the eye, relative to it: the trees the frame draws as meshes. Those it draws in
+  // full cast the shadow of their simplified mesh, the rest that of their billboard's crossed cards
+  // (cut out by the picture's alpha), which from the sun is the tree's outline at a thousandth of the
+  // triangles.
   const auto scale = static_cast<double>(frame.height_scale);
   auto near_eye = [&](const vegetation::TreeInstance& instance, glm::vec3& relative) {
     relative = glm::vec3(glm::dvec3(instance.x, instance.y * scale, instance.z) - frame.eye);
-    return static_cast<double>(glm::length(glm::vec2(relative.x, relative.z))) <= shadow_radius;
+    return static_cast<double>(glm::length(glm::vec2(relative.x, relative.z))) <= shadow_radius &&
+           may_be_seen(relative);
   };
   std::vector<std::vector<MeshInstance>> levels[2];
   for (auto& level : levels) level.assign(species_.size(), {});
@@ -186,6 +199,7 @@ TreeShadows Forest::render_shadows(const glm::dvec3& eye, const ShadingSettings&
     if (tree.species < 0 || static_cast<std::size_t>(tree.species) >= species_.size()) continue;
     if (!near_eye(tree, relative)) continue;
     const double distance = static_cast<double>(glm::length(relative) / tree.scale);
+    if (distance >= distances.simplified) continue;
     levels[distance < distances.full ? 0 : 1][static_cast<std::size_t>(tree.species)].push_back(
         {glm::vec4(relative, tree.scale), glm::vec4(tree.turn, 0.0f, 0.0f, 0.0f)});
     sum += relative;
@@ -234,8 +248,12 @@ TreeShadows Forest::render_shadows(const glm::dvec3& eye, const ShadingSettings&
       const std::size_t first = firsts[level][k], n = levels[level][k].size();
       if (n == 0) continue;
       const Species& s = species_[k];
-      renderer_.draw(*s.bark[level], bark_surface(materials_.bark), first, n, mesh_frame);
-      renderer_.draw(*s.leaves[level], leaf_surface(), first, n, mesh_frame);
+      if (level == 0) {
+        renderer_.draw(*s.bark[1], bark_surface(materials_.bark), first, n, mesh_frame);
+        renderer_.draw(*s.leaves[1], leaf_surface(), first, n, mesh_frame);
+      } else {
+        renderer_.draw(*s.card, billboard_surface(*s.impostor), first, n, mesh_frame);
+      }
     }
   // [-1, 1] clip space onto the map's [0, 1]; a small bias keeps the ground under a tree's base lit.
   const glm::mat4 to_map = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0.5f, 0.5f - 2e-4f)) *

@@ -63,11 +63,13 @@ class Forest {
   };
   void draw(const Frame& frame);
   // The shadows the trees and boulders within `shadow_radius` (horizontally) of `eye` cast under the
-  // shading's sun (bases at its height scale): their depth map seen from the sun, for the ground
-  // (TreeShadows); none with the shading's shadows off, the sun below the horizon or nothing near.
-  // The framebuffer and viewport are restored.
-  TreeShadows render_shadows(const glm::dvec3& eye, const ShadingSettings& shading);
-  double shadow_radius = 150.0;  // metres
+  // shading's sun (bases at its height scale) into the view of `rotation_view_projection` (eye-relative,
+  // as Frame's): their depth map seen from the sun, for the ground (TreeShadows); none with the
+  // shading's shadows off, the sun below the horizon or nothing near. Instances whose shadow cannot
+  // reach the view are left out. The framebuffer and viewport are restored.
+  TreeShadows render_shadows(const glm::dvec3& eye, const ShadingSettings& shading,
+                             const glm::mat4& rotation_view_projection);
+  double shadow_radius = 90.0;  // metres: the map's half width (1024 texels: 18 cm a texel)
 
   // What the last draw drew, per level (full, simplified, billboard), summed over species.
   std::size_t drawn(int level) const { return drawn_[level]; }

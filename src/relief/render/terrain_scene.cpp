@@ -426,7 +426,13 @@ ImageRgba8 render_image(TerrainScene& scene, const Camera& camera, int width, in
 void draw_scene(TerrainScene& scene, const Camera& camera, float aspect, TerrainRenderer::View view,
                 Forest* forest) {
   TreeShadows shadows;
-  if (forest) shadows = forest->render_shadows(glm::dvec3(camera.position), scene.preset().shading);
+  if (forest) {
+    const glm::mat4 rotation_view_projection =
+        camera.projection(aspect) *
+        glm::lookAt(glm::vec3(0.0f), camera.forward(), glm::vec3(0.0f, 1.0f, 0.0f));
+    shadows =
+        forest->render_shadows(glm::dvec3(camera.position), scene.preset().shading, rotation_view_projection);
+  }
   view.tree_shadows = &shadows;
   scene.draw(camera, aspect, view);
   if (forest) draw_forest(*forest, scene, camera, aspect);

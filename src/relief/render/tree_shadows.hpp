@@ -24,7 +24,7 @@ void set_tree_shadows(const gl::Program& program, const TreeShadows* shadows);
 // The depth map itself: a square depth texture and its framebuffer (no colour).
 class TreeShadowMap {
  public:
-  explicit TreeShadowMap(int size = 2048);
+  explicit TreeShadowMap(int size = 1024);
   // Binds the framebuffer with the map's viewport and clears its depth to the far plane.
   void begin() const;
   const gl::Texture& depth() const { return depth_; }

@@ -153,7 +153,12 @@ class EndlessWorld final : public World {
   void draw(const WorldView& view) override {
     EndlessTerrain::Frame frame = frame_of(view);
     TreeShadows shadows;
-    if (view.forest) shadows = view.forest->render_shadows(view.eye, preset_.shading);
+    if (view.forest) {
+      Camera camera = view.camera;
+      camera.position = glm::vec3(0.0f);
+      shadows = view.forest->render_shadows(view.eye, preset_.shading,
+                                            camera.projection(view.aspect) * camera.view());
+    }
     frame.view.tree_shadows = &shadows;
     terrain_.draw(frame);
     if (view.count_triangles) triangles_ = terrain_.last_triangle_count();

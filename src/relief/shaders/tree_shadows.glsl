@@ -1,5 +1,6 @@
 // The shadows trees and boulders cast on the ground: a depth map of those near the eye seen from the sun
-// (Forest::render_shadows), compared with a point's depth there in four taps for a soft edge.
+// (Forest::render_shadows), compared with a point's depth there by a linear shadow sampler (2 x 2 texels
+// blended: a soft edge for one fetch, which on llvmpipe matters: four taps cost 50 ms a frame).
 // RELIEF_TREE_SHADOWS 1 with a forest drawn and shadows on; otherwise nothing is read.
 #include "bindings.glsl"
 #if RELIEF_TREE_SHADOWS
@@ -10,12 +11,7 @@ uniform mat4 u_tree_shadow_matrix;  // eye-relative position -> the map's [0, 1]
 float tree_shadow(vec3 relative) {
   vec4 p = u_tree_shadow_matrix * vec4(relative, 1.0);
   if (any(lessThan(p.xyz, vec3(0.0))) || any(greaterThan(p.xyz, vec3(1.0)))) return 1.0;
-  vec2 spread = 0.75 / vec2(textureSize(u_tree_shadows, 0));
-  float lit = texture(u_tree_shadows, vec3(p.xy + vec2(-spread.x, -spread.y), p.z));
-  lit += texture(u_tree_shadows, vec3(p.xy + vec2(spread.x, -spread.y), p.z));
-  lit += texture(u_tree_shadows, vec3(p.xy + vec2(-spread.x, spread.y), p.z));
-  lit += texture(u_tree_shadows, vec3(p.xy + vec2(spread.x, spread.y), p.z));
-  return lit * 0.25;
+  return texture(u_tree_shadows, p.xyz);  // the sampler compares 2 x 2 texels and blends them
 }
 #else
 float tree_shadow(vec3 relative) { return 1.0; }
