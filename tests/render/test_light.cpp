@@ -115,6 +115,7 @@ TEST_F(GlTest, ARidgeCastsAShadowOfTheRightLength) {
   shading.sun_azimuth_deg = 90.0f;
   shading.sun_elevation_deg = 20.0f;
   shading.ambient_occlusion = false;
+  shading.materials = false;  // one ground colour: the edge measured is the shadow's, not the detail's
   const int width = 320, height = 320;
   const float span = 2560.0f;  // metres across the image
   const float fov = 30.0f;
