@@ -480,9 +480,11 @@ TEST(ViewerSession, TypedValuesOutOfRangeAreRefusedNamingThem) {
   const TempFolder temp("relief-session-typed");
   const ViewerRun run = run_viewer_session(
       temp.path, "",
-      "view 100 363; xdotool click 1; frames 2; xdotool key ctrl+a; frames 2; xdotool type 99999999999\n"
+      // Frames between the click, the select-all and the typing: under load a key sent in the frame the
+      // field becomes active was lost, and the digits were typed after the field's 0 (a flake in CI).
+      "view 100 363; xdotool click 1; frames 4; xdotool key ctrl+a; frames 4; xdotool type 99999999999\n"
       "frames 2; xdotool key Return; frames 4\n"
-      "view 140 503; xdotool keydown ctrl click 1 keyup ctrl; frames 3; xdotool key ctrl+a; frames 2\n"
+      "view 140 503; xdotool keydown ctrl click 1 keyup ctrl; frames 4; xdotool key ctrl+a; frames 4\n"
       "xdotool type 1e30; frames 2; xdotool key Return; frames 6\n");
   ASSERT_EQ(run.status, 0) << run.log;
   EXPECT_TRUE(run.says("status: seed '99999999999' is not a whole number in [0, 4294967295]")) << run.log;
