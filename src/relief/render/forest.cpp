@@ -300,17 +300,15 @@ ForestRules forest_rules(const Forest& forest, const TerrainPreset& preset, floa
   return rules;
 }
 
-void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
-                  float density_factor) {
-  const ForestRules rules = forest_rules(forest, preset, density_factor);
-  const vegetation::Ground ground(heights, preset.window);
-  const auto& w = preset.window;
+void place_forest(Forest& forest, const ForestRules& rules, const HeightField& heights,
+                  const noise::WorldWindow& window) {
+  const vegetation::Ground ground(heights, window);
   std::vector<vegetation::TreeInstance> trees =
-      vegetation::place_trees(ground, rules.trees, w.origin_x, w.origin_z, w.extent);
+      vegetation::place_trees(ground, rules.trees, window.origin_x, window.origin_z, window.extent);
   std::vector<vegetation::TreeInstance> boulders =
-      vegetation::place_trees(ground, rules.boulders, w.origin_x, w.origin_z, w.extent);
-  add_terrain_horizons(trees, heights, w);
-  add_terrain_horizons(boulders, heights, w);
+      vegetation::place_trees(ground, rules.boulders, window.origin_x, window.origin_z, window.extent);
+  add_terrain_horizons(trees, heights, window);
+  add_terrain_horizons(boulders, heights, window);
   forest.set_trees(std::move(trees));
   forest.set_boulders(std::move(boulders));
 }

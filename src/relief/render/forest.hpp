@@ -93,11 +93,6 @@ class Forest {
 // Boulders: density per hectare on ground up to 50 degrees steep, above water (metres of the preset).
 vegetation::PlacementSettings default_boulder_rules(const ShadingSettings& shading, double density = 6.0);
 
-// The species and boulder rules of a preset (its colour bands and its `trees` section) for the species
-// grown, placed over the preset's window on `heights` (the height map the terrain is drawn from).
-void place_forest(Forest& forest, const TerrainPreset& preset, const HeightField& heights,
-                  float density_factor = 1.0f);
-
 // Gives each instance the terrain's horizons at its base (TreeInstance::horizons), from the horizons of
 // `heights` over `window` (the map the instances were placed on; above 2049 samples a side every other
 // sample), so that trees and boulders take the terrain's shadows and occlusion as its ground does.
@@ -111,6 +106,11 @@ struct ForestRules {
   vegetation::PlacementSettings trees, boulders;
 };
 ForestRules forest_rules(const Forest& forest, const TerrainPreset& preset, float density_factor = 1.0f);
+
+// Places trees and boulders by `rules` over `window` on `heights` (the height map the terrain is drawn
+// from), each with the terrain's horizons at its base, and hands them to the forest.
+void place_forest(Forest& forest, const ForestRules& rules, const HeightField& heights,
+                  const noise::WorldWindow& window);
 
 // Trees on the endless terrain: placed per drawn tile up to `max_level` (level-2 tiles are 1 km; coarser
 // ones lie beyond the billboard distance) from the tile's own samples, a few new tiles a call, cached

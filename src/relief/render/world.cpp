@@ -69,16 +69,7 @@ class WindowWorld final : public World {
 
   void plant(Forest& forest, const ForestRules& rules, bool replant, bool) override {
     if (!replant && planted_generation_ == scene_.generation_count() && planted_forest_ == &forest) return;
-    const noise::WorldWindow& window = scene_.preset().window;
-    const vegetation::Ground ground(scene_.drawn_heights(), window);
-    std::vector<vegetation::TreeInstance> trees =
-        vegetation::place_trees(ground, rules.trees, window.origin_x, window.origin_z, window.extent);
-    std::vector<vegetation::TreeInstance> boulders =
-        vegetation::place_trees(ground, rules.boulders, window.origin_x, window.origin_z, window.extent);
-    add_terrain_horizons(trees, scene_.drawn_heights(), window);
-    add_terrain_horizons(boulders, scene_.drawn_heights(), window);
-    forest.set_trees(std::move(trees));
-    forest.set_boulders(std::move(boulders));
+    place_forest(forest, rules, scene_.drawn_heights(), scene_.preset().window);
     planted_generation_ = scene_.generation_count();
     planted_forest_ = &forest;
   }
